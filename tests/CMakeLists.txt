@@ -1,0 +1,17 @@
+# Tests pin the software rasterizer so that goldens are reproducible: llvmpipe picks its code
+# path from the CPU's features (FMA changes rounding) and its thread count changes binning.
+set(ROTVIZ_TEST_ENV "LP_NUM_THREADS=2;LP_NATIVE_VECTOR_WIDTH=128")
+
+# rotviz_add_gtest(NAME SOURCES... LIBS libs...): one gtest executable, each test a ctest test.
+function(rotviz_add_gtest name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  gtest_discover_tests(${name}
+    WORKING_DIRECTORY ${PROJECT_BINARY_DIR}
+    PROPERTIES ENVIRONMENT "${ROTVIZ_TEST_ENV}"
+    DISCOVERY_TIMEOUT 60)
+endfunction()
+
+add_subdirectory(so3)
