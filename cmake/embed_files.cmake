@@ -1,5 +1,5 @@
 # Script mode: writes OUT, a C++ file defining FN() over FILES as hex byte arrays.
-set(body "#include \"embedded_file.hpp\"\n\nnamespace rotviz {\nnamespace {\n")
+set(body "#include \"scene/embedded_file.hpp\"\n\nnamespace rotviz {\nnamespace {\n")
 set(entries "")
 set(i 0)
 foreach(file ${FILES})

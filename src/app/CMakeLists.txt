@@ -1,8 +1,15 @@
 add_executable(rotviz
-  main.cpp
   convert.cpp
+  describe.cpp
+  diff.cpp
+  frame_range.cpp
+  list.cpp
+  main.cpp
+  render_command.cpp
+  scene_arguments.cpp
 )
 target_include_directories(rotviz PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(rotviz PRIVATE rotviz_so3 CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(rotviz PRIVATE rotviz_so3 rotviz_scene rotviz_render rotviz_output
+  CLI11::CLI11 nlohmann_json::nlohmann_json)
 # The binary is build/rotviz, as the README's commands expect.
 set_target_properties(rotviz PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

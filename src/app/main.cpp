@@ -1,26 +1,58 @@
 // rotviz: figures and animations of 3D rotations, rendered off-screen.
 #include "app/command.hpp"
 #include "app/convert.hpp"
+#include "app/describe.hpp"
+#include "app/diff.hpp"
+#include "app/list.hpp"
+#include "app/render_command.hpp"
+#include "output/output_error.hpp"
+#include "render/render_error.hpp"
+#include "scene/scene_error.hpp"
+#include "so3/error.hpp"
 
-#include <iostream>
+#include <cstdio>
+#include <stdexcept>
 #include <vector>
 
 int main(int argc, char** argv) {
   // --- Command line --------------------------------------------------------------------------
   CLI::App root{"rotviz: figures and animations of 3D rotations, rendered off-screen"};
   root.require_subcommand(1);
-  std::vector<rotviz::Command> commands = {
+  const std::vector<rotviz::Command> commands = {
+      rotviz::add_list_command(root),   rotviz::add_describe_command(root),
+      rotviz::add_render_command(root), rotviz::add_diff_command(root),
       rotviz::add_convert_command(root),
   };
   try {
     root.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
+  } catch (const CLI::CallForHelp& e) {
     return root.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return root.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "rotviz: %s (see --help)\n", e.what());
+    return 2;
   }
 
-  // --- Run the chosen subcommand -------------------------------------------------------------
+  // --- Run the chosen subcommand; a user's or the environment's failure is one line ----------
   for (const rotviz::Command& cmd : commands) {
-    if (cmd.app->parsed()) return cmd.run();
+    if (!cmd.app->parsed()) continue;
+    try {
+      return cmd.run();
+    } catch (const rotviz::scene::SceneError& e) {
+      std::fprintf(stderr, "rotviz: %s\n", e.what());
+    } catch (const rotviz::RenderError& e) {
+      std::fprintf(stderr, "rotviz: render error: %s\n", e.what());
+    } catch (const rotviz::OutputError& e) {
+      std::fprintf(stderr, "rotviz: %s\n", e.what());
+    } catch (const rotviz::so3::InputError& e) {
+      std::fprintf(stderr, "rotviz: %s\n", e.what());
+    } catch (const std::invalid_argument& e) {
+      std::fprintf(stderr, "rotviz: %s\n", e.what());
+    } catch (const std::bad_alloc&) {
+      std::fprintf(stderr, "rotviz: out of memory\n");
+    }
+    return 2;
   }
   return 2;
 }

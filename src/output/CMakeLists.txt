@@ -1,1 +1,9 @@
-
+# output: PNG files, image comparison, atomic writes (no GL).
+add_library(rotviz_output STATIC
+  atomic_file.cpp
+  image_diff.cpp
+  frame_writer.cpp
+  png.cpp
+)
+target_include_directories(rotviz_output PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(rotviz_output PUBLIC PNG::PNG Threads::Threads)

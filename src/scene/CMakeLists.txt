@@ -1,1 +1,16 @@
-
+# scene: data (primitives, parameters, timeline, presets, JSON); no GL.
+add_library(rotviz_scene STATIC
+  camera.cpp
+  color.cpp
+  evaluate.cpp
+  expression.cpp
+  json_field.cpp
+  parameter.cpp
+  preset.cpp
+  rotation_spec.cpp
+  scene_description.cpp
+)
+file(GLOB ROTVIZ_PRESETS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/assets/scenes/*.json)
+rotviz_embed(rotviz_scene preset_sources ${ROTVIZ_PRESETS})
+target_include_directories(rotviz_scene PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(rotviz_scene PUBLIC rotviz_so3 Eigen3::Eigen nlohmann_json::nlohmann_json)

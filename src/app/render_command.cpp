@@ -1,0 +1,151 @@
+#include "app/render_command.hpp"
+
+#include "app/frame_range.hpp"
+#include "app/scene_arguments.hpp"
+#include "output/frame_writer.hpp"
+#include "output/output_error.hpp"
+#include "output/png.hpp"
+#include "render/context.hpp"
+#include "render/renderer.hpp"
+#include "scene/evaluate.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <unistd.h>
+
+namespace rotviz {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct RenderArguments {
+  SceneArguments scene;
+  std::string out;
+  std::string size = "1280x720";
+  std::optional<int> frame;
+  std::string frames;
+  bool transparent = false;
+  bool quiet = false;
+};
+
+// Creates `dir` if needed and checks that files can be created in it.
+void prepare_directory(const fs::path& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw OutputError("cannot create directory '" + dir.string() + "': " + ec.message());
+  if (!fs::is_directory(dir)) throw OutputError("'" + dir.string() + "' is not a directory");
+  if (access(dir.c_str(), W_OK) != 0) {
+    throw OutputError("cannot write into '" + dir.string() + "': permission denied");
+  }
+}
+
+std::string frame_file(const fs::path& dir, int frame) {
+  char name[32];
+  std::snprintf(name, sizeof name, "frame_%05d.png", frame);
+  return (dir / name).string();
+}
+
+PngWriteOptions png_options(const LoadedScene& s) {
+  return {1, 0, {{"Software", "rotviz"}, {"Title", s.description.title}}};
+}
+
+int run(const RenderArguments& args) {
+  // --- Scene, size and frames -------------------------------------------------------------
+  const LoadedScene s = load_scene(args.scene);
+  const Size size = parse_size(args.size);
+  const int frames = scene::frame_count(s.description, s.params);
+  FrameRange range{};
+  bool sequence = false;
+  if (!args.frames.empty()) {
+    range = parse_frame_range(args.frames, frames);
+    sequence = true;
+  } else {
+    const int f = args.frame ? *args.frame : scene::still_frame(s.description, s.params);
+    if (f < 0 || f >= frames) {
+      throw std::invalid_argument("--frame " + std::to_string(f) + ": the scene has frames 0.." +
+                                  std::to_string(frames - 1));
+    }
+    range = {f, f + 1};
+  }
+
+  // --- Output path, checked before any rendering ------------------------------------------
+  const fs::path out = args.out.empty()
+                           ? fs::path("renders") / (s.description.name + (sequence ? "" : ".png"))
+                           : fs::path(args.out);
+  if (sequence) {
+    if (out.extension() == ".png") {
+      throw std::invalid_argument("-o " + out.string() +
+                                  ": --frames writes a directory of frame_NNNNN.png files, not one .png");
+    }
+    prepare_directory(out);
+  } else {
+    if (out.extension() != ".png") {
+      throw std::invalid_argument("-o " + out.string() + ": a single frame is written to a .png file");
+    }
+    prepare_directory(out.has_parent_path() ? out.parent_path() : fs::path("."));
+  }
+
+  // Every frame's scene is evaluated before the first pixel, so a bad value cannot stop a
+  // sequence half-way.
+  std::vector<scene::Scene> scenes;
+  for (int f = range.begin; f < range.end; ++f) scenes.push_back(scene::evaluate(s.description, s.params, f));
+
+  // --- Render -----------------------------------------------------------------------------
+  const auto start = std::chrono::steady_clock::now();
+  Context context;
+  Renderer renderer(context);
+  RenderOptions options;
+  options.width = size.width;
+  options.height = size.height;
+  options.transparent = args.transparent;
+  if (!sequence) {
+    Image image;
+    renderer.render(scenes.front(), options, image);
+    save_png(out.string(), image, png_options(s));
+  } else {
+    // One encoder thread beside the renderer: encoding frame n overlaps rendering frame n + 1.
+    FrameWriter writer(1, 4, png_options(s));
+    for (std::size_t i = 0; i < scenes.size(); ++i) {
+      Image image = writer.take_buffer();
+      renderer.render(scenes[i], options, image);
+      writer.submit(std::move(image), frame_file(out, range.begin + static_cast<int>(i)));
+    }
+    writer.finish();
+  }
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (!args.quiet) {
+    const int n = range.end - range.begin;
+    std::fprintf(stderr, "rotviz: wrote %d frame%s to %s in %.2f s (%.1f frames/s)\n", n,
+                 n == 1 ? "" : "s", out.c_str(), seconds, n / seconds);
+  }
+  return 0;
+}
+
+}  // namespace
+
+Command add_render_command(CLI::App& root) {
+  Command cmd;
+  auto args = std::make_shared<RenderArguments>();
+  cmd.app = root.add_subcommand("render", "Render a preset or scene file to PNG");
+  CLI::App& app = *cmd.app;
+  args->scene.add_to(app, true);
+  app.add_option("-o,--output", args->out,
+                 "a .png file for one frame, a directory for --frames (default: renders/NAME.png "
+                 "or renders/NAME/)");
+  app.add_option("--size", args->size, "image size WIDTHxHEIGHT")->capture_default_str();
+  auto* frame = app.add_option("--frame", args->frame,
+                               "render frame N (default: the scene's still figure)");
+  app.add_option("--frames", args->frames,
+                 "render frames A:B (half-open; A: and :B and : too) as frame_%05d.png")
+      ->excludes(frame);
+  app.add_flag("--transparent", args->transparent, "transparent background (straight alpha)");
+  app.add_flag("-q,--quiet", args->quiet, "print nothing on success");
+  cmd.run = [args] { return run(*args); };
+  return cmd;
+}
+
+}  // namespace rotviz

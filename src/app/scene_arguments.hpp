@@ -1,0 +1,30 @@
+#pragma once
+// The arguments every scene-reading subcommand shares: PRESET|FILE.json, --set, --degrees.
+#include "scene/parameter.hpp"
+#include "scene/scene_description.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <string>
+#include <vector>
+
+namespace rotviz {
+
+struct SceneArguments {
+  std::string scene;
+  std::vector<std::string> assignments;
+  bool degrees = false;
+
+  void add_to(CLI::App& app, bool with_assignments);
+};
+
+/// A loaded scene with its parameter values.
+struct LoadedScene {
+  scene::SceneDescription description;
+  scene::ParameterSet params;
+};
+
+/// Loads the scene and applies the assignments in order; throws SceneError.
+LoadedScene load_scene(const SceneArguments& args);
+
+}  // namespace rotviz

@@ -1,0 +1,40 @@
+#pragma once
+// PNG files through libpng, a decoder built for untrusted input.
+#include "render/image.hpp"
+
+#include <cstdio>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace rotviz {
+
+/// Text chunks (tEXt/iTXt): keyword, UTF-8 value.
+using PngText = std::vector<std::pair<std::string, std::string>>;
+
+struct PngWriteOptions {
+  int compression = 1;   // zlib level: 1 writes fast; rendered figures compress well anyway
+  double dpi = 0;        // > 0 writes a pHYs chunk
+  PngText text;          // e.g. {"Software", "rotviz"}
+};
+
+/// Encodes straight-alpha RGBA8 (the SUB filter suits smooth renders). Throws OutputError.
+void write_png(std::FILE* out, const Image& image, const PngWriteOptions& options = {});
+
+/// Writes `path` atomically (temporary file, then rename).
+void save_png(const std::string& path, const Image& image, const PngWriteOptions& options = {});
+
+/// The limits a PNG must respect before any pixel memory is allocated.
+constexpr int kMaxPngSide = 16384;
+constexpr std::size_t kMaxPngTextBytes = 1u << 20;
+
+struct PngFile {
+  Image image;  // converted to 8-bit straight RGBA whatever the file's colour type
+  PngText text;
+};
+
+/// Reads any PNG colour type into RGBA8. Throws OutputError for a missing, unreadable,
+/// truncated or corrupt file, or one larger than kMaxPngSide per side.
+PngFile load_png(const std::string& path);
+
+}  // namespace rotviz

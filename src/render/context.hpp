@@ -1,0 +1,34 @@
+#pragma once
+// An off-screen OpenGL 4.5 core context (OSMesa, llvmpipe) whose default framebuffer is a
+// caller-owned RGBA8 buffer. The only place in rotviz that knows about OSMesa.
+#include <cstdint>
+#include <memory>
+#include <string>
+
+namespace rotviz {
+
+class Context {
+ public:
+  /// Creates the context and makes it current with an internal 1×1 buffer.
+  /// Throws RenderError when OSMesa cannot give a 4.5 core context.
+  Context();
+  ~Context();
+  Context(const Context&) = delete;
+  Context& operator=(const Context&) = delete;
+
+  /// Makes `rgba` (width × height × 4 bytes, row 0 at the top) the default framebuffer.
+  /// The buffer must outlive its use; glFinish() writes the rendered pixels into it.
+  void bind_default_framebuffer(std::uint8_t* rgba, int width, int height);
+
+  /// The largest width or height the driver accepts for a framebuffer.
+  int max_size() const { return max_size_; }
+  std::string renderer() const;  // GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
+  std::string version() const;   // GL_VERSION
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  int max_size_ = 0;
+};
+
+}  // namespace rotviz

@@ -1,0 +1,23 @@
+#pragma once
+// The off-screen multisampled colour + depth target that every frame is drawn into before it is
+// resolved into the context's default framebuffer (the caller's pixel buffer).
+#include "render/gl_object.hpp"
+
+namespace rotviz {
+
+class MultisampleTarget {
+ public:
+  /// (Re)allocates when the size or sample count changes. Throws RenderError if incomplete.
+  void ensure(int width, int height, int samples);
+  void bind() const;
+  /// Averages the samples into framebuffer 0 (a single-sample resolve blit, same rectangle).
+  void resolve_to_default() const;
+
+ private:
+  GlFramebuffer fbo_;
+  GlRenderbuffer color_;
+  GlRenderbuffer depth_;
+  int width_ = 0, height_ = 0, samples_ = 0;
+};
+
+}  // namespace rotviz

@@ -1,0 +1,54 @@
+#pragma once
+// Draws a scene::Scene into an Image: the one renderer behind `render`, the tests and the
+// viewer, so the same state gives the same pixels everywhere.
+#include "render/context.hpp"
+#include "render/gpu_mesh.hpp"
+#include "render/image.hpp"
+#include "render/multisample_target.hpp"
+#include "render/shader.hpp"
+#include "scene/scene.hpp"
+
+#include <map>
+
+namespace rotviz {
+
+/// The largest image rotviz renders: per side (llvmpipe's limit) and in area, which bounds the
+/// memory of the frame buffers at 36 bytes a pixel (4× MSAA colour and depth, the resolved copy).
+constexpr int kMaxRenderSide = 16384;
+constexpr long kMaxRenderPixels = 8192L * 8192L;
+
+struct RenderOptions {
+  int width = 1280;
+  int height = 720;
+  bool transparent = false;  // background alpha 0 instead of white
+  int samples = 4;           // MSAA samples per pixel
+};
+
+class Renderer {
+ public:
+  /// Precondition: `context` is current and outlives the renderer.
+  explicit Renderer(Context& context);
+
+  /// Renders `scene` into `out` (resized as needed). Throws RenderError for a size beyond the
+  /// driver's limits.
+  void render(const scene::Scene& scene, const RenderOptions& options, Image& out);
+
+ private:
+  void draw_mesh(const GpuMesh& mesh, const Eigen::Matrix4d& model, const scene::Color& color,
+                 GLsizei first = 0, GLsizei count = -1);
+  void draw(const scene::Arrow& arrow);
+  void draw(const scene::Segment& segment);
+  void draw(const scene::Sphere& sphere);
+  void draw(const scene::Ring& ring);
+  const GpuMesh& torus(double minor);
+
+  Context& context_;
+  Shader shader_;
+  MultisampleTarget target_;
+  GpuMesh cylinder_, cone_, sphere_;
+  std::map<int, GpuMesh> tori_;  // by tube/centre radius ratio in thousandths
+  GpuMesh tubes_;                // every tube of the frame, streamed in one buffer
+  Eigen::Matrix4d view_ = Eigen::Matrix4d::Identity();
+};
+
+}  // namespace rotviz

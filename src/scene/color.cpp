@@ -1,0 +1,49 @@
+#include "scene/color.hpp"
+
+#include "scene/scene_error.hpp"
+
+#include <array>
+#include <cstdlib>
+#include <utility>
+
+namespace rotviz::scene {
+namespace {
+
+Color rgb(int hex, float alpha = 1.0f) {
+  return {((hex >> 16) & 0xff) / 255.0f, ((hex >> 8) & 0xff) / 255.0f, (hex & 0xff) / 255.0f,
+          alpha};
+}
+
+bool is_hex(const std::string& s) {
+  for (std::size_t i = 1; i < s.size(); ++i) {
+    if (!std::isxdigit(static_cast<unsigned char>(s[i]))) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+Color parse_color(const std::string& text) {
+  // Saturated body axes, muted world axes (same hues, lighter and greyer), trails between.
+  static const std::array<std::pair<const char*, int>, 13> palette = {{
+      {"x", 0xd62728},        {"y", 0x2ca02c},       {"z", 0x1f5fd6},
+      {"x-muted", 0xe3a3a3},  {"y-muted", 0xa6cfa6}, {"z-muted", 0xa3b7e0},
+      {"trail-x", 0xef8a8a},  {"trail-y", 0x8cca8c}, {"trail-z", 0x8aa8ef},
+      {"axis", 0x3a3a3a},     {"warning", 0xff8c00}, {"neutral", 0x9a9a9a},
+      {"point", 0x6a3d9a},
+  }};
+  for (const auto& [name, hex] : palette) {
+    if (text == name) return rgb(hex);
+  }
+  if ((text.size() == 7 || text.size() == 9) && text[0] == '#' && is_hex(text)) {
+    const int value = static_cast<int>(std::strtol(text.substr(1, 6).c_str(), nullptr, 16));
+    const float alpha =
+        text.size() == 9 ? std::strtol(text.substr(7, 2).c_str(), nullptr, 16) / 255.0f : 1.0f;
+    return rgb(value, alpha);
+  }
+  std::string names;
+  for (const auto& entry : palette) names += std::string(names.empty() ? "" : ", ") + entry.first;
+  throw SceneError("unknown colour '" + text + "': use #rrggbb, #rrggbbaa or one of " + names);
+}
+
+}  // namespace rotviz::scene

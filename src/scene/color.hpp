@@ -1,0 +1,17 @@
+#pragma once
+// Colours are sRGB with straight alpha, each channel in [0, 1].
+#include <string>
+
+namespace rotviz::scene {
+
+struct Color {
+  float r = 0, g = 0, b = 0, a = 1;
+};
+
+/// The palette of design.md: x red, y green, z blue; world frame muted, body frames saturated;
+/// one warning colour for singularities. Names: "x", "y", "z", "x-muted", "y-muted", "z-muted",
+/// "axis", "trail-x", "trail-y", "trail-z", "warning", "neutral", "point".
+/// Also accepts "#rrggbb" and "#rrggbbaa". Throws SceneError for anything else.
+Color parse_color(const std::string& text);
+
+}  // namespace rotviz::scene

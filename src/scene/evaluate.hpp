@@ -1,0 +1,25 @@
+#pragma once
+// From description and parameter values to the Scene at one frame.
+#include "scene/parameter.hpp"
+#include "scene/scene.hpp"
+#include "scene/scene_description.hpp"
+
+namespace rotviz::scene {
+
+/// Limits that keep a hostile or mistaken scene from exhausting memory or time.
+constexpr int kMaxFrames = 100000;
+constexpr int kMaxTrailSamples = 20000;
+constexpr std::size_t kMaxPrimitives = 100000;
+
+/// The timeline's frame count for these parameters; throws SceneError outside [1, kMaxFrames].
+int frame_count(const SceneDescription& d, const ParameterSet& params);
+/// The frame of the still figure: round(still · (frames − 1)), or · frames for a loop.
+int still_frame(const SceneDescription& d, const ParameterSet& params);
+/// Normalized time t of `frame` (see Timeline::loop).
+double time_of(const SceneDescription& d, int frame, int frames);
+
+/// The scene at `frame`. Expressions see the parameters and t, frame, frames, time (seconds).
+/// Throws SceneError naming the element for any evaluation failure.
+Scene evaluate(const SceneDescription& d, const ParameterSet& params, int frame);
+
+}  // namespace rotviz::scene

@@ -1,0 +1,60 @@
+#pragma once
+// The small expression language of scene files: numbers, scalar and vec3 parameters, the time
+// variables and a few functions, so a preset can say `"angle * t"` or `"normalize(axis)"`.
+//
+//   expr    := sum
+//   sum     := product (('+' | '-') product)*
+//   product := unary (('*' | '/') unary)*
+//   unary   := '-' unary | power
+//   power   := atom ('^' unary)?
+//   atom    := number | name | name '(' expr (',' expr)* ')' | '(' expr ')' | '[' expr ',' expr ',' expr ']'
+//
+// Constants: pi, tau, deg (= π/180, so `30 * deg` is 30° in radians).
+// Functions: sin cos tan asin acos atan atan2 sqrt abs floor min max clamp lerp smoothstep
+//            norm dot cross normalize vec.
+#include <Eigen/Core>
+
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace rotviz::scene {
+
+/// A value is a scalar or a 3-vector.
+struct Value {
+  bool is_vector = false;
+  double scalar = 0.0;
+  Eigen::Vector3d vector = Eigen::Vector3d::Zero();
+
+  static Value of(double s) { return {false, s, Eigen::Vector3d::Zero()}; }
+  static Value of(const Eigen::Vector3d& v) { return {true, 0.0, v}; }
+};
+
+/// Looks a name up; returns nothing for an unknown name.
+using Variables = std::function<std::optional<Value>(const std::string& name)>;
+
+class Expression {
+ public:
+  /// Parses `text`; throws SceneError naming the column and what was expected.
+  static Expression parse(const std::string& text);
+  static Expression constant(double value);
+  static Expression constant(const Eigen::Vector3d& value);
+
+  /// Evaluates; throws SceneError for an unknown name, a type mismatch or a non-finite result.
+  Value evaluate(const Variables& variables) const;
+  double scalar(const Variables& variables) const;
+  Eigen::Vector3d vector(const Variables& variables) const;
+  /// The names this expression reads (for checking a scene against its parameters).
+  std::vector<std::string> names() const;
+  const std::string& text() const { return text_; }
+
+  struct Node;
+
+ private:
+  std::shared_ptr<const Node> root_;
+  std::string text_;
+};
+
+}  // namespace rotviz::scene

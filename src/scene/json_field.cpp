@@ -1,0 +1,85 @@
+#include "scene/json_field.hpp"
+
+#include "scene/scene_error.hpp"
+
+#include <algorithm>
+#include <cstring>
+
+namespace rotviz::scene {
+
+void check_keys(const nlohmann::json& j, const std::string& where,
+                std::initializer_list<const char*> allowed) {
+  if (!j.is_object()) throw SceneError(where + ": expected an object");
+  for (const auto& item : j.items()) {
+    const bool known = std::any_of(allowed.begin(), allowed.end(),
+                                   [&](const char* a) { return item.key() == a; });
+    if (!known) {
+      std::string list;
+      for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
+      throw SceneError(where + ": unknown key '" + item.key() + "' (allowed: " + list + ")");
+    }
+  }
+}
+
+const nlohmann::json& require(const nlohmann::json& j, const char* key, const std::string& where) {
+  const auto it = j.find(key);
+  if (it == j.end()) throw SceneError(where + ": missing key '" + key + "'");
+  return *it;
+}
+
+Expression parse_expression(const nlohmann::json& j, const std::string& where) {
+  try {
+    if (j.is_number()) return Expression::constant(j.get<double>());
+    if (j.is_string()) return Expression::parse(j.get<std::string>());
+    if (j.is_array() && j.size() == 3) {
+      std::string text = "[";
+      for (std::size_t i = 0; i < 3; ++i) {
+        if (j[i].is_number()) {
+          text += nlohmann::json(j[i].get<double>()).dump();
+        } else if (j[i].is_string()) {
+          text += "(" + j[i].get<std::string>() + ")";
+        } else {
+          throw SceneError("component " + std::to_string(i) + " must be a number or an expression");
+        }
+        text += i < 2 ? ", " : "]";
+      }
+      return Expression::parse(text);
+    }
+  } catch (const SceneError& e) {
+    throw SceneError(where + ": " + e.what());
+  }
+  throw SceneError(where + ": expected a number, an expression string or [x, y, z]");
+}
+
+std::vector<Expression> parse_expressions(const nlohmann::json& j, std::size_t count,
+                                          const std::string& where) {
+  if (!j.is_array() || j.size() != count) {
+    throw SceneError(where + ": expected a list of " + std::to_string(count) + " numbers");
+  }
+  std::vector<Expression> out;
+  for (std::size_t i = 0; i < count; ++i) {
+    if (!j[i].is_number() && !j[i].is_string()) {
+      throw SceneError(where + "[" + std::to_string(i) + "]: expected a number or an expression");
+    }
+    out.push_back(parse_expression(j[i], where + "[" + std::to_string(i) + "]"));
+  }
+  return out;
+}
+
+Expression expression_or(const nlohmann::json& j, const char* key, const char* fallback,
+                         const std::string& where) {
+  const auto it = j.find(key);
+  if (it == j.end()) return Expression::parse(fallback);
+  return parse_expression(*it, where + "." + key);
+}
+
+Color parse_color_field(const nlohmann::json& j, const std::string& where) {
+  if (!j.is_string()) throw SceneError(where + ": expected a colour name or \"#rrggbb\"");
+  try {
+    return parse_color(j.get<std::string>());
+  } catch (const SceneError& e) {
+    throw SceneError(where + ": " + e.what());
+  }
+}
+
+}  // namespace rotviz::scene

@@ -1,0 +1,30 @@
+#pragma once
+// Reading scene JSON with errors that name the place: "elements[2].color: …".
+#include "scene/color.hpp"
+#include "scene/expression.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <initializer_list>
+#include <string>
+#include <vector>
+
+namespace rotviz::scene {
+
+/// Throws SceneError if `j` is not an object or has a key outside `allowed`.
+void check_keys(const nlohmann::json& j, const std::string& where,
+                std::initializer_list<const char*> allowed);
+/// The member `key`; throws SceneError if it is missing.
+const nlohmann::json& require(const nlohmann::json& j, const char* key, const std::string& where);
+/// A number, an expression string, or [x, y, z] of numbers or expression strings.
+Expression parse_expression(const nlohmann::json& j, const std::string& where);
+/// An array of exactly `count` numbers or expression strings.
+std::vector<Expression> parse_expressions(const nlohmann::json& j, std::size_t count,
+                                          const std::string& where);
+/// `j[key]` as an expression, or `fallback` (itself an expression text) when absent.
+Expression expression_or(const nlohmann::json& j, const char* key, const char* fallback,
+                         const std::string& where);
+/// A colour name or hex string (see parse_color).
+Color parse_color_field(const nlohmann::json& j, const std::string& where);
+
+}  // namespace rotviz::scene

@@ -1,0 +1,21 @@
+#pragma once
+// Preset scenes: the JSON files under assets/scenes/, embedded at build time.
+#include "scene/scene_description.hpp"
+
+#include <string>
+#include <vector>
+
+namespace rotviz::scene {
+
+/// Names of the embedded presets, sorted.
+std::vector<std::string> preset_names();
+
+/// Loads a preset by name, or a scene file when `name_or_path` ends in ".json" or names an
+/// existing file. Throws SceneError: an unknown preset lists the closest names; an unreadable
+/// or oversized file says so.
+SceneDescription load_scene(const std::string& name_or_path);
+
+/// The largest scene file rotviz reads.
+constexpr std::size_t kMaxSceneFileBytes = 4u << 20;
+
+}  // namespace rotviz::scene

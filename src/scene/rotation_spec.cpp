@@ -1,0 +1,109 @@
+#include "scene/rotation_spec.hpp"
+
+#include "scene/json_field.hpp"
+#include "scene/scene_error.hpp"
+#include "so3/axis_angle.hpp"
+#include "so3/euler.hpp"
+#include "so3/exp_log.hpp"
+#include "so3/quaternion.hpp"
+#include "so3/so3.hpp"
+
+#include <nlohmann/json.hpp>
+
+namespace rotviz::scene {
+
+RotationSpec RotationSpec::parse(const nlohmann::json& j, const std::string& where) {
+  RotationSpec r;
+  if (j.is_string() && j.get<std::string>() == "identity") return r;
+  if (!j.is_object() || j.size() != 1) {
+    throw SceneError(where + ": a rotation is \"identity\" or an object with one key of rotvec, "
+                             "axis_angle, quat, euler, matrix, compose");
+  }
+  const std::string key = j.begin().key();
+  const nlohmann::json& value = j.begin().value();
+  const std::string here = where + "." + key;
+  if (key == "rotvec") {
+    r.kind = Kind::rotvec;
+    r.numbers = {parse_expression(value, here)};
+  } else if (key == "axis_angle") {
+    r.kind = Kind::axis_angle;
+    check_keys(value, here, {"axis", "angle"});
+    r.numbers = {parse_expression(require(value, "axis", here), here + ".axis"),
+                 parse_expression(require(value, "angle", here), here + ".angle")};
+  } else if (key == "quat") {
+    r.kind = Kind::quat;
+    r.numbers = parse_expressions(value, 4, here);
+  } else if (key == "euler") {
+    r.kind = Kind::euler;
+    check_keys(value, here, {"seq", "angles"});
+    const nlohmann::json& seq = require(value, "seq", here);
+    if (!seq.is_string()) throw SceneError(here + ".seq: expected a sequence string such as \"ZYZ\"");
+    r.sequence = seq.get<std::string>();
+    if (r.sequence.empty() || r.sequence[0] != '$') so3::parse_sequence(r.sequence);
+    r.numbers = parse_expressions(require(value, "angles", here), 3, here + ".angles");
+  } else if (key == "matrix") {
+    r.kind = Kind::matrix;
+    if (!value.is_array() || value.size() != 3) throw SceneError(here + ": expected 3 rows of 3 numbers");
+    for (std::size_t i = 0; i < 3; ++i) {
+      const auto row = parse_expressions(value[i], 3, here + "[" + std::to_string(i) + "]");
+      r.numbers.insert(r.numbers.end(), row.begin(), row.end());
+    }
+  } else if (key == "compose") {
+    r.kind = Kind::compose;
+    if (!value.is_array() || value.empty()) throw SceneError(here + ": expected a list of rotations");
+    for (std::size_t i = 0; i < value.size(); ++i) {
+      r.factors.push_back(parse(value[i], here + "[" + std::to_string(i) + "]"));
+    }
+  } else {
+    throw SceneError(where + ": unknown rotation kind '" + key +
+                     "' (allowed: rotvec, axis_angle, quat, euler, matrix, compose, \"identity\")");
+  }
+  return r;
+}
+
+Eigen::Matrix3d RotationSpec::evaluate(const Variables& vars, const ParameterSet& params) const {
+  try {
+    switch (kind) {
+      case Kind::identity:
+        return Eigen::Matrix3d::Identity();
+      case Kind::rotvec:
+        return so3::exp(numbers[0].vector(vars));
+      case Kind::axis_angle:
+        return so3::to_matrix(
+            so3::from_axis_angle_input(numbers[0].vector(vars), numbers[1].scalar(vars)));
+      case Kind::quat: {
+        const so3::Quaternion q{numbers[0].scalar(vars), numbers[1].scalar(vars),
+                                numbers[2].scalar(vars), numbers[3].scalar(vars)};
+        return so3::to_matrix(so3::normalize(q));
+      }
+      case Kind::euler: {
+        const std::string seq =
+            !sequence.empty() && sequence[0] == '$' ? params.text(sequence.substr(1)) : sequence;
+        const Eigen::Vector3d angles(numbers[0].scalar(vars), numbers[1].scalar(vars),
+                                     numbers[2].scalar(vars));
+        return so3::euler_to_matrix(angles, so3::parse_sequence(seq));
+      }
+      case Kind::matrix: {
+        Eigen::Matrix3d m;
+        for (int i = 0; i < 9; ++i) m(i / 3, i % 3) = numbers[i].scalar(vars);
+        const so3::RotationCheck c = so3::check(m);
+        if (!c.is_rotation) {
+          throw SceneError("matrix is not a rotation: orthogonality error " +
+                           std::to_string(c.orthogonality_error) + ", determinant " +
+                           std::to_string(c.determinant));
+        }
+        return so3::orthonormalize(m);
+      }
+      case Kind::compose: {
+        Eigen::Matrix3d r = Eigen::Matrix3d::Identity();
+        for (const RotationSpec& f : factors) r = so3::compose(r, f.evaluate(vars, params));
+        return r;
+      }
+    }
+  } catch (const so3::InputError& e) {
+    throw SceneError(std::string("rotation: ") + e.what());
+  }
+  return Eigen::Matrix3d::Identity();
+}
+
+}  // namespace rotviz::scene

@@ -1,0 +1,71 @@
+#pragma once
+// A scene at one instant: camera, lights and drawable primitives with numbers filled in.
+// Pure data, no GL; built by evaluate() from a SceneDescription and drawn by the Renderer.
+#include "scene/camera.hpp"
+#include "scene/color.hpp"
+
+#include <Eigen/Core>
+
+#include <variant>
+#include <vector>
+
+namespace rotviz::scene {
+
+/// A shaft from `origin` along `vector` ending in a cone head (the head is part of the length).
+struct Arrow {
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();
+  Eigen::Vector3d vector = Eigen::Vector3d::UnitX();
+  double radius = 0.02;       // shaft radius
+  double head_radius = 0.05;  // cone base radius
+  double head_length = 0.15;  // cone length; scaled down for arrows shorter than 1.5 heads
+  Color color;
+};
+
+/// A capped cylinder between two points.
+struct Segment {
+  Eigen::Vector3d a = Eigen::Vector3d::Zero();
+  Eigen::Vector3d b = Eigen::Vector3d::UnitX();
+  double radius = 0.01;
+  Color color;
+};
+
+struct Sphere {
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();
+  double radius = 0.05;
+  Color color;
+};
+
+/// A tube of constant radius along a polyline.
+struct Tube {
+  std::vector<Eigen::Vector3d> points;
+  double radius = 0.01;
+  Color color;
+};
+
+/// A torus: a circle of `radius` about `center` in the plane normal to `normal`,
+/// swept by a tube of radius `thickness`.
+struct Ring {
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
+  double radius = 1.0;
+  double thickness = 0.02;
+  Color color;
+};
+
+using Primitive = std::variant<Arrow, Segment, Sphere, Tube, Ring>;
+
+/// A directional light, given in camera coordinates (x right, y up, z towards the viewer) so the
+/// shading stays the same as the camera orbits.
+struct Light {
+  Eigen::Vector3d direction = Eigen::Vector3d(0, 0, 1);  // towards the light
+  double intensity = 1.0;
+};
+
+struct Scene {
+  Camera camera;
+  std::vector<Light> lights;
+  double ambient = 0.3;
+  std::vector<Primitive> primitives;
+};
+
+}  // namespace rotviz::scene

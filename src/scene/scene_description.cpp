@@ -1,0 +1,267 @@
+#include "scene/scene_description.hpp"
+
+#include "scene/json_field.hpp"
+#include "scene/scene_error.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <set>
+
+namespace rotviz::scene {
+namespace {
+
+using nlohmann::json;
+
+// Line and column of a byte offset, for JSON syntax errors.
+std::string line_column(const std::string& text, std::size_t offset) {
+  std::size_t line = 1, column = 1;
+  for (std::size_t i = 0; i < offset && i < text.size(); ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+  }
+  return "line " + std::to_string(line) + ", column " + std::to_string(column);
+}
+
+std::string string_field(const json& j, const char* key, const std::string& where,
+                         const std::string& fallback) {
+  const auto it = j.find(key);
+  if (it == j.end()) return fallback;
+  if (!it->is_string()) throw SceneError(where + "." + key + ": expected a string");
+  return it->get<std::string>();
+}
+
+ParameterType parse_type(const std::string& s, const std::string& where) {
+  for (ParameterType t : {ParameterType::number, ParameterType::angle, ParameterType::integer,
+                          ParameterType::boolean, ParameterType::vec3, ParameterType::choice}) {
+    if (s == to_string(t)) return t;
+  }
+  throw SceneError(where + ".type: unknown type '" + s +
+                   "' (allowed: number, angle, integer, boolean, vec3, choice)");
+}
+
+ParameterValue json_value(const ParameterSpec& spec, const json& j, const std::string& where) {
+  try {
+    switch (spec.type) {
+      case ParameterType::boolean:
+        if (!j.is_boolean()) throw SceneError("expected true or false");
+        return j.get<bool>();
+      case ParameterType::choice:
+        if (!j.is_string()) throw SceneError("expected one of the choices");
+        return j.get<std::string>();
+      case ParameterType::vec3:
+        return parse_expression(j, where).vector(nullptr);
+      default:
+        return parse_expression(j, where).scalar(nullptr);
+    }
+  } catch (const SceneError& e) {
+    throw SceneError(where + ": " + e.what());
+  }
+}
+
+ParameterSpec parse_parameter(const json& j, const std::string& where) {
+  check_keys(j, where, {"name", "type", "default", "description", "min", "max", "choices"});
+  ParameterSpec p;
+  p.name = string_field(j, "name", where, "");
+  if (p.name.empty()) throw SceneError(where + ": a parameter needs a non-empty \"name\"");
+  const std::string here = where + " ('" + p.name + "')";
+  p.type = parse_type(string_field(j, "type", here, ""), here);
+  p.description = string_field(j, "description", here, "");
+  if (j.contains("min")) p.min = parse_expression(j["min"], here + ".min").scalar(nullptr);
+  if (j.contains("max")) p.max = parse_expression(j["max"], here + ".max").scalar(nullptr);
+  if (j.contains("choices")) {
+    if (!j["choices"].is_array() || j["choices"].empty()) {
+      throw SceneError(here + ".choices: expected a non-empty list of strings");
+    }
+    for (const json& c : j["choices"]) {
+      if (!c.is_string()) throw SceneError(here + ".choices: expected strings");
+      p.choices.push_back(c.get<std::string>());
+    }
+  }
+  if (p.type == ParameterType::choice && p.choices.empty()) {
+    throw SceneError(here + ": a choice parameter needs \"choices\"");
+  }
+  p.default_value = json_value(p, require(j, "default", here), here + ".default");
+  check_value(p, p.default_value);
+  return p;
+}
+
+Element parse_element(const json& j, const std::string& where) {
+  Element e;
+  e.where = where;
+  const std::string type = string_field(j, "type", where, "");
+  if (j.contains("visible")) e.visible = parse_expression(j["visible"], where + ".visible");
+  auto color = [&](const char* fallback) {
+    return j.contains("color") ? parse_color_field(j["color"], where + ".color")
+                               : parse_color(fallback);
+  };
+  auto expr = [&](const char* key, const char* fallback) {
+    return expression_or(j, key, fallback, where);
+  };
+  if (type == "frame") {
+    check_keys(j, where, {"type", "visible", "rotation", "origin", "scale", "style"});
+    FrameElement f;
+    if (j.contains("rotation")) f.rotation = RotationSpec::parse(j["rotation"], where + ".rotation");
+    f.origin = expr("origin", "[0, 0, 0]");
+    f.scale = expr("scale", "1");
+    const std::string style = string_field(j, "style", where, "body");
+    if (style != "body" && style != "world") {
+      throw SceneError(where + ".style: expected \"body\" or \"world\", got '" + style + "'");
+    }
+    f.world = style == "world";
+    e.shape = f;
+  } else if (type == "arrow") {
+    check_keys(j, where, {"type", "visible", "from", "to", "radius", "color"});
+    e.shape = ArrowElement{expr("from", "[0, 0, 0]"),
+                           parse_expression(require(j, "to", where), where + ".to"),
+                           expr("radius", "0.02"), color("neutral")};
+  } else if (type == "axis") {
+    check_keys(j, where, {"type", "visible", "direction", "through", "length", "color"});
+    e.shape = AxisElement{parse_expression(require(j, "direction", where), where + ".direction"),
+                          expr("through", "[0, 0, 0]"), expr("length", "1.5"), color("axis")};
+  } else if (type == "sphere") {
+    check_keys(j, where, {"type", "visible", "center", "radius", "color"});
+    e.shape = SphereElement{expr("center", "[0, 0, 0]"), expr("radius", "0.05"), color("point")};
+  } else if (type == "tube") {
+    check_keys(j, where, {"type", "visible", "points", "radius", "color"});
+    TubeElement t;
+    const json& pts = require(j, "points", where);
+    if (!pts.is_array() || pts.size() < 2) throw SceneError(where + ".points: expected at least 2 points");
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      t.points.push_back(parse_expression(pts[i], where + ".points[" + std::to_string(i) + "]"));
+    }
+    t.radius = expr("radius", "0.01");
+    t.color = color("neutral");
+    e.shape = t;
+  } else if (type == "trail") {
+    check_keys(j, where, {"type", "visible", "rotation", "point", "from", "to", "samples", "radius", "color"});
+    TrailElement t;
+    t.rotation = RotationSpec::parse(require(j, "rotation", where), where + ".rotation");
+    t.point = parse_expression(require(j, "point", where), where + ".point");
+    t.from = expr("from", "0");
+    t.to = expr("to", "t");
+    t.samples = expr("samples", "128");
+    t.radius = expr("radius", "0.012");
+    t.color = color("neutral");
+    e.shape = t;
+  } else if (type == "ring") {
+    check_keys(j, where, {"type", "visible", "center", "normal", "radius", "thickness", "color"});
+    e.shape = RingElement{expr("center", "[0, 0, 0]"), expr("normal", "[0, 0, 1]"),
+                          expr("radius", "1"), expr("thickness", "0.02"), color("neutral")};
+  } else {
+    throw SceneError(where + ".type: unknown element type '" + type +
+                     "' (allowed: frame, arrow, axis, sphere, tube, trail, ring)");
+  }
+  return e;
+}
+
+// The camera block's values become the defaults of the standard camera parameters.
+void parse_camera(const json& j, SceneDescription& d) {
+  const std::string where = d.name + ": camera";
+  if (!j.is_null()) {
+    check_keys(j, where, {"projection", "azimuth", "elevation", "distance", "fov", "target"});
+  }
+  const json empty = json::object();
+  const json& c = j.is_null() ? empty : j;
+  const std::string projection = string_field(c, "projection", where, "perspective");
+  auto constant = [&](const char* key, const char* fallback) {
+    return expression_or(c, key, fallback, where).scalar(nullptr);
+  };
+  auto add = [&](ParameterSpec p) {
+    check_value(p, p.default_value);
+    d.parameters.push_back(std::move(p));
+  };
+  add({"camera.projection", ParameterType::choice, projection,
+       "perspective, or orthographic for textbook views", {}, {}, {"perspective", "orthographic"}});
+  add({"camera.azimuth", ParameterType::angle, constant("azimuth", "35 * deg"),
+       "camera angle about the world z axis, from +x towards +y", {}, {}, {}});
+  add({"camera.elevation", ParameterType::angle, constant("elevation", "25 * deg"),
+       "camera angle above the xy plane", -1.55, 1.55, {}});
+  add({"camera.distance", ParameterType::number, constant("distance", "6"),
+       "distance from the target to the camera", 0.1, 1000.0, {}});
+  add({"camera.fov", ParameterType::angle, constant("fov", "30 * deg"),
+       "vertical field of view (orthographic views frame the same height at the target)", 0.01,
+       3.0, {}});
+  add({"camera.target", ParameterType::vec3,
+       expression_or(c, "target", "[0, 0, 0]", where).vector(nullptr),
+       "the point the camera looks at", {}, {}, {}});
+}
+
+}  // namespace
+
+SceneDescription parse_scene(const std::string& json_text, const std::string& origin) {
+  json j;
+  try {
+    j = json::parse(json_text);
+  } catch (const json::parse_error& e) {
+    std::string what = e.what();
+    const std::size_t colon = what.rfind(": ");
+    if (colon != std::string::npos) what = what.substr(colon + 2);
+    throw SceneError(origin + ": malformed JSON at " + line_column(json_text, e.byte - (e.byte > 0)) +
+                     ": " + what);
+  }
+  check_keys(j, origin, {"name", "title", "description", "parameters", "timeline", "camera",
+                         "lights", "ambient", "elements"});
+  SceneDescription d;
+  d.name = string_field(j, "name", origin, "");
+  if (d.name.empty()) throw SceneError(origin + ": a scene needs a \"name\"");
+  d.title = string_field(j, "title", origin, "");
+  d.description = string_field(j, "description", origin, "");
+
+  std::set<std::string> names;
+  if (j.contains("parameters")) {
+    if (!j["parameters"].is_array()) throw SceneError(origin + ".parameters: expected a list");
+    for (std::size_t i = 0; i < j["parameters"].size(); ++i) {
+      ParameterSpec p =
+          parse_parameter(j["parameters"][i], origin + ".parameters[" + std::to_string(i) + "]");
+      if (!names.insert(p.name).second) {
+        throw SceneError(origin + ": parameter '" + p.name + "' is declared twice");
+      }
+      d.parameters.push_back(std::move(p));
+    }
+  }
+  parse_camera(j.value("camera", json()), d);
+
+  if (j.contains("timeline")) {
+    const json& t = j["timeline"];
+    const std::string where = origin + ".timeline";
+    check_keys(t, where, {"frames", "fps", "loop", "still"});
+    d.timeline.frames = expression_or(t, "frames", "1", where);
+    d.timeline.fps = expression_or(t, "fps", "30", where).scalar(nullptr);
+    if (!(d.timeline.fps > 0 && d.timeline.fps <= 240)) {
+      throw SceneError(where + ".fps: expected a number in (0, 240]");
+    }
+    d.timeline.loop = t.value("loop", false);
+    d.timeline.still = expression_or(t, "still", "0", where);
+  }
+  if (j.contains("lights")) {
+    if (!j["lights"].is_array() || j["lights"].size() > 4) {
+      throw SceneError(origin + ".lights: expected a list of at most 4 lights");
+    }
+    for (std::size_t i = 0; i < j["lights"].size(); ++i) {
+      const std::string where = origin + ".lights[" + std::to_string(i) + "]";
+      const json& l = j["lights"][i];
+      check_keys(l, where, {"direction", "intensity"});
+      d.lights.push_back({parse_expression(require(l, "direction", where), where).vector(nullptr),
+                          expression_or(l, "intensity", "1", where).scalar(nullptr)});
+    }
+  } else {
+    // Key light from the upper left, a soft fill from the right, a little light from the front.
+    d.lights = {{{-0.45, 0.65, 0.62}, 0.75}, {{0.7, 0.05, 0.7}, 0.25}, {{0.0, -0.3, 1.0}, 0.12}};
+  }
+  if (j.contains("ambient")) d.ambient = expression_or(j, "ambient", "0.35", origin).scalar(nullptr);
+  if (j.contains("elements")) {
+    if (!j["elements"].is_array()) throw SceneError(origin + ".elements: expected a list");
+    for (std::size_t i = 0; i < j["elements"].size(); ++i) {
+      d.elements.push_back(
+          parse_element(j["elements"][i], origin + ".elements[" + std::to_string(i) + "]"));
+    }
+  }
+  return d;
+}
+
+}  // namespace rotviz::scene

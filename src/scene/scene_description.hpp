@@ -1,0 +1,116 @@
+#pragma once
+// A scene file (or preset) as read from JSON: its parameters, timeline, camera and elements,
+// with expressions still unevaluated. evaluate() turns it into a Scene for one frame.
+// The format is documented in README.md ("Scene format").
+#include "scene/color.hpp"
+#include "scene/expression.hpp"
+#include "scene/parameter.hpp"
+#include "scene/rotation_spec.hpp"
+#include "scene/scene.hpp"
+
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace rotviz::scene {
+
+/// Three arrows x, y, z (red, green, blue) for the columns of R, from `origin`.
+/// Style "world": muted and thin; "body": saturated.
+struct FrameElement {
+  RotationSpec rotation;
+  Expression origin = Expression::constant(Eigen::Vector3d::Zero());
+  Expression scale = Expression::constant(1.0);
+  bool world = false;
+};
+
+struct ArrowElement {
+  Expression from = Expression::constant(Eigen::Vector3d::Zero());
+  Expression to = Expression::constant(Eigen::Vector3d::UnitX());
+  Expression radius = Expression::constant(0.02);
+  Color color;
+};
+
+/// A rotation axis: a thin line through `through` along ±direction, with a head at the + end.
+struct AxisElement {
+  Expression direction = Expression::constant(Eigen::Vector3d::UnitZ());
+  Expression through = Expression::constant(Eigen::Vector3d::Zero());
+  Expression length = Expression::constant(1.5);  // from the point to each end
+  Color color;
+};
+
+struct SphereElement {
+  Expression center = Expression::constant(Eigen::Vector3d::Zero());
+  Expression radius = Expression::constant(0.05);
+  Color color;
+};
+
+struct TubeElement {
+  std::vector<Expression> points;
+  Expression radius = Expression::constant(0.01);
+  Color color;
+};
+
+/// The path of R(τ) · point for τ from `from` to `to`, where R's expressions see the time
+/// variable t bound to τ: the trace of a body point under an animated rotation.
+struct TrailElement {
+  RotationSpec rotation;
+  Expression point = Expression::constant(Eigen::Vector3d::UnitX());
+  Expression from = Expression::constant(0.0);
+  Expression to = Expression::parse("t");
+  Expression samples = Expression::constant(128);
+  Expression radius = Expression::constant(0.012);
+  Color color;
+};
+
+struct RingElement {
+  Expression center = Expression::constant(Eigen::Vector3d::Zero());
+  Expression normal = Expression::constant(Eigen::Vector3d::UnitZ());
+  Expression radius = Expression::constant(1.0);
+  Expression thickness = Expression::constant(0.02);
+  Color color;
+};
+
+struct Element {
+  std::string where;  // "elements[3]", for error messages
+  Expression visible = Expression::constant(1.0);
+  std::variant<FrameElement, ArrowElement, AxisElement, SphereElement, TubeElement, TrailElement,
+               RingElement>
+      shape;
+};
+
+struct CameraSpec {
+  std::string projection = "perspective";  // or "orthographic"; "$name" reads a choice
+  Expression azimuth = Expression::parse("35 * deg");
+  Expression elevation = Expression::parse("25 * deg");
+  Expression distance = Expression::constant(6.0);
+  Expression fov = Expression::parse("30 * deg");
+  Expression target = Expression::constant(Eigen::Vector3d::Zero());
+};
+
+struct Timeline {
+  Expression frames = Expression::constant(1);  // frame count, ≥ 1
+  double fps = 30.0;
+  /// A loop ends where it began, so t = frame / frames; otherwise t = frame / (frames − 1)
+  /// reaches 1 on the last frame.
+  bool loop = false;
+  Expression still = Expression::constant(0.0);  // the time t of the still figure, in [0, 1]
+};
+
+struct SceneDescription {
+  std::string name;
+  std::string title;
+  std::string description;
+  std::vector<ParameterSpec> parameters;
+  Timeline timeline;
+  CameraSpec camera;
+  std::vector<Light> lights;
+  double ambient = 0.35;
+  std::vector<Element> elements;
+};
+
+/// Parses scene JSON. `origin` names the file or preset in messages. Throws SceneError, for
+/// malformed JSON with line and column. The camera parameters camera.azimuth, camera.elevation,
+/// camera.distance and camera.projection are added to every scene.
+SceneDescription parse_scene(const std::string& json_text, const std::string& origin);
+
+}  // namespace rotviz::scene
