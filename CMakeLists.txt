@@ -24,7 +24,6 @@ find_package(PNG REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
-find_path(GLM_INCLUDE_DIR glm/glm.hpp REQUIRED)
 
 include(cmake/embed.cmake)
 

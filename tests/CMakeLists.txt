@@ -15,3 +15,7 @@ function(rotviz_add_gtest name)
 endfunction()
 
 add_subdirectory(so3)
+add_subdirectory(scene)
+add_subdirectory(output)
+add_subdirectory(render)
+add_subdirectory(cli)

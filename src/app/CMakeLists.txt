@@ -1,5 +1,7 @@
 add_executable(rotviz
   convert.cpp
+  convert_json.cpp
+  convert_rotation.cpp
   describe.cpp
   diff.cpp
   frame_range.cpp
