@@ -1,8 +1,10 @@
 # so3 tests: the rotation-math library (GoogleTest) and `rotviz convert` (a Python driver).
 rotviz_add_gtest(so3_tests
   SOURCES cases.cpp test_so3.cpp test_quaternion.cpp test_axis_angle.cpp test_exp_log.cpp
-          test_euler.cpp test_accuracy.cpp
-  LIBS rotviz_so3)
+          test_euler.cpp test_accuracy.cpp test_reference.cpp
+  LIBS rotviz_so3 nlohmann_json::nlohmann_json)
+target_compile_definitions(so3_tests PRIVATE
+  ROTVIZ_SO3_REFERENCE="${CMAKE_CURRENT_SOURCE_DIR}/reference/scipy_reference.json")
 
 # `rotviz convert` is split into src/app/convert.cpp, convert_json.cpp and convert_rotation.cpp.
 # Until src/app/CMakeLists.txt (the lead's) lists the two helpers, add them to the rotviz target
