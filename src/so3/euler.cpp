@@ -42,19 +42,32 @@ IntrinsicResult solve_intrinsic(const Matrix3& R, int i, int j, int k, double to
   IntrinsicResult r{};
   double b;
   double b_singular;
-  if (k != i) {  // Tait-Bryan: R[i][k] = eps sin b, |cos b| = hypot(R[i][i], R[i][j])
-    const double cb = std::hypot(R(i, i), R(i, j));
+  // One atan2 gives the middle angle b or its distance d to the singularity, whichever is the
+  // small one (both accurate to ~1 ulp relative); the other follows by a subtraction that is
+  // exact to ~1 ulp of pi/2 because it is >= pi/4.
+  if (k != i) {  // Tait-Bryan: R[i][k] = eps sin b, |cos b| = |row i without column k|
+    const double cb = std::sqrt(R(i, i) * R(i, i) + R(i, j) * R(i, j));
     const double sb = eps * R(i, k);
-    b = std::atan2(sb, cb);
-    r.distance = std::atan2(cb, std::abs(sb));
     const double s = sb >= 0.0 ? 1.0 : -1.0;
+    if (cb >= std::abs(sb)) {
+      b = std::atan2(sb, cb);
+      r.distance = 0.5 * kPi - std::abs(b);
+    } else {
+      r.distance = std::atan2(cb, std::abs(sb));
+      b = s * (0.5 * kPi - r.distance);
+    }
     b_singular = s * 0.5 * kPi;
     r.combination = eps * s > 0.0 ? Combination::FirstPlusThird : Combination::FirstMinusThird;
-  } else {  // proper: R[i][i] = cos b, sin b = hypot(R[i][j], R[i][m]) >= 0
-    const double sb = std::hypot(R(i, j), R(i, m));
+  } else {  // proper: R[i][i] = cos b, sin b = |row i without column i| >= 0
+    const double sb = std::sqrt(R(i, j) * R(i, j) + R(i, m) * R(i, m));
     const double cb = R(i, i);
-    b = std::atan2(sb, cb);
-    r.distance = std::atan2(sb, std::abs(cb));
+    if (cb >= 0.0) {
+      b = std::atan2(sb, cb);
+      r.distance = b;
+    } else {
+      r.distance = std::atan2(sb, -cb);
+      b = kPi - r.distance;
+    }
     b_singular = cb >= 0.0 ? 0.0 : kPi;
     r.combination = cb >= 0.0 ? Combination::FirstPlusThird : Combination::FirstMinusThird;
   }
@@ -116,10 +129,22 @@ Sequence parse_sequence(std::string_view name) {
 }
 
 Matrix3 euler_to_matrix(const Vector3& angles, const Sequence& seq) {
-  const Matrix3 R0 = rot_axis(seq.axes[0], angles[0]);
-  const Matrix3 R1 = rot_axis(seq.axes[1], angles[1]);
-  const Matrix3 R2 = rot_axis(seq.axes[2], angles[2]);
-  return seq.intrinsic ? Matrix3(R0 * R1 * R2) : Matrix3(R2 * R1 * R0);
+  // The product of three elementary rotations, each applied on the right as a rotation of two
+  // columns (the same arithmetic as the full 3x3 products without the multiplications by 0, so
+  // exact zeros and ones stay exact). Intrinsic R0 R1 R2; extrinsic R2 R1 R0.
+  const int order[3] = {seq.intrinsic ? 0 : 2, 1, seq.intrinsic ? 2 : 0};
+  Matrix3 R = rot_axis(seq.axes[order[0]], angles[order[0]]);
+  for (int n = 1; n < 3; ++n) {
+    const int axis = seq.axes[order[n]];
+    const double c = std::cos(angles[order[n]]), s = std::sin(angles[order[n]]);
+    const int p = (axis + 1) % 3, q = (axis + 2) % 3;
+    for (int r = 0; r < 3; ++r) {
+      const double a = R(r, p), b = R(r, q);
+      R(r, p) = a * c + b * s;
+      R(r, q) = b * c - a * s;
+    }
+  }
+  return R;
 }
 
 std::string_view name(Combination c) {

@@ -43,7 +43,8 @@ const std::array<std::string_view, 24>& all_sequence_names();
 /// for anything else (wrong length, mixed case, repeated adjacent axis, other letters).
 Sequence parse_sequence(std::string_view name);
 
-/// R(angles) for the sequence (see the conventions above). Any finite angles.
+/// R(angles) for the sequence (see the conventions above): the product of the three elementary
+/// rotations, exploiting their zeros. Any finite angles.
 Matrix3 euler_to_matrix(const Vector3& angles, const Sequence& seq);
 
 /// Which combination of first and third angle a singular rotation fixes.
@@ -66,7 +67,8 @@ struct EulerSolution {
   std::optional<EulerFamily> family;    ///< set when singular
   /// Geodesic angle from R to the nearest singular rotation of this sequence, which equals the
   /// distance of the middle angle from its singular value: min(b, pi - b) (proper) or
-  /// pi/2 - |b| (Tait-Bryan). Computed as an atan2 of the two sides, accurate to ~1 ulp relative.
+  /// pi/2 - |b| (Tait-Bryan). Computed as an atan2 of the two sides when it is the smaller angle,
+  /// so accurate to ~1 ulp relative even at 1e-300.
   double distance_to_singularity = 0.0;
 };
 

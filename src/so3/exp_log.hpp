@@ -18,8 +18,9 @@ namespace rotviz::so3 {
 /// B = (1 - cos t)/t^2 = 1/2 - t^2/24 + t^4/720 (truncation error < t^6/5040 < 1e-25).
 inline constexpr double kExpSmallAngle = 1e-4;
 
-/// exp(hat(w)) by Rodrigues' formula with A = sin(t)/t, B = 2 sin^2(t/2)/t^2 (no cancellation in
-/// 1 - cos t), Taylor series below kExpSmallAngle. Any finite w (|w| > pi wraps around).
+/// exp(hat(w)) by Rodrigues' formula I + A hat(w) + B hat(w)^2 with A = sin(t)/t,
+/// B = (1 - cos t)/t^2 (whose cancellation is absolute, < 1 ulp of the entries), Taylor series
+/// below kExpSmallAngle. Any finite w (|w| > pi wraps around).
 /// Result orthonormal to a few ulps. Source: lecture, "Exponential map onto SO(3)".
 Matrix3 exp(const Vector3& w);
 

@@ -79,10 +79,11 @@ Quaternion from_matrix(const Matrix3& R) {
   const double t = R(0, 0) + R(1, 1) + R(2, 2);
   Quaternion q;
   if (t >= R(0, 0) && t >= R(1, 1) && t >= R(2, 2)) {
-    const double s = std::sqrt(1.0 + t);  // 2|w|
+    const double s = std::sqrt(1.0 + t);  // 2|w|, w > 0
     const double f = 0.5 / s;
-    q = {0.5 * s, (R(2, 1) - R(1, 2)) * f, (R(0, 2) - R(2, 0)) * f, (R(1, 0) - R(0, 1)) * f};
-  } else if (R(0, 0) >= R(1, 1) && R(0, 0) >= R(2, 2)) {
+    return {0.5 * s, (R(2, 1) - R(1, 2)) * f, (R(0, 2) - R(2, 0)) * f, (R(1, 0) - R(0, 1)) * f};
+  }
+  if (R(0, 0) >= R(1, 1) && R(0, 0) >= R(2, 2)) {
     const double s = std::sqrt(1.0 + R(0, 0) - R(1, 1) - R(2, 2));  // 2|x|
     const double f = 0.5 / s;
     q = {(R(2, 1) - R(1, 2)) * f, 0.5 * s, (R(0, 1) + R(1, 0)) * f, (R(0, 2) + R(2, 0)) * f};
@@ -95,8 +96,7 @@ Quaternion from_matrix(const Matrix3& R) {
     const double f = 0.5 / s;
     q = {(R(1, 0) - R(0, 1)) * f, (R(0, 2) + R(2, 0)) * f, (R(1, 2) + R(2, 1)) * f, 0.5 * s};
   }
-  const double n = std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
-  return canonical({q.w / n, q.x / n, q.y / n, q.z / n});
+  return canonical(q);
 }
 
 Quaternion from_rotvec(const Vector3& r) {
@@ -122,7 +122,8 @@ Vector3 to_rotvec(const Quaternion& q_in) {
   } else {
     k = 2.0 * std::atan2(n, q.w) / n;
   }
-  return clamp_norm(k * v, kPi);
+  // Only an angle within a few ulps of pi can round |k v| above pi.
+  return q.w < 1e-15 ? clamp_norm(k * v, kPi) : Vector3(k * v);
 }
 
 Vector3 clamp_norm(const Vector3& r, double limit) {

@@ -56,9 +56,9 @@ Matrix3 to_matrix(const Quaternion& q);
 /// 4x^2 = 1 + 2 R11 - tr R, ... take the largest, which is >= 1/4, take its square root and get
 /// the other three from the off-diagonal sums and differences divided by it. No division by a
 /// small number anywhere, so it is stable for every R, including angle pi.
-/// Returns the canonical sign (w >= 0). Precondition: R in SO(3) (close to orthonormal; the result
-/// is normalized). Source: Shepperd, "Quaternion from rotation matrix", J. Guidance and Control
-/// 1(3), 1978.
+/// Returns the canonical sign (w >= 0). Precondition: R in SO(3); for an orthonormal R the result
+/// has unit norm to a few ulps (no extra normalization). Source: Shepperd, "Quaternion from
+/// rotation matrix", J. Guidance and Control 1(3), 1978.
 Quaternion from_matrix(const Matrix3& R);
 
 /// Threshold of the rotation-vector series: below |v| = kQuatLogSmallNorm, 2 atan2(|v|, w) / |v|

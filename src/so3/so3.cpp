@@ -58,7 +58,14 @@ Matrix3 rot_axis(int axis, double phi) {
 
 Matrix3 rot(const Vector3& u, double phi) {
   assert(std::abs(u.norm() - 1.0) <= 1e-9 && "rot: the axis must be a unit vector");
-  return to_matrix(from_axis_angle(u, phi));
+  const double c = std::cos(phi), s = std::sin(phi);
+  const double k = 1.0 - c;  // its cancellation near 0 costs < 1 ulp of the O(1) entries
+  const double x = u.x(), y = u.y(), z = u.z();
+  Matrix3 R;
+  R << c + k * x * x, k * x * y - s * z, k * x * z + s * y,  //
+      k * x * y + s * z, c + k * y * y, k * y * z - s * x,   //
+      k * x * z - s * y, k * y * z + s * x, c + k * z * z;
+  return R;
 }
 
 RotationCheck check(const Matrix3& M, double tolerance) {

@@ -36,8 +36,9 @@ Matrix3 rot_z(double phi);
 Matrix3 rot_axis(int axis, double phi);
 
 /// Rodrigues' formula Rot(u, phi) = I cos(phi) + u u^T (1 - cos(phi)) + hat(u) sin(phi)
-/// (lecture, "Axis/Angle to Rotation Matrix"). Evaluated through the unit quaternion
-/// (cos(phi/2), u sin(phi/2)) so that the result is orthonormal to a few ulps for every phi.
+/// (lecture, "Axis/Angle to Rotation Matrix"), element by element. The cancellation in
+/// 1 - cos(phi) near 0 is absolute (< 1 ulp of the entries), so no series is needed here.
+/// Orthonormal to a few ulps for every phi.
 /// Precondition: |u| = 1 (asserted within 1e-9); use axis_angle.hpp for user input.
 Matrix3 rot(const Vector3& u, double phi);
 

@@ -18,3 +18,10 @@ if(TARGET rotviz)
     endif()
   endforeach()
 endif()
+
+# `rotviz convert` end to end (contract, bad input, exit codes), checked with Debian's scipy.
+if(TARGET rotviz)
+  add_test(NAME so3_convert_cli
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/convert_cli_test.py $<TARGET_FILE:rotviz>)
+  set_tests_properties(so3_convert_cli PROPERTIES TIMEOUT 120)
+endif()
