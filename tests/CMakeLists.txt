@@ -10,7 +10,9 @@ function(rotviz_add_gtest name)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   gtest_discover_tests(${name}
     WORKING_DIRECTORY ${PROJECT_BINARY_DIR}
-    PROPERTIES ENVIRONMENT "${ROTVIZ_TEST_ENV}"
+    # One value per property: gtest_discover_tests would split an ENVIRONMENT list.
+    PROPERTIES ENVIRONMENT "LP_NUM_THREADS=2"
+               ENVIRONMENT_MODIFICATION "LP_NATIVE_VECTOR_WIDTH=set:128"
     DISCOVERY_TIMEOUT 60)
 endfunction()
 

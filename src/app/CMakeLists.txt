@@ -5,8 +5,10 @@ add_executable(rotviz
   describe.cpp
   diff.cpp
   frame_range.cpp
+  gallery.cpp
   list.cpp
   main.cpp
+  output_directory.cpp
   render_command.cpp
   scene_arguments.cpp
 )

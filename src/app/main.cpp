@@ -3,6 +3,7 @@
 #include "app/convert.hpp"
 #include "app/describe.hpp"
 #include "app/diff.hpp"
+#include "app/gallery.hpp"
 #include "app/list.hpp"
 #include "app/render_command.hpp"
 #include "output/output_error.hpp"
@@ -21,7 +22,7 @@ int main(int argc, char** argv) {
   const std::vector<rotviz::Command> commands = {
       rotviz::add_list_command(root),   rotviz::add_describe_command(root),
       rotviz::add_render_command(root), rotviz::add_diff_command(root),
-      rotviz::add_convert_command(root),
+      rotviz::add_convert_command(root), rotviz::add_gallery_command(root),
   };
   try {
     root.parse(argc, argv);

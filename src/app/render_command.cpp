@@ -1,9 +1,9 @@
 #include "app/render_command.hpp"
 
 #include "app/frame_range.hpp"
+#include "app/output_directory.hpp"
 #include "app/scene_arguments.hpp"
 #include "output/frame_writer.hpp"
-#include "output/output_error.hpp"
 #include "output/png.hpp"
 #include "render/context.hpp"
 #include "render/renderer.hpp"
@@ -14,7 +14,6 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
-#include <unistd.h>
 
 namespace rotviz {
 namespace {
@@ -31,25 +30,10 @@ struct RenderArguments {
   bool quiet = false;
 };
 
-// Creates `dir` if needed and checks that files can be created in it.
-void prepare_directory(const fs::path& dir) {
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec) throw OutputError("cannot create directory '" + dir.string() + "': " + ec.message());
-  if (!fs::is_directory(dir)) throw OutputError("'" + dir.string() + "' is not a directory");
-  if (access(dir.c_str(), W_OK) != 0) {
-    throw OutputError("cannot write into '" + dir.string() + "': permission denied");
-  }
-}
-
 std::string frame_file(const fs::path& dir, int frame) {
   char name[32];
   std::snprintf(name, sizeof name, "frame_%05d.png", frame);
   return (dir / name).string();
-}
-
-PngWriteOptions png_options(const LoadedScene& s) {
-  return {1, 0, {{"Software", "rotviz"}, {"Title", s.description.title}}};
 }
 
 int run(const RenderArguments& args) {
@@ -104,10 +88,10 @@ int run(const RenderArguments& args) {
   if (!sequence) {
     Image image;
     renderer.render(scenes.front(), options, image);
-    save_png(out.string(), image, png_options(s));
+    save_png(out.string(), image, still_png_options(s.description));
   } else {
     // One encoder thread beside the renderer: encoding frame n overlaps rendering frame n + 1.
-    FrameWriter writer(1, 4, png_options(s));
+    FrameWriter writer(1, 4, still_png_options(s.description));
     for (std::size_t i = 0; i < scenes.size(); ++i) {
       Image image = writer.take_buffer();
       renderer.render(scenes[i], options, image);

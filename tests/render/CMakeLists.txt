@@ -1,1 +1,16 @@
+rotviz_add_gtest(rotviz_golden_test
+  SOURCES golden_test.cpp
+  LIBS rotviz_scene rotviz_render rotviz_output)
+target_compile_definitions(rotviz_golden_test PRIVATE
+  ROTVIZ_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/goldens"
+  ROTVIZ_TEST_OUTPUT_DIR="${PROJECT_BINARY_DIR}/test-output")
 
+# The CLI draws the same pixels as the library: `rotviz render` of a golden case, checked by
+# `rotviz diff` against the golden.
+add_test(NAME cli_render_matches_golden
+  COMMAND sh -c "$<TARGET_FILE:rotviz> render rotating-frame --frame 36 --size 640x360 -q -o ${PROJECT_BINARY_DIR}/test-output/cli_f036.png && $<TARGET_FILE:rotviz> diff ${PROJECT_BINARY_DIR}/test-output/cli_f036.png ${PROJECT_SOURCE_DIR}/tests/goldens/rotating-frame_f036.png")
+set_tests_properties(cli_render_matches_golden PROPERTIES ENVIRONMENT "${ROTVIZ_TEST_ENV}")
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/mesh.cmake)
+  include(mesh.cmake)
+endif()

@@ -1,0 +1,166 @@
+// Image-regression tests: rotating-frame rendered through the same code as `rotviz render`,
+// compared with the goldens in tests/goldens/ by the same code as `rotviz diff`.
+//
+// Regenerate on purpose with  ROTVIZ_UPDATE_GOLDENS=1 ctest --test-dir build -R Golden
+// and look at every image before committing it.
+#include "output/image_diff.hpp"
+#include "output/png.hpp"
+#include "render/context.hpp"
+#include "render/renderer.hpp"
+#include "scene/evaluate.hpp"
+#include "scene/preset.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <string>
+
+namespace rotviz {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct GoldenCase {
+  std::string name;  // golden file stem
+  std::string preset;
+  std::vector<std::string> assignments;
+  int frame;
+  bool transparent;
+};
+
+std::ostream& operator<<(std::ostream& os, const GoldenCase& c) { return os << c.name; }
+
+bool updating() {
+  const char* v = std::getenv("ROTVIZ_UPDATE_GOLDENS");
+  return v && std::string(v) == "1";
+}
+
+class Golden : public ::testing::TestWithParam<GoldenCase> {
+ protected:
+  // One GL context for the whole suite.
+  static void SetUpTestSuite() {
+    context_ = std::make_unique<Context>();
+    renderer_ = std::make_unique<Renderer>(*context_);
+  }
+  static void TearDownTestSuite() {
+    renderer_.reset();
+    context_.reset();
+  }
+
+  static Image render(const GoldenCase& c) {
+    const scene::SceneDescription d = scene::load_scene(c.preset);
+    scene::ParameterSet params(d.parameters);
+    for (const std::string& a : c.assignments) params.set(a, false);
+    RenderOptions options;
+    options.width = 640;
+    options.height = 360;
+    options.transparent = c.transparent;
+    Image image;
+    renderer_->render(scene::evaluate(d, params, c.frame), options, image);
+    return image;
+  }
+
+  static std::unique_ptr<Context> context_;
+  static std::unique_ptr<Renderer> renderer_;
+};
+
+std::unique_ptr<Context> Golden::context_;
+std::unique_ptr<Renderer> Golden::renderer_;
+
+TEST_P(Golden, MatchesReference) {
+  const GoldenCase& c = GetParam();
+  const Image actual = render(c);
+  const fs::path golden = fs::path(ROTVIZ_GOLDEN_DIR) / (c.name + ".png");
+  if (updating()) {
+    save_png(golden.string(), actual);
+    std::ofstream(fs::path(ROTVIZ_GOLDEN_DIR) / "RENDERER.txt")
+        << context_->renderer() << "\n" << context_->version() << "\n";
+    GTEST_SKIP() << "updated " << golden;
+  }
+  ASSERT_TRUE(fs::exists(golden)) << "missing golden " << golden
+                                  << " (ROTVIZ_UPDATE_GOLDENS=1 creates it)";
+  const Image expected = load_png(golden.string()).image;
+  const DiffResult r = compare(actual, expected, DiffTolerance{});
+  if (!r.pass) {
+    const fs::path out = fs::path(ROTVIZ_TEST_OUTPUT_DIR);
+    fs::create_directories(out);
+    const std::string stem = (out / c.name).string();
+    save_png(stem + ".actual.png", actual);
+    save_png(stem + ".expected.png", expected);
+    if (r.same_size) save_png(stem + ".diff.png", diff_strip(actual, expected));
+    ADD_FAILURE() << c.name << " differs from " << golden << ": largest channel difference "
+                  << r.largest << ", " << r.beyond << " pixels (" << 100 * r.fraction
+                  << "%) beyond tolerance, RMS " << r.rms << "\n  actual:   " << stem
+                  << ".actual.png\n  expected: " << stem << ".expected.png\n  diff:     " << stem
+                  << ".diff.png\n  renderer now: " << context_->renderer();
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    RotatingFrame, Golden,
+    ::testing::Values(
+        GoldenCase{"rotating-frame_f000", "rotating-frame", {}, 0, false},
+        GoldenCase{"rotating-frame_f036", "rotating-frame", {}, 36, false},
+        GoldenCase{"rotating-frame_f090", "rotating-frame", {}, 90, false},
+        GoldenCase{"rotating-frame_f036_transparent", "rotating-frame", {}, 36, true},
+        GoldenCase{"rotating-frame_f036_ortho", "rotating-frame", {"camera.projection=orthographic"}, 36, false},
+        GoldenCase{"rotating-frame_f090_ortho_transparent", "rotating-frame",
+                   {"camera.projection=orthographic"}, 90, true},
+        GoldenCase{"rotating-frame_axis-x_quarter", "rotating-frame",
+                   {"axis=1,0,0", "frames=4", "trails=false"}, 1, false}),
+    [](const ::testing::TestParamInfo<GoldenCase>& info) {
+      std::string n = info.param.name;
+      for (char& ch : n) {
+        if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+      }
+      return n;
+    });
+
+// design.md's policy pins llvmpipe in tests; the goldens were made with the same pin.
+TEST_F(Golden, RendererIsPinned) {
+  const char* width = std::getenv("LP_NATIVE_VECTOR_WIDTH");
+  const char* threads = std::getenv("LP_NUM_THREADS");
+  ASSERT_NE(width, nullptr);
+  ASSERT_NE(threads, nullptr);
+  EXPECT_STREQ(width, "128");
+  EXPECT_STREQ(threads, "2");
+  EXPECT_NE(context_->renderer().find("128 bits"), std::string::npos) << context_->renderer();
+}
+
+// The same input gives the same pixels: twice in a row, and after other frames were drawn
+// (no state leaks between frames).
+TEST_F(Golden, RenderingIsDeterministic) {
+  const GoldenCase c{"determinism", "rotating-frame", {}, 36, false};
+  const Image first = render(c);
+  const Image second = render(c);
+  render(GoldenCase{"other", "rotating-frame", {"camera.projection=orthographic"}, 90, true});
+  const Image third = render(c);
+  EXPECT_EQ(pixel_hash(first), pixel_hash(second));
+  EXPECT_EQ(first.rgba, third.rgba);
+}
+
+// A transparent render keeps straight alpha: background alpha 0, fully covered pixels 255,
+// and an opaque pixel has the same colour as in the white-background render.
+TEST_F(Golden, TransparentBackgroundIsStraightAlpha) {
+  const Image white = render({"w", "rotating-frame", {}, 36, false});
+  const Image clear = render({"c", "rotating-frame", {}, 36, true});
+  ASSERT_EQ(white.rgba.size(), clear.rgba.size());
+  std::size_t opaque = 0, empty = 0;
+  for (std::size_t i = 0; i < clear.rgba.size(); i += 4) {
+    if (clear.rgba[i + 3] == 0) {
+      ++empty;
+      EXPECT_EQ(white.rgba[i], 255);
+    } else if (clear.rgba[i + 3] == 255) {
+      ++opaque;
+      for (int ch = 0; ch < 3; ++ch) ASSERT_EQ(clear.rgba[i + ch], white.rgba[i + ch]);
+    }
+  }
+  EXPECT_GT(opaque, 1000u);
+  EXPECT_GT(empty, clear.rgba.size() / 4 / 2);  // most of the frame is background
+}
+
+}  // namespace
+}  // namespace rotviz
