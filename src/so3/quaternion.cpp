@@ -63,18 +63,6 @@ Vector3 act(const Quaternion& q, const Vector3& p) {
   return p + q.w * t + v.cross(t);
 }
 
-Matrix3 to_matrix(const Quaternion& q) {
-  assert(std::abs(norm(q) - 1.0) <= 1e-9 && "to_matrix: the quaternion must have unit norm");
-  const double w = q.w, x = q.x, y = q.y, z = q.z;
-  const double xx = x * x, yy = y * y, zz = z * z;
-  const double xy = x * y, xz = x * z, yz = y * z, wx = w * x, wy = w * y, wz = w * z;
-  Matrix3 R;
-  R << 1.0 - 2.0 * (yy + zz), 2.0 * (xy - wz), 2.0 * (xz + wy),  //
-      2.0 * (xy + wz), 1.0 - 2.0 * (xx + zz), 2.0 * (yz - wx),   //
-      2.0 * (xz - wy), 2.0 * (yz + wx), 1.0 - 2.0 * (xx + yy);
-  return R;
-}
-
 Quaternion from_matrix(const Matrix3& R) {
   const double t = R(0, 0) + R(1, 1) + R(2, 2);
   Quaternion q;

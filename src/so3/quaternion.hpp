@@ -6,6 +6,9 @@
 
 #include <Eigen/Core>
 
+#include <cassert>
+#include <cmath>
+
 namespace rotviz::so3 {
 
 /// A quaternion w + x i + y j + z k. Not necessarily of unit norm; functions that need a unit
@@ -50,7 +53,18 @@ Vector3 act(const Quaternion& q, const Vector3& p);
 ///   R = [[1-2(y^2+z^2), 2(xy-wz), 2(xz+wy)], [2(xy+wz), 1-2(x^2+z^2), 2(yz-wx)],
 ///        [2(xz-wy), 2(yz+wx), 1-2(x^2+y^2)]].
 /// Precondition: |q| = 1 within 1e-9 (asserted); normalize() user input first.
-Matrix3 to_matrix(const Quaternion& q);
+/// Inline: it is a handful of multiplications, and a call would double its cost.
+inline Matrix3 to_matrix(const Quaternion& q) {
+  assert(std::abs(norm(q) - 1.0) <= 1e-9 && "to_matrix: the quaternion must have unit norm");
+  const double w = q.w, x = q.x, y = q.y, z = q.z;
+  const double xx = x * x, yy = y * y, zz = z * z;
+  const double xy = x * y, xz = x * z, yz = y * z, wx = w * x, wy = w * y, wz = w * z;
+  Matrix3 R;
+  R << 1.0 - 2.0 * (yy + zz), 2.0 * (xy - wz), 2.0 * (xz + wy),  //
+      2.0 * (xy + wz), 1.0 - 2.0 * (xx + zz), 2.0 * (yz - wx),   //
+      2.0 * (xz - wy), 2.0 * (yz + wx), 1.0 - 2.0 * (xx + yy);
+  return R;
+}
 
 /// Unit quaternion of a rotation matrix by Shepperd's method: of 4w^2 = 1 + tr R,
 /// 4x^2 = 1 + 2 R11 - tr R, ... take the largest, which is >= 1/4, take its square root and get
