@@ -1,1 +1,21 @@
-# Owned by the tests helper.
+# CLI tests: the rotviz binary's exit codes, one-line errors and outputs (tests/cli/cli_test.py,
+# one ctest test per case), and unit tests of the render command's --size/--frames parsing.
+set(ROTVIZ_CLI_CASES
+  list_presets describe_lists_every_parameter preset_name_beside_a_directory_of_that_name
+  help_on_every_subcommand
+  unknown_preset_suggests malformed_json_names_line_and_column scene_file_with_wrong_types
+  unknown_parameter_suggests wrong_type_values bad_sizes unwritable_output bad_frame_ranges
+  diff_errors render_one_frame render_transparent render_frame_range
+  failed_render_keeps_existing_file diff_exit_codes)
+foreach(_case ${ROTVIZ_CLI_CASES})
+  add_test(NAME cli.${_case}
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.py $<TARGET_FILE:rotviz>
+            ${PROJECT_SOURCE_DIR} ${_case})
+  set_tests_properties(cli.${_case} PROPERTIES ENVIRONMENT "${ROTVIZ_TEST_ENV}" TIMEOUT 120)
+endforeach()
+
+# frame_range.cpp belongs to the rotviz executable; compile it into the test as well.
+rotviz_add_gtest(cli_parse_tests
+  SOURCES frame_range_test.cpp ${PROJECT_SOURCE_DIR}/src/app/frame_range.cpp
+  LIBS rotviz_render)
+target_include_directories(cli_parse_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
