@@ -11,11 +11,19 @@
 #include "scene/scene_error.hpp"
 #include "so3/error.hpp"
 
+#include <malloc.h>
+
 #include <cstdio>
 #include <stdexcept>
 #include <vector>
 
 int main(int argc, char** argv) {
+  // --- Process set-up ------------------------------------------------------------------------
+  // Keep large blocks in the heap: Mesa allocates vertex buffers per draw, and returning each
+  // to the kernel made ~150 page faults a frame.
+  mallopt(M_MMAP_THRESHOLD, 256 << 20);
+  mallopt(M_TRIM_THRESHOLD, 512 << 20);
+
   // --- Command line --------------------------------------------------------------------------
   CLI::App root{"rotviz: figures and animations of 3D rotations, rendered off-screen"};
   root.require_subcommand(1);

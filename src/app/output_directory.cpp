@@ -19,7 +19,9 @@ void prepare_directory(const std::filesystem::path& dir) {
 }
 
 PngWriteOptions still_png_options(const scene::SceneDescription& d) {
-  return {1, 0, {{"Software", "rotviz"}, {"Title", d.title}}};
+  PngWriteOptions options;
+  options.text = {{"Software", "rotviz"}, {"Title", d.title}};
+  return options;
 }
 
 }  // namespace rotviz

@@ -6,4 +6,4 @@ add_library(rotviz_output STATIC
   png.cpp
 )
 target_include_directories(rotviz_output PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(rotviz_output PUBLIC PNG::PNG Threads::Threads)
+target_link_libraries(rotviz_output PUBLIC PNG::PNG PkgConfig::DEFLATE Threads::Threads)

@@ -3,8 +3,10 @@
 #include "output/atomic_file.hpp"
 #include "output/output_error.hpp"
 
+#include <libdeflate.h>
 #include <png.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <csetjmp>
 #include <cstring>
@@ -25,35 +27,6 @@ void on_error(png_structp png, png_const_charp msg) {
   png_longjmp(png, 1);
 }
 void on_warning(png_structp, png_const_charp) {}
-
-// Returns false (with sink.message set) on a libpng error.
-bool encode(std::FILE* out, const Image& image, const PngWriteOptions& options,
-            const std::vector<png_text>& text, const std::vector<png_bytep>& rows,
-            ErrorSink& sink) {
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &sink, on_error, on_warning);
-  if (!png) return false;
-  png_infop info = png_create_info_struct(png);
-  if (!info || setjmp(png_jmpbuf(png))) {
-    png_destroy_write_struct(&png, &info);
-    return false;
-  }
-  png_init_io(png, out);
-  png_set_compression_level(png, options.compression);
-  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
-  png_set_IHDR(png, info, static_cast<png_uint_32>(image.width),
-               static_cast<png_uint_32>(image.height), 8, PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE,
-               PNG_COMPRESSION_TYPE_BASE, PNG_FILTER_TYPE_BASE);
-  if (options.dpi > 0) {
-    const auto ppm = static_cast<png_uint_32>(options.dpi / 0.0254 + 0.5);  // pixels per metre
-    png_set_pHYs(png, info, ppm, ppm, PNG_RESOLUTION_METER);
-  }
-  if (!text.empty()) png_set_text(png, info, text.data(), static_cast<int>(text.size()));
-  png_write_info(png, info);
-  png_write_image(png, const_cast<png_bytepp>(rows.data()));
-  png_write_end(png, info);
-  png_destroy_write_struct(&png, &info);
-  return true;
-}
 
 bool decode(std::FILE* in, PngFile& result, std::vector<std::uint8_t>& pixels,
             std::vector<png_bytep>& rows, ErrorSink& sink) {
@@ -106,21 +79,76 @@ bool decode(std::FILE* in, PngFile& result, std::vector<std::uint8_t>& pixels,
 }  // namespace
 
 void write_png(std::FILE* out, const Image& image, const PngWriteOptions& options) {
-  std::vector<png_text> text(options.text.size());
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    text[i] = {};
-    text[i].compression = PNG_ITXT_COMPRESSION_NONE;  // UTF-8
-    text[i].key = const_cast<char*>(options.text[i].first.c_str());
-    text[i].text = const_cast<char*>(options.text[i].second.c_str());
-    text[i].itxt_length = options.text[i].second.size();
+  // PNG (ISO/IEC 15948): signature, IHDR, pHYs, iTXt, one IDAT, IEND. Each row is filtered
+  // with UP when it equals the row above (the background rows of a figure: all zeros) and
+  // with SUB otherwise; the filtered bytes are one zlib stream from libdeflate.
+  if (image.width < 1 || image.height < 1 ||
+      image.rgba.size() != static_cast<std::size_t>(image.width) * image.height * 4) {
+    throw OutputError("PNG encoding failed: the image is empty or its size does not match (" +
+                      std::to_string(image.width) + "x" + std::to_string(image.height) + ")");
   }
-  std::vector<png_bytep> rows(image.height);
-  for (int y = 0; y < image.height; ++y) rows[y] = const_cast<png_bytep>(image.pixel(0, y));
-  ErrorSink sink;
-  if (!encode(out, image, options, text, rows, sink)) {
-    throw OutputError(std::string("PNG encoding failed: ") + sink.message);
+  const std::size_t stride = static_cast<std::size_t>(image.width) * 4;
+  std::vector<std::uint8_t> filtered((stride + 1) * image.height);
+  for (int y = 0; y < image.height; ++y) {
+    const std::uint8_t* row = image.pixel(0, y);
+    std::uint8_t* f = &filtered[(stride + 1) * y];
+    if (y > 0 && std::memcmp(row, image.pixel(0, y - 1), stride) == 0) {
+      f[0] = 2;  // UP: row − above = 0
+      std::memset(f + 1, 0, stride);
+      continue;
+    }
+    f[0] = 1;  // SUB: each byte minus the same channel of the pixel to its left
+    std::memcpy(f + 1, row, 4);
+    for (std::size_t i = 4; i < stride; ++i) {
+      f[1 + i] = static_cast<std::uint8_t>(row[i] - row[i - 4]);
+    }
   }
-  if (std::ferror(out)) throw OutputError(std::string("PNG write failed: ") + std::strerror(errno));
+  std::unique_ptr<libdeflate_compressor, void (*)(libdeflate_compressor*)> compressor(
+      libdeflate_alloc_compressor(std::clamp(options.compression, 1, 12)), libdeflate_free_compressor);
+  if (!compressor) throw OutputError("PNG encoding failed: out of memory");
+  std::vector<std::uint8_t> idat(
+      libdeflate_zlib_compress_bound(compressor.get(), filtered.size()));
+  idat.resize(libdeflate_zlib_compress(compressor.get(), filtered.data(), filtered.size(),
+                                       idat.data(), idat.size()));
+  if (idat.empty()) throw OutputError("PNG encoding failed: the compressor gave no output");
+
+  std::vector<std::uint8_t> file = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  auto u32 = [](std::vector<std::uint8_t>& v, std::uint32_t x) {
+    v.insert(v.end(), {static_cast<std::uint8_t>(x >> 24), static_cast<std::uint8_t>(x >> 16),
+                       static_cast<std::uint8_t>(x >> 8), static_cast<std::uint8_t>(x)});
+  };
+  auto chunk = [&](const char* type, const std::uint8_t* data, std::size_t size) {
+    u32(file, static_cast<std::uint32_t>(size));
+    const std::size_t start = file.size();
+    file.insert(file.end(), type, type + 4);
+    file.insert(file.end(), data, data + size);
+    u32(file, libdeflate_crc32(0, &file[start], size + 4));
+  };
+  std::vector<std::uint8_t> header;
+  u32(header, static_cast<std::uint32_t>(image.width));
+  u32(header, static_cast<std::uint32_t>(image.height));
+  header.insert(header.end(), {8, 6, 0, 0, 0});  // 8-bit RGBA, deflate, adaptive filters, no interlace
+  chunk("IHDR", header.data(), header.size());
+  if (options.dpi > 0) {
+    std::vector<std::uint8_t> phys;
+    const auto ppm = static_cast<std::uint32_t>(options.dpi / 0.0254 + 0.5);  // pixels per metre
+    u32(phys, ppm);
+    u32(phys, ppm);
+    phys.push_back(1);  // unit: metre
+    chunk("pHYs", phys.data(), phys.size());
+  }
+  for (const auto& [key, value] : options.text) {
+    // iTXt: keyword, NUL, uncompressed, method 0, empty language tag, empty translated keyword.
+    std::vector<std::uint8_t> text(key.begin(), key.end());
+    text.insert(text.end(), {0, 0, 0, 0, 0});
+    text.insert(text.end(), value.begin(), value.end());
+    chunk("iTXt", text.data(), text.size());
+  }
+  chunk("IDAT", idat.data(), idat.size());
+  chunk("IEND", nullptr, 0);
+  if (std::fwrite(file.data(), 1, file.size(), out) != file.size() || std::ferror(out)) {
+    throw OutputError(std::string("PNG write failed: ") + std::strerror(errno));
+  }
 }
 
 void save_png(const std::string& path, const Image& image, const PngWriteOptions& options) {

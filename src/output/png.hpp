@@ -1,5 +1,6 @@
 #pragma once
-// PNG files through libpng, a decoder built for untrusted input.
+// PNG files: written by a small encoder over libdeflate (fast: rendered frames are mostly
+// background), read through libpng, a decoder built for untrusted input.
 #include "render/image.hpp"
 
 #include <cstdio>
@@ -13,12 +14,12 @@ namespace rotviz {
 using PngText = std::vector<std::pair<std::string, std::string>>;
 
 struct PngWriteOptions {
-  int compression = 1;   // zlib level: 1 writes fast; rendered figures compress well anyway
+  int compression = 2;  // libdeflate level 1..12; measured here, 2 is faster than 1 and smaller
   double dpi = 0;        // > 0 writes a pHYs chunk
   PngText text;          // e.g. {"Software", "rotviz"}
 };
 
-/// Encodes straight-alpha RGBA8 (the SUB filter suits smooth renders). Throws OutputError.
+/// Encodes straight-alpha RGBA8 as an 8-bit RGBA PNG. Throws OutputError.
 void write_png(std::FILE* out, const Image& image, const PngWriteOptions& options = {});
 
 /// Writes `path` atomically (temporary file, then rename).

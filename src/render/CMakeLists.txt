@@ -3,6 +3,7 @@ add_library(rotviz_render STATIC
   context.cpp
   gpu_mesh.cpp
   mesh.cpp
+  mesh_cache.cpp
   multisample_target.cpp
   renderer.cpp
   shader.cpp

@@ -57,7 +57,8 @@ Mesh make_cylinder(int segments) {
   }
   add_band(m, 0, static_cast<std::uint32_t>(segments + 1), segments + 1);
   add_disc(m, {0, 0, 1}, Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(), 1.0, segments);
-  add_disc(m, {0, 0, 0}, Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitX(), 1.0, segments);
+  // x, −y: the rim runs through the side's angles −φ, so the disc shares the side's rim edges.
+  add_disc(m, {0, 0, 0}, Eigen::Vector3d::UnitX(), -Eigen::Vector3d::UnitY(), 1.0, segments);
   return m;
 }
 
@@ -80,7 +81,7 @@ Mesh make_cone(int segments) {
     const std::uint32_t a = i, b = i + 1, c = apex + i;
     m.indices.insert(m.indices.end(), {a, b, c});
   }
-  add_disc(m, {0, 0, 0}, Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitX(), 1.0, segments);
+  add_disc(m, {0, 0, 0}, Eigen::Vector3d::UnitX(), -Eigen::Vector3d::UnitY(), 1.0, segments);
   return m;
 }
 
@@ -166,12 +167,12 @@ Mesh make_tube(const std::vector<Eigen::Vector3d>& points, double radius, int se
     add_band(m, static_cast<std::uint32_t>(i * (segments + 1)),
              static_cast<std::uint32_t>((i + 1) * (segments + 1)), segments + 1);
   }
-  // End discs, facing backwards at the start and forwards at the end.
+  // End discs, facing backwards at the start and forwards at the end, spanned by the first and
+  // the last ring's own (transported) frames so that their rims are the rings: watertight.
   const Eigen::Vector3d n0 = t0.unitOrthogonal();
-  add_disc(m, p.front(), t0.cross(n0), n0, radius, segments);
+  add_disc(m, p.front(), n0, -t0.cross(n0), radius, segments);
   const Eigen::Vector3d t1 = tangent.back();
-  const Eigen::Vector3d n1 = t1.unitOrthogonal();
-  add_disc(m, p.back(), n1, t1.cross(n1), radius, segments);
+  add_disc(m, p.back(), normal, t1.cross(normal), radius, segments);
   return m;
 }
 

@@ -36,10 +36,12 @@ void MultisampleTarget::bind() const {
   glViewport(0, 0, width_, height_);
 }
 
-void MultisampleTarget::resolve_to_default() const {
+void MultisampleTarget::resolve_to_default(const PixelRect& r) const {
+  if (r.width <= 0 || r.height <= 0) return;
   glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_.id());
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-  glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBlitFramebuffer(r.x, r.y, r.x + r.width, r.y + r.height, r.x, r.y, r.x + r.width,
+                    r.y + r.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
 }
 
 }  // namespace rotviz

@@ -2,6 +2,7 @@
 // The off-screen multisampled colour + depth target that every frame is drawn into before it is
 // resolved into the context's default framebuffer (the caller's pixel buffer).
 #include "render/gl_object.hpp"
+#include "render/pixel_rect.hpp"
 
 namespace rotviz {
 
@@ -10,8 +11,8 @@ class MultisampleTarget {
   /// (Re)allocates when the size or sample count changes. Throws RenderError if incomplete.
   void ensure(int width, int height, int samples);
   void bind() const;
-  /// Averages the samples into framebuffer 0 (a single-sample resolve blit, same rectangle).
-  void resolve_to_default() const;
+  /// Averages the samples of `rect` into the same rectangle of framebuffer 0.
+  void resolve_to_default(const PixelRect& rect) const;
 
  private:
   GlFramebuffer fbo_;

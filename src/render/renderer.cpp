@@ -11,12 +11,6 @@
 namespace rotviz {
 namespace {
 
-// Mesh resolutions: smooth silhouettes at 4K, cheap at 720p.
-constexpr int kRoundSegments = 48;
-constexpr int kSphereRings = 32;
-constexpr int kTorusSegments = 128;
-constexpr int kTorusTubeSegments = 24;
-constexpr int kTubeSegments = 16;
 
 // Model matrix placing the unit z-axis along `dir` from `origin`: columns are an orthonormal
 // basis (x, y, dir/|dir|) scaled by (sx, sy, sz).
@@ -46,27 +40,82 @@ Eigen::Vector3d center_of(const scene::Primitive& p) {
   return std::visit(visitor, p);
 }
 
+// An axis-aligned box in world space that contains the primitive.
+Eigen::AlignedBox3d bounds_of(const scene::Primitive& p) {
+  struct {
+    Eigen::AlignedBox3d operator()(const scene::Arrow& a) const {
+      Eigen::AlignedBox3d b(a.origin);
+      b.extend(Eigen::Vector3d(a.origin + a.vector));
+      return pad(b, std::max(a.radius, a.head_radius));
+    }
+    Eigen::AlignedBox3d operator()(const scene::Segment& s) const {
+      Eigen::AlignedBox3d b(s.a);
+      b.extend(s.b);
+      return pad(b, s.radius);
+    }
+    Eigen::AlignedBox3d operator()(const scene::Sphere& s) const {
+      return pad(Eigen::AlignedBox3d(s.center), s.radius);
+    }
+    Eigen::AlignedBox3d operator()(const scene::Tube& t) const {
+      Eigen::AlignedBox3d b;
+      for (const Eigen::Vector3d& q : t.points) b.extend(q);
+      return pad(b, t.radius);
+    }
+    Eigen::AlignedBox3d operator()(const scene::Ring& r) const {
+      return pad(Eigen::AlignedBox3d(r.center), r.radius + r.thickness);
+    }
+    static Eigen::AlignedBox3d pad(Eigen::AlignedBox3d b, double r) {
+      b.min().array() -= r;
+      b.max().array() += r;
+      return b;
+    }
+  } visitor;
+  return std::visit(visitor, p);
+}
+
 const scene::Color& color_of(const scene::Primitive& p) {
   return std::visit([](const auto& x) -> const scene::Color& { return x.color; }, p);
 }
 
 }  // namespace
 
+PixelRect content_rect(const scene::Scene& scene, const Eigen::Matrix4d& view_projection,
+                       int width, int height) {
+  const PixelRect full{0, 0, width, height};
+  double x0 = width, y0 = height, x1 = 0, y1 = 0;
+  for (const scene::Primitive& p : scene.primitives) {
+    const Eigen::AlignedBox3d box = bounds_of(p);
+    if (box.isEmpty()) continue;
+    for (int corner = 0; corner < 8; ++corner) {
+      const Eigen::Vector4d c = view_projection * box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(corner)).homogeneous();
+      if (c.w() <= 1e-9) return full;  // behind the eye: no finite bound, so draw everything
+      const double x = (c.x() / c.w() * 0.5 + 0.5) * width;
+      const double y = (c.y() / c.w() * 0.5 + 0.5) * height;
+      x0 = std::min(x0, x);
+      x1 = std::max(x1, x);
+      y0 = std::min(y0, y);
+      y1 = std::max(y1, y);
+    }
+  }
+  // Two pixels of margin cover the antialiased edge; clamp to the image.
+  const int left = std::clamp(static_cast<int>(std::floor(x0)) - 2, 0, width);
+  const int bottom = std::clamp(static_cast<int>(std::floor(y0)) - 2, 0, height);
+  const int right = std::clamp(static_cast<int>(std::ceil(x1)) + 2, 0, width);
+  const int top = std::clamp(static_cast<int>(std::ceil(y1)) + 2, 0, height);
+  if (right <= left || top <= bottom) return {0, 0, 0, 0};
+  return {left, bottom, right - left, top - bottom};
+}
+
 Renderer::Renderer(Context& context)
     : context_(context),
-      shader_("mesh.vert", "mesh.frag"),
-      cylinder_(make_cylinder(kRoundSegments)),
-      cone_(make_cone(kRoundSegments)),
-      sphere_(make_sphere(kSphereRings, kRoundSegments)) {}
+      shader_("mesh.vert", "mesh.frag") {}
 
-const GpuMesh& Renderer::torus(double minor) {
-  const int key = std::clamp(static_cast<int>(std::lround(minor * 1000)), 1, 999);
-  auto it = tori_.find(key);
-  if (it == tori_.end()) {
-    it = tori_.emplace(key, GpuMesh(make_torus(key / 1000.0, kTorusSegments, kTorusTubeSegments)))
-             .first;
-  }
-  return it->second;
+double Renderer::pixel_radius(const Eigen::Vector3d& center, double radius) const {
+  // Screen-space radius of a ball: r · (h / 2) · P₁₁ / depth in perspective, r · (h / 2) · P₁₁
+  // in orthographic (P₃₃ = 1, w = 1).
+  const double depth = -(view_ * center.homogeneous()).z();
+  const double w = projection_(3, 3) == 1.0 ? 1.0 : std::max(depth - radius, 1e-6);
+  return radius * 0.5 * height_ * projection_(1, 1) / w;
 }
 
 void Renderer::draw_mesh(const GpuMesh& mesh, const Eigen::Matrix4d& model,
@@ -76,7 +125,8 @@ void Renderer::draw_mesh(const GpuMesh& mesh, const Eigen::Matrix4d& model,
       (view_.block<3, 3>(0, 0) * model.block<3, 3>(0, 0)).inverse().transpose().cast<float>();
   glUniformMatrix4fv(shader_.uniform("u_model"), 1, GL_FALSE, m.data());
   glUniformMatrix3fv(shader_.uniform("u_normal_matrix"), 1, GL_FALSE, normal.data());
-  glUniform4f(shader_.uniform("u_color"), color.r, color.g, color.b, color.a);
+  glUniform3f(shader_.uniform("u_base"), color.r * color.r, color.g * color.g, color.b * color.b);
+  glUniform1f(shader_.uniform("u_alpha"), color.a);
   mesh.draw(first, count);
 }
 
@@ -87,27 +137,39 @@ void Renderer::draw(const scene::Arrow& a) {
   const double head = std::min(a.head_length, length / 1.5);
   const double head_radius = a.head_radius * head / a.head_length;
   const double shaft = length - head;
+  const Eigen::Vector3d base = a.origin + shaft * dir;
+  const int shaft_segments = segments_for(std::max(pixel_radius(a.origin, a.radius),
+                                                   pixel_radius(base, a.radius)));
   // The shaft ends a little inside the cone so no gap shows at the cone's base.
-  draw_mesh(cylinder_, along(a.origin, dir, a.radius, a.radius, shaft + 0.1 * head), a.color);
-  draw_mesh(cone_, along(a.origin + shaft * dir, dir, head_radius, head_radius, head), a.color);
+  draw_mesh(meshes_.cylinder(shaft_segments),
+            along(a.origin, dir, a.radius, a.radius, shaft + 0.1 * head), a.color);
+  draw_mesh(meshes_.cone(segments_for(pixel_radius(base, head_radius))),
+            along(base, dir, head_radius, head_radius, head), a.color);
 }
 
 void Renderer::draw(const scene::Segment& s) {
   const Eigen::Vector3d d = s.b - s.a;
   if (d.norm() < 1e-9) return;
-  draw_mesh(cylinder_, along(s.a, d, s.radius, s.radius, d.norm()), s.color);
+  const int segments =
+      segments_for(std::max(pixel_radius(s.a, s.radius), pixel_radius(s.b, s.radius)));
+  draw_mesh(meshes_.cylinder(segments), along(s.a, d, s.radius, s.radius, d.norm()), s.color);
 }
 
 void Renderer::draw(const scene::Sphere& s) {
   Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
   m.block<3, 3>(0, 0) *= s.radius;
   m.block<3, 1>(0, 3) = s.center;
-  draw_mesh(sphere_, m, s.color);
+  draw_mesh(meshes_.sphere(segments_for(pixel_radius(s.center, s.radius))), m, s.color);
 }
 
 void Renderer::draw(const scene::Ring& r) {
-  draw_mesh(torus(r.thickness / r.radius), along(r.center, r.normal, r.radius, r.radius, r.radius),
-            r.color);
+  // Around the ring, segments for the ring's own radius (its silhouette is that circle); around
+  // the tube, for the tube's thickness.
+  const double ring_px = pixel_radius(r.center, r.radius);
+  const int segments = std::max(segments_for(ring_px), std::min(256, static_cast<int>(ring_px)));
+  const int tube_segments = segments_for(pixel_radius(r.center, r.thickness));
+  draw_mesh(meshes_.torus(r.thickness / r.radius, segments, tube_segments),
+            along(r.center, r.normal, r.radius, r.radius, r.radius), r.color);
 }
 
 void Renderer::render(const scene::Scene& scene, const RenderOptions& options, Image& out) {
@@ -125,22 +187,27 @@ void Renderer::render(const scene::Scene& scene, const RenderOptions& options, I
   target_.bind();
 
   // --- Frame state --------------------------------------------------------------------------
+  view_ = scene.camera.view();
+  projection_ = scene.camera.projection_matrix(static_cast<double>(options.width) / options.height);
+  height_ = options.height;
+  const Eigen::Matrix4d& projection_d = projection_;
+  // Clearing and resolving the multisample buffer dominate a light frame on llvmpipe; both are
+  // confined to the screen rectangle that can hold geometry (outside it is background).
+  const PixelRect content = content_rect(scene, projection_d * view_, options.width, options.height);
   if (options.transparent) {
     glClearColor(0, 0, 0, 0);  // premultiplied transparent black; made straight after readback
   } else {
     glClearColor(1, 1, 1, 1);
   }
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(content.x, content.y, content.width, content.height);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glEnable(GL_DEPTH_TEST);
   glEnable(GL_CULL_FACE);  // every mesh is closed and wound counter-clockwise outside
-  glEnable(GL_BLEND);
   glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);  // the shader outputs premultiplied colour
 
-  view_ = scene.camera.view();
   const Eigen::Matrix4f view = view_.cast<float>();
-  const Eigen::Matrix4f projection =
-      scene.camera.projection_matrix(static_cast<double>(options.width) / options.height)
-          .cast<float>();
+  const Eigen::Matrix4f projection = projection_d.cast<float>();
   glUseProgram(shader_.id());
   glUniformMatrix4fv(shader_.uniform("u_view"), 1, GL_FALSE, view.data());
   glUniformMatrix4fv(shader_.uniform("u_projection"), 1, GL_FALSE, projection.data());
@@ -161,7 +228,11 @@ void Renderer::render(const scene::Scene& scene, const RenderOptions& options, I
   for (const scene::Primitive& p : scene.primitives) {
     const auto* tube = std::get_if<scene::Tube>(&p);
     if (!tube) continue;
-    Mesh m = make_tube(tube->points, tube->radius, kTubeSegments);
+    double radius_px = 0.0;
+    for (const Eigen::Vector3d& q : tube->points) {
+      radius_px = std::max(radius_px, pixel_radius(q, tube->radius));
+    }
+    Mesh m = make_tube(tube->points, tube->radius, segments_for(radius_px));
     const auto base = static_cast<std::uint32_t>(tube_mesh.vertices.size());
     tube_ranges.emplace_back(static_cast<GLsizei>(tube_mesh.indices.size()),
                              static_cast<GLsizei>(m.indices.size()));
@@ -195,14 +266,20 @@ void Renderer::render(const scene::Scene& scene, const RenderOptions& options, I
           p);
     }
   };
+  glDisable(GL_BLEND);  // opaque: no read-modify-write of every sample
   for (std::size_t i : opaque) draw_primitive(i);
+  glEnable(GL_BLEND);
   glDepthMask(GL_FALSE);
   for (std::size_t i : translucent) draw_primitive(i);
   glDepthMask(GL_TRUE);
+  glDisable(GL_BLEND);
+  glDisable(GL_SCISSOR_TEST);
 
   // --- Resolve into the caller's buffer -----------------------------------------------------
   context_.bind_default_framebuffer(out.rgba.data(), out.width, out.height);
-  target_.resolve_to_default();
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glClear(GL_COLOR_BUFFER_BIT);  // background outside the content rectangle
+  target_.resolve_to_default(content);
   glFinish();
   if (options.transparent) {  // premultiplied → straight alpha, as PNG expects
     for (std::size_t i = 0; i < out.rgba.size(); i += 4) {

@@ -4,11 +4,12 @@
 #include "render/context.hpp"
 #include "render/gpu_mesh.hpp"
 #include "render/image.hpp"
+#include "render/mesh_cache.hpp"
 #include "render/multisample_target.hpp"
+#include "render/pixel_rect.hpp"
 #include "render/shader.hpp"
 #include "scene/scene.hpp"
 
-#include <map>
 
 namespace rotviz {
 
@@ -23,6 +24,12 @@ struct RenderOptions {
   bool transparent = false;  // background alpha 0 instead of white
   int samples = 4;           // MSAA samples per pixel
 };
+
+/// The pixels that can be touched by the scene's primitives: the projection of each
+/// primitive's world-space bounding box, with a 2-pixel margin for antialiasing. The whole
+/// image when any box reaches behind the eye. Conservative: it never clips a primitive.
+PixelRect content_rect(const scene::Scene& scene, const Eigen::Matrix4d& view_projection,
+                       int width, int height);
 
 class Renderer {
  public:
@@ -40,15 +47,18 @@ class Renderer {
   void draw(const scene::Segment& segment);
   void draw(const scene::Sphere& sphere);
   void draw(const scene::Ring& ring);
-  const GpuMesh& torus(double minor);
 
   Context& context_;
   Shader shader_;
   MultisampleTarget target_;
-  GpuMesh cylinder_, cone_, sphere_;
-  std::map<int, GpuMesh> tori_;  // by tube/centre radius ratio in thousandths
+  /// The radius in pixels of a ball of `radius` at `center`, as drawn in the current frame.
+  double pixel_radius(const Eigen::Vector3d& center, double radius) const;
+
+  MeshCache meshes_;
   GpuMesh tubes_;                // every tube of the frame, streamed in one buffer
-  Eigen::Matrix4d view_ = Eigen::Matrix4d::Identity();
+  Eigen::Matrix4d view_ = Eigen::Matrix4d::Identity();  // of the frame being drawn
+  Eigen::Matrix4d projection_ = Eigen::Matrix4d::Identity();
+  int height_ = 1;
 };
 
 }  // namespace rotviz

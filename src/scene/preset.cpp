@@ -54,7 +54,8 @@ std::vector<std::string> preset_names() {
 
 SceneDescription load_scene(const std::string& name_or_path) {
   std::error_code ec;
-  if (ends_with(name_or_path, kSuffix) || std::filesystem::exists(name_or_path, ec)) {
+  // A directory (say, a frame sequence written with `-o rotating-frame`) is not a scene file.
+  if (ends_with(name_or_path, kSuffix) || std::filesystem::is_regular_file(name_or_path, ec)) {
     return parse_scene(read_file(name_or_path), name_or_path);
   }
   for (const EmbeddedFile& f : preset_sources()) {

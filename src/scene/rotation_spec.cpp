@@ -39,7 +39,13 @@ RotationSpec RotationSpec::parse(const nlohmann::json& j, const std::string& whe
     const nlohmann::json& seq = require(value, "seq", here);
     if (!seq.is_string()) throw SceneError(here + ".seq: expected a sequence string such as \"ZYZ\"");
     r.sequence = seq.get<std::string>();
-    if (r.sequence.empty() || r.sequence[0] != '$') so3::parse_sequence(r.sequence);
+    if (r.sequence.empty() || r.sequence[0] != '$') {
+      try {
+        so3::parse_sequence(r.sequence);
+      } catch (const so3::InputError& e) {
+        throw SceneError(here + ".seq: " + e.what());
+      }
+    }
     r.numbers = parse_expressions(require(value, "angles", here), 3, here + ".angles");
   } else if (key == "matrix") {
     r.kind = Kind::matrix;

@@ -35,6 +35,24 @@ std::string string_field(const json& j, const char* key, const std::string& wher
   return it->get<std::string>();
 }
 
+// A field evaluated when the scene is read (no parameters in scope), naming the field in errors.
+double constant_scalar(const json& j, const char* key, const char* fallback,
+                       const std::string& where) {
+  const Expression e = expression_or(j, key, fallback, where);
+  try {
+    return e.scalar(nullptr);
+  } catch (const SceneError& err) {
+    throw SceneError(where + "." + key + ": " + err.what());
+  }
+}
+Eigen::Vector3d constant_vector(const Expression& e, const std::string& where) {
+  try {
+    return e.vector(nullptr);
+  } catch (const SceneError& err) {
+    throw SceneError(where + ": " + err.what());
+  }
+}
+
 ParameterType parse_type(const std::string& s, const std::string& where) {
   for (ParameterType t : {ParameterType::number, ParameterType::angle, ParameterType::integer,
                           ParameterType::boolean, ParameterType::vec3, ParameterType::choice}) {
@@ -169,9 +187,15 @@ void parse_camera(const json& j, SceneDescription& d) {
   const json& c = j.is_null() ? empty : j;
   const std::string projection = string_field(c, "projection", where, "perspective");
   auto constant = [&](const char* key, const char* fallback) {
-    return expression_or(c, key, fallback, where).scalar(nullptr);
+    return constant_scalar(c, key, fallback, where);
   };
   auto add = [&](ParameterSpec p) {
+    for (const ParameterSpec& q : d.parameters) {
+      if (q.name == p.name) {
+        throw SceneError(d.name + ": parameter '" + p.name +
+                         "' is reserved (every scene has it; set its default in \"camera\")");
+      }
+    }
     check_value(p, p.default_value);
     d.parameters.push_back(std::move(p));
   };
@@ -187,7 +211,7 @@ void parse_camera(const json& j, SceneDescription& d) {
        "vertical field of view (orthographic views frame the same height at the target)", 0.01,
        3.0, {}});
   add({"camera.target", ParameterType::vec3,
-       expression_or(c, "target", "[0, 0, 0]", where).vector(nullptr),
+       constant_vector(expression_or(c, "target", "[0, 0, 0]", where), where + ".target"),
        "the point the camera looks at", {}, {}, {}});
 }
 
@@ -231,9 +255,12 @@ SceneDescription parse_scene(const std::string& json_text, const std::string& or
     const std::string where = origin + ".timeline";
     check_keys(t, where, {"frames", "fps", "loop", "still"});
     d.timeline.frames = expression_or(t, "frames", "1", where);
-    d.timeline.fps = expression_or(t, "fps", "30", where).scalar(nullptr);
+    d.timeline.fps = constant_scalar(t, "fps", "30", where);
     if (!(d.timeline.fps > 0 && d.timeline.fps <= 240)) {
       throw SceneError(where + ".fps: expected a number in (0, 240]");
+    }
+    if (t.contains("loop") && !t["loop"].is_boolean()) {
+      throw SceneError(where + ".loop: expected true or false");
     }
     d.timeline.loop = t.value("loop", false);
     d.timeline.still = expression_or(t, "still", "0", where);
@@ -246,14 +273,15 @@ SceneDescription parse_scene(const std::string& json_text, const std::string& or
       const std::string where = origin + ".lights[" + std::to_string(i) + "]";
       const json& l = j["lights"][i];
       check_keys(l, where, {"direction", "intensity"});
-      d.lights.push_back({parse_expression(require(l, "direction", where), where).vector(nullptr),
-                          expression_or(l, "intensity", "1", where).scalar(nullptr)});
+      d.lights.push_back({constant_vector(parse_expression(require(l, "direction", where), where),
+                                          where + ".direction"),
+                          constant_scalar(l, "intensity", "1", where)});
     }
   } else {
     // Key light from the upper left, a soft fill from the right, a little light from the front.
     d.lights = {{{-0.45, 0.65, 0.62}, 0.75}, {{0.7, 0.05, 0.7}, 0.25}, {{0.0, -0.3, 1.0}, 0.12}};
   }
-  if (j.contains("ambient")) d.ambient = expression_or(j, "ambient", "0.35", origin).scalar(nullptr);
+  if (j.contains("ambient")) d.ambient = constant_scalar(j, "ambient", "0.35", origin);
   if (j.contains("elements")) {
     if (!j["elements"].is_array()) throw SceneError(origin + ".elements: expected a list");
     for (std::size_t i = 0; i < j["elements"].size(); ++i) {

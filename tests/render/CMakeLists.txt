@@ -11,6 +11,4 @@ add_test(NAME cli_render_matches_golden
   COMMAND sh -c "$<TARGET_FILE:rotviz> render rotating-frame --frame 36 --size 640x360 -q -o ${PROJECT_BINARY_DIR}/test-output/cli_f036.png && $<TARGET_FILE:rotviz> diff ${PROJECT_BINARY_DIR}/test-output/cli_f036.png ${PROJECT_SOURCE_DIR}/tests/goldens/rotating-frame_f036.png")
 set_tests_properties(cli_render_matches_golden PROPERTIES ENVIRONMENT "${ROTVIZ_TEST_ENV}")
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/mesh.cmake)
-  include(mesh.cmake)
-endif()
+include(mesh.cmake)

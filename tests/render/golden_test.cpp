@@ -111,8 +111,8 @@ INSTANTIATE_TEST_SUITE_P(
                    {"camera.projection=orthographic"}, 90, true},
         GoldenCase{"rotating-frame_axis-x_quarter", "rotating-frame",
                    {"axis=1,0,0", "frames=4", "trails=false"}, 1, false}),
-    [](const ::testing::TestParamInfo<GoldenCase>& info) {
-      std::string n = info.param.name;
+    [](const ::testing::TestParamInfo<GoldenCase>& param) {
+      std::string n = param.param.name;
       for (char& ch : n) {
         if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
       }

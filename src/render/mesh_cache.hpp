@@ -1,0 +1,30 @@
+#pragma once
+// The unit meshes of the renderer, built on first use at the tessellation a primitive needs
+// for its size on screen: enough segments for a smooth silhouette, and no sliver triangles
+// (llvmpipe shades whole pixel blocks along a triangle, so sub-pixel slivers cost as much as
+// wide ones).
+#include "render/gpu_mesh.hpp"
+
+#include <map>
+#include <tuple>
+
+namespace rotviz {
+
+/// Segments around a circle of `pixels` radius: one per kPixelsPerSegment of circumference,
+/// rounded up to one of a few levels (so few meshes are built) between 6 and 64.
+int segments_for(double pixels);
+
+class MeshCache {
+ public:
+  const GpuMesh& cylinder(int segments);
+  const GpuMesh& cone(int segments);
+  const GpuMesh& sphere(int segments);  // segments around; half as many rings
+  /// Tube radius `minor` (relative to the centre circle), with the given segment counts.
+  const GpuMesh& torus(double minor, int segments, int tube_segments);
+
+ private:
+  std::map<int, GpuMesh> cylinders_, cones_, spheres_;
+  std::map<std::tuple<int, int, int>, GpuMesh> tori_;  // minor in thousandths, segments
+};
+
+}  // namespace rotviz
