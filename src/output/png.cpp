@@ -19,6 +19,7 @@ namespace {
 // that call setjmp, so no destructor is skipped; the message is kept here for the exception.
 struct ErrorSink {
   char message[256] = "";
+  char warning[256] = "";  // the last warning: it often says why an error followed
 };
 
 void on_error(png_structp png, png_const_charp msg) {
@@ -26,7 +27,10 @@ void on_error(png_structp png, png_const_charp msg) {
   std::snprintf(sink->message, sizeof sink->message, "%s", msg);
   png_longjmp(png, 1);
 }
-void on_warning(png_structp, png_const_charp) {}
+void on_warning(png_structp png, png_const_charp msg) {
+  auto* sink = static_cast<ErrorSink*>(png_get_error_ptr(png));
+  std::snprintf(sink->warning, sizeof sink->warning, "%s", msg);
+}
 
 bool decode(std::FILE* in, PngFile& result, std::vector<std::uint8_t>& pixels,
             std::vector<png_bytep>& rows, ErrorSink& sink) {
@@ -40,6 +44,7 @@ bool decode(std::FILE* in, PngFile& result, std::vector<std::uint8_t>& pixels,
   png_init_io(png, in);
   png_set_user_limits(png, kMaxPngSide, kMaxPngSide);  // refuse before allocating
   png_set_chunk_malloc_max(png, kMaxPngTextBytes);
+  png_set_benign_errors(png, 0);  // an oversized chunk is refused, not merely warned about
   png_read_info(png, info);
   const png_uint_32 width = png_get_image_width(png, info);
   const png_uint_32 height = png_get_image_height(png, info);
@@ -167,7 +172,8 @@ PngFile load_png(const std::string& path) {
   std::vector<png_bytep> rows;
   ErrorSink sink;
   if (!decode(in.get(), result, result.image.rgba, rows, sink)) {
-    throw OutputError("cannot decode '" + path + "': " + sink.message);
+    const std::string why = sink.warning[0] != 0 ? std::string(" (") + sink.warning + ")" : "";
+    throw OutputError("cannot decode '" + path + "': " + sink.message + why);
   }
   return result;
 }

@@ -9,9 +9,10 @@
 namespace rotviz::scene {
 namespace {
 
-Color rgb(int hex, float alpha = 1.0f) {
-  return {((hex >> 16) & 0xff) / 255.0f, ((hex >> 8) & 0xff) / 255.0f, (hex & 0xff) / 255.0f,
-          alpha};
+float channel(long value) { return static_cast<float>(value & 0xff) / 255.0f; }
+
+Color rgb(long hex, float alpha = 1.0f) {
+  return {channel(hex >> 16), channel(hex >> 8), channel(hex), alpha};
 }
 
 bool is_hex(const std::string& s) {
@@ -25,7 +26,7 @@ bool is_hex(const std::string& s) {
 
 Color parse_color(const std::string& text) {
   // Saturated body axes, muted world axes (same hues, lighter and greyer), trails between.
-  static const std::array<std::pair<const char*, int>, 13> palette = {{
+  static const std::array<std::pair<const char*, long>, 13> palette = {{
       {"x", 0xd62728},        {"y", 0x2ca02c},       {"z", 0x1f5fd6},
       {"x-muted", 0xe3a3a3},  {"y-muted", 0xa6cfa6}, {"z-muted", 0xa3b7e0},
       {"trail-x", 0xef8a8a},  {"trail-y", 0x8cca8c}, {"trail-z", 0x8aa8ef},
@@ -36,9 +37,9 @@ Color parse_color(const std::string& text) {
     if (text == name) return rgb(hex);
   }
   if ((text.size() == 7 || text.size() == 9) && text[0] == '#' && is_hex(text)) {
-    const int value = static_cast<int>(std::strtol(text.substr(1, 6).c_str(), nullptr, 16));
+    const long value = std::strtol(text.substr(1, 6).c_str(), nullptr, 16);
     const float alpha =
-        text.size() == 9 ? std::strtol(text.substr(7, 2).c_str(), nullptr, 16) / 255.0f : 1.0f;
+        text.size() == 9 ? channel(std::strtol(text.substr(7, 2).c_str(), nullptr, 16)) : 1.0f;
     return rgb(value, alpha);
   }
   std::string names;

@@ -352,7 +352,7 @@ TEST(Png, SideLimitIsExact) {
 // Disabled: a known bug, reported to the lead. png_set_chunk_malloc_max() only raises a
 // *benign* error ("chunk data is too large"), which libpng's reader treats as a warning by
 // default, so a text chunk beyond kMaxPngTextBytes is still read whole. Enable once fixed.
-TEST(Png, DISABLED_OversizedTextChunkIsRefused) {
+TEST(Png, OversizedTextChunkIsRefused) {
   TempDir dir;
   PngWriteOptions options;
   options.text = {{"Comment", std::string(kMaxPngTextBytes + 1000, 'a')}};
