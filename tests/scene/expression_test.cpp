@@ -1,4 +1,5 @@
 // The scene expression language: grammar, precedence, values, functions and its errors.
+#include "scene/scene_error_of.hpp"
 #include "scene/expression.hpp"
 #include "scene/scene_error.hpp"
 #include "so3/eigen_matchers.hpp"
@@ -20,17 +21,6 @@ Eigen::Vector3d eval_vec(const std::string& text, const Variables& vars = nullpt
   return Expression::parse(text).vector(vars);
 }
 
-// The message of the SceneError thrown by `f`, or "" (a test failure) if none is thrown.
-template <typename F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const SceneError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no SceneError thrown";
-  return "";
-}
 std::string parse_error(const std::string& text) {
   return error_of([&] { Expression::parse(text); });
 }

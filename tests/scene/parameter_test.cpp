@@ -1,4 +1,5 @@
 // Typed scene parameters: parsing of `--set name=value` values, ranges, suggestions.
+#include "scene/scene_error_of.hpp"
 #include "scene/parameter.hpp"
 #include "scene/scene_error.hpp"
 #include "so3/eigen_matchers.hpp"
@@ -11,20 +12,7 @@
 namespace rotviz::scene {
 namespace {
 
-template <typename F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const SceneError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no SceneError thrown";
-  return "";
-}
 
-bool contains(const std::string& haystack, const std::string& needle) {
-  return haystack.find(needle) != std::string::npos;
-}
 
 ParameterSpec spec(const std::string& name, ParameterType type, ParameterValue def = 0.0) {
   ParameterSpec s;

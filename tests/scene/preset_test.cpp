@@ -1,5 +1,6 @@
 // Embedded presets and scene files: every preset loads and evaluates; bad names and files fail
 // with a useful message.
+#include "scene/scene_error_of.hpp"
 #include "scene/preset.hpp"
 #include "scene/evaluate.hpp"
 #include "scene/scene_error.hpp"
@@ -19,18 +20,9 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string error_of(const std::string& name) {
-  try {
-    load_scene(name);
-  } catch (const SceneError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no SceneError for " << name;
-  return "";
+  return rotviz::scene::error_of([&] { load_scene(name); });
 }
 
-bool contains(const std::string& haystack, const std::string& needle) {
-  return haystack.find(needle) != std::string::npos;
-}
 
 // A fresh directory under the system temp dir, removed at the end of the test.
 class TempDir {

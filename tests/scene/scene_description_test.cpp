@@ -1,5 +1,6 @@
 // Scene JSON: syntax errors with line and column, strict keys, types, every element type,
 // colours and rotations.
+#include "scene/scene_error_of.hpp"
 #include "scene/scene_description.hpp"
 #include "scene/color.hpp"
 #include "scene/evaluate.hpp"
@@ -19,18 +20,9 @@ namespace rotviz::scene {
 namespace {
 
 std::string error_of(const std::string& json, const std::string& origin = "test.json") {
-  try {
-    parse_scene(json, origin);
-  } catch (const SceneError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no SceneError for " << json;
-  return "";
+  return rotviz::scene::error_of([&] { parse_scene(json, origin); });
 }
 
-bool contains(const std::string& haystack, const std::string& needle) {
-  return haystack.find(needle) != std::string::npos;
-}
 
 // A scene with one element.
 std::string with_element(const std::string& element) {
