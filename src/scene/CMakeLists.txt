@@ -4,6 +4,7 @@ add_library(rotviz_scene STATIC
   color.cpp
   evaluate.cpp
   expression.cpp
+  gimbal.cpp
   json_field.cpp
   parameter.cpp
   preset.cpp

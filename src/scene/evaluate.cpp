@@ -1,19 +1,13 @@
 #include "scene/evaluate.hpp"
 
+#include "scene/frame_style.hpp"
+#include "scene/gimbal.hpp"
 #include "scene/scene_error.hpp"
 
 #include <cmath>
 
 namespace rotviz::scene {
 namespace {
-
-// Proportions of a frame's arrows, relative to its scale (arrow length).
-struct FrameStyle {
-  double radius, head_radius, head_length;
-  const char* colors[3];
-};
-constexpr FrameStyle kBodyStyle{0.024, 0.062, 0.17, {"x", "y", "z"}};
-constexpr FrameStyle kWorldStyle{0.013, 0.038, 0.11, {"x-muted", "y-muted", "z-muted"}};
 
 struct Context {
   const ParameterSet& params;
@@ -86,6 +80,12 @@ class Builder {
   void operator()(const RingElement& r) {
     add(Ring{r.center.vector(vars_), r.normal.vector(vars_), r.radius.scalar(vars_),
              r.thickness.scalar(vars_), r.color});
+  }
+
+  void operator()(const GimbalElement& g) {
+    std::vector<Primitive> parts;
+    expand_gimbal(g, vars_, ctx_.params, parts);
+    for (Primitive& p : parts) add(std::move(p));
   }
 
   const Variables& variables() const { return vars_; }

@@ -170,9 +170,11 @@ Element parse_element(const json& j, const std::string& where) {
     check_keys(j, where, {"type", "visible", "center", "normal", "radius", "thickness", "color"});
     e.shape = RingElement{expr("center", "[0, 0, 0]"), expr("normal", "[0, 0, 1]"),
                           expr("radius", "1"), expr("thickness", "0.02"), color("neutral")};
+  } else if (type == "gimbal") {
+    e.shape = parse_gimbal(j, where);
   } else {
     throw SceneError(where + ".type: unknown element type '" + type +
-                     "' (allowed: frame, arrow, axis, sphere, tube, trail, ring)");
+                     "' (allowed: frame, arrow, axis, sphere, tube, trail, ring, gimbal)");
   }
   return e;
 }

@@ -4,6 +4,7 @@
 // The format is documented in README.md ("Scene format").
 #include "scene/color.hpp"
 #include "scene/expression.hpp"
+#include "scene/gimbal.hpp"
 #include "scene/parameter.hpp"
 #include "scene/rotation_spec.hpp"
 #include "scene/scene.hpp"
@@ -74,7 +75,7 @@ struct Element {
   std::string where;  // "elements[3]", for error messages
   Expression visible = Expression::constant(1.0);
   std::variant<FrameElement, ArrowElement, AxisElement, SphereElement, TubeElement, TrailElement,
-               RingElement>
+               RingElement, GimbalElement>
       shape;
 };
 

@@ -1,4 +1,5 @@
-// Image-regression tests: rotating-frame rendered through the same code as `rotviz render`,
+// Image-regression tests: rotating-frame and the Euler gimbal presets rendered through the same
+// code as `rotviz render`,
 // compared with the goldens in tests/goldens/ by the same code as `rotviz diff`.
 //
 // Regenerate on purpose with  ROTVIZ_UPDATE_GOLDENS=1 ctest --test-dir build -R Golden
@@ -111,6 +112,32 @@ INSTANTIATE_TEST_SUITE_P(
                    {"camera.projection=orthographic"}, 90, true},
         GoldenCase{"rotating-frame_axis-x_quarter", "rotating-frame",
                    {"axis=1,0,0", "frames=4", "trails=false"}, 1, false}),
+    [](const ::testing::TestParamInfo<GoldenCase>& param) {
+      std::string n = param.param.name;
+      for (char& ch : n) {
+        if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+      }
+      return n;
+    });
+
+// The Euler gimbals (issue 4): the approach to the singularity for ZYZ (proper), XYZ
+// (Tait-Bryan) and the extrinsic xyz (drawn as the intrinsic ZYX), with the singular frame; the
+// singular family (still and sliding); the two branches.
+INSTANTIATE_TEST_SUITE_P(
+    EulerGimbal, Golden,
+    ::testing::Values(
+        GoldenCase{"euler-gimbal_ZYZ_f000", "euler-gimbal", {}, 0, false},
+        GoldenCase{"euler-gimbal_ZYZ_f100", "euler-gimbal", {}, 100, false},
+        GoldenCase{"euler-gimbal_ZYZ_f120_singular", "euler-gimbal", {}, 120, false},
+        GoldenCase{"euler-gimbal_XYZ_f060", "euler-gimbal", {"sequence=XYZ"}, 60, false},
+        GoldenCase{"euler-gimbal_XYZ_f120_singular", "euler-gimbal", {"sequence=XYZ"}, 120, false},
+        GoldenCase{"euler-gimbal_xyz_f000", "euler-gimbal", {"sequence=xyz"}, 0, false},
+        GoldenCase{"euler-gimbal_xyz_f120_singular", "euler-gimbal", {"sequence=xyz"}, 120, false},
+        GoldenCase{"euler-gimbal-family_ZYZ", "euler-gimbal-family", {}, 0, false},
+        GoldenCase{"euler-gimbal-family_XYZ_f022", "euler-gimbal-family", {"sequence=XYZ"}, 22,
+                   false},
+        GoldenCase{"euler-branches_ZYZ", "euler-branches", {}, 0, false},
+        GoldenCase{"euler-branches_XYZ", "euler-branches", {"sequence=XYZ"}, 0, false}),
     [](const ::testing::TestParamInfo<GoldenCase>& param) {
       std::string n = param.param.name;
       for (char& ch : n) {

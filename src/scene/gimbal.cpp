@@ -1,0 +1,326 @@
+#include "scene/gimbal.hpp"
+
+#include "scene/frame_style.hpp"
+#include "scene/json_field.hpp"
+#include "scene/scene_error.hpp"
+#include "so3/error.hpp"
+#include "so3/so3.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace rotviz::scene {
+namespace {
+
+using D = GimbalDimensions;
+
+/// Alpha of a family copy, relative to the element's opacity: faint, so the main gimbal reads
+/// first.
+constexpr double kFamilyAlpha = 0.22;
+/// Darkening of an axle relative to its ring, so the axle reads as a separate part.
+constexpr double kAxleDarkening = 0.35;
+/// Most family copies per side.
+constexpr double kMaxFamily = 12;
+
+const char* const kAxisColor[3] = {"x", "y", "z"};
+const char* const kAxisLetter[3] = {"x", "y", "z"};
+
+so3::Sequence resolve_sequence(const std::string& text, const ParameterSet& params) {
+  const std::string name = !text.empty() && text[0] == '$' ? params.text(text.substr(1)) : text;
+  try {
+    return so3::parse_sequence(name);
+  } catch (const so3::InputError& e) {
+    throw SceneError(std::string("sequence: ") + e.what());
+  }
+}
+
+// The singular middle angle of a sequence and the direction into the canonical range.
+double singular_middle(const so3::Sequence& s) {
+  return s.proper() ? 0.0 : 0.5 * so3::kPi;
+}
+double away_from_singular(const so3::Sequence& s) {
+  return s.proper() ? 1.0 : -1.0;
+}
+
+// The angles of the element, before any family slide.
+Eigen::Vector3d base_angles(const GimbalElement& g, const so3::Sequence& seq, const Variables& vars,
+                            const ParameterSet& params) {
+  if (g.rotation) {
+    const Eigen::Matrix3d r = g.rotation->evaluate(vars, params);
+    const so3::EulerSolution sol = so3::matrix_to_euler(r, seq);
+    if (!g.alternate) return sol.canonical;
+    if (!sol.alternate) {
+      throw SceneError("branch: the rotation is singular for " + seq.name() +
+                       " (a one-parameter family, no alternate branch)");
+    }
+    return *sol.alternate;
+  }
+  const double singular = singular_middle(seq), away = away_from_singular(seq);
+  const Variables v = [&](const std::string& name) -> std::optional<Value> {
+    if (name == "singular") return Value::of(singular);
+    if (name == "away") return Value::of(away);
+    return vars(name);
+  };
+  return {g.angles[0].scalar(v), g.angles[1].scalar(v), g.angles[2].scalar(v)};
+}
+
+// The angles moved along the singular family by `delta` on the first angle: the middle angle at
+// its singular value, first' = first + delta and the third from first' +- third' = value.
+Eigen::Vector3d along_family(const so3::EulerSolution& sol, const Eigen::Vector3d& angles,
+                             double delta) {
+  const double first = angles[0] + delta;
+  const double third = sol.family->combination == so3::Combination::FirstPlusThird
+                           ? sol.family->value - first
+                           : first - sol.family->value;
+  return {first, sol.canonical[1], third};
+}
+
+Color with_alpha(Color c, double alpha) {
+  c.a = static_cast<float>(c.a * alpha);
+  return c;
+}
+
+// Adds the outer/middle/inner ring n (0, 1, 2) and its axle.
+struct Painter {
+  const GimbalPose& pose;
+  Eigen::Vector3d origin;
+  double scale;
+  double weight;  // highlight weight of the first and third rings
+  double alpha;
+  std::vector<Primitive>& out;
+
+  Color ring_color(int n) const {
+    const Color base = parse_color(kAxisColor[pose.mechanism.axes[n]]);
+    const Color c = n == 1 ? base : blend(base, parse_color("warning"), weight);
+    return with_alpha(c, alpha);
+  }
+  Color axle_color(int n) const {
+    Color c = blend(ring_color(n), Color{0, 0, 0, ring_color(n).a}, kAxleDarkening);
+    return c;
+  }
+  // Axle of ring n: through the centre, reaching the ring that carries it (the world stand for
+  // the outer ring).
+  void axle(int n) const {
+    const double reach = n == 0   ? D::outer_radius + D::axle_overhang
+                         : n == 1 ? D::outer_radius
+                                  : D::middle_radius;
+    const Eigen::Vector3d u = pose.axle(n);
+    out.push_back(Segment{origin - scale * reach * u, origin + scale * reach * u,
+                          scale * D::axle_radius, axle_color(n)});
+  }
+  void ring(int n) const {
+    const double radius = n == 0 ? D::outer_radius : n == 1 ? D::middle_radius : D::inner_radius;
+    out.push_back(Ring{origin, pose.ring_normal(n), scale * radius, scale * D::ring_thickness,
+                       ring_color(n)});
+    out.push_back(
+        Sphere{origin + scale * radius * pose.mark(n), scale * D::mark_radius, axle_color(n)});
+  }
+  void bearings() const {
+    const Color c = with_alpha(parse_color("axis"), alpha);
+    for (double side : {-1.0, 1.0}) {
+      out.push_back(
+          Sphere{origin + side * scale * (D::outer_radius + D::axle_overhang) * pose.axle(0),
+                 scale * D::bearing_radius, c});
+    }
+  }
+};
+
+// A small aircraft in body coordinates (x forward, y left, z up), inside the inner ring: a
+// fuselage with a rounded nose, swept wings, a tailplane and a fin on top, so nose/tail,
+// up/down and left/right are all unambiguous.
+void add_aircraft(const Eigen::Matrix3d& r, const Eigen::Vector3d& origin, double s, double alpha,
+                  std::vector<Primitive>& out) {
+  const Color hull = with_alpha(parse_color("#b8bcc4"), alpha);
+  const Color fin = with_alpha(parse_color("#6f7580"), alpha);
+  auto at = [&](double x, double y, double z) {
+    return Eigen::Vector3d(origin + s * (r * Eigen::Vector3d(x, y, z)));
+  };
+  out.push_back(Segment{at(-0.52, 0, 0), at(0.44, 0, 0), s * 0.07, hull});
+  out.push_back(Sphere{at(0.44, 0, 0), s * 0.07, hull});
+  for (double side : {-1.0, 1.0}) {
+    out.push_back(Segment{at(0.12, 0, 0), at(-0.1, side * 0.56, 0), s * 0.032, hull});
+    out.push_back(Segment{at(-0.42, 0, 0), at(-0.52, side * 0.22, 0), s * 0.024, hull});
+  }
+  out.push_back(Segment{at(-0.36, 0, 0.02), at(-0.52, 0, 0.26), s * 0.026, fin});
+}
+
+}  // namespace
+
+GimbalElement parse_gimbal(const nlohmann::json& j, const std::string& where) {
+  check_keys(j, where,
+             {"type", "visible", "sequence", "angles", "rotation", "branch", "origin", "scale",
+              "frame", "aircraft", "highlight", "opacity", "family", "spread", "slide"});
+  GimbalElement g;
+  const nlohmann::json& seq = require(j, "sequence", where);
+  if (!seq.is_string()) {
+    throw SceneError(where + ".sequence: expected a sequence string such as \"ZYZ\"");
+  }
+  g.sequence = seq.get<std::string>();
+  if (g.sequence.empty() || g.sequence[0] != '$') {
+    try {
+      so3::parse_sequence(g.sequence);
+    } catch (const so3::InputError& e) {
+      throw SceneError(where + ".sequence: " + e.what());
+    }
+  }
+  const bool has_angles = j.contains("angles"), has_rotation = j.contains("rotation");
+  if (has_angles == has_rotation) {
+    throw SceneError(where + ": a gimbal needs exactly one of \"angles\" and \"rotation\"");
+  }
+  if (has_angles) g.angles = parse_expressions(j["angles"], 3, where + ".angles");
+  if (has_rotation) g.rotation = RotationSpec::parse(j["rotation"], where + ".rotation");
+  if (j.contains("branch")) {
+    if (!has_rotation) throw SceneError(where + ".branch: only with \"rotation\"");
+    const nlohmann::json& b = j["branch"];
+    const std::string branch = b.is_string() ? b.get<std::string>() : "";
+    if (branch != "canonical" && branch != "alternate") {
+      throw SceneError(where + ".branch: expected \"canonical\" or \"alternate\"");
+    }
+    g.alternate = branch == "alternate";
+  }
+  g.origin = expression_or(j, "origin", "[0, 0, 0]", where);
+  g.scale = expression_or(j, "scale", "1", where);
+  g.frame = expression_or(j, "frame", "1", where);
+  g.aircraft = expression_or(j, "aircraft", "1", where);
+  g.highlight = expression_or(j, "highlight", "1", where);
+  g.opacity = expression_or(j, "opacity", "1", where);
+  g.family = expression_or(j, "family", "0", where);
+  g.spread = expression_or(j, "spread", "120 * deg", where);
+  g.slide = expression_or(j, "slide", "0", where);
+  return g;
+}
+
+Eigen::Vector3d GimbalPose::axle(int n) const {
+  return rings[static_cast<std::size_t>(n)].col(mechanism.axes[static_cast<std::size_t>(n)]);
+}
+
+Eigen::Vector3d GimbalPose::ring_normal(int n) const {
+  const auto& ax = mechanism.axes;
+  if (n == 2) return rings[2].col(ax[1]);
+  // The plane of ring n holds axle n and axle n + 1 (both in ring n's coordinates); its normal
+  // is the remaining coordinate axis.
+  const int m = 3 - ax[static_cast<std::size_t>(n)] - ax[static_cast<std::size_t>(n) + 1];
+  return rings[static_cast<std::size_t>(n)].col(m);
+}
+
+Eigen::Vector3d GimbalPose::mark(int n) const {
+  const Eigen::Matrix3d& t = rings[static_cast<std::size_t>(n)];
+  const Eigen::Vector3d axle_local =
+      Eigen::Vector3d::Unit(mechanism.axes[static_cast<std::size_t>(n)]);
+  const Eigen::Vector3d normal_local = t.transpose() * ring_normal(n);
+  return t * (axle_local + normal_local.cross(axle_local)) / std::sqrt(2.0);
+}
+
+GimbalPose gimbal_pose(const so3::Sequence& seq, const Eigen::Vector3d& angles) {
+  GimbalPose p;
+  p.mechanism = seq;
+  p.angles = angles;
+  if (!seq.intrinsic) {
+    p.mechanism.intrinsic = true;
+    p.mechanism.axes = {seq.axes[2], seq.axes[1], seq.axes[0]};
+    p.angles = {angles[2], angles[1], angles[0]};
+  }
+  Eigen::Matrix3d t = Eigen::Matrix3d::Identity();
+  for (std::size_t n = 0; n < 3; ++n) {
+    t = so3::compose(t, so3::rot_axis(p.mechanism.axes[n], p.angles[static_cast<int>(n)]));
+    p.rings[n] = t;
+  }
+  return p;
+}
+
+std::string mechanism_description(const so3::Sequence& seq) {
+  const GimbalPose p = gimbal_pose(seq, Eigen::Vector3d::Zero());
+  const auto& ax = p.mechanism.axes;
+  std::string rings = "outer ring about " + std::string(kAxisLetter[ax[0]]) +
+                      " (fixed in the world), middle about " + kAxisLetter[ax[1]] +
+                      ", inner about " + kAxisLetter[ax[2]];
+  if (seq.intrinsic) return seq.name() + ": " + rings;
+  return seq.name() + " (a, b, c) is drawn as the intrinsic " + p.mechanism.name() +
+         " with angles (c, b, a): " + rings;
+}
+
+double merge_angle(const GimbalPose& pose) {
+  const Eigen::Vector3d u1 = pose.axle(0), u3 = pose.axle(2);
+  return std::atan2(u1.cross(u3).norm(), std::abs(u1.dot(u3)));
+}
+
+double highlight_weight(double merge_angle) {
+  if (merge_angle <= kMergeTolerance) return 1.0;
+  const double x = std::min(merge_angle / kHighlightOnset, 1.0);
+  return (1.0 - x) * (1.0 - x);
+}
+
+Color blend(const Color& a, const Color& b, double w) {
+  const float v = static_cast<float>(std::clamp(w, 0.0, 1.0));
+  if (v == 1.0f) return b;
+  auto mix = [v](float p, float q) { return (1.0f - v) * p + v * q; };
+  return {mix(a.r, b.r), mix(a.g, b.g), mix(a.b, b.b), mix(a.a, b.a)};
+}
+
+std::vector<Eigen::Vector3d> gimbal_angles(const GimbalElement& g, const Variables& vars,
+                                           const ParameterSet& params) {
+  const so3::Sequence seq = resolve_sequence(g.sequence, params);
+  const Eigen::Vector3d angles = base_angles(g, seq, vars, params);
+  const so3::EulerSolution sol = so3::matrix_to_euler(so3::euler_to_matrix(angles, seq), seq);
+  if (!sol.singular) return {angles};
+  const double slide = g.slide.scalar(vars);
+  const Eigen::Vector3d main = slide == 0.0 ? angles : along_family(sol, angles, slide);
+  std::vector<Eigen::Vector3d> all{main};
+  const double n = std::round(g.family.scalar(vars));
+  if (n < 0 || n > kMaxFamily) {
+    throw SceneError("family: expected 0 to " + std::to_string(static_cast<int>(kMaxFamily)) +
+                     " copies per side");
+  }
+  const double spread = g.spread.scalar(vars);
+  for (int k = -static_cast<int>(n); k <= static_cast<int>(n); ++k) {
+    if (k != 0) all.push_back(along_family(sol, angles, spread * k / n));
+  }
+  return all;
+}
+
+void expand_gimbal(const GimbalElement& g, const Variables& vars, const ParameterSet& params,
+                   std::vector<Primitive>& out) {
+  const so3::Sequence seq = resolve_sequence(g.sequence, params);
+  const std::vector<Eigen::Vector3d> angles = gimbal_angles(g, vars, params);
+  const Eigen::Vector3d origin = g.origin.vector(vars);
+  const double s = g.scale.scalar(vars);
+  const double opacity = std::clamp(g.opacity.scalar(vars), 0.0, 1.0);
+  const bool highlight = g.highlight.scalar(vars) != 0.0;
+  auto weight_of = [&](const GimbalPose& p) {
+    return highlight ? highlight_weight(merge_angle(p)) : 0.0;
+  };
+
+  for (std::size_t k = 1; k < angles.size(); ++k) {
+    const GimbalPose p = gimbal_pose(seq, angles[k]);
+    const Painter copy{p, origin, s, weight_of(p), opacity * kFamilyAlpha, out};
+    copy.axle(0);
+    copy.ring(0);
+    copy.axle(1);
+    copy.ring(1);
+  }
+
+  const GimbalPose p = gimbal_pose(seq, angles[0]);
+  const Painter main{p, origin, s, weight_of(p), opacity, out};
+  main.axle(0);
+  main.bearings();
+  main.ring(0);
+  main.axle(1);
+  main.ring(1);
+  main.axle(2);
+  main.ring(2);
+
+  const Eigen::Matrix3d& r = p.rings[2];
+  if (g.frame.scalar(vars) != 0.0) {
+    const double l = s * D::frame_length;
+    for (int i = 0; i < 3; ++i) {
+      out.push_back(Arrow{origin, l * r.col(i), l * kBodyStyle.radius, l * kBodyStyle.head_radius,
+                          l * kBodyStyle.head_length,
+                          with_alpha(parse_color(kBodyStyle.colors[i]), opacity)});
+    }
+  }
+  if (g.aircraft.scalar(vars) != 0.0) add_aircraft(r, origin, s * D::aircraft_size, opacity, out);
+}
+
+}  // namespace rotviz::scene
