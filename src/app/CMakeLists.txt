@@ -11,6 +11,7 @@ add_executable(rotviz
   output_directory.cpp
   render_command.cpp
   scene_arguments.cpp
+  strip.cpp
 )
 target_include_directories(rotviz PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(rotviz PRIVATE rotviz_so3 rotviz_scene rotviz_render rotviz_output

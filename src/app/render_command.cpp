@@ -3,6 +3,7 @@
 #include "app/frame_range.hpp"
 #include "app/output_directory.hpp"
 #include "app/scene_arguments.hpp"
+#include "app/strip.hpp"
 #include "output/frame_writer.hpp"
 #include "output/png.hpp"
 #include "render/context.hpp"
@@ -26,6 +27,7 @@ struct RenderArguments {
   std::string size = "1280x720";
   std::optional<int> frame;
   std::string frames;
+  std::string strip;
   bool transparent = false;
   bool quiet = false;
 };
@@ -43,7 +45,15 @@ int run(const RenderArguments& args) {
   const int frames = scene::frame_count(s.description, s.params);
   FrameRange range{};
   bool sequence = false;
-  if (!args.frames.empty()) {
+  std::vector<int> strip;
+  if (!args.strip.empty()) {
+    strip = parse_frame_list(args.strip, frames);
+    if (static_cast<long long>(size.width) * static_cast<long long>(strip.size()) > kMaxStripWidth) {
+      throw std::invalid_argument("--strip: " + std::to_string(strip.size()) + " frames of width " +
+                                  std::to_string(size.width) + " exceed " +
+                                  std::to_string(kMaxStripWidth) + " pixels");
+    }
+  } else if (!args.frames.empty()) {
     range = parse_frame_range(args.frames, frames);
     sequence = true;
   } else {
@@ -57,7 +67,10 @@ int run(const RenderArguments& args) {
 
   // --- Output path, checked before any rendering ------------------------------------------
   const fs::path out = args.out.empty()
-                           ? fs::path("renders") / (s.description.name + (sequence ? "" : ".png"))
+                           ? fs::path("renders") /
+                                 (s.description.name + (sequence        ? ""
+                                                        : strip.empty() ? ".png"
+                                                                        : "-strip.png"))
                            : fs::path(args.out);
   if (sequence) {
     if (out.extension() == ".png") {
@@ -75,7 +88,12 @@ int run(const RenderArguments& args) {
   // Every frame's scene is evaluated before the first pixel, so a bad value cannot stop a
   // sequence half-way.
   std::vector<scene::Scene> scenes;
-  for (int f = range.begin; f < range.end; ++f) scenes.push_back(scene::evaluate(s.description, s.params, f));
+  if (!strip.empty()) {
+    for (int f : strip) scenes.push_back(scene::evaluate(s.description, s.params, f));
+  }
+  for (int f = range.begin; f < range.end && strip.empty(); ++f) {
+    scenes.push_back(scene::evaluate(s.description, s.params, f));
+  }
 
   // --- Render -----------------------------------------------------------------------------
   const auto start = std::chrono::steady_clock::now();
@@ -85,7 +103,11 @@ int run(const RenderArguments& args) {
   options.width = size.width;
   options.height = size.height;
   options.transparent = args.transparent;
-  if (!sequence) {
+  if (!strip.empty()) {
+    std::vector<Image> tiles(scenes.size());
+    for (std::size_t i = 0; i < scenes.size(); ++i) renderer.render(scenes[i], options, tiles[i]);
+    save_png(out.string(), tile_horizontally(tiles), still_png_options(s.description));
+  } else if (!sequence) {
     Image image;
     renderer.render(scenes.front(), options, image);
     save_png(out.string(), image, still_png_options(s.description));
@@ -102,7 +124,7 @@ int run(const RenderArguments& args) {
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!args.quiet) {
-    const int n = range.end - range.begin;
+    const int n = strip.empty() ? range.end - range.begin : static_cast<int>(strip.size());
     std::fprintf(stderr, "rotviz: wrote %d frame%s to %s in %.2f s (%.1f frames/s)\n", n,
                  n == 1 ? "" : "s", out.c_str(), seconds, n / seconds);
   }
@@ -126,6 +148,10 @@ Command add_render_command(CLI::App& root) {
   app.add_option("--frames", args->frames,
                  "render frames A:B (half-open; A: and :B and : too) as frame_%05d.png")
       ->excludes(frame);
+  app.add_option("--strip", args->strip,
+                 "render frames F1,F2,... side by side into one .png (a handout strip)")
+      ->excludes(frame)
+      ->excludes("--frames");
   app.add_flag("--transparent", args->transparent, "transparent background (straight alpha)");
   app.add_flag("-q,--quiet", args->quiet, "print nothing on success");
   cmd.run = [args] { return run(*args); };

@@ -1,5 +1,6 @@
 # CLI tests: the rotviz binary's exit codes, one-line errors and outputs (tests/cli/cli_test.py,
-# one ctest test per case), and unit tests of the render command's --size/--frames parsing.
+# one ctest test per case), and unit tests of the render command's --size/--frames/--strip
+# parsing.
 set(ROTVIZ_CLI_CASES
   list_presets describe_lists_every_parameter preset_name_beside_a_directory_of_that_name
   help_on_every_subcommand
@@ -14,8 +15,14 @@ foreach(_case ${ROTVIZ_CLI_CASES})
   set_tests_properties(cli.${_case} PROPERTIES ENVIRONMENT "${ROTVIZ_TEST_ENV}" TIMEOUT 120)
 endforeach()
 
-# frame_range.cpp belongs to the rotviz executable; compile it into the test as well.
+# frame_range.cpp and strip.cpp belong to the rotviz executable; compile them into the test too.
 rotviz_add_gtest(cli_parse_tests
   SOURCES frame_range_test.cpp ${PROJECT_SOURCE_DIR}/src/app/frame_range.cpp
+          strip_test.cpp ${PROJECT_SOURCE_DIR}/src/app/strip.cpp
   LIBS rotviz_render)
 target_include_directories(cli_parse_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
+
+# --strip: three 64x36 frames side by side give one 192x36 PNG (width and height from IHDR).
+add_test(NAME cli.render_strip
+  COMMAND sh -c "$<TARGET_FILE:rotviz> render euler-gimbal --strip 0,60,120 --size 64x36 -q -o ${PROJECT_BINARY_DIR}/test-output/strip.png && od -An -tu1 -j16 -N8 ${PROJECT_BINARY_DIR}/test-output/strip.png | tr -s ' ' | grep -qx ' 0 0 0 192 0 0 0 36'")
+set_tests_properties(cli.render_strip PROPERTIES ENVIRONMENT "${ROTVIZ_TEST_ENV}" TIMEOUT 120)
