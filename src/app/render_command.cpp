@@ -48,7 +48,8 @@ int run(const RenderArguments& args) {
   std::vector<int> strip;
   if (!args.strip.empty()) {
     strip = parse_frame_list(args.strip, frames);
-    if (static_cast<long long>(size.width) * static_cast<long long>(strip.size()) > kMaxStripWidth) {
+    if (static_cast<long long>(size.width) * static_cast<long long>(strip.size()) >
+        kMaxStripWidth) {
       throw std::invalid_argument("--strip: " + std::to_string(strip.size()) + " frames of width " +
                                   std::to_string(size.width) + " exceed " +
                                   std::to_string(kMaxStripWidth) + " pixels");
@@ -66,12 +67,9 @@ int run(const RenderArguments& args) {
   }
 
   // --- Output path, checked before any rendering ------------------------------------------
-  const fs::path out = args.out.empty()
-                           ? fs::path("renders") /
-                                 (s.description.name + (sequence        ? ""
-                                                        : strip.empty() ? ".png"
-                                                                        : "-strip.png"))
-                           : fs::path(args.out);
+  const std::string suffix = sequence ? "" : strip.empty() ? ".png" : "-strip.png";
+  const fs::path out =
+      args.out.empty() ? fs::path("renders") / (s.description.name + suffix) : fs::path(args.out);
   if (sequence) {
     if (out.extension() == ".png") {
       throw std::invalid_argument("-o " + out.string() +

@@ -22,7 +22,7 @@ constexpr double kFamilyAlpha = 0.22;
 /// Darkening of an axle relative to its ring, so the axle reads as a separate part.
 constexpr double kAxleDarkening = 0.35;
 /// Most family copies per side.
-constexpr double kMaxFamily = 12;
+constexpr int kMaxFamily = 12;
 
 const char* const kAxisColor[3] = {"x", "y", "z"};
 const char* const kAxisLetter[3] = {"x", "y", "z"};
@@ -97,8 +97,8 @@ struct Painter {
     return with_alpha(c, alpha);
   }
   Color axle_color(int n) const {
-    Color c = blend(ring_color(n), Color{0, 0, 0, ring_color(n).a}, kAxleDarkening);
-    return c;
+    const Color ring = ring_color(n);
+    return blend(ring, Color{0, 0, 0, ring.a}, kAxleDarkening);
   }
   // Axle of ring n: through the centre, reaching the ring that carries it (the world stand for
   // the outer ring).
@@ -269,9 +269,8 @@ std::vector<Eigen::Vector3d> gimbal_angles(const GimbalElement& g, const Variabl
   const Eigen::Vector3d main = slide == 0.0 ? angles : along_family(sol, angles, slide);
   std::vector<Eigen::Vector3d> all{main};
   const double n = std::round(g.family.scalar(vars));
-  if (n < 0 || n > kMaxFamily) {
-    throw SceneError("family: expected 0 to " + std::to_string(static_cast<int>(kMaxFamily)) +
-                     " copies per side");
+  if (!(n >= 0 && n <= kMaxFamily)) {
+    throw SceneError("family: expected 0 to " + std::to_string(kMaxFamily) + " copies per side");
   }
   const double spread = g.spread.scalar(vars);
   for (int k = -static_cast<int>(n); k <= static_cast<int>(n); ++k) {

@@ -43,8 +43,12 @@ struct GimbalElement {
   Expression aircraft = Expression::constant(1.0);  ///< draw the body aircraft (0/1)
   Expression highlight = Expression::constant(1.0);
   Expression opacity = Expression::constant(1.0);
-  Expression family = Expression::constant(0.0);  ///< copies per side, when singular
+  /// Faint copies of the mechanism per side at a singular configuration (0..12), their first
+  /// angles up to +-spread from the main one; ignored when not singular.
+  Expression family = Expression::constant(0.0);
   Expression spread = Expression::parse("120 * deg");
+  /// At a singular configuration: moves the drawn gimbal along the family by this change of the
+  /// first angle (the third compensates); ignored elsewhere, where no family exists.
   Expression slide = Expression::constant(0.0);
 };
 
