@@ -16,7 +16,7 @@ struct Expression::Node {
   enum class Kind { number, vector, name, negate, binary, call } kind = Kind::number;
   double number = 0.0;
   std::string name;  // variable or function name
-  char op = 0;       // + - * / ^
+  std::string ops;   // binary: ops[i] joins children[i] and children[i + 1]; one of + - * / ^
   std::vector<std::shared_ptr<const Node>> children;
 };
 
@@ -57,36 +57,46 @@ class Parser {
   void expect(char c) {
     if (!accept(c)) fail(std::string("expected '") + c + "'");
   }
-  static NodePtr binary(char op, NodePtr a, NodePtr b) {
+  // A left-associative chain a op b op c … is one node evaluated in a loop, so a long flat
+  // sum costs no stack depth (only nesting does, and that is limited).
+  static NodePtr chain(NodePtr first, std::string ops, std::vector<NodePtr> rest) {
+    if (ops.empty()) return first;
     auto n = std::make_shared<Node>();
     n->kind = Node::Kind::binary;
-    n->op = op;
-    n->children = {std::move(a), std::move(b)};
+    n->ops = std::move(ops);
+    n->children.push_back(std::move(first));
+    for (NodePtr& r : rest) n->children.push_back(std::move(r));
     return n;
   }
 
   NodePtr sum(int depth) {
-    NodePtr n = product(depth);
+    NodePtr first = product(depth);
+    std::string ops;
+    std::vector<NodePtr> rest;
     for (;;) {
       if (accept('+')) {
-        n = binary('+', n, product(depth));
+        ops += '+';
       } else if (accept('-')) {
-        n = binary('-', n, product(depth));
+        ops += '-';
       } else {
-        return n;
+        return chain(std::move(first), std::move(ops), std::move(rest));
       }
+      rest.push_back(product(depth));
     }
   }
   NodePtr product(int depth) {
-    NodePtr n = unary(depth);
+    NodePtr first = unary(depth);
+    std::string ops;
+    std::vector<NodePtr> rest;
     for (;;) {
       if (accept('*')) {
-        n = binary('*', n, unary(depth));
+        ops += '*';
       } else if (accept('/')) {
-        n = binary('/', n, unary(depth));
+        ops += '/';
       } else {
-        return n;
+        return chain(std::move(first), std::move(ops), std::move(rest));
       }
+      rest.push_back(unary(depth));
     }
   }
   NodePtr unary(int depth) {
@@ -99,7 +109,7 @@ class Parser {
     }
     if (accept('+')) return unary(depth + 1);
     NodePtr base = atom(depth);
-    if (accept('^')) return binary('^', base, unary(depth + 1));
+    if (accept('^')) return chain(std::move(base), "^", {unary(depth + 1)});  // right-associative
     return base;
   }
   NodePtr atom(int depth) {
@@ -186,8 +196,11 @@ class Evaluator {
         v.vector = -v.vector;
         return v;
       }
-      case Node::Kind::binary:
-        return apply(n.op, eval(*n.children[0]), eval(*n.children[1]));
+      case Node::Kind::binary: {
+        Value acc = eval(*n.children[0]);
+        for (std::size_t i = 0; i < n.ops.size(); ++i) acc = apply(n.ops[i], acc, eval(*n.children[i + 1]));
+        return acc;
+      }
       case Node::Kind::call:
         return call(n);
     }

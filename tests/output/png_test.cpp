@@ -334,8 +334,10 @@ TEST(Png, HugeHeaderIsRefusedBeforeAllocating) {
   EXPECT_TRUE(contains(m, path)) << m;
   // In a child limited to 256 MB of address space an attempted allocation would throw
   // bad_alloc; refusing from the header alone is an OutputError.
+#ifndef __SANITIZE_ADDRESS__  // ASan's shadow memory cannot live within a 256 MB address space
   GTEST_FLAG_SET(death_test_style, "threadsafe");
   EXPECT_EXIT(load_with_little_memory(path), ::testing::ExitedWithCode(0), "");
+#endif
   // One side beyond the limit is refused too, even when the area is small.
   write_bytes(path, header_only(kMaxPngSide + 1, 1));
   EXPECT_TRUE(contains(output_error([&] { load_png(path); }), path));

@@ -202,6 +202,12 @@ TEST(Expression, NestingDepthIsLimited) {
   std::string sum = "0";
   for (int i = 0; i < 5000; ++i) sum += " + 1";
   EXPECT_DOUBLE_EQ(eval(sum), 5000.0);
+  // A scene file's worth of terms: one chain node, evaluated in a loop, not a million-deep
+  // tree (which overflowed the stack when a chain was built of nested binary nodes).
+  std::string huge = "0";
+  huge.reserve(4'000'010);
+  for (int i = 0; i < 1'000'000; ++i) huge += "+1*1";
+  EXPECT_DOUBLE_EQ(eval(huge), 1e6);
 }
 
 }  // namespace
