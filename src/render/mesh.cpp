@@ -176,4 +176,37 @@ Mesh make_tube(const std::vector<Eigen::Vector3d>& points, double radius, int se
   return m;
 }
 
+std::vector<std::vector<Eigen::Vector3d>> split_dashes(const std::vector<Eigen::Vector3d>& points,
+                                                       double dash, double gap) {
+  assert(dash > 0 && gap > 0 && "dash and gap lengths must be positive");
+  std::vector<std::vector<Eigen::Vector3d>> pieces;
+  bool drawing = true;
+  double left = dash;  // arc length left in the current dash or gap
+  std::vector<Eigen::Vector3d> piece;
+  if (!points.empty()) piece.push_back(points.front());
+  for (std::size_t i = 1; i < points.size(); ++i) {
+    Eigen::Vector3d a = points[i - 1];
+    const Eigen::Vector3d b = points[i];
+    double length = (b - a).norm();
+    while (length > left) {  // the segment crosses a dash/gap boundary
+      const Eigen::Vector3d cut = a + (b - a) * (left / length);
+      if (drawing) {
+        piece.push_back(cut);
+        pieces.push_back(std::move(piece));
+        piece.clear();
+      } else {
+        piece = {cut};
+      }
+      length -= left;
+      a = cut;
+      drawing = !drawing;
+      left = drawing ? dash : gap;
+    }
+    left -= length;
+    if (drawing) piece.push_back(b);
+  }
+  if (drawing && piece.size() >= 2) pieces.push_back(std::move(piece));
+  return pieces;
+}
+
 }  // namespace rotviz

@@ -36,4 +36,9 @@ Mesh make_torus(double minor, int segments, int tube_segments);
 /// duplicate points are skipped; fewer than two distinct points give an empty mesh.
 Mesh make_tube(const std::vector<Eigen::Vector3d>& points, double radius, int segments);
 
+/// The pieces of the polyline `points` that are drawn in a dashed style: starting with a dash,
+/// alternating `dash` and `gap` lengths of arc. Precondition: dash > 0, gap > 0.
+std::vector<std::vector<Eigen::Vector3d>> split_dashes(const std::vector<Eigen::Vector3d>& points,
+                                                       double dash, double gap);
+
 }  // namespace rotviz

@@ -223,8 +223,21 @@ void Renderer::render(const scene::Scene& scene, const RenderOptions& options, I
   glUniform1f(shader_.uniform("u_ambient"), static_cast<float>(scene.ambient));
 
   // --- Tubes: one streamed buffer for the whole frame ---------------------------------------
+  // Each tube is a range of indices; a show_hidden tube also has the ranges of its dashes.
+  struct TubeRanges {
+    std::pair<GLsizei, GLsizei> solid;                  // first index, count
+    std::vector<std::pair<GLsizei, GLsizei>> dashes;
+  };
   Mesh tube_mesh;
-  std::vector<std::pair<GLsizei, GLsizei>> tube_ranges;  // first index, count per primitive
+  auto append = [&tube_mesh](const Mesh& m) {
+    const auto base = static_cast<std::uint32_t>(tube_mesh.vertices.size());
+    const std::pair<GLsizei, GLsizei> range(static_cast<GLsizei>(tube_mesh.indices.size()),
+                                            static_cast<GLsizei>(m.indices.size()));
+    tube_mesh.vertices.insert(tube_mesh.vertices.end(), m.vertices.begin(), m.vertices.end());
+    for (std::uint32_t i : m.indices) tube_mesh.indices.push_back(base + i);
+    return range;
+  };
+  std::vector<TubeRanges> tube_ranges;
   for (const scene::Primitive& p : scene.primitives) {
     const auto* tube = std::get_if<scene::Tube>(&p);
     if (!tube) continue;
@@ -232,21 +245,37 @@ void Renderer::render(const scene::Scene& scene, const RenderOptions& options, I
     for (const Eigen::Vector3d& q : tube->points) {
       radius_px = std::max(radius_px, pixel_radius(q, tube->radius));
     }
-    Mesh m = make_tube(tube->points, tube->radius, segments_for(radius_px));
-    const auto base = static_cast<std::uint32_t>(tube_mesh.vertices.size());
-    tube_ranges.emplace_back(static_cast<GLsizei>(tube_mesh.indices.size()),
-                             static_cast<GLsizei>(m.indices.size()));
-    tube_mesh.vertices.insert(tube_mesh.vertices.end(), m.vertices.begin(), m.vertices.end());
-    for (std::uint32_t i : m.indices) tube_mesh.indices.push_back(base + i);
+    const int segments = segments_for(radius_px);
+    TubeRanges ranges{append(make_tube(tube->points, tube->radius, segments)), {}};
+    if (tube->show_hidden) {
+      // Hidden parts: dashes of 8 tube radii with gaps of 6, a little thinner.
+      for (const auto& piece : split_dashes(tube->points, 8 * tube->radius, 6 * tube->radius)) {
+        ranges.dashes.push_back(append(make_tube(piece, 0.8 * tube->radius, segments)));
+      }
+    }
+    tube_ranges.push_back(std::move(ranges));
   }
   tubes_.upload(tube_mesh);
 
-  // --- Draw: opaque first, then translucent back to front without depth writes --------------
-  std::vector<std::size_t> opaque, translucent;
+  // --- Draw ---------------------------------------------------------------------------------
+  // Opaque first, then translucent back to front without depth writes. With occluders (a
+  // translucent sphere) and show_hidden curves, the hidden-line convention takes three more
+  // passes: (1) the occluders' depth alone, then the curves' dashes where they lie behind it,
+  // faint; the depth is cleared; (2) the opaque scene; (3) the occluders' depth again and the
+  // curves solid where they are in front. The occluders' colour comes with the translucent pass.
+  std::vector<std::size_t> opaque, translucent, occluders, hidden_curves;
   std::vector<std::size_t> tube_slot(scene.primitives.size(), 0);
   for (std::size_t i = 0, t = 0; i < scene.primitives.size(); ++i) {
-    if (std::holds_alternative<scene::Tube>(scene.primitives[i])) tube_slot[i] = t++;
-    (color_of(scene.primitives[i]).a < 1.0f ? translucent : opaque).push_back(i);
+    const scene::Primitive& p = scene.primitives[i];
+    const auto* tube = std::get_if<scene::Tube>(&p);
+    if (tube) tube_slot[i] = t++;
+    const auto* sphere = std::get_if<scene::Sphere>(&p);
+    if (sphere && sphere->occluder) occluders.push_back(i);
+    if (tube && tube->show_hidden && tube->color.a >= 1.0f) {
+      hidden_curves.push_back(i);
+    } else {
+      (color_of(p).a < 1.0f ? translucent : opaque).push_back(i);
+    }
   }
   const Eigen::Vector3d eye = scene.camera.eye();
   std::stable_sort(translucent.begin(), translucent.end(), [&](std::size_t a, std::size_t b) {
@@ -256,7 +285,7 @@ void Renderer::render(const scene::Scene& scene, const RenderOptions& options, I
   auto draw_primitive = [&](std::size_t i) {
     const scene::Primitive& p = scene.primitives[i];
     if (const auto* tube = std::get_if<scene::Tube>(&p)) {
-      const auto [first, count] = tube_ranges[tube_slot[i]];
+      const auto [first, count] = tube_ranges[tube_slot[i]].solid;
       draw_mesh(tubes_, Eigen::Matrix4d::Identity(), tube->color, first, count);
     } else {
       std::visit(
@@ -266,11 +295,39 @@ void Renderer::render(const scene::Scene& scene, const RenderOptions& options, I
           p);
     }
   };
+  auto draw_occluder_depth = [&] {
+    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    for (std::size_t i : occluders) draw_primitive(i);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  };
+  const bool hidden_lines = !occluders.empty() && !hidden_curves.empty();
   glDisable(GL_BLEND);  // opaque: no read-modify-write of every sample
+  if (hidden_lines) {
+    draw_occluder_depth();
+    glEnable(GL_BLEND);
+    glDepthFunc(GL_GREATER);  // behind the occluder's front surface
+    glDepthMask(GL_FALSE);
+    for (std::size_t i : hidden_curves) {
+      const auto& tube = std::get<scene::Tube>(scene.primitives[i]);
+      scene::Color faint = tube.color;
+      faint.a = 0.45f;
+      for (const auto& [first, count] : tube_ranges[tube_slot[i]].dashes) {
+        draw_mesh(tubes_, Eigen::Matrix4d::Identity(), faint, first, count);
+      }
+    }
+    glDepthMask(GL_TRUE);
+    glDepthFunc(GL_LESS);
+    glDisable(GL_BLEND);
+    glClear(GL_DEPTH_BUFFER_BIT);
+  }
   for (std::size_t i : opaque) draw_primitive(i);
+  if (hidden_lines) draw_occluder_depth();
+  for (std::size_t i : hidden_curves) draw_primitive(i);
   glEnable(GL_BLEND);
   glDepthMask(GL_FALSE);
+  if (hidden_lines) glDepthFunc(GL_LEQUAL);  // the occluders' colour over their own depth
   for (std::size_t i : translucent) draw_primitive(i);
+  glDepthFunc(GL_LESS);
   glDepthMask(GL_TRUE);
   glDisable(GL_BLEND);
   glDisable(GL_SCISSOR_TEST);

@@ -6,10 +6,12 @@ add_library(rotviz_scene STATIC
   expression.cpp
   gimbal.cpp
   json_field.cpp
+  orbit.cpp
   parameter.cpp
   preset.cpp
   rotation_spec.cpp
   scene_description.cpp
+  sphere_grid.cpp
 )
 file(GLOB ROTVIZ_PRESETS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/assets/scenes/*.json)
 rotviz_embed(rotviz_scene preset_sources ${ROTVIZ_PRESETS})

@@ -2,6 +2,8 @@
 
 #include "scene/frame_style.hpp"
 #include "scene/gimbal.hpp"
+#include "scene/orbit.hpp"
+#include "scene/sphere_grid.hpp"
 #include "scene/scene_error.hpp"
 
 #include <cmath>
@@ -52,10 +54,10 @@ class Builder {
     add(Arrow{p - l * u, 2 * l * u, 0.009, 0.034, 0.1, a.color});
   }
   void operator()(const SphereElement& s) {
-    add(Sphere{s.center.vector(vars_), s.radius.scalar(vars_), s.color});
+    add(Sphere{s.center.vector(vars_), s.radius.scalar(vars_), s.color, s.occluder});
   }
   void operator()(const TubeElement& t) {
-    Tube tube{{}, t.radius.scalar(vars_), t.color};
+    Tube tube{{}, t.radius.scalar(vars_), t.color, t.hidden};
     for (const Expression& p : t.points) tube.points.push_back(p.vector(vars_));
     add(tube);
   }
@@ -67,7 +69,7 @@ class Builder {
     }
     if (std::abs(to - from) < 1e-12) return;  // nothing travelled yet
     const Eigen::Vector3d point = t.point.vector(vars_);
-    Tube tube{{}, t.radius.scalar(vars_), t.color};
+    Tube tube{{}, t.radius.scalar(vars_), t.color, t.hidden};
     const int samples = static_cast<int>(n);
     for (int i = 0; i < samples; ++i) {
       Context at = ctx_;
@@ -80,6 +82,18 @@ class Builder {
   void operator()(const RingElement& r) {
     add(Ring{r.center.vector(vars_), r.normal.vector(vars_), r.radius.scalar(vars_),
              r.thickness.scalar(vars_), r.color});
+  }
+
+  void operator()(const SphereGridElement& g) {
+    std::vector<Primitive> parts;
+    expand_sphere_grid(g, vars_, parts);
+    for (Primitive& p : parts) add(std::move(p));
+  }
+
+  void operator()(const OrbitElement& o) {
+    std::vector<Primitive> parts;
+    expand_orbit(o, vars_, parts);
+    for (Primitive& p : parts) add(std::move(p));
   }
 
   void operator()(const GimbalElement& g) {

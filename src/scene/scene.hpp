@@ -33,6 +33,9 @@ struct Sphere {
   Eigen::Vector3d center = Eigen::Vector3d::Zero();
   double radius = 0.05;
   Color color;
+  /// An occluder hides the back parts of `show_hidden` tubes, which are then drawn faint and
+  /// dashed there (the hidden-line convention); it is usually translucent itself.
+  bool occluder = false;
 };
 
 /// A tube of constant radius along a polyline.
@@ -40,6 +43,7 @@ struct Tube {
   std::vector<Eigen::Vector3d> points;
   double radius = 0.01;
   Color color;
+  bool show_hidden = false;  // where an occluder hides it, draw it faint and dashed
 };
 
 /// A torus: a circle of `radius` about `center` in the plane normal to `normal`,

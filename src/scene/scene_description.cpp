@@ -53,6 +53,14 @@ Eigen::Vector3d constant_vector(const Expression& e, const std::string& where) {
   }
 }
 
+// An optional boolean member, false when absent.
+bool flag(const json& j, const char* key, const std::string& where) {
+  const auto it = j.find(key);
+  if (it == j.end()) return false;
+  if (!it->is_boolean()) throw SceneError(where + "." + key + ": expected true or false");
+  return it->get<bool>();
+}
+
 ParameterType parse_type(const std::string& s, const std::string& where) {
   for (ParameterType t : {ParameterType::number, ParameterType::angle, ParameterType::integer,
                           ParameterType::boolean, ParameterType::vec3, ParameterType::choice}) {
@@ -142,11 +150,13 @@ Element parse_element(const json& j, const std::string& where) {
     e.shape = AxisElement{parse_expression(require(j, "direction", where), where + ".direction"),
                           expr("through", "[0, 0, 0]"), expr("length", "1.5"), color("axis")};
   } else if (type == "sphere") {
-    check_keys(j, where, {"type", "visible", "center", "radius", "color"});
-    e.shape = SphereElement{expr("center", "[0, 0, 0]"), expr("radius", "0.05"), color("point")};
+    check_keys(j, where, {"type", "visible", "center", "radius", "color", "occluder"});
+    e.shape = SphereElement{expr("center", "[0, 0, 0]"), expr("radius", "0.05"), color("point"),
+                            flag(j, "occluder", where)};
   } else if (type == "tube") {
-    check_keys(j, where, {"type", "visible", "points", "radius", "color"});
+    check_keys(j, where, {"type", "visible", "points", "radius", "color", "hidden"});
     TubeElement t;
+    t.hidden = flag(j, "hidden", where);
     const json& pts = require(j, "points", where);
     if (!pts.is_array() || pts.size() < 2) throw SceneError(where + ".points: expected at least 2 points");
     for (std::size_t i = 0; i < pts.size(); ++i) {
@@ -156,8 +166,10 @@ Element parse_element(const json& j, const std::string& where) {
     t.color = color("neutral");
     e.shape = t;
   } else if (type == "trail") {
-    check_keys(j, where, {"type", "visible", "rotation", "point", "from", "to", "samples", "radius", "color"});
+    check_keys(j, where, {"type", "visible", "rotation", "point", "from", "to", "samples", "radius",
+                          "color", "hidden"});
     TrailElement t;
+    t.hidden = flag(j, "hidden", where);
     t.rotation = RotationSpec::parse(require(j, "rotation", where), where + ".rotation");
     t.point = parse_expression(require(j, "point", where), where + ".point");
     t.from = expr("from", "0");
@@ -172,9 +184,14 @@ Element parse_element(const json& j, const std::string& where) {
                           expr("radius", "1"), expr("thickness", "0.02"), color("neutral")};
   } else if (type == "gimbal") {
     e.shape = parse_gimbal(j, where);
+  } else if (type == "sphere_grid") {
+    e.shape = parse_sphere_grid(j, where);
+  } else if (type == "orbit") {
+    e.shape = parse_orbit(j, where);
   } else {
     throw SceneError(where + ".type: unknown element type '" + type +
-                     "' (allowed: frame, arrow, axis, sphere, tube, trail, ring, gimbal)");
+                     "' (allowed: frame, arrow, axis, sphere, tube, trail, ring, gimbal, "
+                     "sphere_grid, orbit)");
   }
   return e;
 }

@@ -5,6 +5,8 @@
 #include "scene/color.hpp"
 #include "scene/expression.hpp"
 #include "scene/gimbal.hpp"
+#include "scene/orbit.hpp"
+#include "scene/sphere_grid.hpp"
 #include "scene/parameter.hpp"
 #include "scene/rotation_spec.hpp"
 #include "scene/scene.hpp"
@@ -43,12 +45,14 @@ struct SphereElement {
   Expression center = Expression::constant(Eigen::Vector3d::Zero());
   Expression radius = Expression::constant(0.05);
   Color color;
+  bool occluder = false;  // hides the back parts of `hidden` curves (see scene::Sphere)
 };
 
 struct TubeElement {
   std::vector<Expression> points;
   Expression radius = Expression::constant(0.01);
   Color color;
+  bool hidden = false;  // faint and dashed where an occluder hides it
 };
 
 /// The path of R(τ) · point for τ from `from` to `to`, where R's expressions see the time
@@ -61,6 +65,7 @@ struct TrailElement {
   Expression samples = Expression::constant(128);
   Expression radius = Expression::constant(0.012);
   Color color;
+  bool hidden = false;  // faint and dashed where an occluder hides it
 };
 
 struct RingElement {
@@ -75,7 +80,7 @@ struct Element {
   std::string where;  // "elements[3]", for error messages
   Expression visible = Expression::constant(1.0);
   std::variant<FrameElement, ArrowElement, AxisElement, SphereElement, TubeElement, TrailElement,
-               RingElement, GimbalElement>
+               RingElement, GimbalElement, SphereGridElement, OrbitElement>
       shape;
 };
 

@@ -146,6 +146,24 @@ INSTANTIATE_TEST_SUITE_P(
       return n;
     });
 
+// The orbit on the sphere (issue 5): the hidden-line convention (back parts faint and dashed
+// behind the translucent sphere), at the still and the last frame, with the family of orbits,
+// orthographic, and on a transparent background.
+INSTANTIATE_TEST_SUITE_P(
+    ExpMapSphere, Golden,
+    ::testing::Values(
+        GoldenCase{"exp-map-sphere_f066", "exp-map-sphere", {}, 66, false},
+        GoldenCase{"exp-map-sphere_family_f095", "exp-map-sphere", {"family=true"}, 95, false},
+        GoldenCase{"exp-map-sphere_ortho_transparent_f040", "exp-map-sphere",
+                   {"camera.projection=orthographic"}, 40, true}),
+    [](const ::testing::TestParamInfo<GoldenCase>& param) {
+      std::string n = param.param.name;
+      for (char& ch : n) {
+        if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+      }
+      return n;
+    });
+
 // design.md's policy pins llvmpipe in tests; the goldens were made with the same pin.
 TEST_F(Golden, RendererIsPinned) {
   const char* width = std::getenv("LP_NATIVE_VECTOR_WIDTH");

@@ -416,3 +416,43 @@ TEST(Tube, DegenerateInput) {
 
 }  // namespace
 }  // namespace rotviz
+
+namespace rotviz {
+namespace {
+
+double length_of(const std::vector<Eigen::Vector3d>& piece) {
+  double l = 0;
+  for (std::size_t i = 1; i < piece.size(); ++i) l += (piece[i] - piece[i - 1]).norm();
+  return l;
+}
+
+TEST(SplitDashes, AlternatesDashesAndGapsAlongTheArc) {
+  // A unit segment in 7 uneven steps: dashes of 0.1 with gaps of 0.1 give 5 dashes.
+  const std::vector<Eigen::Vector3d> line = {{0, 0, 0}, {0.05, 0, 0}, {0.33, 0, 0}, {0.34, 0, 0},
+                                             {0.6, 0, 0}, {0.61, 0, 0}, {0.9, 0, 0}, {1, 0, 0}};
+  const auto pieces = split_dashes(line, 0.1, 0.1);
+  ASSERT_EQ(pieces.size(), 5u);
+  for (std::size_t k = 0; k < pieces.size(); ++k) {
+    EXPECT_NEAR(pieces[k].front().x(), 0.2 * static_cast<double>(k), 1e-12) << k;
+    EXPECT_NEAR(length_of(pieces[k]), 0.1, 1e-12) << k;
+  }
+}
+
+TEST(SplitDashes, DashesStayOnACurvedPolyline) {
+  std::vector<Eigen::Vector3d> circle;
+  for (int i = 0; i <= 200; ++i) {
+    const double a = 2 * M_PI * i / 200;
+    circle.emplace_back(std::cos(a), std::sin(a), 0);
+  }
+  const auto pieces = split_dashes(circle, 0.08, 0.06);
+  double drawn = 0;
+  for (const auto& piece : pieces) {
+    drawn += length_of(piece);
+    for (const Eigen::Vector3d& q : piece) EXPECT_NEAR(q.norm(), 1.0, 1e-3);
+  }
+  const double total = length_of(circle);
+  EXPECT_NEAR(drawn / total, 0.08 / 0.14, 0.02);  // the dash share of each period
+}
+
+}  // namespace
+}  // namespace rotviz

@@ -1,0 +1,92 @@
+#include "scene/orbit.hpp"
+
+#include "scene/json_field.hpp"
+#include "scene/scene_error.hpp"
+#include "so3/so3.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace rotviz::scene {
+namespace {
+
+constexpr int kMaxSamples = 20000;
+constexpr int kMaxMarks = 360;
+
+int count(const Expression& e, const Variables& vars, const char* what, int lo, int hi) {
+  const double n = std::round(e.scalar(vars));
+  if (!(n >= lo && n <= hi)) {
+    throw SceneError(std::string(what) + " must lie in [" + std::to_string(lo) + ", " +
+                     std::to_string(hi) + "]");
+  }
+  return static_cast<int>(n);
+}
+
+}  // namespace
+
+OrbitElement parse_orbit(const nlohmann::json& j, const std::string& where) {
+  check_keys(j, where,
+             {"type", "visible", "axis", "angle", "point", "from", "to", "samples", "ticks",
+              "arrows", "radius", "color", "marker_color"});
+  OrbitElement o;
+  o.axis = parse_expression(require(j, "axis", where), where + ".axis");
+  o.point = parse_expression(require(j, "point", where), where + ".point");
+  o.angle = expression_or(j, "angle", "2 * pi", where);
+  o.from = expression_or(j, "from", "0", where);
+  o.to = expression_or(j, "to", "t", where);
+  o.samples = expression_or(j, "samples", "128", where);
+  o.ticks = expression_or(j, "ticks", "12", where);
+  o.arrows = expression_or(j, "arrows", "2", where);
+  o.radius = expression_or(j, "radius", "0.012", where);
+  o.color = j.contains("color") ? parse_color_field(j["color"], where + ".color")
+                                : parse_color("warning");
+  o.marker_color = j.contains("marker_color")
+                       ? parse_color_field(j["marker_color"], where + ".marker_color")
+                       : parse_color("point");
+  return o;
+}
+
+void expand_orbit(const OrbitElement& o, const Variables& vars, std::vector<Primitive>& out) {
+  const Eigen::Vector3d axis = o.axis.vector(vars);
+  if (!(axis.norm() > 0)) throw SceneError("orbit axis ω is zero");
+  const Eigen::Vector3d u = axis.normalized();
+  const Eigen::Vector3d p = o.point.vector(vars);
+  const double angle = o.angle.scalar(vars);
+  const double from = std::clamp(o.from.scalar(vars), 0.0, 1.0);
+  const double to = std::clamp(o.to.scalar(vars), 0.0, 1.0);
+  const int samples = count(o.samples, vars, "orbit samples", 2, kMaxSamples);
+  const int ticks = count(o.ticks, vars, "orbit ticks", 0, kMaxMarks);
+  const int arrows = count(o.arrows, vars, "orbit arrows", 0, kMaxMarks);
+  const double r = o.radius.scalar(vars);
+  if (!(r > 0)) throw SceneError("orbit radius must be > 0");
+  auto at = [&](double tau) -> Eigen::Vector3d { return so3::rot(u, angle * tau) * p; };
+  // The velocity ṗ = ω × p (the lecture's ṗ = ω̂ p), for the arrowheads' direction.
+  auto velocity = [&](double tau) -> Eigen::Vector3d { return (angle * u).cross(at(tau)); };
+
+  if (to > from) {
+    Tube curve{{}, r, o.color, true};
+    for (int i = 0; i < samples; ++i)
+      curve.points.push_back(at(from + (to - from) * i / (samples - 1)));
+    out.push_back(std::move(curve));
+    for (int k = 0; k < arrows; ++k) {
+      const double tau = from + (to - from) * (k + 0.5) / arrows;
+      const Eigen::Vector3d v = velocity(tau);
+      if (!(v.norm() > 1e-12)) continue;  // p on the axis: it does not move
+      const double head = 11 * r;
+      // All head: the shaft has length 0, the cone is centred on the curve.
+      out.push_back(Arrow{at(tau) - 0.5 * head * v.normalized(), head * v.normalized(), r, 4 * r,
+                          head, o.color});
+    }
+  }
+  for (int k = 0; k <= ticks && ticks > 0; ++k) {
+    const double tau = static_cast<double>(k) / ticks;
+    if (tau < from - 1e-12 || tau > to + 1e-12) continue;
+    out.push_back(Sphere{at(tau), 1.7 * r, o.color, false});
+  }
+  out.push_back(Sphere{at(from), 3.5 * r, o.marker_color, false});        // p
+  if (to > from) out.push_back(Sphere{at(to), 3.5 * r, o.color, false});  // R p, the curve's colour
+}
+
+}  // namespace rotviz::scene

@@ -1,0 +1,37 @@
+#pragma once
+// A chart of the sphere S²: latitude and longitude circles (the lecture's "local coordinate
+// charts (latitude and longitude)"), the equator emphasised and the poles marked, drawn as
+// curves that follow the hidden-line convention behind an occluding sphere.
+#include "scene/color.hpp"
+#include "scene/expression.hpp"
+#include "scene/scene.hpp"
+
+#include <nlohmann/json_fwd.hpp>
+
+#include <string>
+#include <vector>
+
+namespace rotviz::scene {
+
+struct SphereGridElement {
+  Expression center = Expression::constant(Eigen::Vector3d::Zero());
+  Expression radius = Expression::constant(1.0);
+  Expression latitudes = Expression::constant(5);    // circles between the poles, equator included
+  Expression longitudes = Expression::constant(12);  // half great circles from pole to pole
+  Expression line_radius = Expression::constant(0.006);
+  Color color;          // grid lines
+  Color equator_color;  // the equator, drawn thicker
+  Color pole_color;     // ball markers at the poles
+};
+
+/// Reads {"type": "sphere_grid", "center", "radius", "latitudes", "longitudes",
+/// "line_radius", "color", "equator_color", "pole_color"}; throws SceneError.
+SphereGridElement parse_sphere_grid(const nlohmann::json& j, const std::string& where);
+
+/// Latitude circles at polar angles k·π/(latitudes + 1), longitudes at azimuths k·2π/longitudes
+/// (about the world z axis through `center`), each a show_hidden Tube; two pole Spheres.
+/// Throws SceneError for counts outside [0, 64] or a radius that is not positive.
+void expand_sphere_grid(const SphereGridElement& g, const Variables& vars,
+                        std::vector<Primitive>& out);
+
+}  // namespace rotviz::scene
