@@ -304,6 +304,9 @@ class Evaluator {
       return Value::of(Eigen::Vector3d(v.normalized()));
     }
     if (f == "vec") { want(3); return Value::of(Eigen::Vector3d(num(0), num(1), num(2))); }
+    if (f == "x") { want(1); return Value::of(vec(0).x()); }
+    if (f == "y") { want(1); return Value::of(vec(0).y()); }
+    if (f == "z") { want(1); return Value::of(vec(0).z()); }
     type_error(text_, "unknown function '" + f + "'");
   }
 

@@ -11,7 +11,7 @@
 //
 // Constants: pi, tau, deg (= π/180, so `30 * deg` is 30° in radians).
 // Functions: sin cos tan asin acos atan atan2 sqrt abs floor min max clamp lerp smoothstep
-//            norm dot cross normalize vec.
+//            norm dot cross normalize vec, and x y z (a vector's components).
 #include <Eigen/Core>
 
 #include <functional>

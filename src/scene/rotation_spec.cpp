@@ -17,7 +17,7 @@ RotationSpec RotationSpec::parse(const nlohmann::json& j, const std::string& whe
   if (j.is_string() && j.get<std::string>() == "identity") return r;
   if (!j.is_object() || j.size() != 1) {
     throw SceneError(where + ": a rotation is \"identity\" or an object with one key of rotvec, "
-                             "axis_angle, quat, euler, matrix, compose");
+                             "axis_angle, quat, euler, matrix, compose, slerp");
   }
   const std::string key = j.begin().key();
   const nlohmann::json& value = j.begin().value();
@@ -60,9 +60,16 @@ RotationSpec RotationSpec::parse(const nlohmann::json& j, const std::string& whe
     for (std::size_t i = 0; i < value.size(); ++i) {
       r.factors.push_back(parse(value[i], here + "[" + std::to_string(i) + "]"));
     }
+  } else if (key == "slerp") {
+    r.kind = Kind::slerp;
+    check_keys(value, here, {"from", "to", "t"});
+    r.factors = {parse(require(value, "from", here), here + ".from"),
+                 parse(require(value, "to", here), here + ".to")};
+    r.numbers = {parse_expression(require(value, "t", here), here + ".t")};
   } else {
     throw SceneError(where + ": unknown rotation kind '" + key +
-                     "' (allowed: rotvec, axis_angle, quat, euler, matrix, compose, \"identity\")");
+                     "' (allowed: rotvec, axis_angle, quat, euler, matrix, compose, slerp, "
+                     "\"identity\")");
   }
   return r;
 }
@@ -99,6 +106,12 @@ Eigen::Matrix3d RotationSpec::evaluate(const Variables& vars, const ParameterSet
                            std::to_string(c.determinant));
         }
         return so3::orthonormalize(m);
+      }
+      case Kind::slerp: {
+        // q(t) = q0 (q0⁻¹ q1)^t along the shorter arc (so3::slerp), as a matrix.
+        const so3::Quaternion q0 = so3::from_matrix(factors[0].evaluate(vars, params));
+        const so3::Quaternion q1 = so3::from_matrix(factors[1].evaluate(vars, params));
+        return so3::to_matrix(so3::slerp(q0, q1, numbers[0].scalar(vars), true));
       }
       case Kind::compose: {
         Eigen::Matrix3d r = Eigen::Matrix3d::Identity();

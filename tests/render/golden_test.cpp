@@ -155,7 +155,9 @@ INSTANTIATE_TEST_SUITE_P(
         GoldenCase{"exp-map-sphere_f066", "exp-map-sphere", {}, 66, false},
         GoldenCase{"exp-map-sphere_family_f095", "exp-map-sphere", {"family=true"}, 95, false},
         GoldenCase{"exp-map-sphere_ortho_transparent_f040", "exp-map-sphere",
-                   {"camera.projection=orthographic"}, 40, true}),
+                   {"camera.projection=orthographic"}, 40, true},
+        GoldenCase{"interpolation-sphere_f089", "interpolation-sphere", {}, 89, false},
+        GoldenCase{"interpolation-sphere_f045", "interpolation-sphere", {}, 45, false}),
     [](const ::testing::TestParamInfo<GoldenCase>& param) {
       std::string n = param.param.name;
       for (char& ch : n) {

@@ -156,5 +156,69 @@ TEST(ExpMapSpherePreset, StillFigureHasTheSphereTheAxisAndTheOrbit) {
   EXPECT_TRUE(found);
 }
 
+// Distance of the farthest point from the best plane through `pts` (smallest singular
+// direction of the centred points), and the spread of the distances to the points' circle
+// centre in that plane (0 for a circle).
+std::pair<double, double> plane_and_circle_error(const std::vector<Eigen::Vector3d>& pts) {
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const auto& q : pts) mean += q;
+  mean /= static_cast<double>(pts.size());
+  Eigen::MatrixXd a(pts.size(), 3);
+  for (std::size_t i = 0; i < pts.size(); ++i)
+    a.row(static_cast<Eigen::Index>(i)) = (pts[i] - mean).transpose();
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(a, Eigen::ComputeThinV);
+  const Eigen::Vector3d n = svd.matrixV().col(2);
+  double off_plane = 0;
+  for (const auto& q : pts) off_plane = std::max(off_plane, std::abs((q - mean).dot(n)));
+  // A planar curve on the unit sphere is a circle about the plane's foot point n (n · mean).
+  const Eigen::Vector3d centre = n * n.dot(mean);
+  double lo = 1e9, hi = 0;
+  for (const auto& q : pts) {
+    lo = std::min(lo, (q - centre).norm());
+    hi = std::max(hi, (q - centre).norm());
+  }
+  return {off_plane, hi - lo};
+}
+
+TEST(InterpolationSpherePreset, SlerpTraceIsACircularArcAndEulerTraceIsNot) {
+  const SceneDescription d = load_scene("interpolation-sphere");
+  ParameterSet params(d.parameters);
+  const Scene s = evaluate(d, params, frame_count(d, params) - 1);  // the whole traces
+  const Color orange = parse_color("warning");
+  const Color blue = parse_color("#2c7fb8");
+  std::vector<Eigen::Vector3d> slerp, euler;
+  for (const Tube& t : all_of<Tube>(s.primitives)) {
+    if (t.color.r == orange.r && t.color.g == orange.g) slerp = t.points;
+    if (t.color.r == blue.r && t.color.g == blue.g) euler = t.points;
+  }
+  ASSERT_GT(slerp.size(), 10u);
+  ASSERT_EQ(slerp.size(), euler.size());
+  // Both start and end at the body z axis of R0 and R1.
+  EXPECT_LT((slerp.front() - euler.front()).norm(), 1e-12);
+  EXPECT_LT((slerp.back() - euler.back()).norm(), 1e-12);
+  const auto [slerp_plane, slerp_circle] = plane_and_circle_error(slerp);
+  EXPECT_LT(slerp_plane, 1e-12);   // planar
+  EXPECT_LT(slerp_circle, 1e-12);  // and circular
+  const auto [euler_plane, euler_circle] = plane_and_circle_error(euler);
+  EXPECT_GT(euler_plane, 1e-2);  // for the default pair, clearly not a circle
+  (void)euler_circle;
+}
+
+TEST(RotationSpec, SlerpEndsAtItsRotationsAndHalvesTheAngle) {
+  const std::string scene = R"({"name": "s", "parameters": [
+      {"name": "s", "type": "number", "default": 0.5, "description": "slerp parameter"}],
+      "elements": [{"type": "frame", "rotation": {"slerp": {
+        "from": {"rotvec": [0, 0, 0.4]}, "to": {"rotvec": [0, 0, 1.6]}, "t": "s"}}}]})";
+  const SceneDescription d = parse_scene(scene, "s.json");
+  ParameterSet params(d.parameters);
+  for (double t : {0.0, 0.5, 1.0}) {
+    params.set("s", ParameterValue(t));  // explicit: a bare double would pick set(text, degrees)
+    const Scene sc = evaluate(d, params, 0);
+    const Eigen::Vector3d x_axis = std::get<Arrow>(sc.primitives[0]).vector.normalized();
+    const double angle = std::atan2(x_axis.y(), x_axis.x());
+    EXPECT_NEAR(angle, 0.4 + 1.2 * t, 1e-12) << t;  // about one axis, at a constant rate
+  }
+}
+
 }  // namespace
 }  // namespace rotviz::scene
