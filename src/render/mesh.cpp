@@ -110,6 +110,30 @@ Mesh make_sphere(int rings, int segments) {
   return m;
 }
 
+Mesh make_sphere_band(double theta0, double theta1, int rings, int segments) {
+  assert(0 <= theta0 && theta0 < theta1 && theta1 <= M_PI && "band needs 0 <= θ0 < θ1 <= π");
+  assert(rings >= 1 && segments >= 3 && "a band needs a ring and 3 segments");
+  Mesh m;
+  for (int r = 0; r <= rings; ++r) {
+    const double theta = theta0 + (theta1 - theta0) * r / rings;
+    for (int i = 0; i <= segments; ++i) {
+      const double phi = kTwoPi * i / segments;
+      const Eigen::Vector3d n(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi),
+                              std::cos(theta));
+      add_vertex(m, n, n);
+    }
+  }
+  for (int r = 0; r < rings; ++r) {  // as in make_sphere: ring r+1 lies below ring r
+    const auto r0 = static_cast<std::uint32_t>(r * (segments + 1));
+    const auto r1 = static_cast<std::uint32_t>((r + 1) * (segments + 1));
+    for (int i = 0; i < segments; ++i) {
+      const std::uint32_t a = r0 + i, b = r0 + i + 1, c = r1 + i, d = r1 + i + 1;
+      m.indices.insert(m.indices.end(), {a, c, b, b, c, d});
+    }
+  }
+  return m;
+}
+
 Mesh make_torus(double minor, int segments, int tube_segments) {
   assert(minor > 0.0 && minor < 1.0 && "torus tube radius must lie in (0, 1)");
   assert(segments >= 3 && tube_segments >= 3 && "a torus needs at least 3 segments each way");

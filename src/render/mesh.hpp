@@ -27,6 +27,10 @@ Mesh make_cone(int segments);
 /// Unit sphere about the origin; `rings` ≥ 2 latitude bands, `segments` ≥ 3 longitude steps.
 Mesh make_sphere(int rings, int segments);
 
+/// The band of the unit sphere between polar angles theta0 < theta1 (from +z), an open surface
+/// facing outwards. Precondition: 0 <= theta0 < theta1 <= π.
+Mesh make_sphere_band(double theta0, double theta1, int rings, int segments);
+
 /// Torus about the z axis: centre circle of radius 1 in the xy plane, tube radius `minor`.
 /// Precondition: 0 < minor < 1.
 Mesh make_torus(double minor, int segments, int tube_segments);

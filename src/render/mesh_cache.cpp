@@ -39,6 +39,16 @@ const GpuMesh& MeshCache::sphere(int segments) {
                        [&] { return make_sphere(std::max(2, segments / 2), segments); });
 }
 
+const GpuMesh& MeshCache::band(double theta0, double theta1, int segments) {
+  const int t0 = static_cast<int>(std::lround(theta0 * 1000));
+  const int t1 = static_cast<int>(std::lround(theta1 * 1000));
+  return find_or_build(bands_, std::make_tuple(t0, t1, segments), [&] {
+    const double a = std::clamp(t0 / 1000.0, 0.0, M_PI), b = std::clamp(t1 / 1000.0, 0.0, M_PI);
+    const int rings = std::max(1, static_cast<int>(std::ceil((b - a) / M_PI * segments / 2)));
+    return make_sphere_band(a, std::max(b, a + 1e-3), rings, segments);
+  });
+}
+
 const GpuMesh& MeshCache::torus(double minor, int segments, int tube_segments) {
   const int key = std::clamp(static_cast<int>(std::lround(minor * 1000)), 1, 999);
   return find_or_build(tori_, std::make_tuple(key, segments, tube_segments), [&] {

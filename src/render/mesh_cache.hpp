@@ -19,12 +19,15 @@ class MeshCache {
   const GpuMesh& cylinder(int segments);
   const GpuMesh& cone(int segments);
   const GpuMesh& sphere(int segments);  // segments around; half as many rings
+  /// A sphere band (make_sphere_band), keyed by its angles in milliradians.
+  const GpuMesh& band(double theta0, double theta1, int segments);
   /// Tube radius `minor` (relative to the centre circle), with the given segment counts.
   const GpuMesh& torus(double minor, int segments, int tube_segments);
 
  private:
   std::map<int, GpuMesh> cylinders_, cones_, spheres_;
   std::map<std::tuple<int, int, int>, GpuMesh> tori_;  // minor in thousandths, segments
+  std::map<std::tuple<int, int, int>, GpuMesh> bands_;
 };
 
 }  // namespace rotviz

@@ -36,6 +36,7 @@ Eigen::Vector3d center_of(const scene::Primitive& p) {
       return t.points.empty() ? Eigen::Vector3d::Zero() : t.points[t.points.size() / 2];
     }
     Eigen::Vector3d operator()(const scene::Ring& r) const { return r.center; }
+    Eigen::Vector3d operator()(const scene::Patch& p) const { return p.center; }
   } visitor;
   return std::visit(visitor, p);
 }
@@ -63,6 +64,9 @@ Eigen::AlignedBox3d bounds_of(const scene::Primitive& p) {
     }
     Eigen::AlignedBox3d operator()(const scene::Ring& r) const {
       return pad(Eigen::AlignedBox3d(r.center), r.radius + r.thickness);
+    }
+    Eigen::AlignedBox3d operator()(const scene::Patch& p) const {
+      return pad(Eigen::AlignedBox3d(p.center), p.radius);
     }
     static Eigen::AlignedBox3d pad(Eigen::AlignedBox3d b, double r) {
       b.min().array() -= r;
@@ -170,6 +174,12 @@ void Renderer::draw(const scene::Ring& r) {
   const int tube_segments = segments_for(pixel_radius(r.center, r.thickness));
   draw_mesh(meshes_.torus(r.thickness / r.radius, segments, tube_segments),
             along(r.center, r.normal, r.radius, r.radius, r.radius), r.color);
+}
+
+void Renderer::draw(const scene::Patch& p) {
+  const int segments = segments_for(pixel_radius(p.center, p.radius));
+  draw_mesh(meshes_.band(p.theta0, p.theta1, segments),
+            along(p.center, p.pole, p.radius, p.radius, p.radius), p.color);
 }
 
 void Renderer::render(const scene::Scene& scene, const RenderOptions& options, Image& out) {

@@ -47,6 +47,7 @@ class Renderer {
   void draw(const scene::Segment& segment);
   void draw(const scene::Sphere& sphere);
   void draw(const scene::Ring& ring);
+  void draw(const scene::Patch& patch);
 
   Context& context_;
   Shader shader_;

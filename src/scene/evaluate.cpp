@@ -84,6 +84,16 @@ class Builder {
              r.thickness.scalar(vars_), r.color});
   }
 
+  void operator()(const PatchElement& p) {
+    const Eigen::Vector3d pole = p.pole.vector(vars_);
+    const double t0 = p.theta0.scalar(vars_), t1 = p.theta1.scalar(vars_);
+    if (!(pole.norm() > 0)) throw SceneError("patch pole is zero");
+    if (!(0 <= t0 && t0 < t1 && t1 <= M_PI)) {
+      throw SceneError("patch theta must satisfy 0 <= theta0 < theta1 <= pi");
+    }
+    add(Patch{p.center.vector(vars_), pole.normalized(), p.radius.scalar(vars_), t0, t1, p.color});
+  }
+
   void operator()(const SphereGridElement& g) {
     std::vector<Primitive> parts;
     expand_sphere_grid(g, vars_, parts);

@@ -56,7 +56,17 @@ struct Ring {
   Color color;
 };
 
-using Primitive = std::variant<Arrow, Segment, Sphere, Tube, Ring>;
+/// A band of the sphere about `center`: the points at polar angle θ in [theta0, theta1] from
+/// `pole` (a chart's domain, drawn as a coloured, usually translucent, surface).
+struct Patch {
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();
+  Eigen::Vector3d pole = Eigen::Vector3d::UnitZ();
+  double radius = 1.0;
+  double theta0 = 0.0, theta1 = M_PI;
+  Color color;
+};
+
+using Primitive = std::variant<Arrow, Segment, Sphere, Tube, Ring, Patch>;
 
 /// A directional light, given in camera coordinates (x right, y up, z towards the viewer) so the
 /// shading stays the same as the camera orbits.

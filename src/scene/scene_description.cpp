@@ -188,10 +188,20 @@ Element parse_element(const json& j, const std::string& where) {
     e.shape = parse_sphere_grid(j, where);
   } else if (type == "orbit") {
     e.shape = parse_orbit(j, where);
+  } else if (type == "patch") {
+    check_keys(j, where, {"type", "visible", "center", "pole", "radius", "theta", "color"});
+    PatchElement p{expr("center", "[0, 0, 0]"), expr("pole", "[0, 0, 1]"), expr("radius", "1"),
+                   Expression::constant(0.0), Expression::parse("pi"), color("neutral")};
+    if (j.contains("theta")) {
+      const auto range = parse_expressions(j["theta"], 2, where + ".theta");
+      p.theta0 = range[0];
+      p.theta1 = range[1];
+    }
+    e.shape = p;
   } else {
     throw SceneError(where + ".type: unknown element type '" + type +
                      "' (allowed: frame, arrow, axis, sphere, tube, trail, ring, gimbal, "
-                     "sphere_grid, orbit)");
+                     "sphere_grid, orbit, patch)");
   }
   return e;
 }

@@ -68,6 +68,16 @@ struct TrailElement {
   bool hidden = false;  // faint and dashed where an occluder hides it
 };
 
+/// A band of the sphere about `pole` between polar angles `theta` = [θ0, θ1]: a chart's domain.
+struct PatchElement {
+  Expression center = Expression::constant(Eigen::Vector3d::Zero());
+  Expression pole = Expression::constant(Eigen::Vector3d::UnitZ());
+  Expression radius = Expression::constant(1.0);
+  Expression theta0 = Expression::constant(0.0);
+  Expression theta1 = Expression::parse("pi");
+  Color color;
+};
+
 struct RingElement {
   Expression center = Expression::constant(Eigen::Vector3d::Zero());
   Expression normal = Expression::constant(Eigen::Vector3d::UnitZ());
@@ -80,7 +90,7 @@ struct Element {
   std::string where;  // "elements[3]", for error messages
   Expression visible = Expression::constant(1.0);
   std::variant<FrameElement, ArrowElement, AxisElement, SphereElement, TubeElement, TrailElement,
-               RingElement, GimbalElement, SphereGridElement, OrbitElement>
+               RingElement, GimbalElement, SphereGridElement, OrbitElement, PatchElement>
       shape;
 };
 

@@ -5,6 +5,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <Eigen/Geometry>
+
+#include <algorithm>
 #include <cmath>
 
 namespace rotviz::scene {
@@ -25,11 +28,17 @@ int count(const Expression& e, const Variables& vars, const char* what) {
 
 SphereGridElement parse_sphere_grid(const nlohmann::json& j, const std::string& where) {
   check_keys(j, where,
-             {"type", "visible", "center", "radius", "latitudes", "longitudes", "line_radius",
-              "color", "equator_color", "pole_color"});
+             {"type", "visible", "center", "radius", "pole", "theta", "latitudes", "longitudes",
+              "line_radius", "color", "equator_color", "pole_color"});
   SphereGridElement g;
   g.center = expression_or(j, "center", "[0, 0, 0]", where);
   g.radius = expression_or(j, "radius", "1", where);
+  g.pole = expression_or(j, "pole", "[0, 0, 1]", where);
+  if (j.contains("theta")) {
+    const auto range = parse_expressions(j["theta"], 2, where + ".theta");
+    g.theta0 = range[0];
+    g.theta1 = range[1];
+  }
   g.latitudes = expression_or(j, "latitudes", "5", where);
   g.longitudes = expression_or(j, "longitudes", "12", where);
   g.line_radius = expression_or(j, "line_radius", "0.006", where);
@@ -50,31 +59,46 @@ void expand_sphere_grid(const SphereGridElement& g, const Variables& vars,
   if (!(r > 0) || !(line > 0)) throw SceneError("sphere_grid radius and line_radius must be > 0");
   const int latitudes = count(g.latitudes, vars, "latitudes");
   const int longitudes = count(g.longitudes, vars, "longitudes");
-  // Latitude k: the circle at polar angle θ = kπ/(n+1) from +z.
-  for (int k = 1; k <= latitudes; ++k) {
-    const double theta = M_PI * k / (latitudes + 1);
-    const bool equator = 2 * k == latitudes + 1;
+  const Eigen::Vector3d pole = g.pole.vector(vars);
+  if (!(pole.norm() > 0)) throw SceneError("sphere_grid pole is zero");
+  const double t0 = g.theta0.scalar(vars), t1 = g.theta1.scalar(vars);
+  if (!(0 <= t0 && t0 < t1 && t1 <= M_PI)) {
+    throw SceneError("sphere_grid theta must satisfy 0 <= theta0 < theta1 <= pi");
+  }
+  // The chart's frame: e3 along the pole, e1 and e2 spanning its equator plane.
+  const Eigen::Vector3d e3 = pole.normalized();
+  // e1: the world x axis made orthogonal to the pole (so a z-pole chart has azimuth 0 at +x),
+  // or the world y axis when the pole is along x.
+  const Eigen::Vector3d ref =
+      std::abs(e3.x()) > 0.9 ? Eigen::Vector3d::UnitY() : Eigen::Vector3d::UnitX();
+  const Eigen::Vector3d e1 = (ref - ref.dot(e3) * e3).normalized();
+  const Eigen::Vector3d e2 = e3.cross(e1);
+  auto at = [&](double theta, double phi) -> Eigen::Vector3d {
+    return c +
+           r * (std::sin(theta) * (std::cos(phi) * e1 + std::sin(phi) * e2) + std::cos(theta) * e3);
+  };
+  const bool whole = t0 == 0.0 && t1 == M_PI;
+  for (int k = 0; k < latitudes; ++k) {
+    const double theta =
+        whole ? M_PI * (k + 1) / (latitudes + 1) : t0 + (t1 - t0) * k / std::max(1, latitudes - 1);
+    const bool equator = std::abs(theta - M_PI / 2) < 1e-9;
     Tube t{{}, equator ? 1.8 * line : line, equator ? g.equator_color : g.color, true};
     for (int i = 0; i <= kCircleSamples; ++i) {
-      const double phi = 2 * M_PI * i / kCircleSamples;
-      t.points.push_back(c + r * Eigen::Vector3d(std::sin(theta) * std::cos(phi),
-                                                 std::sin(theta) * std::sin(phi), std::cos(theta)));
+      t.points.push_back(at(theta, 2 * M_PI * i / kCircleSamples));
     }
     out.push_back(std::move(t));
   }
-  // Longitude k: the half great circle at azimuth φ = 2πk/n from pole to pole.
+  // Longitude k: at azimuth φ = 2πk/n, across the band (pole to pole over the whole sphere).
+  const int steps = std::max(2, static_cast<int>(std::ceil(kCircleSamples / 2 * (t1 - t0) / M_PI)));
   for (int k = 0; k < longitudes; ++k) {
     const double phi = 2 * M_PI * k / longitudes;
     Tube t{{}, line, g.color, true};
-    for (int i = 0; i <= kCircleSamples / 2; ++i) {
-      const double theta = M_PI * i / (kCircleSamples / 2);
-      t.points.push_back(c + r * Eigen::Vector3d(std::sin(theta) * std::cos(phi),
-                                                 std::sin(theta) * std::sin(phi), std::cos(theta)));
-    }
+    for (int i = 0; i <= steps; ++i) t.points.push_back(at(t0 + (t1 - t0) * i / steps, phi));
     out.push_back(std::move(t));
   }
-  for (double z : {1.0, -1.0})
-    out.push_back(Sphere{c + Eigen::Vector3d(0, 0, z * r), 4 * line, g.pole_color, false});
+  for (double side : {1.0, -1.0}) {
+    out.push_back(Sphere{c + side * r * e3, 4 * line, g.pole_color, false});
+  }
 }
 
 }  // namespace rotviz::scene

@@ -157,7 +157,10 @@ INSTANTIATE_TEST_SUITE_P(
         GoldenCase{"exp-map-sphere_ortho_transparent_f040", "exp-map-sphere",
                    {"camera.projection=orthographic"}, 40, true},
         GoldenCase{"interpolation-sphere_f089", "interpolation-sphere", {}, 89, false},
-        GoldenCase{"interpolation-sphere_f045", "interpolation-sphere", {}, 45, false}),
+        GoldenCase{"interpolation-sphere_f045", "interpolation-sphere", {}, 45, false},
+        GoldenCase{"sphere-atlas", "sphere-atlas", {}, 0, false},
+        GoldenCase{"sphere-atlas_ortho_transparent", "sphere-atlas",
+                   {"camera.projection=orthographic", "camera.azimuth=-60*deg"}, 0, true}),
     [](const ::testing::TestParamInfo<GoldenCase>& param) {
       std::string n = param.param.name;
       for (char& ch : n) {

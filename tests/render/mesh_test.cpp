@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 
 #include <array>
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <map>
@@ -452,6 +453,35 @@ TEST(SplitDashes, DashesStayOnACurvedPolyline) {
   }
   const double total = length_of(circle);
   EXPECT_NEAR(drawn / total, 0.08 / 0.14, 0.02);  // the dash share of each period
+}
+
+}  // namespace
+}  // namespace rotviz
+
+namespace rotviz {
+namespace {
+
+TEST(SphereBand, VerticesLieOnTheSphereWithinTheBandAndFaceOutwards) {
+  const Mesh m = make_sphere_band(0.4, 2.2, 12, 24);
+  ASSERT_FALSE(m.indices.empty());
+  for (const Vertex& v : m.vertices) {
+    const Eigen::Vector3d p(v.position[0], v.position[1], v.position[2]);
+    const Eigen::Vector3d n(v.normal[0], v.normal[1], v.normal[2]);
+    EXPECT_NEAR(p.norm(), 1.0, 1e-6);
+    EXPECT_GT(n.dot(p), 0.999);  // the outward normal of the sphere
+    const double theta = std::acos(std::clamp(p.z(), -1.0, 1.0));
+    EXPECT_GE(theta, 0.4 - 1e-5);
+    EXPECT_LE(theta, 2.2 + 1e-5);
+  }
+  for (std::size_t i = 0; i < m.indices.size(); i += 3) {  // counter-clockwise seen from outside
+    const auto p = [&](std::size_t k) {
+      const Vertex& v = m.vertices[m.indices[i + k]];
+      return Eigen::Vector3d(v.position[0], v.position[1], v.position[2]);
+    };
+    const Eigen::Vector3d face = (p(1) - p(0)).cross(p(2) - p(0));
+    if (face.norm() < 1e-12) continue;  // none expected away from the poles
+    EXPECT_GT(face.dot(p(0) + p(1) + p(2)), 0.0) << i;
+  }
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include <Eigen/Geometry>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -217,6 +218,36 @@ TEST(RotationSpec, SlerpEndsAtItsRotationsAndHalvesTheAngle) {
     const Eigen::Vector3d x_axis = std::get<Arrow>(sc.primitives[0]).vector.normalized();
     const double angle = std::atan2(x_axis.y(), x_axis.x());
     EXPECT_NEAR(angle, 0.4 + 1.2 * t, 1e-12) << t;  // about one axis, at a constant rate
+  }
+}
+
+TEST(SphereAtlasPreset, TwoChartsCoverTheSphereAndLeaveOutTheirPoles) {
+  const SceneDescription d = load_scene("sphere-atlas");
+  const ParameterSet params(d.parameters);
+  const Scene s = evaluate(d, params, 0);
+  const auto patches = all_of<Patch>(s.primitives);
+  ASSERT_EQ(patches.size(), 2u);
+  // Every point of S² lies in at least one chart's band (sampled on a Fibonacci lattice), and
+  // each chart's poles lie outside its own band.
+  auto in_band = [](const Patch& p, const Eigen::Vector3d& q) {
+    const double theta = std::acos(std::clamp(q.dot(p.pole), -1.0, 1.0));
+    return theta >= p.theta0 && theta <= p.theta1;
+  };
+  const int n = 20000;
+  for (int i = 0; i < n; ++i) {
+    const double z = 1 - 2 * (i + 0.5) / n, phi = i * M_PI * (3 - std::sqrt(5.0));
+    const Eigen::Vector3d q(std::sqrt(1 - z * z) * std::cos(phi),
+                            std::sqrt(1 - z * z) * std::sin(phi), z);
+    ASSERT_TRUE(in_band(patches[0], q) || in_band(patches[1], q)) << q.transpose();
+  }
+  for (const Patch& p : patches) {
+    EXPECT_FALSE(in_band(p, p.pole));
+    EXPECT_FALSE(in_band(p, -p.pole));
+    EXPECT_LT(p.color.a, 1.0f);  // translucent, so the overlap shows
+  }
+  // The grid lines of the charts lie on the (slightly raised) sphere.
+  for (const Tube& t : all_of<Tube>(s.primitives)) {
+    for (const Eigen::Vector3d& q : t.points) EXPECT_NEAR(q.norm(), 1.01, 1e-12);
   }
 }
 
