@@ -194,6 +194,9 @@ TEST(InterpolationSpherePreset, SlerpTraceIsACircularArcAndEulerTraceIsNot) {
   }
   ASSERT_GT(slerp.size(), 10u);
   ASSERT_EQ(slerp.size(), euler.size());
+  for (const auto* trace : {&slerp, &euler}) {  // every sampled point on the unit sphere
+    for (const Eigen::Vector3d& q : *trace) EXPECT_NEAR(q.norm(), 1.0, 1e-12);
+  }
   // Both start and end at the body z axis of R0 and R1.
   EXPECT_LT((slerp.front() - euler.front()).norm(), 1e-12);
   EXPECT_LT((slerp.back() - euler.back()).norm(), 1e-12);
