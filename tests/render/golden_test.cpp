@@ -39,6 +39,15 @@ bool updating() {
   return v && std::string(v) == "1";
 }
 
+// gtest names allow only letters, digits and '_'.
+std::string golden_test_name(const ::testing::TestParamInfo<GoldenCase>& param) {
+  std::string n = param.param.name;
+  for (char& ch : n) {
+    if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+  }
+  return n;
+}
+
 class Golden : public ::testing::TestWithParam<GoldenCase> {
  protected:
   // One GL context for the whole suite.
@@ -112,13 +121,7 @@ INSTANTIATE_TEST_SUITE_P(
                    {"camera.projection=orthographic"}, 90, true},
         GoldenCase{"rotating-frame_axis-x_quarter", "rotating-frame",
                    {"axis=1,0,0", "frames=4", "trails=false"}, 1, false}),
-    [](const ::testing::TestParamInfo<GoldenCase>& param) {
-      std::string n = param.param.name;
-      for (char& ch : n) {
-        if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
-      }
-      return n;
-    });
+    golden_test_name);
 
 // The Euler gimbals (issue 4): the approach to the singularity for ZYZ (proper), XYZ
 // (Tait-Bryan) and the extrinsic xyz (drawn as the intrinsic ZYX), with the singular frame; the
@@ -138,13 +141,7 @@ INSTANTIATE_TEST_SUITE_P(
                    false},
         GoldenCase{"euler-branches_ZYZ", "euler-branches", {}, 0, false},
         GoldenCase{"euler-branches_XYZ", "euler-branches", {"sequence=XYZ"}, 0, false}),
-    [](const ::testing::TestParamInfo<GoldenCase>& param) {
-      std::string n = param.param.name;
-      for (char& ch : n) {
-        if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
-      }
-      return n;
-    });
+    golden_test_name);
 
 // The orbit on the sphere (issue 5): the hidden-line convention (back parts faint and dashed
 // behind the translucent sphere), at the still and the last frame, with the family of orbits,
@@ -161,13 +158,7 @@ INSTANTIATE_TEST_SUITE_P(
         GoldenCase{"sphere-atlas", "sphere-atlas", {}, 0, false},
         GoldenCase{"sphere-atlas_ortho_transparent", "sphere-atlas",
                    {"camera.projection=orthographic", "camera.azimuth=-60*deg"}, 0, true}),
-    [](const ::testing::TestParamInfo<GoldenCase>& param) {
-      std::string n = param.param.name;
-      for (char& ch : n) {
-        if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
-      }
-      return n;
-    });
+    golden_test_name);
 
 // design.md's policy pins llvmpipe in tests; the goldens were made with the same pin.
 TEST_F(Golden, RendererIsPinned) {

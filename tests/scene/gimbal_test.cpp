@@ -1,6 +1,7 @@
 // The gimbal element: the body's drawn orientation against so3::euler_to_matrix for all 24
 // sequences (random, singular and near-singular angles), where the axles and rings are, the
 // highlight ramp, the singular family, the two branches, and the errors for bad values.
+#include "scene/primitives_of.hpp"
 #include "scene/gimbal.hpp"
 #include "scene/evaluate.hpp"
 #include "scene/preset.hpp"
@@ -25,14 +26,6 @@ namespace {
 using D = GimbalDimensions;
 constexpr double kPi = so3::kPi;
 
-template <class T>
-std::vector<T> all_of(const std::vector<Primitive>& ps) {
-  std::vector<T> out;
-  for (const Primitive& p : ps) {
-    if (const auto* x = std::get_if<T>(&p)) out.push_back(*x);
-  }
-  return out;
-}
 
 // The body orientation as drawn: the triad's arrows are the columns of R times their length.
 Eigen::Matrix3d drawn_body(const std::vector<Arrow>& arrows, std::size_t first = 0) {

@@ -1,6 +1,7 @@
 // The sphere figures' elements: the orbit p(t) = exp(ω̂ t) p and the latitude/longitude chart,
 // checked against geometry computed here independently (Eigen::AngleAxisd), and the
 // exp-map-sphere preset's still figure.
+#include "scene/primitives_of.hpp"
 #include "scene/evaluate.hpp"
 #include "scene/orbit.hpp"
 #include "scene/preset.hpp"
@@ -19,14 +20,6 @@
 namespace rotviz::scene {
 namespace {
 
-template <class T>
-std::vector<T> all_of(const std::vector<Primitive>& ps) {
-  std::vector<T> out;
-  for (const Primitive& p : ps) {
-    if (const auto* x = std::get_if<T>(&p)) out.push_back(*x);
-  }
-  return out;
-}
 
 std::vector<Primitive> orbit(const std::string& json) {
   std::vector<Primitive> out;
