@@ -34,12 +34,24 @@ class GlObject {
 };
 
 namespace gl_delete {
-inline void buffer(GLuint id) { glDeleteBuffers(1, &id); }
-inline void vertex_array(GLuint id) { glDeleteVertexArrays(1, &id); }
-inline void framebuffer(GLuint id) { glDeleteFramebuffers(1, &id); }
-inline void renderbuffer(GLuint id) { glDeleteRenderbuffers(1, &id); }
-inline void shader(GLuint id) { glDeleteShader(id); }
-inline void program(GLuint id) { glDeleteProgram(id); }
+inline void buffer(GLuint id) {
+  glDeleteBuffers(1, &id);
+}
+inline void vertex_array(GLuint id) {
+  glDeleteVertexArrays(1, &id);
+}
+inline void framebuffer(GLuint id) {
+  glDeleteFramebuffers(1, &id);
+}
+inline void renderbuffer(GLuint id) {
+  glDeleteRenderbuffers(1, &id);
+}
+inline void shader(GLuint id) {
+  glDeleteShader(id);
+}
+inline void program(GLuint id) {
+  glDeleteProgram(id);
+}
 }  // namespace gl_delete
 
 using GlBuffer = GlObject<gl_delete::buffer>;
@@ -51,25 +63,23 @@ using GlProgram = GlObject<gl_delete::program>;
 
 /// Creates a name with glGen*. (libOSMesa 22.3 exports the bind-to-edit entry points but not
 /// the GL 4.5 direct-state-access ones, so rotviz uses the former and needs no loader.)
-inline GlBuffer make_buffer() {
+template <typename Handle, void (*Gen)(GLsizei, GLuint*)>
+Handle make_gl_object() {
   GLuint id = 0;
-  glGenBuffers(1, &id);
-  return GlBuffer(id);
+  Gen(1, &id);
+  return Handle(id);
+}
+inline GlBuffer make_buffer() {
+  return make_gl_object<GlBuffer, glGenBuffers>();
 }
 inline GlVertexArray make_vertex_array() {
-  GLuint id = 0;
-  glGenVertexArrays(1, &id);
-  return GlVertexArray(id);
+  return make_gl_object<GlVertexArray, glGenVertexArrays>();
 }
 inline GlFramebuffer make_framebuffer() {
-  GLuint id = 0;
-  glGenFramebuffers(1, &id);
-  return GlFramebuffer(id);
+  return make_gl_object<GlFramebuffer, glGenFramebuffers>();
 }
 inline GlRenderbuffer make_renderbuffer() {
-  GLuint id = 0;
-  glGenRenderbuffers(1, &id);
-  return GlRenderbuffer(id);
+  return make_gl_object<GlRenderbuffer, glGenRenderbuffers>();
 }
 
 }  // namespace rotviz

@@ -371,6 +371,15 @@ Eigen::Vector3d Expression::vector(const Variables& variables) const {
   return v.vector;
 }
 
+int Expression::count(const Variables& variables, const char* what, int lo, int hi) const {
+  const double n = std::round(scalar(variables));
+  if (!(n >= lo && n <= hi)) {
+    throw SceneError(std::string(what) + " must lie in [" + std::to_string(lo) + ", " +
+                     std::to_string(hi) + "]");
+  }
+  return static_cast<int>(n);
+}
+
 std::vector<std::string> Expression::names() const {
   std::set<std::string> out;
   collect_names(*root_, out);

@@ -46,6 +46,8 @@ class Expression {
   Value evaluate(const Variables& variables) const;
   double scalar(const Variables& variables) const;
   Eigen::Vector3d vector(const Variables& variables) const;
+  /// The value rounded to a whole number; throws SceneError "`what` must lie in [lo, hi]".
+  int count(const Variables& variables, const char* what, int lo, int hi) const;
   /// The names this expression reads (for checking a scene against its parameters).
   std::vector<std::string> names() const;
   const std::string& text() const { return text_; }

@@ -15,15 +15,6 @@ namespace {
 constexpr int kMaxSamples = 20000;
 constexpr int kMaxMarks = 360;
 
-int count(const Expression& e, const Variables& vars, const char* what, int lo, int hi) {
-  const double n = std::round(e.scalar(vars));
-  if (!(n >= lo && n <= hi)) {
-    throw SceneError(std::string(what) + " must lie in [" + std::to_string(lo) + ", " +
-                     std::to_string(hi) + "]");
-  }
-  return static_cast<int>(n);
-}
-
 }  // namespace
 
 OrbitElement parse_orbit(const nlohmann::json& j, const std::string& where) {
@@ -56,9 +47,9 @@ void expand_orbit(const OrbitElement& o, const Variables& vars, std::vector<Prim
   const double angle = o.angle.scalar(vars);
   const double from = std::clamp(o.from.scalar(vars), 0.0, 1.0);
   const double to = std::clamp(o.to.scalar(vars), 0.0, 1.0);
-  const int samples = count(o.samples, vars, "orbit samples", 2, kMaxSamples);
-  const int ticks = count(o.ticks, vars, "orbit ticks", 0, kMaxMarks);
-  const int arrows = count(o.arrows, vars, "orbit arrows", 0, kMaxMarks);
+  const int samples = o.samples.count(vars, "orbit samples", 2, kMaxSamples);
+  const int ticks = o.ticks.count(vars, "orbit ticks", 0, kMaxMarks);
+  const int arrows = o.arrows.count(vars, "orbit arrows", 0, kMaxMarks);
   const double r = o.radius.scalar(vars);
   if (!(r > 0)) throw SceneError("orbit radius must be > 0");
   auto at = [&](double tau) -> Eigen::Vector3d { return so3::rot(u, angle * tau) * p; };

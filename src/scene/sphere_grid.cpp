@@ -16,14 +16,6 @@ namespace {
 constexpr int kMaxGridLines = 64;
 constexpr int kCircleSamples = 144;  // 2.5° a sample: smooth at 4K for a unit sphere
 
-int count(const Expression& e, const Variables& vars, const char* what) {
-  const double n = std::round(e.scalar(vars));
-  if (!(n >= 0 && n <= kMaxGridLines)) {
-    throw SceneError(std::string(what) + " must lie in [0, " + std::to_string(kMaxGridLines) + "]");
-  }
-  return static_cast<int>(n);
-}
-
 }  // namespace
 
 SphereGridElement parse_sphere_grid(const nlohmann::json& j, const std::string& where) {
@@ -57,8 +49,8 @@ void expand_sphere_grid(const SphereGridElement& g, const Variables& vars,
   const double r = g.radius.scalar(vars);
   const double line = g.line_radius.scalar(vars);
   if (!(r > 0) || !(line > 0)) throw SceneError("sphere_grid radius and line_radius must be > 0");
-  const int latitudes = count(g.latitudes, vars, "latitudes");
-  const int longitudes = count(g.longitudes, vars, "longitudes");
+  const int latitudes = g.latitudes.count(vars, "latitudes", 0, kMaxGridLines);
+  const int longitudes = g.longitudes.count(vars, "longitudes", 0, kMaxGridLines);
   const Eigen::Vector3d pole = g.pole.vector(vars);
   if (!(pole.norm() > 0)) throw SceneError("sphere_grid pole is zero");
   const double t0 = g.theta0.scalar(vars), t1 = g.theta1.scalar(vars);
