@@ -25,6 +25,8 @@ find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET libdeflate)
+# Dear ImGui (Debian builds the core, with its FreeType font builder, as a static library).
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui freetype2)
 
 include(cmake/embed.cmake)
 

@@ -1,16 +1,23 @@
 # render: the only layer that sees OpenGL (OSMesa, llvmpipe, 4.5 core).
 add_library(rotviz_render STATIC
   context.cpp
+  font_atlas.cpp
   gpu_mesh.cpp
+  imgui_draw.cpp
+  label_layout.cpp
   mesh.cpp
   mesh_cache.cpp
   multisample_target.cpp
   renderer.cpp
   shader.cpp
+  text_markup.cpp
+  text_overlay.cpp
 )
 rotviz_embed(rotviz_render shader_sources
   ${PROJECT_SOURCE_DIR}/shaders/mesh.vert
   ${PROJECT_SOURCE_DIR}/shaders/mesh.frag
+  ${PROJECT_SOURCE_DIR}/shaders/text.vert
+  ${PROJECT_SOURCE_DIR}/shaders/text.frag
 )
 target_include_directories(rotviz_render PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(rotviz_render PUBLIC rotviz_scene PkgConfig::OSMESA)
+target_link_libraries(rotviz_render PUBLIC rotviz_scene PkgConfig::OSMESA PkgConfig::IMGUI)

@@ -46,6 +46,9 @@ inline void framebuffer(GLuint id) {
 inline void renderbuffer(GLuint id) {
   glDeleteRenderbuffers(1, &id);
 }
+inline void texture(GLuint id) {
+  glDeleteTextures(1, &id);
+}
 inline void shader(GLuint id) {
   glDeleteShader(id);
 }
@@ -58,6 +61,7 @@ using GlBuffer = GlObject<gl_delete::buffer>;
 using GlVertexArray = GlObject<gl_delete::vertex_array>;
 using GlFramebuffer = GlObject<gl_delete::framebuffer>;
 using GlRenderbuffer = GlObject<gl_delete::renderbuffer>;
+using GlTexture = GlObject<gl_delete::texture>;
 using GlShader = GlObject<gl_delete::shader>;
 using GlProgram = GlObject<gl_delete::program>;
 
@@ -80,6 +84,9 @@ inline GlFramebuffer make_framebuffer() {
 }
 inline GlRenderbuffer make_renderbuffer() {
   return make_gl_object<GlRenderbuffer, glGenRenderbuffers>();
+}
+inline GlTexture make_texture() {
+  return make_gl_object<GlTexture, glGenTextures>();
 }
 
 }  // namespace rotviz

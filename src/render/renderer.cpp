@@ -199,6 +199,14 @@ void Renderer::render(const scene::Scene& scene, const RenderOptions& options, I
   // --- Frame state --------------------------------------------------------------------------
   view_ = scene.camera.view();
   projection_ = scene.camera.projection_matrix(static_cast<double>(options.width) / options.height);
+  // With a readout panel at the left, the figure is centred in the rest of the image: a lens
+  // shift of half the panel's width (x_ndc += s; perspective through P₀₂ since w = −z_eye).
+  const double shift = text_.reserved_left(scene, options.height) / options.width;
+  if (projection_(3, 3) == 1.0) {
+    projection_(0, 3) += shift;
+  } else {
+    projection_(0, 2) -= shift;
+  }
   height_ = options.height;
   const Eigen::Matrix4d& projection_d = projection_;
   // Clearing and resolving the multisample buffer dominate a light frame on llvmpipe; both are
@@ -347,6 +355,7 @@ void Renderer::render(const scene::Scene& scene, const RenderOptions& options, I
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glClear(GL_COLOR_BUFFER_BIT);  // background outside the content rectangle
   target_.resolve_to_default(content);
+  text_.draw(scene, projection_d * view_, options.width, options.height);
   glFinish();
   if (options.transparent) {  // premultiplied → straight alpha, as PNG expects
     for (std::size_t i = 0; i < out.rgba.size(); i += 4) {

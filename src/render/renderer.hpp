@@ -8,6 +8,7 @@
 #include "render/multisample_target.hpp"
 #include "render/pixel_rect.hpp"
 #include "render/shader.hpp"
+#include "render/text_overlay.hpp"
 #include "scene/scene.hpp"
 
 
@@ -56,6 +57,7 @@ class Renderer {
   double pixel_radius(const Eigen::Vector3d& center, double radius) const;
 
   MeshCache meshes_;
+  TextOverlay text_;
   GpuMesh tubes_;                // every tube of the frame, streamed in one buffer
   Eigen::Matrix4d view_ = Eigen::Matrix4d::Identity();  // of the frame being drawn
   Eigen::Matrix4d projection_ = Eigen::Matrix4d::Identity();

@@ -9,9 +9,11 @@ add_library(rotviz_scene STATIC
   orbit.cpp
   parameter.cpp
   preset.cpp
+  readout.cpp
   rotation_spec.cpp
   scene_description.cpp
   sphere_grid.cpp
+  text_template.cpp
 )
 file(GLOB ROTVIZ_PRESETS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/assets/scenes/*.json)
 rotviz_embed(rotviz_scene preset_sources ${ROTVIZ_PRESETS})

@@ -47,4 +47,8 @@ Color parse_color(const std::string& text) {
   throw SceneError("unknown colour '" + text + "': use #rrggbb, #rrggbbaa or one of " + names);
 }
 
+Color ink(const Color& c) {
+  return {0.7f * c.r, 0.7f * c.g, 0.7f * c.b, 1.0f};
+}
+
 }  // namespace rotviz::scene

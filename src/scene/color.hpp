@@ -14,4 +14,8 @@ struct Color {
 /// Also accepts "#rrggbb" and "#rrggbbaa". Throws SceneError for anything else.
 Color parse_color(const std::string& text);
 
+/// The colour for text naming something of colour `c`: opaque and 30% darker, so thin strokes
+/// keep their contrast against a white page.
+Color ink(const Color& c);
+
 }  // namespace rotviz::scene

@@ -3,6 +3,7 @@
 #include "scene/frame_style.hpp"
 #include "scene/gimbal.hpp"
 #include "scene/orbit.hpp"
+#include "scene/readout.hpp"
 #include "scene/sphere_grid.hpp"
 #include "scene/scene_error.hpp"
 
@@ -26,9 +27,18 @@ struct Context {
   }
 };
 
+// A boolean parameter every parsed scene has; `fallback` for a description built by hand.
+bool switched_on(const ParameterSet& params, const char* name, bool fallback) {
+  for (const ParameterSpec& spec : params.specs()) {
+    if (spec.name == name) return std::get<bool>(params.get(name));
+  }
+  return fallback;
+}
+
 class Builder {
  public:
-  Builder(const Context& ctx, Scene& out) : ctx_(ctx), vars_(ctx.variables()), out_(out) {}
+  Builder(const Context& ctx, bool labels, Scene& out)
+      : ctx_(ctx), vars_(ctx.variables()), labels_(labels), out_(out) {}
 
   void operator()(const FrameElement& f) {
     const Eigen::Matrix3d r = f.rotation.evaluate(vars_, ctx_.params);
@@ -38,12 +48,15 @@ class Builder {
     for (int i = 0; i < 3; ++i) {
       add(Arrow{origin, s * r.col(i), s * style.radius, s * style.head_radius,
                 s * style.head_length, parse_color(style.colors[i])});
+      label(f.labels[i], origin + s * r.col(i), r.col(i), parse_color(style.colors[i]));
     }
   }
   void operator()(const ArrowElement& a) {
     const Eigen::Vector3d from = a.from.vector(vars_);
     const double r = a.radius.scalar(vars_);
-    add(Arrow{from, a.to.vector(vars_) - from, r, 2.6 * r, 7.0 * r, a.color});
+    const Eigen::Vector3d to = a.to.vector(vars_);
+    add(Arrow{from, to - from, r, 2.6 * r, 7.0 * r, a.color});
+    label(a.label, to, to - from, a.color);
   }
   void operator()(const AxisElement& a) {
     const Eigen::Vector3d d = a.direction.vector(vars_);
@@ -52,9 +65,14 @@ class Builder {
     const Eigen::Vector3d p = a.through.vector(vars_);
     const double l = a.length.scalar(vars_);
     add(Arrow{p - l * u, 2 * l * u, 0.009, 0.034, 0.1, a.color});
+    label(a.label, p + l * u, u, a.color);
   }
   void operator()(const SphereElement& s) {
-    add(Sphere{s.center.vector(vars_), s.radius.scalar(vars_), s.color, s.occluder});
+    const Eigen::Vector3d c = s.center.vector(vars_);
+    const double r = s.radius.scalar(vars_);
+    add(Sphere{c, r, s.color, s.occluder});
+    const Eigen::Vector3d out = c.norm() > 0 ? c.normalized() : Eigen::Vector3d::Zero();
+    label(s.label, c + r * out, out, s.color);
   }
   void operator()(const TubeElement& t) {
     Tube tube{{}, t.radius.scalar(vars_), t.color, t.hidden};
@@ -77,11 +95,22 @@ class Builder {
       const Variables v = at.variables();
       tube.points.push_back(t.rotation.evaluate(v, ctx_.params) * point);
     }
-    add(tube);
+    const Eigen::Vector3d& middle = tube.points[tube.points.size() / 2];
+    label(t.label, middle, middle, t.color);
+    add(std::move(tube));
   }
   void operator()(const RingElement& r) {
-    add(Ring{r.center.vector(vars_), r.normal.vector(vars_), r.radius.scalar(vars_),
-             r.thickness.scalar(vars_), r.color});
+    const Ring ring{r.center.vector(vars_), r.normal.vector(vars_), r.radius.scalar(vars_),
+                    r.thickness.scalar(vars_), r.color};
+    add(ring);
+    if (!r.label.empty() && ring.normal.norm() > 0) {
+      // The ring's highest point: world z projected into its plane (x when the ring is level).
+      const Eigen::Vector3d n = ring.normal.normalized();
+      Eigen::Vector3d up = Eigen::Vector3d::UnitZ() - n.z() * n;
+      if (up.norm() < 1e-6) up = Eigen::Vector3d::UnitX() - n.x() * n;
+      up.normalize();
+      label(r.label, ring.center + (ring.radius + ring.thickness) * up, up, r.color);
+    }
   }
 
   void operator()(const PatchElement& p) {
@@ -104,17 +133,38 @@ class Builder {
     std::vector<Primitive> parts;
     expand_orbit(o, vars_, parts);
     for (Primitive& p : parts) add(std::move(p));
+    if (labels_) {
+      for (Label& l : orbit_labels(o, vars_, ctx_.params)) add(std::move(l));
+    }
   }
 
   void operator()(const GimbalElement& g) {
     std::vector<Primitive> parts;
     expand_gimbal(g, vars_, ctx_.params, parts);
     for (Primitive& p : parts) add(std::move(p));
+    if (labels_) {
+      for (Label& l : gimbal_labels(g, vars_, ctx_.params)) add(std::move(l));
+    }
+  }
+
+  void operator()(const LabelElement& l) {
+    label(l.text, l.at.vector(vars_), l.away.vector(vars_), l.color);
   }
 
   const Variables& variables() const { return vars_; }
 
  private:
+  void label(const TextTemplate& text, const Eigen::Vector3d& anchor, const Eigen::Vector3d& away,
+             const Color& color) {
+    if (labels_ && !text.empty()) add(Label{anchor, away, text.format(vars_, ctx_.params), color});
+  }
+  void add(Label l) {
+    if (out_.labels.size() >= kMaxLabels) {
+      throw SceneError("more than " + std::to_string(kMaxLabels) + " labels");
+    }
+    l.color = ink(l.color);
+    out_.labels.push_back(std::move(l));
+  }
   void add(Primitive p) {
     if (out_.primitives.size() >= kMaxPrimitives) {
       throw SceneError("more than " + std::to_string(kMaxPrimitives) + " primitives");
@@ -124,6 +174,7 @@ class Builder {
 
   const Context& ctx_;
   Variables vars_;
+  bool labels_;
   Scene& out_;
 };
 
@@ -171,13 +222,29 @@ Scene evaluate(const SceneDescription& d, const ParameterSet& params, int frame)
   s.camera.target = std::get<Eigen::Vector3d>(params.get("camera.target"));
   s.lights = d.lights;
   s.ambient = d.ambient;
-  Builder build(ctx, s);
+  Builder build(ctx, switched_on(params, "labels", true), s);
   for (const Element& e : d.elements) {
     try {
       if (e.visible.scalar(build.variables()) == 0.0) continue;
       std::visit(build, e.shape);
     } catch (const SceneError& err) {
       throw SceneError(e.where + ": " + err.what());
+    }
+  }
+  if (switched_on(params, "title", true)) {
+    s.title = d.title;
+    try {
+      s.caption = d.caption.format(build.variables(), params);
+    } catch (const SceneError& err) {
+      throw SceneError(d.name + ".caption: " + err.what());
+    }
+  }
+  if (d.readout && switched_on(params, "readout", false)) {
+    try {
+      s.readout = make_readout(d.readout->rotation.evaluate(build.variables(), params),
+                               resolve_sequence(d.readout->sequence, params));
+    } catch (const SceneError& err) {
+      throw SceneError(d.name + ".readout: " + err.what());
     }
   }
   return s;

@@ -10,6 +10,7 @@ namespace rotviz::scene {
 constexpr int kMaxFrames = 100000;
 constexpr int kMaxTrailSamples = 20000;
 constexpr std::size_t kMaxPrimitives = 100000;
+constexpr std::size_t kMaxLabels = 1000;
 
 /// The timeline's frame count for these parameters; throws SceneError outside [1, kMaxFrames].
 int frame_count(const SceneDescription& d, const ParameterSet& params);

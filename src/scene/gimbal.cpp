@@ -27,22 +27,6 @@ constexpr int kMaxFamily = 12;
 const char* const kAxisColor[3] = {"x", "y", "z"};
 const char* const kAxisLetter[3] = {"x", "y", "z"};
 
-so3::Sequence resolve_sequence(const std::string& text, const ParameterSet& params) {
-  const std::string name = !text.empty() && text[0] == '$' ? params.text(text.substr(1)) : text;
-  try {
-    return so3::parse_sequence(name);
-  } catch (const so3::InputError& e) {
-    throw SceneError(std::string("sequence: ") + e.what());
-  }
-}
-
-// The singular middle angle of a sequence and the direction into the canonical range.
-double singular_middle(const so3::Sequence& s) {
-  return s.proper() ? 0.0 : 0.5 * so3::kPi;
-}
-double away_from_singular(const so3::Sequence& s) {
-  return s.proper() ? 1.0 : -1.0;
-}
 
 // The angles of the element, before any family slide.
 Eigen::Vector3d base_angles(const GimbalElement& g, const so3::Sequence& seq, const Variables& vars,
@@ -57,12 +41,7 @@ Eigen::Vector3d base_angles(const GimbalElement& g, const so3::Sequence& seq, co
     }
     return *sol.alternate;
   }
-  const double singular = singular_middle(seq), away = away_from_singular(seq);
-  const Variables v = [&](const std::string& name) -> std::optional<Value> {
-    if (name == "singular") return Value::of(singular);
-    if (name == "away") return Value::of(away);
-    return vars(name);
-  };
+  const Variables v = euler_variables(vars, seq);
   return {g.angles[0].scalar(v), g.angles[1].scalar(v), g.angles[2].scalar(v)};
 }
 
@@ -151,7 +130,7 @@ void add_aircraft(const Eigen::Matrix3d& r, const Eigen::Vector3d& origin, doubl
 GimbalElement parse_gimbal(const nlohmann::json& j, const std::string& where) {
   check_keys(j, where,
              {"type", "visible", "sequence", "angles", "rotation", "branch", "origin", "scale",
-              "frame", "aircraft", "highlight", "opacity", "family", "spread", "slide"});
+              "frame", "aircraft", "highlight", "opacity", "family", "spread", "slide", "labels"});
   GimbalElement g;
   const nlohmann::json& seq = require(j, "sequence", where);
   if (!seq.is_string()) {
@@ -189,6 +168,7 @@ GimbalElement parse_gimbal(const nlohmann::json& j, const std::string& where) {
   g.family = expression_or(j, "family", "0", where);
   g.spread = expression_or(j, "spread", "120 * deg", where);
   g.slide = expression_or(j, "slide", "0", where);
+  g.labels = expression_or(j, "labels", "1", where);
   return g;
 }
 
@@ -320,6 +300,32 @@ void expand_gimbal(const GimbalElement& g, const Variables& vars, const Paramete
     }
   }
   if (g.aircraft.scalar(vars) != 0.0) add_aircraft(r, origin, s * D::aircraft_size, opacity, out);
+}
+
+std::vector<Label> gimbal_labels(const GimbalElement& g, const Variables& vars,
+                                 const ParameterSet& params) {
+  if (g.labels.scalar(vars) == 0.0) return {};
+  const so3::Sequence seq = resolve_sequence(g.sequence, params);
+  const GimbalPose p = gimbal_pose(seq, gimbal_angles(g, vars, params)[0]);
+  const Eigen::Vector3d origin = g.origin.vector(vars);
+  const double s = g.scale.scalar(vars);
+  const double radii[3] = {D::outer_radius, D::middle_radius, D::inner_radius};
+  // The mechanism's ring n turns through the sequence's angle n; an extrinsic sequence's
+  // mechanism has the letters, and so the angles, reversed (see GimbalPose).
+  const char* const names[3] = {"φ", "θ", "ψ"};
+  std::vector<Label> out;
+  for (int n = 0; n < 3; ++n) {
+    const Eigen::Vector3d at = origin + s * (radii[n] + D::mark_radius) * p.mark(n);
+    out.push_back({at, p.mark(n), names[seq.intrinsic ? n : 2 - n], parse_color("neutral")});
+  }
+  if (g.frame.scalar(vars) != 0.0) {
+    const char* const axes[3] = {"x'", "y'", "z'"};
+    for (int i = 0; i < 3; ++i) {
+      const Eigen::Vector3d tip = origin + s * D::frame_length * p.rings[2].col(i);
+      out.push_back({tip, p.rings[2].col(i), axes[i], parse_color(kBodyStyle.colors[i])});
+    }
+  }
+  return out;
 }
 
 }  // namespace rotviz::scene

@@ -50,11 +50,18 @@ struct GimbalElement {
   /// At a singular configuration: moves the drawn gimbal along the family by this change of the
   /// first angle (the third compensates); ignored elsewhere, where no family exists.
   Expression slide = Expression::constant(0.0);
+  /// Name each ring at its mark with its Euler angle (φ, θ, ψ in the sequence's letter order)
+  /// and the body triad's tips x′, y′, z′ (0/1).
+  Expression labels = Expression::constant(1.0);
 };
 
 /// Reads the JSON form above. Unknown keys, a bad sequence string, both or neither of "angles"
 /// and "rotation", and "branch" without "rotation" are SceneErrors naming `where`.
 GimbalElement parse_gimbal(const nlohmann::json& j, const std::string& where);
+
+/// The labels of the main mechanism (see `labels`); none when `labels` is 0.
+std::vector<Label> gimbal_labels(const GimbalElement& g, const Variables& vars,
+                                 const ParameterSet& params);
 
 /// Sizes of the mechanism at scale 1 (multiplied by the element's scale).
 struct GimbalDimensions {

@@ -15,12 +15,26 @@ namespace {
 constexpr int kMaxSamples = 20000;
 constexpr int kMaxMarks = 360;
 
+// p(τ) = exp(ω̂ · angle · τ) p for τ in [from, to].
+struct Path {
+  Eigen::Vector3d u, p;
+  double angle, from, to;
+  Eigen::Vector3d at(double tau) const { return so3::rot(u, angle * tau) * p; }
+};
+
+Path path_of(const OrbitElement& o, const Variables& vars) {
+  const Eigen::Vector3d axis = o.axis.vector(vars);
+  if (!(axis.norm() > 0)) throw SceneError("orbit axis ω is zero");
+  return {axis.normalized(), o.point.vector(vars), o.angle.scalar(vars),
+          std::clamp(o.from.scalar(vars), 0.0, 1.0), std::clamp(o.to.scalar(vars), 0.0, 1.0)};
+}
+
 }  // namespace
 
 OrbitElement parse_orbit(const nlohmann::json& j, const std::string& where) {
   check_keys(j, where,
              {"type", "visible", "axis", "angle", "point", "from", "to", "samples", "ticks",
-              "arrows", "radius", "color", "marker_color"});
+              "arrows", "radius", "color", "marker_color", "labels"});
   OrbitElement o;
   o.axis = parse_expression(require(j, "axis", where), where + ".axis");
   o.point = parse_expression(require(j, "point", where), where + ".point");
@@ -36,25 +50,30 @@ OrbitElement parse_orbit(const nlohmann::json& j, const std::string& where) {
   o.marker_color = j.contains("marker_color")
                        ? parse_color_field(j["marker_color"], where + ".marker_color")
                        : parse_color("point");
+  if (j.contains("labels")) {
+    const nlohmann::json& l = j["labels"];
+    if (!l.is_array() || l.size() != 2 || !l[0].is_string() || !l[1].is_string()) {
+      throw SceneError(where + ".labels: expected two strings, for p and R p");
+    }
+    for (std::size_t i = 0; i < 2; ++i) {
+      o.labels[i] = TextTemplate::parse(l[i].get<std::string>(),
+                                        where + ".labels[" + std::to_string(i) + "]");
+    }
+  }
   return o;
 }
 
 void expand_orbit(const OrbitElement& o, const Variables& vars, std::vector<Primitive>& out) {
-  const Eigen::Vector3d axis = o.axis.vector(vars);
-  if (!(axis.norm() > 0)) throw SceneError("orbit axis ω is zero");
-  const Eigen::Vector3d u = axis.normalized();
-  const Eigen::Vector3d p = o.point.vector(vars);
-  const double angle = o.angle.scalar(vars);
-  const double from = std::clamp(o.from.scalar(vars), 0.0, 1.0);
-  const double to = std::clamp(o.to.scalar(vars), 0.0, 1.0);
+  const Path path = path_of(o, vars);
+  const double angle = path.angle, from = path.from, to = path.to;
   const int samples = o.samples.count(vars, "orbit samples", 2, kMaxSamples);
   const int ticks = o.ticks.count(vars, "orbit ticks", 0, kMaxMarks);
   const int arrows = o.arrows.count(vars, "orbit arrows", 0, kMaxMarks);
   const double r = o.radius.scalar(vars);
   if (!(r > 0)) throw SceneError("orbit radius must be > 0");
-  auto at = [&](double tau) -> Eigen::Vector3d { return so3::rot(u, angle * tau) * p; };
+  auto at = [&](double tau) { return path.at(tau); };
   // The velocity ṗ = ω × p (the lecture's ṗ = ω̂ p), for the arrowheads' direction.
-  auto velocity = [&](double tau) -> Eigen::Vector3d { return (angle * u).cross(at(tau)); };
+  auto velocity = [&](double tau) -> Eigen::Vector3d { return (angle * path.u).cross(at(tau)); };
 
   if (to > from) {
     Tube curve{{}, r, o.color, true};
@@ -78,6 +97,22 @@ void expand_orbit(const OrbitElement& o, const Variables& vars, std::vector<Prim
   }
   out.push_back(Sphere{at(from), 3.5 * r, o.marker_color, false});        // p
   if (to > from) out.push_back(Sphere{at(to), 3.5 * r, o.color, false});  // R p, the curve's colour
+}
+
+std::vector<Label> orbit_labels(const OrbitElement& o, const Variables& vars,
+                                const ParameterSet& params) {
+  const Path path = path_of(o, vars);
+  std::vector<Label> out;
+  const double marker = 3.5 * o.radius.scalar(vars);
+  auto label = [&](const TextTemplate& text, double tau, const Color& color) {
+    if (text.empty()) return;
+    const Eigen::Vector3d q = path.at(tau);
+    const Eigen::Vector3d out_dir = q.norm() > 0 ? q.normalized() : Eigen::Vector3d::UnitZ();
+    out.push_back({q + marker * out_dir, out_dir, text.format(vars, params), color});
+  };
+  label(o.labels[0], path.from, o.marker_color);
+  if (path.to > path.from) label(o.labels[1], path.to, o.color);
+  return out;
 }
 
 }  // namespace rotviz::scene

@@ -5,10 +5,13 @@
 // marked. The curve follows the hidden-line convention behind an occluding sphere.
 #include "scene/color.hpp"
 #include "scene/expression.hpp"
+#include "scene/parameter.hpp"
 #include "scene/scene.hpp"
+#include "scene/text_template.hpp"
 
 #include <nlohmann/json_fwd.hpp>
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -26,15 +29,20 @@ struct OrbitElement {
   Expression radius = Expression::constant(0.012);
   Color color;
   Color marker_color;  // p; R p takes the curve's colour
+  std::array<TextTemplate, 2> labels;  // beside p and R p, e.g. "p(0)" and "p(t)"
 };
 
 /// Reads {"type": "orbit", "axis", "angle", "point", "from", "to", "samples", "ticks",
-/// "arrows", "radius", "color", "marker_color"}; throws SceneError.
+/// "arrows", "radius", "color", "marker_color", "labels"}; throws SceneError.
 OrbitElement parse_orbit(const nlohmann::json& j, const std::string& where);
 
 /// p(τ) = exp(ω̂ · angle · τ) p with ω̂ = hat(normalize(axis)) (so3::rot, Rodrigues). Emits the
 /// curve (a show_hidden Tube), the ticks and the p, R p markers (Spheres), the arrowheads
 /// (Arrows that are all head). Throws SceneError for a zero axis or bad counts.
 void expand_orbit(const OrbitElement& o, const Variables& vars, std::vector<Primitive>& out);
+
+/// The labels of p and R p (those given in "labels"), beside their markers.
+std::vector<Label> orbit_labels(const OrbitElement& o, const Variables& vars,
+                                const ParameterSet& params);
 
 }  // namespace rotviz::scene

@@ -2,6 +2,7 @@
 
 #include "scene/json_field.hpp"
 #include "scene/scene_error.hpp"
+#include "so3/error.hpp"
 #include "so3/axis_angle.hpp"
 #include "so3/euler.hpp"
 #include "so3/exp_log.hpp"
@@ -90,11 +91,11 @@ Eigen::Matrix3d RotationSpec::evaluate(const Variables& vars, const ParameterSet
         return so3::to_matrix(so3::normalize(q));
       }
       case Kind::euler: {
-        const std::string seq =
-            !sequence.empty() && sequence[0] == '$' ? params.text(sequence.substr(1)) : sequence;
-        const Eigen::Vector3d angles(numbers[0].scalar(vars), numbers[1].scalar(vars),
-                                     numbers[2].scalar(vars));
-        return so3::euler_to_matrix(angles, so3::parse_sequence(seq));
+        const so3::Sequence seq = resolve_sequence(sequence, params);
+        const Variables v = euler_variables(vars, seq);
+        const Eigen::Vector3d angles(numbers[0].scalar(v), numbers[1].scalar(v),
+                                     numbers[2].scalar(v));
+        return so3::euler_to_matrix(angles, seq);
       }
       case Kind::matrix: {
         Eigen::Matrix3d m;
@@ -123,6 +124,25 @@ Eigen::Matrix3d RotationSpec::evaluate(const Variables& vars, const ParameterSet
     throw SceneError(std::string("rotation: ") + e.what());
   }
   return Eigen::Matrix3d::Identity();
+}
+
+Variables euler_variables(const Variables& vars, const so3::Sequence& seq) {
+  const double singular = seq.proper() ? 0.0 : 0.5 * so3::kPi;
+  const double away = seq.proper() ? 1.0 : -1.0;
+  return [=](const std::string& name) -> std::optional<Value> {
+    if (name == "singular") return Value::of(singular);
+    if (name == "away") return Value::of(away);
+    return vars ? vars(name) : std::nullopt;
+  };
+}
+
+so3::Sequence resolve_sequence(const std::string& text, const ParameterSet& params) {
+  const std::string name = !text.empty() && text[0] == '$' ? params.text(text.substr(1)) : text;
+  try {
+    return so3::parse_sequence(name);
+  } catch (const so3::InputError& e) {
+    throw SceneError(std::string("sequence: ") + e.what());
+  }
 }
 
 }  // namespace rotviz::scene

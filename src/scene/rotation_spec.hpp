@@ -2,12 +2,13 @@
 // A rotation written in a scene file, in any of the lecture's coordinate systems, with
 // expressions for its numbers. The JSON keys are those of `rotviz convert`:
 //   {"rotvec": V} | {"axis_angle": {"axis": V, "angle": S}} | {"quat": [w, x, y, z]}
-//   | {"euler": {"seq": "ZYZ" or "$param", "angles": [a, b, c]}} | {"matrix": [[..], [..], [..]]}
+//   | {"euler": {"seq": "ZYZ" or "$param", "angles": [a, b, c]}}  (see euler_variables) | {"matrix": [[..], [..], [..]]}
 //   | {"compose": [R1, R2, ...]}  (R1 · R2 · …, i.e. R2 is applied first in world coordinates)
 //   | {"slerp": {"from": R0, "to": R1, "t": S}}  (shortest-path spherical interpolation)
 //   | "identity"
 #include "scene/expression.hpp"
 #include "scene/parameter.hpp"
+#include "so3/euler.hpp"
 
 #include <Eigen/Core>
 #include <nlohmann/json_fwd.hpp>
@@ -30,5 +31,14 @@ struct RotationSpec {
   /// The rotation matrix R (body → world). Throws SceneError with `where` context.
   Eigen::Matrix3d evaluate(const Variables& vars, const ParameterSet& params) const;
 };
+
+/// The variables of Euler-angle expressions for `seq`: `singular`, the singular value of the
+/// middle angle (0 for proper sequences, π/2 for Tait–Bryan ones), and `away`, the direction
+/// from it into the canonical range (+1 proper, −1 Tait–Bryan), so `singular + away * d` is a
+/// middle angle at distance d from the singularity for every sequence; then `vars`.
+Variables euler_variables(const Variables& vars, const so3::Sequence& seq);
+
+/// A sequence string ("ZYZ") or "$name" of a choice parameter holding one; throws SceneError.
+so3::Sequence resolve_sequence(const std::string& text, const ParameterSet& params);
 
 }  // namespace rotviz::scene

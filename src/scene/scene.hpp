@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 
+#include <string>
 #include <variant>
 #include <vector>
 
@@ -75,11 +76,33 @@ struct Light {
   double intensity = 1.0;
 };
 
+/// Text tied to a world point, drawn screen-aligned over the figure: beyond the anchor along the
+/// screen image of `away` (an arrow's direction, say), or above right of it when `away` is zero
+/// or points at the viewer. `text` is label markup: `x_1`, `x_{ab}` subscripts, `^` likewise
+/// for superscripts, `'` a prime (render/text_markup.hpp).
+struct Label {
+  Eigen::Vector3d anchor = Eigen::Vector3d::Zero();
+  Eigen::Vector3d away = Eigen::Vector3d::Zero();
+  std::string text;
+  Color color;
+};
+
+/// The rotation readout: the current rotation in the lecture's five coordinate systems, a line
+/// each, and the singularity warning when it applies (empty otherwise).
+struct Readout {
+  std::vector<std::string> lines;
+  std::string warning;
+};
+
 struct Scene {
   Camera camera;
   std::vector<Light> lights;
   double ambient = 0.3;
   std::vector<Primitive> primitives;
+  std::vector<Label> labels;
+  std::string title;    // top centre
+  std::string caption;  // bottom centre
+  Readout readout;      // top left, when it has lines
 };
 
 }  // namespace rotviz::scene

@@ -53,6 +53,14 @@ Eigen::Vector3d constant_vector(const Expression& e, const std::string& where) {
   }
 }
 
+// An optional text with {expression} fields, empty when absent.
+TextTemplate text_field(const nlohmann::json& j, const char* key, const std::string& where) {
+  const auto it = j.find(key);
+  if (it == j.end()) return {};
+  if (!it->is_string()) throw SceneError(where + "." + key + ": expected a string");
+  return TextTemplate::parse(it->get<std::string>(), where + "." + key);
+}
+
 // An optional boolean member, false when absent.
 bool flag(const json& j, const char* key, const std::string& where) {
   const auto it = j.find(key);
@@ -129,8 +137,19 @@ Element parse_element(const json& j, const std::string& where) {
     return expression_or(j, key, fallback, where);
   };
   if (type == "frame") {
-    check_keys(j, where, {"type", "visible", "rotation", "origin", "scale", "style"});
+    check_keys(j, where, {"type", "visible", "rotation", "origin", "scale", "style", "labels"});
     FrameElement f;
+    if (j.contains("labels")) {
+      const json& l = j["labels"];
+      if (!l.is_array() || l.size() != 3) {
+        throw SceneError(where + ".labels: expected three strings, for the x, y and z arrows");
+      }
+      for (std::size_t i = 0; i < 3; ++i) {
+        if (!l[i].is_string()) throw SceneError(where + ".labels: expected three strings");
+        f.labels[i] = TextTemplate::parse(l[i].get<std::string>(),
+                                          where + ".labels[" + std::to_string(i) + "]");
+      }
+    }
     if (j.contains("rotation")) f.rotation = RotationSpec::parse(j["rotation"], where + ".rotation");
     f.origin = expr("origin", "[0, 0, 0]");
     f.scale = expr("scale", "1");
@@ -141,18 +160,19 @@ Element parse_element(const json& j, const std::string& where) {
     f.world = style == "world";
     e.shape = f;
   } else if (type == "arrow") {
-    check_keys(j, where, {"type", "visible", "from", "to", "radius", "color"});
+    check_keys(j, where, {"type", "visible", "from", "to", "radius", "color", "label"});
     e.shape = ArrowElement{expr("from", "[0, 0, 0]"),
                            parse_expression(require(j, "to", where), where + ".to"),
-                           expr("radius", "0.02"), color("neutral")};
+                           expr("radius", "0.02"), color("neutral"), text_field(j, "label", where)};
   } else if (type == "axis") {
-    check_keys(j, where, {"type", "visible", "direction", "through", "length", "color"});
+    check_keys(j, where, {"type", "visible", "direction", "through", "length", "color", "label"});
     e.shape = AxisElement{parse_expression(require(j, "direction", where), where + ".direction"),
-                          expr("through", "[0, 0, 0]"), expr("length", "1.5"), color("axis")};
+                          expr("through", "[0, 0, 0]"), expr("length", "1.5"), color("axis"),
+                          text_field(j, "label", where)};
   } else if (type == "sphere") {
-    check_keys(j, where, {"type", "visible", "center", "radius", "color", "occluder"});
+    check_keys(j, where, {"type", "visible", "center", "radius", "color", "occluder", "label"});
     e.shape = SphereElement{expr("center", "[0, 0, 0]"), expr("radius", "0.05"), color("point"),
-                            flag(j, "occluder", where)};
+                            flag(j, "occluder", where), text_field(j, "label", where)};
   } else if (type == "tube") {
     check_keys(j, where, {"type", "visible", "points", "radius", "color", "hidden"});
     TubeElement t;
@@ -167,8 +187,9 @@ Element parse_element(const json& j, const std::string& where) {
     e.shape = t;
   } else if (type == "trail") {
     check_keys(j, where, {"type", "visible", "rotation", "point", "from", "to", "samples", "radius",
-                          "color", "hidden"});
+                          "color", "hidden", "label"});
     TrailElement t;
+    t.label = text_field(j, "label", where);
     t.hidden = flag(j, "hidden", where);
     t.rotation = RotationSpec::parse(require(j, "rotation", where), where + ".rotation");
     t.point = parse_expression(require(j, "point", where), where + ".point");
@@ -179,9 +200,11 @@ Element parse_element(const json& j, const std::string& where) {
     t.color = color("neutral");
     e.shape = t;
   } else if (type == "ring") {
-    check_keys(j, where, {"type", "visible", "center", "normal", "radius", "thickness", "color"});
+    check_keys(j, where,
+               {"type", "visible", "center", "normal", "radius", "thickness", "color", "label"});
     e.shape = RingElement{expr("center", "[0, 0, 0]"), expr("normal", "[0, 0, 1]"),
-                          expr("radius", "1"), expr("thickness", "0.02"), color("neutral")};
+                          expr("radius", "1"),       expr("thickness", "0.02"),
+                          color("neutral"),          text_field(j, "label", where)};
   } else if (type == "gimbal") {
     e.shape = parse_gimbal(j, where);
   } else if (type == "sphere_grid") {
@@ -198,12 +221,29 @@ Element parse_element(const json& j, const std::string& where) {
       p.theta1 = range[1];
     }
     e.shape = p;
+  } else if (type == "label") {
+    check_keys(j, where, {"type", "visible", "at", "away", "text", "color"});
+    if (!j.contains("text")) throw SceneError(where + ": a label needs \"text\"");
+    e.shape = LabelElement{parse_expression(require(j, "at", where), where + ".at"),
+                           expr("away", "[0, 0, 0]"), text_field(j, "text", where),
+                           color("neutral")};
   } else {
     throw SceneError(where + ".type: unknown element type '" + type +
                      "' (allowed: frame, arrow, axis, sphere, tube, trail, ring, gimbal, "
-                     "sphere_grid, orbit, patch)");
+                     "sphere_grid, orbit, patch, label)");
   }
   return e;
+}
+
+// A parameter every scene has; a scene may not declare one of the same name.
+void add_reserved(SceneDescription& d, ParameterSpec p, const char* hint) {
+  for (const ParameterSpec& q : d.parameters) {
+    if (q.name == p.name) {
+      throw SceneError(d.name + ": parameter '" + p.name + "' is reserved (" + hint + ")");
+    }
+  }
+  check_value(p, p.default_value);
+  d.parameters.push_back(std::move(p));
 }
 
 // The camera block's values become the defaults of the standard camera parameters.
@@ -219,14 +259,7 @@ void parse_camera(const json& j, SceneDescription& d) {
     return constant_scalar(c, key, fallback, where);
   };
   auto add = [&](ParameterSpec p) {
-    for (const ParameterSpec& q : d.parameters) {
-      if (q.name == p.name) {
-        throw SceneError(d.name + ": parameter '" + p.name +
-                         "' is reserved (every scene has it; set its default in \"camera\")");
-      }
-    }
-    check_value(p, p.default_value);
-    d.parameters.push_back(std::move(p));
+    add_reserved(d, std::move(p), "every scene has it; set its default in \"camera\"");
   };
   add({"camera.projection", ParameterType::choice, projection,
        "perspective, or orthographic for textbook views", {}, {}, {"perspective", "orthographic"}});
@@ -257,12 +290,13 @@ SceneDescription parse_scene(const std::string& json_text, const std::string& or
     throw SceneError(origin + ": malformed JSON at " + line_column(json_text, e.byte - (e.byte > 0)) +
                      ": " + what);
   }
-  check_keys(j, origin, {"name", "title", "description", "parameters", "timeline", "camera",
-                         "lights", "ambient", "elements"});
+  check_keys(j, origin, {"name", "title", "caption", "description", "parameters", "readout",
+                         "timeline", "camera", "lights", "ambient", "elements"});
   SceneDescription d;
   d.name = string_field(j, "name", origin, "");
   if (d.name.empty()) throw SceneError(origin + ": a scene needs a \"name\"");
   d.title = string_field(j, "title", origin, "");
+  d.caption = text_field(j, "caption", origin);
   d.description = string_field(j, "description", origin, "");
 
   std::set<std::string> names;
@@ -278,6 +312,19 @@ SceneDescription parse_scene(const std::string& json_text, const std::string& or
     }
   }
   parse_camera(j.value("camera", json()), d);
+  add_reserved(d, {"labels", ParameterType::boolean, true,
+                   "draw the text labels of axes, vectors, points and angles", {}, {}, {}},
+               "every scene has it");
+  add_reserved(d, {"title", ParameterType::boolean, true,
+                   "draw the scene's title at the top and its caption at the bottom", {}, {}, {}},
+               "every scene has it");
+  if (j.contains("readout")) {
+    d.readout = parse_readout(j["readout"], origin + ".readout");
+    add_reserved(d, {"readout", ParameterType::boolean, d.readout->show,
+                     "draw the rotation in all five coordinate systems (matrix, Euler angles, "
+                     "axis-angle, rotation vector, quaternion)", {}, {}, {}},
+                 "a scene with a \"readout\" block has it");
+  }
 
   if (j.contains("timeline")) {
     const json& t = j["timeline"];

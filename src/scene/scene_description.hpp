@@ -8,9 +8,13 @@
 #include "scene/orbit.hpp"
 #include "scene/sphere_grid.hpp"
 #include "scene/parameter.hpp"
+#include "scene/readout.hpp"
+#include "scene/text_template.hpp"
 #include "scene/rotation_spec.hpp"
 #include "scene/scene.hpp"
 
+#include <array>
+#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -24,6 +28,7 @@ struct FrameElement {
   Expression origin = Expression::constant(Eigen::Vector3d::Zero());
   Expression scale = Expression::constant(1.0);
   bool world = false;
+  std::array<TextTemplate, 3> labels;  // at the x, y, z tips, e.g. x′ y′ z′ for a body frame
 };
 
 struct ArrowElement {
@@ -31,6 +36,7 @@ struct ArrowElement {
   Expression to = Expression::constant(Eigen::Vector3d::UnitX());
   Expression radius = Expression::constant(0.02);
   Color color;
+  TextTemplate label;  // at the tip
 };
 
 /// A rotation axis: a thin line through `through` along ±direction, with a head at the + end.
@@ -39,6 +45,7 @@ struct AxisElement {
   Expression through = Expression::constant(Eigen::Vector3d::Zero());
   Expression length = Expression::constant(1.5);  // from the point to each end
   Color color;
+  TextTemplate label;  // at the + end
 };
 
 struct SphereElement {
@@ -46,6 +53,7 @@ struct SphereElement {
   Expression radius = Expression::constant(0.05);
   Color color;
   bool occluder = false;  // hides the back parts of `hidden` curves (see scene::Sphere)
+  TextTemplate label;     // beside it, away from the origin
 };
 
 struct TubeElement {
@@ -66,6 +74,7 @@ struct TrailElement {
   Expression radius = Expression::constant(0.012);
   Color color;
   bool hidden = false;  // faint and dashed where an occluder hides it
+  TextTemplate label;   // at the middle of the drawn part, away from the origin
 };
 
 /// A band of the sphere about `pole` between polar angles `theta` = [θ0, θ1]: a chart's domain.
@@ -84,13 +93,23 @@ struct RingElement {
   Expression radius = Expression::constant(1.0);
   Expression thickness = Expression::constant(0.02);
   Color color;
+  TextTemplate label;  // on the ring, at its highest point
+};
+
+/// Text alone at a point, e.g. naming one of two gimbals side by side.
+struct LabelElement {
+  Expression at = Expression::constant(Eigen::Vector3d::Zero());
+  Expression away = Expression::constant(Eigen::Vector3d::Zero());  // see scene::Label
+  TextTemplate text;
+  Color color;
 };
 
 struct Element {
   std::string where;  // "elements[3]", for error messages
   Expression visible = Expression::constant(1.0);
   std::variant<FrameElement, ArrowElement, AxisElement, SphereElement, TubeElement, TrailElement,
-               RingElement, GimbalElement, SphereGridElement, OrbitElement, PatchElement>
+               RingElement, GimbalElement, SphereGridElement, OrbitElement, PatchElement,
+               LabelElement>
       shape;
 };
 
@@ -114,8 +133,10 @@ struct Timeline {
 
 struct SceneDescription {
   std::string name;
-  std::string title;
+  std::string title;        // drawn at the top of the figure (parameter `title`)
+  TextTemplate caption;     // drawn at the bottom, with values filled in per frame
   std::string description;
+  std::optional<ReadoutSpec> readout;
   std::vector<ParameterSpec> parameters;
   Timeline timeline;
   CameraSpec camera;
@@ -126,7 +147,8 @@ struct SceneDescription {
 
 /// Parses scene JSON. `origin` names the file or preset in messages. Throws SceneError, for
 /// malformed JSON with line and column. The camera parameters camera.azimuth, camera.elevation,
-/// camera.distance and camera.projection are added to every scene.
+/// camera.distance and camera.projection, and the text switches `labels` and `title`, are added
+/// to every scene; `readout` to a scene with a "readout" block.
 SceneDescription parse_scene(const std::string& json_text, const std::string& origin);
 
 }  // namespace rotviz::scene

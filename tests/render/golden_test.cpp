@@ -30,6 +30,7 @@ struct GoldenCase {
   std::vector<std::string> assignments;
   int frame;
   bool transparent;
+  bool text = false;  // labels, title and caption (the geometry goldens are drawn without)
 };
 
 std::ostream& operator<<(std::ostream& os, const GoldenCase& c) { return os << c.name; }
@@ -63,6 +64,10 @@ class Golden : public ::testing::TestWithParam<GoldenCase> {
   static Image render(const GoldenCase& c) {
     const scene::SceneDescription d = scene::load_scene(c.preset);
     scene::ParameterSet params(d.parameters);
+    if (!c.text) {
+      params.set("labels=false", false);
+      params.set("title=false", false);
+    }
     for (const std::string& a : c.assignments) params.set(a, false);
     RenderOptions options;
     options.width = 640;
@@ -158,6 +163,22 @@ INSTANTIATE_TEST_SUITE_P(
         GoldenCase{"sphere-atlas", "sphere-atlas", {}, 0, false},
         GoldenCase{"sphere-atlas_ortho_transparent", "sphere-atlas",
                    {"camera.projection=orthographic", "camera.azimuth=-60*deg"}, 0, true}),
+    golden_test_name);
+
+// Text (issue 6): labels at their anchors, title and caption, the readout panel with and
+// without the singularity warning, and labels fading behind the sphere.
+INSTANTIATE_TEST_SUITE_P(
+    Labelled, Golden,
+    ::testing::Values(
+        GoldenCase{"labelled_rotating-frame_f036", "rotating-frame", {}, 36, false, true},
+        GoldenCase{"labelled_rotating-frame_readout_transparent", "rotating-frame",
+                   {"readout=true"}, 36, true, true},
+        GoldenCase{"labelled_euler-gimbal_ZYZ_f100_readout", "euler-gimbal", {"readout=true"}, 100,
+                   false, true},
+        GoldenCase{"labelled_euler-gimbal_XYZ_f120_singular_readout", "euler-gimbal",
+                   {"sequence=XYZ", "readout=true"}, 120, false, true},
+        GoldenCase{"labelled_exp-map-sphere_f066", "exp-map-sphere", {}, 66, false, true},
+        GoldenCase{"labelled_sphere-atlas", "sphere-atlas", {}, 0, false, true}),
     golden_test_name);
 
 // design.md's policy pins llvmpipe in tests; the goldens were made with the same pin.

@@ -1,0 +1,224 @@
+#include "render/text_overlay.hpp"
+
+#include <Eigen/Geometry>
+#include <imgui.h>
+
+#include <algorithm>
+#include <cfloat>
+#include <cmath>
+
+namespace rotviz {
+namespace {
+
+ImU32 rgba(const scene::Color& c, float alpha = 1.0f) {
+  return ImGui::ColorConvertFloat4ToU32(ImVec4(c.r, c.g, c.b, c.a * alpha));
+}
+
+const scene::Color kInk{0.13f, 0.13f, 0.15f, 1.0f};
+const scene::Color kHalo{1.0f, 1.0f, 1.0f, 0.92f};
+
+// A line of label markup in the label fonts: its runs, their offsets and the box they fill.
+// Subscripts sit 0.22 em below the baseline, superscripts 0.38 em above it (TeX's values are
+// close: sub 0.15–0.25 em, sup 0.36–0.41 em).
+struct LabelText {
+  struct Piece {
+    ImFont* font;
+    std::string text;
+    Eigen::Vector2d offset;  // of the piece's top-left from the box's top-left
+  };
+  std::vector<Piece> pieces;
+  Eigen::Vector2d size = Eigen::Vector2d::Zero();
+};
+
+LabelText lay_out(const std::string& markup, const FontAtlas& fonts) {
+  ImFont* big = fonts.font(FontRole::label);
+  ImFont* small = fonts.font(FontRole::label_script);
+  const double em = big->FontSize;
+  const double baseline = big->Ascent;
+  const double super_top = baseline - 0.38 * em - small->Ascent;  // may be above 0
+  const double top = std::min(0.0, super_top);
+  LabelText out;
+  double x = 0, bottom = big->FontSize;
+  for (const TextRun& run : parse_markup(markup)) {
+    const bool script = run.script == Script::sub || run.script == Script::super;
+    ImFont* f = script ? small : big;
+    const double y = !script                     ? 0.0
+                     : run.script == Script::sub ? baseline + 0.22 * em - small->Ascent
+                                                 : super_top;
+    if (run.script == Script::prime) x += 0.12 * em;  // clear of the italic letter's top right
+    const ImVec2 size = f->CalcTextSizeA(f->FontSize, FLT_MAX, 0.0f, run.text.c_str());
+    out.pieces.push_back({f, run.text, Eigen::Vector2d(x, y - top)});
+    x += size.x;
+    bottom = std::max(bottom, y + f->FontSize);
+  }
+  out.size = Eigen::Vector2d(x, bottom - top);
+  return out;
+}
+
+// Text with a soft white halo (eight copies around it), so it stays legible over geometry.
+void halo_text(ImDrawList* list, ImFont* font, const Eigen::Vector2d& at, const std::string& text,
+               ImU32 color, float alpha) {
+  const float r = std::max(1.0f, std::round(font->FontSize / 16.0f));
+  const ImU32 halo = rgba(kHalo, alpha);
+  for (int dx = -1; dx <= 1; ++dx) {
+    for (int dy = -1; dy <= 1; ++dy) {
+      if (dx == 0 && dy == 0) continue;
+      list->AddText(font, font->FontSize,
+                    ImVec2(static_cast<float>(at.x()) + r * static_cast<float>(dx),
+                           static_cast<float>(at.y()) + r * static_cast<float>(dy)),
+                    halo, text.c_str());
+    }
+  }
+  list->AddText(font, font->FontSize, ImVec2(static_cast<float>(at.x()), static_cast<float>(at.y())),
+                color, text.c_str());
+}
+
+Eigen::Vector2d text_size(ImFont* f, const std::string& text) {
+  const ImVec2 s = f->CalcTextSizeA(f->FontSize, FLT_MAX, 0.0f, text.c_str());
+  return {s.x, s.y};
+}
+
+}  // namespace
+
+TextOverlay::TextOverlay() : context_(ImGui::CreateContext(fonts_.atlas())) {
+  ImGuiIO& io = ImGui::GetIO();
+  io.IniFilename = nullptr;  // no imgui.ini: nothing is read or written
+  io.LogFilename = nullptr;
+}
+
+TextOverlay::~TextOverlay() { ImGui::DestroyContext(context_); }
+
+void TextOverlay::prepare(const scene::Scene& scene, int height) {
+  std::vector<std::string> texts{scene.title, scene.caption, scene.readout.warning};
+  for (const scene::Label& l : scene.labels) texts.push_back(l.text);
+  for (const std::string& l : scene.readout.lines) texts.push_back(l);
+  fonts_.prepare(height, texts);
+}
+
+// Monospaced lines at 1.25× the font size, padded by 0.6 of it, the warning in bold.
+Eigen::Vector2d TextOverlay::panel_size(const scene::Readout& readout) const {
+  ImFont* mono = fonts_.font(FontRole::mono);
+  const double line = std::round(mono->FontSize * 1.25);
+  const double pad = std::round(0.6 * mono->FontSize);
+  double width = 0;
+  for (const std::string& l : readout.lines) width = std::max(width, text_size(mono, l).x());
+  if (!readout.warning.empty()) {
+    width = std::max(width, text_size(fonts_.font(FontRole::mono_bold), readout.warning).x());
+  }
+  const std::size_t rows = readout.lines.size() + (readout.warning.empty() ? 0 : 1);
+  return {width + 2 * pad, line * static_cast<double>(rows) + 2 * pad};
+}
+
+double TextOverlay::reserved_left(const scene::Scene& scene, int height) {
+  if (scene.readout.lines.empty()) return 0.0;
+  prepare(scene, height);
+  return panel_size(scene.readout).x() + 0.03 * height;
+}
+
+void TextOverlay::draw(const scene::Scene& scene, const Eigen::Matrix4d& view_projection,
+                       int width, int height) {
+  const scene::Readout& readout = scene.readout;
+  if (scene.labels.empty() && scene.title.empty() && scene.caption.empty() &&
+      readout.lines.empty()) {
+    return;
+  }
+  prepare(scene, height);
+
+  ImGui::SetCurrentContext(context_);
+  ImGuiIO& io = ImGui::GetIO();
+  io.DisplaySize = ImVec2(static_cast<float>(width), static_cast<float>(height));
+  io.DeltaTime = 1.0f / 60.0f;
+  ImGui::NewFrame();
+  ImDrawList* list = ImGui::GetForegroundDrawList();
+
+  const double h = height;
+  const double margin = 0.03 * h;
+  const Box inner{{margin, margin}, {width - 2 * margin, h - 2 * margin}};
+  std::vector<Box> taken;
+
+  // --- Title and caption, centred at the top and bottom ------------------------------------
+  if (!scene.title.empty()) {
+    ImFont* f = fonts_.font(FontRole::title);
+    const Eigen::Vector2d s = text_size(f, scene.title);
+    const Eigen::Vector2d at(std::round(0.5 * (width - s.x())), std::round(margin));
+    list->AddText(f, f->FontSize, ImVec2(static_cast<float>(at.x()), static_cast<float>(at.y())),
+                  rgba(kInk), scene.title.c_str());
+    taken.push_back({at, s});
+  }
+  if (!scene.caption.empty()) {
+    ImFont* f = fonts_.font(FontRole::caption);
+    const Eigen::Vector2d s = text_size(f, scene.caption);
+    const Eigen::Vector2d at(std::round(0.5 * (width - s.x())), std::round(h - margin - s.y()));
+    list->AddText(f, f->FontSize, ImVec2(static_cast<float>(at.x()), static_cast<float>(at.y())),
+                  rgba(kInk, 0.85f), scene.caption.c_str());
+    taken.push_back({at, s});
+  }
+
+  // --- Readout panel, top left (below the title when they would meet) ----------------------
+  if (!readout.lines.empty()) {
+    ImFont* mono = fonts_.font(FontRole::mono);
+    ImFont* bold = fonts_.font(FontRole::mono_bold);
+    const double line = std::round(mono->FontSize * 1.25);
+    const double pad = std::round(0.6 * mono->FontSize);
+    Box panel{{std::round(margin), std::round(margin)}, panel_size(readout)};
+    for (const Box& t : taken) {
+      if (panel.overlaps(t)) panel.min.y() = std::round(t.max().y() + 0.5 * margin);
+    }
+    list->AddRectFilled(ImVec2(static_cast<float>(panel.min.x()), static_cast<float>(panel.min.y())),
+                        ImVec2(static_cast<float>(panel.max().x()), static_cast<float>(panel.max().y())),
+                        rgba({0.97f, 0.97f, 0.98f, 0.92f}), static_cast<float>(0.5 * pad));
+    list->AddRect(ImVec2(static_cast<float>(panel.min.x()), static_cast<float>(panel.min.y())),
+                  ImVec2(static_cast<float>(panel.max().x()), static_cast<float>(panel.max().y())),
+                  rgba({0.75f, 0.76f, 0.8f, 1.0f}), static_cast<float>(0.5 * pad), 0,
+                  std::max(1.0f, std::round(static_cast<float>(h) / 720.0f)));
+    double y = panel.min.y() + pad;
+    for (const std::string& l : readout.lines) {
+      list->AddText(mono, mono->FontSize,
+                    ImVec2(static_cast<float>(panel.min.x() + pad), static_cast<float>(y)),
+                    rgba(kInk), l.c_str());
+      y += line;
+    }
+    if (!readout.warning.empty()) {
+      list->AddText(bold, bold->FontSize,
+                    ImVec2(static_cast<float>(panel.min.x() + pad), static_cast<float>(y)),
+                    rgba({0.78f, 0.24f, 0.0f, 1.0f}), readout.warning.c_str());
+    }
+    taken.push_back(panel);
+  }
+
+  // --- Labels at their anchors ---------------------------------------------------------------
+  std::vector<LabelText> texts_of;
+  std::vector<LabelRequest> requests;
+  std::vector<float> alphas;
+  auto project = [&](const Eigen::Vector3d& p, Eigen::Vector2d& out) {
+    const Eigen::Vector4d c = view_projection * p.homogeneous();
+    if (c.w() <= 1e-9) return false;  // behind the eye
+    out = Eigen::Vector2d((c.x() / c.w() * 0.5 + 0.5) * width, (0.5 - c.y() / c.w() * 0.5) * h);
+    return true;
+  };
+  std::vector<const scene::Label*> shown;
+  for (const scene::Label& l : scene.labels) {
+    Eigen::Vector2d a, b;
+    if (!project(l.anchor, a)) continue;
+    Eigen::Vector2d away = Eigen::Vector2d::Zero();
+    if (l.away.norm() > 0 && project(l.anchor + 0.1 * l.away.normalized(), b)) away = b - a;
+    texts_of.push_back(lay_out(l.text, fonts_));
+    requests.push_back({a, away, texts_of.back().size});
+    alphas.push_back(hidden_from_viewer(l.anchor, scene) ? 0.35f : 1.0f);
+    shown.push_back(&l);
+  }
+  const std::vector<Box> boxes =
+      place_labels(requests, 0.25 * fonts_.font(FontRole::label)->FontSize, inner, taken);
+  for (std::size_t i = 0; i < boxes.size(); ++i) {
+    const Eigen::Vector2d origin = boxes[i].min.array().round();
+    for (const LabelText::Piece& p : texts_of[i].pieces) {
+      halo_text(list, p.font, (origin + p.offset).array().round(), p.text,
+                rgba(shown[i]->color, alphas[i]), alphas[i]);
+    }
+  }
+
+  ImGui::Render();
+  draw_.render(*ImGui::GetDrawData(), width, height);
+}
+
+}  // namespace rotviz

@@ -1,0 +1,44 @@
+#pragma once
+// The figure's text, drawn over the rendered frame through Dear ImGui's font atlas and draw
+// lists: labels beside their 3D anchors (screen-aligned, faded behind spheres, never
+// overlapping), the title at the top, the caption at the bottom and the readout panel at the top
+// left. Every size is a fraction of the image height, so 3840×2160 has the layout of 1280×720.
+#include "render/font_atlas.hpp"
+#include "render/imgui_draw.hpp"
+#include "render/label_layout.hpp"
+#include "render/text_markup.hpp"
+#include "scene/scene.hpp"
+
+#include <Eigen/Core>
+
+struct ImGuiContext;
+struct ImDrawList;
+
+namespace rotviz {
+
+class TextOverlay {
+ public:
+  TextOverlay();
+  ~TextOverlay();
+  TextOverlay(const TextOverlay&) = delete;
+  TextOverlay& operator=(const TextOverlay&) = delete;
+
+  /// Draws `scene`'s text over the bound framebuffer (`width` × `height`, premultiplied), the
+  /// labels at their anchors under `view_projection`. Does nothing for a scene without text.
+  void draw(const scene::Scene& scene, const Eigen::Matrix4d& view_projection, int width,
+            int height);
+
+  /// The width in pixels the readout panel takes at the left of an image `height` pixels high,
+  /// margins included (0 without a readout): the renderer centres the figure in the rest.
+  double reserved_left(const scene::Scene& scene, int height);
+
+ private:
+  void prepare(const scene::Scene& scene, int height);
+  Eigen::Vector2d panel_size(const scene::Readout& readout) const;
+
+  FontAtlas fonts_;  // before the context, which refers to it
+  ImGuiContext* context_ = nullptr;
+  ImguiDraw draw_;
+};
+
+}  // namespace rotviz
