@@ -12,6 +12,7 @@ add_library(rotviz_scene STATIC
   rotation_spec.cpp
   scene_description.cpp
   sphere_grid.cpp
+  timeline.cpp
 )
 file(GLOB ROTVIZ_PRESETS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/assets/scenes/*.json)
 rotviz_embed(rotviz_scene preset_sources ${ROTVIZ_PRESETS})

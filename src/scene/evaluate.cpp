@@ -13,7 +13,9 @@ namespace {
 
 struct Context {
   const ParameterSet& params;
+  const TrackValues& tracks;
   double t, frame, frames, seconds;
+  double span;  // seconds from t = 0 to t = 1: tracks are read at t · span (a trail's τ too)
 
   Variables variables() const {
     return [this](const std::string& name) -> std::optional<Value> {
@@ -21,6 +23,7 @@ struct Context {
       if (name == "frame") return Value::of(frame);
       if (name == "frames") return Value::of(frames);
       if (name == "time") return Value::of(seconds);
+      if (std::optional<Value> v = tracks.variable(name, t * span)) return v;
       return params.variable(name);
     };
   }
@@ -127,10 +130,27 @@ class Builder {
   Scene& out_;
 };
 
+// A camera parameter through the tracks; every parsed scene declares them.
+Value camera_value(const Variables& vars, const char* name) {
+  const std::optional<Value> v = vars(name);
+  if (!v) throw SceneError(std::string("the scene has no parameter '") + name + "'");
+  return *v;
+}
+
 }  // namespace
 
 int frame_count(const SceneDescription& d, const ParameterSet& params) {
   const Variables vars = [&](const std::string& n) { return params.variable(n); };
+  if (d.timeline.duration) {
+    const double seconds = d.timeline.duration->scalar(vars);
+    const double n = std::round(seconds * d.timeline.fps) + (d.timeline.loop ? 0 : 1);
+    if (!(seconds > 0 && n >= 1 && n <= kMaxFrames)) {
+      throw SceneError(d.name + ": the duration must be positive and give 1.." +
+                       std::to_string(kMaxFrames) + " frames at " + std::to_string(d.timeline.fps) +
+                       " fps, got " + std::to_string(seconds) + " s");
+    }
+    return static_cast<int>(n);
+  }
   const double n = d.timeline.frames.scalar(vars);
   if (!(n >= 1 && n <= kMaxFrames) || n != std::floor(n)) {
     throw SceneError(d.name + ": the frame count must be a whole number in [1, " +
@@ -158,20 +178,23 @@ Scene evaluate(const SceneDescription& d, const ParameterSet& params, int frame)
     throw SceneError(d.name + ": frame " + std::to_string(frame) + " is outside 0.." +
                      std::to_string(frames - 1));
   }
-  const Context ctx{params, time_of(d, frame, frames), static_cast<double>(frame),
-                    static_cast<double>(frames), frame / d.timeline.fps};
+  const TrackValues tracks(d.timeline, params);
+  const int last = d.timeline.loop ? frames : frames - 1;
+  const Context ctx{params, tracks, time_of(d, frame, frames), static_cast<double>(frame),
+                    static_cast<double>(frames), frame / d.timeline.fps, last / d.timeline.fps};
   Scene s;
+  Builder build(ctx, s);
+  const Variables& vars = build.variables();  // the camera's parameters may have tracks
   s.camera.projection = params.text("camera.projection") == "orthographic"
                             ? Projection::orthographic
                             : Projection::perspective;
-  s.camera.azimuth = params.number("camera.azimuth");
-  s.camera.elevation = params.number("camera.elevation");
-  s.camera.distance = params.number("camera.distance");
-  s.camera.fov_y = params.number("camera.fov");
-  s.camera.target = std::get<Eigen::Vector3d>(params.get("camera.target"));
+  s.camera.azimuth = camera_value(vars, "camera.azimuth").scalar;
+  s.camera.elevation = camera_value(vars, "camera.elevation").scalar;
+  s.camera.distance = camera_value(vars, "camera.distance").scalar;
+  s.camera.fov_y = camera_value(vars, "camera.fov").scalar;
+  s.camera.target = camera_value(vars, "camera.target").vector;
   s.lights = d.lights;
   s.ambient = d.ambient;
-  Builder build(ctx, s);
   for (const Element& e : d.elements) {
     try {
       if (e.visible.scalar(build.variables()) == 0.0) continue;

@@ -73,6 +73,16 @@ Expression expression_or(const nlohmann::json& j, const char* key, const char* f
   return parse_expression(*it, where + "." + key);
 }
 
+double constant_scalar(const nlohmann::json& j, const char* key, const char* fallback,
+                       const std::string& where) {
+  const Expression e = expression_or(j, key, fallback, where);
+  try {
+    return e.scalar(nullptr);
+  } catch (const SceneError& err) {
+    throw SceneError(where + "." + key + ": " + err.what());
+  }
+}
+
 Color parse_color_field(const nlohmann::json& j, const std::string& where) {
   if (!j.is_string()) throw SceneError(where + ": expected a colour name or \"#rrggbb\"");
   try {

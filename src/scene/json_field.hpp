@@ -24,6 +24,10 @@ std::vector<Expression> parse_expressions(const nlohmann::json& j, std::size_t c
 /// `j[key]` as an expression, or `fallback` (itself an expression text) when absent.
 Expression expression_or(const nlohmann::json& j, const char* key, const char* fallback,
                          const std::string& where);
+/// `j[key]` (or `fallback`) evaluated when the scene is read, with no parameters in scope;
+/// throws SceneError naming the field.
+double constant_scalar(const nlohmann::json& j, const char* key, const char* fallback,
+                       const std::string& where);
 /// A colour name or hex string (see parse_color).
 Color parse_color_field(const nlohmann::json& j, const std::string& where);
 

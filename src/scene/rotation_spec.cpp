@@ -2,6 +2,7 @@
 
 #include "scene/json_field.hpp"
 #include "scene/scene_error.hpp"
+#include "scene/timeline.hpp"
 #include "so3/axis_angle.hpp"
 #include "so3/euler.hpp"
 #include "so3/exp_log.hpp"
@@ -17,7 +18,7 @@ RotationSpec RotationSpec::parse(const nlohmann::json& j, const std::string& whe
   if (j.is_string() && j.get<std::string>() == "identity") return r;
   if (!j.is_object() || j.size() != 1) {
     throw SceneError(where + ": a rotation is \"identity\" or an object with one key of rotvec, "
-                             "axis_angle, quat, euler, matrix, compose, slerp");
+                             "axis_angle, quat, euler, matrix, compose, slerp, track");
   }
   const std::string key = j.begin().key();
   const nlohmann::json& value = j.begin().value();
@@ -66,10 +67,16 @@ RotationSpec RotationSpec::parse(const nlohmann::json& j, const std::string& whe
     r.factors = {parse(require(value, "from", here), here + ".from"),
                  parse(require(value, "to", here), here + ".to")};
     r.numbers = {parse_expression(require(value, "t", here), here + ".t")};
+  } else if (key == "track") {
+    r.kind = Kind::track;
+    if (!value.is_string() || value.get<std::string>().empty()) {
+      throw SceneError(here + ": expected the name of a rotation track of the timeline");
+    }
+    r.track = value.get<std::string>();
   } else {
     throw SceneError(where + ": unknown rotation kind '" + key +
                      "' (allowed: rotvec, axis_angle, quat, euler, matrix, compose, slerp, "
-                     "\"identity\")");
+                     "track, \"identity\")");
   }
   return r;
 }
@@ -112,6 +119,14 @@ Eigen::Matrix3d RotationSpec::evaluate(const Variables& vars, const ParameterSet
         const so3::Quaternion q0 = so3::from_matrix(factors[0].evaluate(vars, params));
         const so3::Quaternion q1 = so3::from_matrix(factors[1].evaluate(vars, params));
         return so3::to_matrix(so3::slerp(q0, q1, numbers[0].scalar(vars), true));
+      }
+      case Kind::track: {
+        // The evaluation context passes the track's value as its rotation vector.
+        const std::optional<Value> v = vars ? vars(rotation_track_variable(track)) : std::nullopt;
+        if (!v || !v->is_vector) {
+          throw SceneError("no rotation track '" + track + "' in the timeline's \"tracks\"");
+        }
+        return so3::exp(v->vector);
       }
       case Kind::compose: {
         Eigen::Matrix3d r = Eigen::Matrix3d::Identity();

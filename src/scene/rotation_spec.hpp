@@ -5,6 +5,7 @@
 //   | {"euler": {"seq": "ZYZ" or "$param", "angles": [a, b, c]}} | {"matrix": [[..], [..], [..]]}
 //   | {"compose": [R1, R2, ...]}  (R1 · R2 · …, i.e. R2 is applied first in world coordinates)
 //   | {"slerp": {"from": R0, "to": R1, "t": S}}  (shortest-path spherical interpolation)
+//   | {"track": NAME}  (the current value of the timeline's rotation track NAME)
 //   | "identity"
 #include "scene/expression.hpp"
 #include "scene/parameter.hpp"
@@ -18,12 +19,13 @@
 namespace rotviz::scene {
 
 struct RotationSpec {
-  enum class Kind { identity, rotvec, axis_angle, quat, euler, matrix, compose, slerp };
+  enum class Kind { identity, rotvec, axis_angle, quat, euler, matrix, compose, slerp, track };
   Kind kind = Kind::identity;
   std::vector<Expression> numbers;  // rotvec: 1 vector; axis_angle: axis, angle; quat: 4; euler: 3;
                                     // matrix: 9 (row-major)
   std::string sequence;             // euler: "ZYZ", or "$name" of a choice parameter
   std::vector<RotationSpec> factors;  // compose; slerp: from, to (and numbers[0] is t)
+  std::string track;                  // track: the rotation track's name
 
   /// Reads the JSON form above; `where` names the place in the file for error messages.
   static RotationSpec parse(const nlohmann::json& j, const std::string& where);

@@ -35,16 +35,6 @@ std::string string_field(const json& j, const char* key, const std::string& wher
   return it->get<std::string>();
 }
 
-// A field evaluated when the scene is read (no parameters in scope), naming the field in errors.
-double constant_scalar(const json& j, const char* key, const char* fallback,
-                       const std::string& where) {
-  const Expression e = expression_or(j, key, fallback, where);
-  try {
-    return e.scalar(nullptr);
-  } catch (const SceneError& err) {
-    throw SceneError(where + "." + key + ": " + err.what());
-  }
-}
 Eigen::Vector3d constant_vector(const Expression& e, const std::string& where) {
   try {
     return e.vector(nullptr);
@@ -260,6 +250,7 @@ SceneDescription parse_scene(const std::string& json_text, const std::string& or
   check_keys(j, origin, {"name", "title", "description", "parameters", "timeline", "camera",
                          "lights", "ambient", "elements"});
   SceneDescription d;
+  d.source = json_text;
   d.name = string_field(j, "name", origin, "");
   if (d.name.empty()) throw SceneError(origin + ": a scene needs a \"name\"");
   d.title = string_field(j, "title", origin, "");
@@ -280,19 +271,7 @@ SceneDescription parse_scene(const std::string& json_text, const std::string& or
   parse_camera(j.value("camera", json()), d);
 
   if (j.contains("timeline")) {
-    const json& t = j["timeline"];
-    const std::string where = origin + ".timeline";
-    check_keys(t, where, {"frames", "fps", "loop", "still"});
-    d.timeline.frames = expression_or(t, "frames", "1", where);
-    d.timeline.fps = constant_scalar(t, "fps", "30", where);
-    if (!(d.timeline.fps > 0 && d.timeline.fps <= 240)) {
-      throw SceneError(where + ".fps: expected a number in (0, 240]");
-    }
-    if (t.contains("loop") && !t["loop"].is_boolean()) {
-      throw SceneError(where + ".loop: expected true or false");
-    }
-    d.timeline.loop = t.value("loop", false);
-    d.timeline.still = expression_or(t, "still", "0", where);
+    d.timeline = parse_timeline(j["timeline"], origin + ".timeline", d.parameters);
   }
   if (j.contains("lights")) {
     if (!j["lights"].is_array() || j["lights"].size() > 4) {

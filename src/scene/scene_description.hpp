@@ -10,6 +10,7 @@
 #include "scene/parameter.hpp"
 #include "scene/rotation_spec.hpp"
 #include "scene/scene.hpp"
+#include "scene/timeline.hpp"
 
 #include <string>
 #include <variant>
@@ -103,15 +104,6 @@ struct CameraSpec {
   Expression target = Expression::constant(Eigen::Vector3d::Zero());
 };
 
-struct Timeline {
-  Expression frames = Expression::constant(1);  // frame count, ≥ 1
-  double fps = 30.0;
-  /// A loop ends where it began, so t = frame / frames; otherwise t = frame / (frames − 1)
-  /// reaches 1 on the last frame.
-  bool loop = false;
-  Expression still = Expression::constant(0.0);  // the time t of the still figure, in [0, 1]
-};
-
 struct SceneDescription {
   std::string name;
   std::string title;
@@ -122,6 +114,7 @@ struct SceneDescription {
   std::vector<Light> lights;
   double ambient = 0.35;
   std::vector<Element> elements;
+  std::string source;  // the JSON text it was read from (recorded in rendered PNGs)
 };
 
 /// Parses scene JSON. `origin` names the file or preset in messages. Throws SceneError, for

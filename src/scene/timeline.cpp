@@ -1,0 +1,375 @@
+#include "scene/timeline.hpp"
+
+#include "scene/json_field.hpp"
+#include "scene/scene_error.hpp"
+#include "so3/error.hpp"
+#include "so3/euler.hpp"
+#include "so3/exp_log.hpp"
+#include "so3/quaternion.hpp"
+#include "so3/so3.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <set>
+
+namespace rotviz::scene {
+namespace {
+
+using nlohmann::json;
+
+constexpr const char* kCameraTracks[] = {"azimuth", "elevation", "distance", "fov", "target"};
+
+/// Below this angle between two keys an angular_velocity track has no axis to add turns about
+/// (log's axis v/|v| is then dominated by rounding; kQuatLogSmallNorm in quaternion.hpp).
+constexpr double kTurnsMinAngle = 1e-8;
+
+std::string index(const std::string& where, const char* key, std::size_t i) {
+  return where + "." + key + "[" + std::to_string(i) + "]";
+}
+
+std::string text(double v) {
+  char s[32];
+  std::snprintf(s, sizeof s, "%g", v);
+  return s;
+}
+
+std::string string_member(const json& j, const char* key, const std::string& where) {
+  const json& v = require(j, key, where);
+  if (!v.is_string() || v.get<std::string>().empty()) {
+    throw SceneError(where + "." + key + ": expected a non-empty string");
+  }
+  return v.get<std::string>();
+}
+
+// The keys' times (constant, strictly increasing seconds) and their value JSON, in order.
+std::vector<double> parse_key_times(const json& track, const std::string& where,
+                                    std::vector<const json*>& values) {
+  const json& keys = require(track, "keys", where);
+  if (!keys.is_array() || keys.empty()) {
+    throw SceneError(where + ".keys: expected a non-empty list of [seconds, value] pairs");
+  }
+  if (keys.size() > kMaxTrackKeys) {
+    throw SceneError(where + ".keys: " + std::to_string(keys.size()) + " keys; at most " +
+                     std::to_string(kMaxTrackKeys));
+  }
+  std::vector<double> times;
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    const std::string here = index(where, "keys", i);
+    const json& k = keys[i];
+    if (!k.is_array() || k.size() != 2) throw SceneError(here + ": expected [seconds, value]");
+    double s = 0;
+    try {
+      s = parse_expression(k[0], here + "[0]").scalar(nullptr);
+    } catch (const SceneError& e) {
+      throw SceneError(here + "[0]: a key time is a constant number of seconds: " + e.what());
+    }
+    if (!times.empty() && !(s > times.back())) {
+      throw SceneError(here + ": key times must increase strictly (" + text(s) + " s after " +
+                       text(times.back()) + " s)");
+    }
+    times.push_back(s);
+    values.push_back(&k[1]);
+  }
+  return times;
+}
+
+ParameterTrack parse_parameter_track(const json& t, const std::string& where,
+                                     const std::vector<ParameterSpec>& parameters) {
+  check_keys(t, where, {"parameter", "camera", "interpolation", "keys"});
+  ParameterTrack track;
+  track.where = where;
+  if (t.contains("camera")) {
+    if (t.contains("parameter")) {
+      throw SceneError(where + ": a track has \"parameter\" or \"camera\", not both");
+    }
+    const std::string c = string_member(t, "camera", where);
+    if (std::find(std::begin(kCameraTracks), std::end(kCameraTracks), c) == std::end(kCameraTracks)) {
+      throw SceneError(where + ".camera: unknown camera track '" + c +
+                       "' (allowed: azimuth, elevation, distance, fov, target)");
+    }
+    track.parameter = "camera." + c;
+  } else {
+    track.parameter = string_member(t, "parameter", where);
+  }
+  const auto spec = std::find_if(parameters.begin(), parameters.end(),
+                                 [&](const ParameterSpec& p) { return p.name == track.parameter; });
+  if (spec == parameters.end()) {
+    std::vector<std::string> names;
+    for (const ParameterSpec& p : parameters) names.push_back(p.name);
+    std::string hint;
+    for (const std::string& n : suggestions(track.parameter, names)) hint += (hint.empty() ? "" : ", ") + n;
+    throw SceneError(where + ".parameter: unknown parameter '" + track.parameter + "'" +
+                     (hint.empty() ? "" : " (did you mean " + hint + "?)") +
+                     "; a track animates a parameter the scene declares");
+  }
+  track.type = spec->type;
+  if (track.type == ParameterType::choice) {
+    throw SceneError(where + ": parameter '" + track.parameter +
+                     "' is a choice; tracks animate numbers, angles, integers, booleans and vectors");
+  }
+  const bool boolean = track.type == ParameterType::boolean;
+  const std::string interpolation =
+      t.contains("interpolation") ? string_member(t, "interpolation", where)
+                                  : (boolean ? "step" : "linear");
+  if (interpolation == "linear") {
+    track.easing = Easing::linear;
+  } else if (interpolation == "ease") {
+    track.easing = Easing::ease;
+  } else if (interpolation == "step") {
+    track.easing = Easing::step;
+  } else {
+    throw SceneError(where + ".interpolation: unknown interpolation '" + interpolation +
+                     "' (allowed for parameters: linear, ease, step)");
+  }
+  if (boolean && track.easing != Easing::step) {
+    throw SceneError(where + ".interpolation: boolean parameter '" + track.parameter +
+                     "' can only step");
+  }
+  std::vector<const json*> values;
+  track.times = parse_key_times(t, where, values);
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    const json& v = *values[i];
+    const std::string here = index(where, "keys", i) + "[1]";
+    track.values.push_back(v.is_boolean() ? Expression::constant(v.get<bool>() ? 1.0 : 0.0)
+                                          : parse_expression(v, here));
+  }
+  return track;
+}
+
+RotationTrack parse_rotation_track(const json& t, const std::string& where) {
+  check_keys(t, where, {"rotation", "interpolation", "ease", "turns", "keys"});
+  RotationTrack track;
+  track.where = where;
+  track.name = string_member(t, "rotation", where);
+  const std::string interpolation =
+      t.contains("interpolation") ? string_member(t, "interpolation", where) : "slerp";
+  if (interpolation == "slerp") {
+    track.path = RotationPath::slerp;
+  } else if (interpolation == "angular_velocity") {
+    track.path = RotationPath::angular_velocity;
+  } else if (interpolation == "step") {
+    track.path = RotationPath::step;
+  } else if (interpolation.rfind("euler:", 0) == 0) {
+    track.path = RotationPath::euler;
+    track.sequence = interpolation.substr(6);
+    try {
+      so3::parse_sequence(track.sequence);
+    } catch (const so3::InputError& e) {
+      throw SceneError(where + ".interpolation: " + e.what());
+    }
+  } else {
+    throw SceneError(where + ".interpolation: unknown interpolation '" + interpolation +
+                     "' (allowed for rotations: slerp, angular_velocity, euler:SEQ such as "
+                     "euler:ZYZ, step)");
+  }
+  if (t.contains("ease")) {
+    if (!t["ease"].is_boolean()) throw SceneError(where + ".ease: expected true or false");
+    track.ease = t["ease"].get<bool>();
+  }
+  if (t.contains("turns")) {
+    const json& k = t["turns"];
+    if (track.path != RotationPath::angular_velocity) {
+      throw SceneError(where + ".turns: only an angular_velocity track turns extra times");
+    }
+    if (!k.is_number_integer() || k.get<long long>() < 0 || k.get<long long>() > kMaxTurns) {
+      throw SceneError(where + ".turns: expected a whole number in [0, " +
+                       std::to_string(kMaxTurns) + "]");
+    }
+    track.turns = k.get<int>();
+  }
+  std::vector<const json*> values;
+  track.times = parse_key_times(t, where, values);
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    track.values.push_back(RotationSpec::parse(*values[i], index(where, "keys", i) + "[1]"));
+  }
+  return track;
+}
+
+ParameterValue as_parameter_value(ParameterType type, const Value& v) {
+  if ((type == ParameterType::vec3) != v.is_vector) {
+    throw SceneError(type == ParameterType::vec3 ? "expected a vector [x, y, z]"
+                                                 : "expected a number, not a vector");
+  }
+  if (type == ParameterType::vec3) return v.vector;
+  if (type == ParameterType::boolean) {
+    if (v.scalar != 0.0 && v.scalar != 1.0) throw SceneError("expected true or false");
+    return v.scalar == 1.0;
+  }
+  return v.scalar;
+}
+
+// The segment [times[i], times[i + 1]] holding `seconds` and the local time u in [0, 1]
+// (eased by smoothstep, 0 for a step); u = 0 with i the last key past the end.
+struct Position {
+  std::size_t i;
+  double u;
+};
+Position locate(const std::vector<double>& times, double seconds, Easing easing) {
+  if (seconds <= times.front()) return {0, 0.0};
+  if (seconds >= times.back()) return {times.size() - 1, 0.0};
+  const std::size_t i =
+      static_cast<std::size_t>(std::upper_bound(times.begin(), times.end(), seconds) - times.begin()) - 1;
+  const double u = (seconds - times[i]) / (times[i + 1] - times[i]);
+  switch (easing) {
+    case Easing::linear: return {i, u};
+    case Easing::ease: return {i, u * u * (3.0 - 2.0 * u)};  // smoothstep 3u² − 2u³
+    case Easing::step: return {i, 0.0};
+  }
+  return {i, u};
+}
+
+}  // namespace
+
+Timeline parse_timeline(const json& t, const std::string& where,
+                        const std::vector<ParameterSpec>& parameters) {
+  check_keys(t, where, {"frames", "duration", "fps", "loop", "still", "tracks"});
+  Timeline tl;
+  if (t.contains("frames") && t.contains("duration")) {
+    throw SceneError(where + ": give \"frames\" or \"duration\", not both");
+  }
+  tl.frames = expression_or(t, "frames", "1", where);
+  if (t.contains("duration")) tl.duration = parse_expression(t["duration"], where + ".duration");
+  tl.fps = constant_scalar(t, "fps", "30", where);
+  if (!(tl.fps > 0 && tl.fps <= 240)) throw SceneError(where + ".fps: expected a number in (0, 240]");
+  if (t.contains("loop") && !t["loop"].is_boolean()) {
+    throw SceneError(where + ".loop: expected true or false");
+  }
+  tl.loop = t.value("loop", false);
+  tl.still = expression_or(t, "still", "0", where);
+  if (!t.contains("tracks")) return tl;
+  const json& tracks = t["tracks"];
+  if (!tracks.is_array()) throw SceneError(where + ".tracks: expected a list of tracks");
+  std::set<std::string> animated, rotations;
+  for (std::size_t i = 0; i < tracks.size(); ++i) {
+    const std::string here = index(where, "tracks", i);
+    const json& track = tracks[i];
+    if (!track.is_object()) throw SceneError(here + ": expected an object");
+    if (track.contains("rotation")) {
+      tl.rotation_tracks.push_back(parse_rotation_track(track, here));
+      if (!rotations.insert(tl.rotation_tracks.back().name).second) {
+        throw SceneError(here + ": rotation track '" + tl.rotation_tracks.back().name +
+                         "' is defined twice");
+      }
+    } else if (track.contains("parameter") || track.contains("camera")) {
+      tl.parameter_tracks.push_back(parse_parameter_track(track, here, parameters));
+      if (!animated.insert(tl.parameter_tracks.back().parameter).second) {
+        throw SceneError(here + ": parameter '" + tl.parameter_tracks.back().parameter +
+                         "' already has a track");
+      }
+    } else {
+      throw SceneError(here + ": a track has \"parameter\" or \"camera\" (it animates a value) "
+                              "or \"rotation\" (it defines a named rotation)");
+    }
+  }
+  return tl;
+}
+
+TrackValues::TrackValues(const Timeline& timeline, const ParameterSet& params) {
+  const Variables vars = [&params](const std::string& n) { return params.variable(n); };
+  for (const ParameterTrack& track : timeline.parameter_tracks) {
+    ParameterKeys keys{&track, {}};
+    const auto& specs = params.specs();
+    const auto spec = std::find_if(specs.begin(), specs.end(),
+                                   [&](const ParameterSpec& p) { return p.name == track.parameter; });
+    for (std::size_t i = 0; i < track.values.size(); ++i) {
+      try {
+        const Value v = track.values[i].evaluate(vars);
+        check_value(*spec, as_parameter_value(track.type, v));
+        keys.values.push_back(v);
+      } catch (const SceneError& e) {
+        throw SceneError(index(track.where, "keys", i) + "[1]: " + e.what());
+      }
+    }
+    parameters_.emplace(track.parameter, std::move(keys));
+  }
+  for (const RotationTrack& track : timeline.rotation_tracks) {
+    RotationKeys keys{&track, {}, {}, {}};
+    for (std::size_t i = 0; i < track.values.size(); ++i) {
+      const RotationSpec& spec = track.values[i];
+      try {
+        keys.matrices.push_back(spec.evaluate(vars, params));
+        if (track.path != RotationPath::euler) continue;
+        const so3::Sequence seq = so3::parse_sequence(track.sequence);
+        const bool own = spec.kind == RotationSpec::Kind::euler && spec.sequence == track.sequence;
+        keys.angles.push_back(own ? Eigen::Vector3d(spec.numbers[0].scalar(vars),
+                                                    spec.numbers[1].scalar(vars),
+                                                    spec.numbers[2].scalar(vars))
+                                  : so3::matrix_to_euler(keys.matrices.back(), seq).canonical);
+      } catch (const SceneError& e) {
+        throw SceneError(index(track.where, "keys", i) + "[1]: " + e.what());
+      }
+    }
+    for (std::size_t i = 0; track.path == RotationPath::angular_velocity &&
+                            i + 1 < keys.matrices.size();
+         ++i) {
+      Eigen::Vector3d omega =
+          so3::log(so3::compose(so3::inverse(keys.matrices[i]), keys.matrices[i + 1]));
+      const double angle = omega.norm();
+      if (track.turns > 0) {
+        if (angle < kTurnsMinAngle) {
+          throw SceneError(index(track.where, "keys", i + 1) +
+                           ": the same rotation as the key before, so \"turns\" has no axis to "
+                           "turn about");
+        }
+        omega *= (angle + 2.0 * M_PI * track.turns) / angle;
+      }
+      keys.omegas.push_back(omega);
+    }
+    rotations_.emplace(track.name, std::move(keys));
+  }
+}
+
+std::optional<Value> TrackValues::parameter(const std::string& name, double seconds) const {
+  const auto it = parameters_.find(name);
+  if (it == parameters_.end()) return std::nullopt;
+  const ParameterKeys& k = it->second;
+  const Position p = locate(k.track->times, seconds, k.track->easing);
+  if (p.u == 0.0) return k.values[p.i];
+  const Value& a = k.values[p.i];
+  const Value& b = k.values[p.i + 1];
+  if (a.is_vector) return Value::of(Eigen::Vector3d((1.0 - p.u) * a.vector + p.u * b.vector));
+  const double v = (1.0 - p.u) * a.scalar + p.u * b.scalar;
+  return Value::of(k.track->type == ParameterType::integer ? std::round(v) : v);
+}
+
+std::optional<Eigen::Matrix3d> TrackValues::rotation(const std::string& name,
+                                                     double seconds) const {
+  const auto it = rotations_.find(name);
+  if (it == rotations_.end()) return std::nullopt;
+  const RotationKeys& k = it->second;
+  const RotationTrack& track = *k.track;
+  const Easing easing = track.path == RotationPath::step ? Easing::step
+                        : track.ease                     ? Easing::ease
+                                                         : Easing::linear;
+  const Position p = locate(track.times, seconds, easing);
+  if (p.u == 0.0) return k.matrices[p.i];
+  switch (track.path) {
+    case RotationPath::slerp:
+      return so3::to_matrix(so3::slerp(so3::from_matrix(k.matrices[p.i]),
+                                       so3::from_matrix(k.matrices[p.i + 1]), p.u, true));
+    case RotationPath::angular_velocity:
+      return so3::compose(k.matrices[p.i], so3::exp(p.u * k.omegas[p.i]));
+    case RotationPath::euler:
+      return so3::euler_to_matrix((1.0 - p.u) * k.angles[p.i] + p.u * k.angles[p.i + 1],
+                                  so3::parse_sequence(track.sequence));
+    case RotationPath::step:
+      break;
+  }
+  return k.matrices[p.i];
+}
+
+std::optional<Value> TrackValues::variable(const std::string& name, double seconds) const {
+  if (std::optional<Value> v = parameter(name, seconds)) return v;
+  const std::string prefix = rotation_track_variable("");
+  if (name.compare(0, prefix.size(), prefix) != 0) return std::nullopt;
+  const std::optional<Eigen::Matrix3d> r = rotation(name.substr(prefix.size()), seconds);
+  if (!r) return std::nullopt;
+  return Value::of(so3::log(*r));
+}
+
+std::string rotation_track_variable(const std::string& name) { return "rotation:" + name; }
+
+}  // namespace rotviz::scene
