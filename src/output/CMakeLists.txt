@@ -1,6 +1,7 @@
 # output: PNG files, image comparison, atomic writes (no GL).
 add_library(rotviz_output STATIC
   atomic_file.cpp
+  downsample.cpp
   image_diff.cpp
   frame_writer.cpp
   png.cpp

@@ -1,4 +1,5 @@
 # Output layer (no GL): PNG files, image comparison, atomic writes, the frame writer.
 rotviz_add_gtest(output_tests
   SOURCES png_test.cpp image_diff_test.cpp atomic_file_test.cpp frame_writer_test.cpp
+          downsample_test.cpp
   LIBS rotviz_output)
