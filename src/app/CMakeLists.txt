@@ -4,6 +4,7 @@ add_executable(rotviz
   convert_rotation.cpp
   describe.cpp
   diff.cpp
+  figure_record.cpp
   frame_range.cpp
   gallery.cpp
   list.cpp
@@ -12,6 +13,7 @@ add_executable(rotviz
   render_command.cpp
   scene_arguments.cpp
   strip.cpp
+  supersample.cpp
 )
 target_include_directories(rotviz PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(rotviz PRIVATE rotviz_so3 rotviz_scene rotviz_render rotviz_output

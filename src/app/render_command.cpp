@@ -1,9 +1,12 @@
 #include "app/render_command.hpp"
 
+#include "app/figure_record.hpp"
 #include "app/frame_range.hpp"
 #include "app/output_directory.hpp"
 #include "app/scene_arguments.hpp"
 #include "app/strip.hpp"
+#include "app/supersample.hpp"
+#include "output/downsample.hpp"
 #include "output/frame_writer.hpp"
 #include "output/png.hpp"
 #include "render/context.hpp"
@@ -30,7 +33,51 @@ struct RenderArguments {
   std::string strip;
   bool transparent = false;
   bool quiet = false;
+  int supersample = 1;
+  double dpi = 96;
+  std::string from_png;
+  std::string recorded_origin;  // --from-png: where the recorded scene first came from
 };
+
+// --from-png: the arguments recorded in the figure, with this call's -o and -q.
+RenderArguments recorded_arguments(const RenderArguments& given) {
+  const FigureRecord r = read_figure_record(given.from_png);
+  RenderArguments a;
+  a.scene = {given.from_png + " (the scene recorded from " + r.origin + ")", r.assignments,
+             r.degrees, r.scene};
+  a.recorded_origin = r.origin;
+  a.out = given.out;
+  a.quiet = given.quiet;
+  a.size = r.size;
+  a.frame = r.frame;
+  a.strip = r.strip;
+  a.transparent = r.transparent;
+  a.supersample = r.supersample;
+  a.dpi = r.dpi;
+  return a;
+}
+
+// The figure's PNG metadata: its resolution, and the record of what made it (unless too large
+// for a PNG reader's text limit, which is then said).
+PngWriteOptions figure_png_options(const RenderArguments& args, const LoadedScene& s,
+                                   std::optional<int> frame) {
+  PngWriteOptions png = still_png_options(s.description);
+  png.dpi = args.dpi;
+  const FigureRecord record{s.description.source,
+                            args.recorded_origin.empty() ? args.scene.scene : args.recorded_origin,
+                            args.scene.assignments, args.scene.degrees, frame, args.strip,
+                            args.size, args.transparent, args.supersample, args.dpi};
+  std::string text = to_json(record);
+  if (text.size() + 64 > kMaxPngTextBytes) {
+    std::fprintf(stderr,
+                 "rotviz: warning: the scene is too large to record in the PNG (%zu bytes; the "
+                 "limit is %zu), so --from-png cannot render this figure again\n",
+                 text.size(), kMaxPngTextBytes);
+  } else {
+    png.text.emplace_back(kFigureRecordKeyword, std::move(text));
+  }
+  return png;
+}
 
 std::string frame_file(const fs::path& dir, int frame) {
   char name[32];
@@ -38,10 +85,15 @@ std::string frame_file(const fs::path& dir, int frame) {
   return (dir / name).string();
 }
 
-int run(const RenderArguments& args) {
+int run(const RenderArguments& given) {
   // --- Scene, size and frames -------------------------------------------------------------
+  const RenderArguments args = given.from_png.empty() ? given : recorded_arguments(given);
+  if (args.scene.scene.empty()) {
+    throw std::invalid_argument("render: give a PRESET or FILE.json, or --from-png FIG.png");
+  }
   const LoadedScene s = load_scene(args.scene);
   const Size size = parse_size(args.size);
+  check_supersample(size, args.supersample);
   const int frames = scene::frame_count(s.description, s.params);
   FrameRange range{};
   bool sequence = false;
@@ -96,25 +148,28 @@ int run(const RenderArguments& args) {
   // --- Render -----------------------------------------------------------------------------
   const auto start = std::chrono::steady_clock::now();
   Context context;
-  Renderer renderer(context);
+  Renderer gl_renderer(context);
   RenderOptions options;
   options.width = size.width;
   options.height = size.height;
   options.transparent = args.transparent;
+  SupersampledRenderer renderer(gl_renderer, options, args.supersample);
   if (!strip.empty()) {
     std::vector<Image> tiles(scenes.size());
-    for (std::size_t i = 0; i < scenes.size(); ++i) renderer.render(scenes[i], options, tiles[i]);
-    save_png(out.string(), tile_horizontally(tiles), still_png_options(s.description));
+    for (std::size_t i = 0; i < scenes.size(); ++i) renderer.render(scenes[i], tiles[i]);
+    save_png(out.string(), tile_horizontally(tiles), figure_png_options(args, s, std::nullopt));
   } else if (!sequence) {
     Image image;
-    renderer.render(scenes.front(), options, image);
-    save_png(out.string(), image, still_png_options(s.description));
+    renderer.render(scenes.front(), image);
+    save_png(out.string(), image, figure_png_options(args, s, range.begin));
   } else {
     // One encoder thread beside the renderer: encoding frame n overlaps rendering frame n + 1.
-    FrameWriter writer(1, 4, still_png_options(s.description));
+    PngWriteOptions png = still_png_options(s.description);
+    png.dpi = args.dpi;
+    FrameWriter writer(1, 4, png);
     for (std::size_t i = 0; i < scenes.size(); ++i) {
       Image image = writer.take_buffer();
-      renderer.render(scenes[i], options, image);
+      renderer.render(scenes[i], image);
       writer.submit(std::move(image), frame_file(out, range.begin + static_cast<int>(i)));
     }
     writer.finish();
@@ -151,6 +206,27 @@ Command add_render_command(CLI::App& root) {
       ->excludes(frame)
       ->excludes("--frames");
   app.add_flag("--transparent", args->transparent, "transparent background (straight alpha)");
+  app.add_option("--supersample", args->supersample,
+                 "render K times wider and taller with MSAA, then filter down (1..4)")
+      ->check(CLI::Range(1, kMaxSupersample))
+      ->capture_default_str();
+  app.add_option("--dpi", args->dpi, "resolution written to the PNG's pHYs chunk")
+      ->check(CLI::Range(kMinDpi, kMaxDpi))
+      ->capture_default_str();
+  app.get_option("scene")->required(false);
+  app.add_option("--from-png", args->from_png,
+                 "render again the figure recorded in FIG.png (by an earlier render)")
+      ->type_name("FIG.png")
+      ->excludes("scene")
+      ->excludes("--set")
+      ->excludes("--degrees")
+      ->excludes("--size")
+      ->excludes("--frame")
+      ->excludes("--frames")
+      ->excludes("--strip")
+      ->excludes("--transparent")
+      ->excludes("--supersample")
+      ->excludes("--dpi");
   app.add_flag("-q,--quiet", args->quiet, "print nothing on success");
   cmd.run = [args] { return run(*args); };
   return cmd;

@@ -15,7 +15,9 @@ void SceneArguments::add_to(CLI::App& app, bool with_assignments) {
 }
 
 LoadedScene load_scene(const SceneArguments& args) {
-  LoadedScene loaded{scene::load_scene(args.scene), scene::ParameterSet({})};
+  LoadedScene loaded{args.text.empty() ? scene::load_scene(args.scene)
+                                        : scene::parse_scene(args.text, args.scene),
+                     scene::ParameterSet({})};
   loaded.params = scene::ParameterSet(loaded.description.parameters);
   for (const std::string& a : args.assignments) loaded.params.set(a, args.degrees);
   return loaded;

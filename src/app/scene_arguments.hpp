@@ -14,6 +14,7 @@ struct SceneArguments {
   std::string scene;
   std::vector<std::string> assignments;
   bool degrees = false;
+  std::string text;  // when set, the scene's JSON itself, and `scene` says where it came from
 
   void add_to(CLI::App& app, bool with_assignments);
 };
