@@ -39,6 +39,16 @@ Command add_describe_command(CLI::App& root) {
     std::printf("\ntimeline: %d frame%s at %g fps%s; the still figure is frame %d\n", frames,
                 frames == 1 ? "" : "s", d.timeline.fps, d.timeline.loop ? ", looping" : "",
                 scene::still_frame(d, s.params));
+    for (const scene::ParameterTrack& t : d.timeline.parameter_tracks) {
+      std::printf("  track %s: %s, %zu key%s from %g s to %g s\n", t.parameter.c_str(),
+                  t.interpolation.c_str(), t.times.size(), t.times.size() == 1 ? "" : "s",
+                  t.times.front(), t.times.back());
+    }
+    for (const scene::RotationTrack& t : d.timeline.rotation_tracks) {
+      std::printf("  rotation track %s: %s%s, %zu key%s from %g s to %g s\n", t.name.c_str(),
+                  t.interpolation.c_str(), t.ease ? " eased" : "", t.times.size(),
+                  t.times.size() == 1 ? "" : "s", t.times.front(), t.times.back());
+    }
     std::printf("\nparameters (set with --set name=value; angles in radians, or --degrees):\n");
     std::size_t width = 0;
     for (const auto& p : d.parameters) width = std::max(width, p.name.size());

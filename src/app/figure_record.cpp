@@ -73,8 +73,9 @@ FigureRecord read_figure_record(const std::string& png_path) {
   } catch (const json::parse_error& e) {
     throw scene::SceneError(where + ": malformed JSON (" + e.what() + ")");
   }
-  scene::check_keys(j, where, {"scene", "origin", "set", "degrees", "frame", "strip", "size",
-                               "transparent", "supersample", "dpi"});
+  scene::check_keys(j, where,
+                    {"scene", "origin", "set", "degrees", "frame", "strip", "size", "transparent",
+                     "supersample", "dpi"});
   FigureRecord r;
   r.scene = scene::require(j, "scene", where).dump();
   r.origin = field(j, "origin", where, &json::is_string, "a string").get<std::string>();

@@ -22,8 +22,7 @@ void check_supersample(const Size& size, int k) {
   }
 }
 
-SupersampledRenderer::SupersampledRenderer(Renderer& renderer, const RenderOptions& options,
-                                           int k)
+SupersampledRenderer::SupersampledRenderer(Renderer& renderer, const RenderOptions& options, int k)
     : renderer_(renderer), options_(options), k_(k) {
   options_.width *= k;
   options_.height *= k;

@@ -86,7 +86,8 @@ ParameterTrack parse_parameter_track(const json& t, const std::string& where,
       throw SceneError(where + ": a track has \"parameter\" or \"camera\", not both");
     }
     const std::string c = string_member(t, "camera", where);
-    if (std::find(std::begin(kCameraTracks), std::end(kCameraTracks), c) == std::end(kCameraTracks)) {
+    if (std::find(std::begin(kCameraTracks), std::end(kCameraTracks), c) ==
+        std::end(kCameraTracks)) {
       throw SceneError(where + ".camera: unknown camera track '" + c +
                        "' (allowed: azimuth, elevation, distance, fov, target)");
     }
@@ -100,20 +101,23 @@ ParameterTrack parse_parameter_track(const json& t, const std::string& where,
     std::vector<std::string> names;
     for (const ParameterSpec& p : parameters) names.push_back(p.name);
     std::string hint;
-    for (const std::string& n : suggestions(track.parameter, names)) hint += (hint.empty() ? "" : ", ") + n;
+    for (const std::string& n : suggestions(track.parameter, names))
+      hint += (hint.empty() ? "" : ", ") + n;
     throw SceneError(where + ".parameter: unknown parameter '" + track.parameter + "'" +
                      (hint.empty() ? "" : " (did you mean " + hint + "?)") +
                      "; a track animates a parameter the scene declares");
   }
   track.type = spec->type;
   if (track.type == ParameterType::choice) {
-    throw SceneError(where + ": parameter '" + track.parameter +
-                     "' is a choice; tracks animate numbers, angles, integers, booleans and vectors");
+    throw SceneError(
+        where + ": parameter '" + track.parameter +
+        "' is a choice; tracks animate numbers, angles, integers, booleans and vectors");
   }
   const bool boolean = track.type == ParameterType::boolean;
-  const std::string interpolation =
-      t.contains("interpolation") ? string_member(t, "interpolation", where)
-                                  : (boolean ? "step" : "linear");
+  const std::string interpolation = t.contains("interpolation")
+                                        ? string_member(t, "interpolation", where)
+                                        : (boolean ? "step" : "linear");
+  track.interpolation = interpolation;
   if (interpolation == "linear") {
     track.easing = Easing::linear;
   } else if (interpolation == "ease") {
@@ -146,6 +150,7 @@ RotationTrack parse_rotation_track(const json& t, const std::string& where) {
   track.name = string_member(t, "rotation", where);
   const std::string interpolation =
       t.contains("interpolation") ? string_member(t, "interpolation", where) : "slerp";
+  track.interpolation = interpolation;
   if (interpolation == "slerp") {
     track.path = RotationPath::slerp;
   } else if (interpolation == "angular_velocity") {
@@ -210,13 +215,17 @@ struct Position {
 Position locate(const std::vector<double>& times, double seconds, Easing easing) {
   if (seconds <= times.front()) return {0, 0.0};
   if (seconds >= times.back()) return {times.size() - 1, 0.0};
-  const std::size_t i =
-      static_cast<std::size_t>(std::upper_bound(times.begin(), times.end(), seconds) - times.begin()) - 1;
+  const std::size_t i = static_cast<std::size_t>(
+                            std::upper_bound(times.begin(), times.end(), seconds) - times.begin()) -
+                        1;
   const double u = (seconds - times[i]) / (times[i + 1] - times[i]);
   switch (easing) {
-    case Easing::linear: return {i, u};
-    case Easing::ease: return {i, u * u * (3.0 - 2.0 * u)};  // smoothstep 3u² − 2u³
-    case Easing::step: return {i, 0.0};
+    case Easing::linear:
+      return {i, u};
+    case Easing::ease:
+      return {i, u * u * (3.0 - 2.0 * u)};  // smoothstep 3u² − 2u³
+    case Easing::step:
+      return {i, 0.0};
   }
   return {i, u};
 }
@@ -233,7 +242,8 @@ Timeline parse_timeline(const json& t, const std::string& where,
   tl.frames = expression_or(t, "frames", "1", where);
   if (t.contains("duration")) tl.duration = parse_expression(t["duration"], where + ".duration");
   tl.fps = constant_scalar(t, "fps", "30", where);
-  if (!(tl.fps > 0 && tl.fps <= 240)) throw SceneError(where + ".fps: expected a number in (0, 240]");
+  if (!(tl.fps > 0 && tl.fps <= 240))
+    throw SceneError(where + ".fps: expected a number in (0, 240]");
   if (t.contains("loop") && !t["loop"].is_boolean()) {
     throw SceneError(where + ".loop: expected true or false");
   }
@@ -260,8 +270,9 @@ Timeline parse_timeline(const json& t, const std::string& where,
                          "' already has a track");
       }
     } else {
-      throw SceneError(here + ": a track has \"parameter\" or \"camera\" (it animates a value) "
-                              "or \"rotation\" (it defines a named rotation)");
+      throw SceneError(here +
+                       ": a track has \"parameter\" or \"camera\" (it animates a value) "
+                       "or \"rotation\" (it defines a named rotation)");
     }
   }
   return tl;
@@ -272,8 +283,9 @@ TrackValues::TrackValues(const Timeline& timeline, const ParameterSet& params) {
   for (const ParameterTrack& track : timeline.parameter_tracks) {
     ParameterKeys keys{&track, {}};
     const auto& specs = params.specs();
-    const auto spec = std::find_if(specs.begin(), specs.end(),
-                                   [&](const ParameterSpec& p) { return p.name == track.parameter; });
+    const auto spec = std::find_if(specs.begin(), specs.end(), [&](const ParameterSpec& p) {
+      return p.name == track.parameter;
+    });
     for (std::size_t i = 0; i < track.values.size(); ++i) {
       try {
         const Value v = track.values[i].evaluate(vars);
@@ -302,9 +314,8 @@ TrackValues::TrackValues(const Timeline& timeline, const ParameterSet& params) {
         throw SceneError(index(track.where, "keys", i) + "[1]: " + e.what());
       }
     }
-    for (std::size_t i = 0; track.path == RotationPath::angular_velocity &&
-                            i + 1 < keys.matrices.size();
-         ++i) {
+    for (std::size_t i = 0;
+         track.path == RotationPath::angular_velocity && i + 1 < keys.matrices.size(); ++i) {
       Eigen::Vector3d omega =
           so3::log(so3::compose(so3::inverse(keys.matrices[i]), keys.matrices[i + 1]));
       const double angle = omega.norm();
@@ -370,6 +381,8 @@ std::optional<Value> TrackValues::variable(const std::string& name, double secon
   return Value::of(so3::log(*r));
 }
 
-std::string rotation_track_variable(const std::string& name) { return "rotation:" + name; }
+std::string rotation_track_variable(const std::string& name) {
+  return "rotation:" + name;
+}
 
 }  // namespace rotviz::scene

@@ -31,9 +31,10 @@ struct ParameterTrack {
   std::string where;      // "f.json.timeline.tracks[0]", for error messages
   std::string parameter;  // a declared parameter, or camera.NAME
   ParameterType type = ParameterType::number;
+  std::string interpolation;  // as written (or the default), for `rotviz describe`
   Easing easing = Easing::linear;
-  std::vector<double> times;        // seconds, strictly increasing
-  std::vector<Expression> values;   // over the parameters (a key may read its own parameter)
+  std::vector<double> times;       // seconds, strictly increasing
+  std::vector<Expression> values;  // over the parameters (a key may read its own parameter)
 };
 
 /// The path between two rotation keys R0, R1 (see TrackValues::rotation).
@@ -42,10 +43,11 @@ enum class RotationPath { slerp, angular_velocity, euler, step };
 struct RotationTrack {
   std::string where;
   std::string name;
+  std::string interpolation;  // as written (or the default)
   RotationPath path = RotationPath::slerp;
-  bool ease = false;      // the segment's time goes through smoothstep
-  int turns = 0;          // angular_velocity: extra full turns per segment
-  std::string sequence;   // euler: "ZYZ", …
+  bool ease = false;     // the segment's time goes through smoothstep
+  int turns = 0;         // angular_velocity: extra full turns per segment
+  std::string sequence;  // euler: "ZYZ", …
   std::vector<double> times;
   std::vector<RotationSpec> values;
 };

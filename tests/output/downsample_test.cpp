@@ -94,7 +94,7 @@ TEST(Downsample, TransparentColourDoesNotLeakAndAlphaIsAveraged) {
   Image out;
   downsample(in, 2, out);
   const std::uint8_t* p = out.pixel(0, 0);
-  EXPECT_EQ(p[3], 64);  // 255 / 4 rounded
+  EXPECT_EQ(p[3], 64);   // 255 / 4 rounded
   EXPECT_EQ(p[0], 255);  // straight colour: the red of the only visible sample
   EXPECT_EQ(p[1], 0);
   EXPECT_EQ(p[2], 0);

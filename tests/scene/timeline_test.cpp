@@ -2,9 +2,9 @@
 // rotation tracks (slerp, constant angular velocity, linear Euler angles, step) against
 // independent computations with Eigen's own quaternions and angle-axis, elements that reference
 // a track, and one clear error for each kind of bad track.
+#include "scene/timeline.hpp"
 #include "scene/evaluate.hpp"
 #include "scene/scene_error_of.hpp"
-#include "scene/timeline.hpp"
 #include "so3/eigen_matchers.hpp"
 
 #include <gtest/gtest.h>
@@ -25,7 +25,8 @@ SceneDescription with_timeline(const std::string& timeline, const std::string& e
       {"name": "v", "type": "vec3", "default": [0, 0, 0]},
       {"name": "on", "type": "boolean", "default": false},
       {"name": "pick", "type": "choice", "default": "p", "choices": ["p", "q"]}],
-    "timeline": )" + timeline + R"(, "elements": )" + elements + "}",
+    "timeline": )" + timeline +
+                         R"(, "elements": )" + elements + "}",
                      "tl.json");
 }
 
@@ -74,7 +75,7 @@ TEST(ParameterTrack, EaseHasZeroVelocityAtTheKeys) {
       {"parameter": "a", "interpolation": "ease", "keys": [[0, 0], [2, 1]]}]})");
   const ParameterSet p(e.parameters);
   const double h = 1e-4;
-  EXPECT_LT(number_at(e, p, "a", h) / h, 1e-3);          // slope 6u(1 − u) → 0 at u = 0
+  EXPECT_LT(number_at(e, p, "a", h) / h, 1e-3);  // slope 6u(1 − u) → 0 at u = 0
   EXPECT_LT((1 - number_at(e, p, "a", 2 - h)) / h, 1e-3);
   EXPECT_NEAR((number_at(e, p, "a", 1 + h) - number_at(e, p, "a", 1 - h)) / (2 * h), 0.75, 1e-6);
 }
@@ -89,8 +90,8 @@ TEST(ParameterTrack, VectorsIntegersBooleansAndKeysThatReadTheirParameter) {
   p.set("a=8", false);
   const TrackValues tv(d.timeline, p);
   EXPECT_EIGEN_NEAR(tv.parameter("v", 0.5)->vector, Eigen::Vector3d(0.5, -1, 2), 1e-15);
-  EXPECT_DOUBLE_EQ(tv.parameter("n", 0.5)->scalar, 1.0);  // 0.75 rounded
-  EXPECT_DOUBLE_EQ(tv.parameter("n", 1.0)->scalar, 2.0);  // 1.5 rounded away from zero
+  EXPECT_DOUBLE_EQ(tv.parameter("n", 0.5)->scalar, 1.0);    // 0.75 rounded
+  EXPECT_DOUBLE_EQ(tv.parameter("n", 1.0)->scalar, 2.0);    // 1.5 rounded away from zero
   EXPECT_DOUBLE_EQ(tv.parameter("on", 0.99)->scalar, 0.0);  // booleans step
   EXPECT_DOUBLE_EQ(tv.parameter("on", 1.0)->scalar, 1.0);
   EXPECT_DOUBLE_EQ(tv.parameter("a", 2.0)->scalar, 8.0);  // the --set value is the last key
@@ -121,7 +122,8 @@ const Eigen::Quaterniond kQ0(Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 0, 0)));
 const Eigen::Quaterniond kQ1(Eigen::AngleAxisd(2.2, Eigen::Vector3d(1, 2, 3).normalized()) * kQ0);
 std::string quat_json(const Eigen::Quaterniond& q) {
   char s[160];
-  std::snprintf(s, sizeof s, R"({"quat": [%.17g, %.17g, %.17g, %.17g]})", q.w(), q.x(), q.y(), q.z());
+  std::snprintf(s, sizeof s, R"({"quat": [%.17g, %.17g, %.17g, %.17g]})", q.w(), q.x(), q.y(),
+                q.z());
   return s;
 }
 SceneDescription rotation_scene(const std::string& interpolation, const std::string& extra = "") {
@@ -216,8 +218,8 @@ TEST(RotationTrack, ElementsAndTrailsReadTheTrackAtTheirTime) {
     const double angle = 2.0 * (0.5 * i / 4);  // the track at τ · 2 s
     EXPECT_EIGEN_NEAR(trail.points[i], Eigen::Vector3d(std::cos(angle), std::sin(angle), 0), 1e-14);
   }
-  const SceneDescription missing = with_timeline(
-      R"({"frames": 1})", R"([{"type": "frame", "rotation": {"track": "bdy"}}])");
+  const SceneDescription missing =
+      with_timeline(R"({"frames": 1})", R"([{"type": "frame", "rotation": {"track": "bdy"}}])");
   EXPECT_TRUE(contains(error_of([&] { evaluate(missing, ParameterSet(missing.parameters), 0); }),
                        "tl.json.elements[0]: no rotation track 'bdy'"));
 }
@@ -235,33 +237,41 @@ TEST(TimelineErrors, BadTracksNameThePlace) {
                        "tracks[0].keys[1][0]: a key time is a constant number of seconds"));
   EXPECT_TRUE(contains(error(R"([{"parameter": "a", "keys": [[0, 0, 1]]}])"),
                        "tracks[0].keys[0]: expected [seconds, value]"));
-  EXPECT_TRUE(contains(error(R"([{"parameter": "a", "keys": []}])"), "tracks[0].keys: expected a non-empty"));
+  EXPECT_TRUE(contains(error(R"([{"parameter": "a", "keys": []}])"),
+                       "tracks[0].keys: expected a non-empty"));
   EXPECT_TRUE(contains(error(R"([{"parameter": "a"}])"), "tracks[0]: missing key 'keys'"));
   EXPECT_TRUE(contains(error(R"([{"parameter": "b", "keys": [[0, 0]]}])"),
                        "tracks[0].parameter: unknown parameter 'b' (did you mean a"));
   EXPECT_TRUE(contains(error(R"([{"parameter": "pick", "keys": [[0, 0]]}])"),
                        "tracks[0]: parameter 'pick' is a choice"));
-  EXPECT_TRUE(contains(error(R"([{"parameter": "on", "interpolation": "linear", "keys": [[0, 0]]}])"),
-                       "can only step"));
+  EXPECT_TRUE(
+      contains(error(R"([{"parameter": "on", "interpolation": "linear", "keys": [[0, 0]]}])"),
+               "can only step"));
   EXPECT_TRUE(contains(error(R"([{"parameter": "a", "interpolation": "cubic", "keys": [[0, 0]]}])"),
                        "tracks[0].interpolation: unknown interpolation 'cubic'"));
-  EXPECT_TRUE(contains(error(R"([{"parameter": "a", "keys": [[0, 0]]}, {"parameter": "a", "keys": [[0, 1]]}])"),
-                       "tracks[1]: parameter 'a' already has a track"));
+  EXPECT_TRUE(contains(
+      error(R"([{"parameter": "a", "keys": [[0, 0]]}, {"parameter": "a", "keys": [[0, 1]]}])"),
+      "tracks[1]: parameter 'a' already has a track"));
   EXPECT_TRUE(contains(error(R"([{"camera": "roll", "keys": [[0, 0]]}])"),
                        "tracks[0].camera: unknown camera track 'roll'"));
-  EXPECT_TRUE(contains(error(R"([{"camera": "fov", "parameter": "a", "keys": [[0, 0]]}])"), "not both"));
+  EXPECT_TRUE(
+      contains(error(R"([{"camera": "fov", "parameter": "a", "keys": [[0, 0]]}])"), "not both"));
   EXPECT_TRUE(contains(error(R"([{"parameter": "a", "keys": [[0, 0]], "ease": true}])"),
                        "tracks[0]: unknown key 'ease'"));
   EXPECT_TRUE(contains(error(R"([{"keys": [[0, 0]]}])"), "tracks[0]: a track has \"parameter\""));
   EXPECT_TRUE(contains(error(R"({"parameter": "a"})"), "timeline.tracks: expected a list"));
-  EXPECT_TRUE(contains(error(R"([{"rotation": "r", "interpolation": "euler:ABC", "keys": [[0, "identity"]]}])"),
-                       "tracks[0].interpolation: unknown Euler sequence"));
-  EXPECT_TRUE(contains(error(R"([{"rotation": "r", "interpolation": "nlerp", "keys": [[0, "identity"]]}])"),
-                       "allowed for rotations: slerp, angular_velocity, euler:SEQ"));
+  EXPECT_TRUE(contains(
+      error(R"([{"rotation": "r", "interpolation": "euler:ABC", "keys": [[0, "identity"]]}])"),
+      "tracks[0].interpolation: unknown Euler sequence"));
+  EXPECT_TRUE(
+      contains(error(R"([{"rotation": "r", "interpolation": "nlerp", "keys": [[0, "identity"]]}])"),
+               "allowed for rotations: slerp, angular_velocity, euler:SEQ"));
   EXPECT_TRUE(contains(error(R"([{"rotation": "r", "turns": 2, "keys": [[0, "identity"]]}])"),
                        "tracks[0].turns: only an angular_velocity track"));
-  EXPECT_TRUE(contains(error(R"([{"rotation": "r", "interpolation": "angular_velocity", "turns": 1.5,
-                                  "keys": [[0, "identity"]]}])"), "whole number in [0, 1000]"));
+  EXPECT_TRUE(
+      contains(error(R"([{"rotation": "r", "interpolation": "angular_velocity", "turns": 1.5,
+                                  "keys": [[0, "identity"]]}])"),
+               "whole number in [0, 1000]"));
   EXPECT_TRUE(contains(error(R"([{"rotation": "r", "keys": [[0, {"rotvec": [1, 2]}]]}])"),
                        "tracks[0].keys[0][1].rotvec"));
   EXPECT_TRUE(contains(error(R"([{"rotation": "r", "keys": [[0, "identity"]]},
