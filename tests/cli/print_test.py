@@ -2,7 +2,7 @@
 """CLI tests of print quality (issue 7, item 3) and of a timeline scene file (item 1):
 --supersample, --dpi (pHYs), the rotviz:scene record and `render --from-png`.
 
-Usage: print_test.py ROTVIZ SOURCE_DIR CASE   (one ctest test per CASE; `--list` prints them)
+Usage: print_test.py ROTVIZ SOURCE_DIR CASE   (cli_test.py's runner, with these cases too)
 Only the standard library; PNG chunks are read by hand (cli_test.py's helpers).
 """
 import json
@@ -13,14 +13,7 @@ import tempfile
 import zlib
 
 import cli_test
-from cli_test import check, expect_ok, expect_one_line_error, png_header, png_pixels, read
-
-CASES = {}
-
-
-def case(fn):
-    CASES[fn.__name__] = fn
-    return fn
+from cli_test import case, check, expect_ok, expect_one_line_error, png_header, png_pixels, read
 
 
 def chunks(path):
@@ -162,22 +155,5 @@ def timeline_example_scene():
               "frame 60 looks like frame 0: the tracks do not animate")
 
 
-def main():
-    if len(sys.argv) == 2 and sys.argv[1] == "--list":
-        print("\n".join(CASES))
-        return 0
-    if len(sys.argv) != 4 or sys.argv[3] not in CASES:
-        print(__doc__ + "\ncases: " + " ".join(CASES), file=sys.stderr)
-        return 2
-    cli_test.ROTVIZ, cli_test.SOURCE = os.path.abspath(sys.argv[1]), sys.argv[2]
-    try:
-        CASES[sys.argv[3]]()
-    except cli_test.Failure as e:
-        print(f"FAIL {sys.argv[3]}: {e}", file=sys.stderr)
-        return 1
-    print(f"ok {sys.argv[3]}")
-    return 0
-
-
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(cli_test.main())
