@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <set>
 
 namespace rotviz::scene {
@@ -20,6 +21,7 @@ namespace {
 
 using nlohmann::json;
 
+constexpr const char* kRotationTrackPrefix = "rotation:";  // ':' is in no expression name
 constexpr const char* kCameraTracks[] = {"azimuth", "elevation", "distance", "fov", "target"};
 
 /// Below this angle between two keys an angular_velocity track has no axis to add turns about
@@ -373,16 +375,17 @@ std::optional<Eigen::Matrix3d> TrackValues::rotation(const std::string& name,
 }
 
 std::optional<Value> TrackValues::variable(const std::string& name, double seconds) const {
+  if (parameters_.empty() && rotations_.empty()) return std::nullopt;  // most scenes: no cost
   if (std::optional<Value> v = parameter(name, seconds)) return v;
-  const std::string prefix = rotation_track_variable("");
-  if (name.compare(0, prefix.size(), prefix) != 0) return std::nullopt;
-  const std::optional<Eigen::Matrix3d> r = rotation(name.substr(prefix.size()), seconds);
+  const std::size_t n = std::strlen(kRotationTrackPrefix);
+  if (name.compare(0, n, kRotationTrackPrefix) != 0) return std::nullopt;
+  const std::optional<Eigen::Matrix3d> r = rotation(name.substr(n), seconds);
   if (!r) return std::nullopt;
   return Value::of(so3::log(*r));
 }
 
 std::string rotation_track_variable(const std::string& name) {
-  return "rotation:" + name;
+  return kRotationTrackPrefix + name;
 }
 
 }  // namespace rotviz::scene
