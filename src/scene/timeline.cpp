@@ -175,6 +175,9 @@ RotationTrack parse_rotation_track(const json& t, const std::string& where) {
   if (t.contains("ease")) {
     if (!t["ease"].is_boolean()) throw SceneError(where + ".ease: expected true or false");
     track.ease = t["ease"].get<bool>();
+    if (track.ease && track.path == RotationPath::step) {
+      throw SceneError(where + ".ease: a step track does not move between keys");
+    }
   }
   if (t.contains("turns")) {
     const json& k = t["turns"];
@@ -217,9 +220,8 @@ struct Position {
 Position locate(const std::vector<double>& times, double seconds, Easing easing) {
   if (seconds <= times.front()) return {0, 0.0};
   if (seconds >= times.back()) return {times.size() - 1, 0.0};
-  const std::size_t i = static_cast<std::size_t>(
-                            std::upper_bound(times.begin(), times.end(), seconds) - times.begin()) -
-                        1;
+  const auto next = std::upper_bound(times.begin(), times.end(), seconds);
+  const std::size_t i = static_cast<std::size_t>(next - times.begin()) - 1;
   const double u = (seconds - times[i]) / (times[i + 1] - times[i]);
   switch (easing) {
     case Easing::linear:

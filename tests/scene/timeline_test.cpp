@@ -277,6 +277,10 @@ TEST(TimelineErrors, BadTracksNameThePlace) {
   EXPECT_TRUE(contains(error(R"([{"rotation": "r", "keys": [[0, "identity"]]},
                                  {"rotation": "r", "keys": [[0, "identity"]]}])"),
                        "tracks[1]: rotation track 'r' is defined twice"));
+  EXPECT_TRUE(contains(
+      error(
+          R"([{"rotation": "r", "interpolation": "step", "ease": true, "keys": [[0, "identity"]]}])"),
+      "tracks[0].ease: a step track does not move"));
   EXPECT_TRUE(contains(error(R"([{"rotation": "", "keys": [[0, "identity"]]}])"),
                        "tracks[0].rotation: expected a non-empty string"));
 }
