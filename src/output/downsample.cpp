@@ -28,7 +28,8 @@ std::uint8_t encode(double lin) {
 void downsample(const Image& in, int k, Image& out) {
   assert(k >= 1 && in.width % k == 0 && in.height % k == 0 && "downsample: k must divide the size");
   const std::array<float, 256> lin = decoding_table();
-  out = Image(in.width / k, in.height / k);
+  if (out.width != in.width / k || out.height != in.height / k)
+    out = Image(in.width / k, in.height / k);
   const int n = k * k;
   for (int y = 0; y < out.height; ++y) {
     for (int x = 0; x < out.width; ++x) {

@@ -15,7 +15,8 @@ constexpr int kMaxSupersample = 4;
 /// then un-premultiplying) keeps the colour of transparent pixels from leaking into edges; light,
 /// not its encoding, is averaged, so an edge keeps its brightness (the MSAA resolve averages
 /// encoded values). A uniform block keeps its exact value.
-/// Precondition: 1 ≤ k and k divides in.width and in.height. `out` is resized.
+/// Precondition: 1 ≤ k and k divides in.width and in.height. `out` is resized (its memory is
+/// reused when it has the size already; every pixel is written).
 void downsample(const Image& in, int k, Image& out);
 
 }  // namespace rotviz
