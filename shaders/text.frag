@@ -6,9 +6,11 @@ in vec2 v_uv;
 in vec4 v_color;
 
 uniform sampler2D u_atlas;
+uniform bool u_image;  // an RGBA picture (the viewer's figure) instead of glyph coverage
 
 out vec4 o_color;
 
 void main() {
-  o_color = vec4(v_color.rgb, v_color.a * texture(u_atlas, v_uv).r);
+  vec4 t = texture(u_atlas, v_uv);
+  o_color = u_image ? t : vec4(v_color.rgb, v_color.a * t.r);
 }

@@ -7,7 +7,8 @@ cd "$(dirname "$0")/.."
 packages=(
   build-essential cmake ninja-build pkg-config git
   libeigen3-dev libosmesa6-dev nlohmann-json3-dev libcli11-dev libpng-dev libdeflate-dev
-  libimgui-dev libstb-dev libfreetype-dev fonts-dejavu-core fonts-dejavu-extra
+  libimgui-dev libstb-dev libfreetype-dev fonts-dejavu-core fonts-dejavu-extra libsdl2-dev
+  xvfb xauth
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-matplotlib python3-scipy python3-numpy
 )

@@ -6,6 +6,7 @@
 #include "app/gallery.hpp"
 #include "app/list.hpp"
 #include "app/render_command.hpp"
+#include "app/view_command.hpp"
 #include "output/output_error.hpp"
 #include "render/render_error.hpp"
 #include "scene/scene_error.hpp"
@@ -31,6 +32,7 @@ int main(int argc, char** argv) {
       rotviz::add_list_command(root),   rotviz::add_describe_command(root),
       rotviz::add_render_command(root), rotviz::add_diff_command(root),
       rotviz::add_convert_command(root), rotviz::add_gallery_command(root),
+      rotviz::add_view_command(root),
   };
   try {
     root.parse(argc, argv);
@@ -57,6 +59,8 @@ int main(int argc, char** argv) {
     } catch (const rotviz::so3::InputError& e) {
       std::fprintf(stderr, "rotviz: %s\n", e.what());
     } catch (const std::invalid_argument& e) {
+      std::fprintf(stderr, "rotviz: %s\n", e.what());
+    } catch (const std::runtime_error& e) {
       std::fprintf(stderr, "rotviz: %s\n", e.what());
     } catch (const std::bad_alloc&) {
       std::fprintf(stderr, "rotviz: out of memory\n");

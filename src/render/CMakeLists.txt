@@ -12,6 +12,7 @@ add_library(rotviz_render STATIC
   shader.cpp
   text_markup.cpp
   text_overlay.cpp
+  ui_canvas.cpp
 )
 rotviz_embed(rotviz_render shader_sources
   ${PROJECT_SOURCE_DIR}/shaders/mesh.vert

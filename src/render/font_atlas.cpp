@@ -24,8 +24,10 @@ constexpr FontFile kFontFiles[kFontRoles] = {
     {"DejaVuSerif-Italic.ttf", "fonts-dejavu-extra"}, {"DejaVuSerif-Italic.ttf", "fonts-dejavu-extra"},
     {"DejaVuSans-Bold.ttf", "fonts-dejavu-core"},      {"DejaVuSans.ttf", "fonts-dejavu-core"},
     {"DejaVuSansMono.ttf", "fonts-dejavu-core"},       {"DejaVuSansMono-Bold.ttf", "fonts-dejavu-core"},
+    {"DejaVuSans.ttf", "fonts-dejavu-core"},
 };
-constexpr float kFontFraction[kFontRoles] = {0.038f, 0.038f * 0.7f, 0.033f, 0.027f, 0.021f, 0.021f};
+constexpr float kFontFraction[kFontRoles] = {0.038f, 0.038f * 0.7f, 0.033f, 0.027f,
+                                             0.021f, 0.021f,        0.024f};
 
 // The code points of a UTF-8 text (ImGui's decoder: malformed bytes become U+FFFD).
 void add_code_points(const std::string& text, std::set<ImWchar>& out) {

@@ -16,11 +16,12 @@
 
 namespace rotviz {
 
-enum class FontRole { label, label_script, title, caption, mono, mono_bold };
-inline constexpr int kFontRoles = 6;
+enum class FontRole { label, label_script, title, caption, mono, mono_bold, ui };
+inline constexpr int kFontRoles = 7;
 
 /// Pixel sizes for an image `height` pixels high: fractions of the height (labels 3.8%,
-/// their sub/superscripts 70% of that, title 3.3%, caption 2.7%, readout 2.1%), at least 9 px.
+/// their sub/superscripts 70% of that, title 3.3%, caption 2.7%, readout 2.1%, the viewer's
+/// controls 2.4%), at least 9 px.
 float font_pixels(FontRole role, int height);
 
 class FontAtlas {

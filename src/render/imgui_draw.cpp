@@ -27,8 +27,7 @@ ImguiDraw::ImguiDraw()
   glBindVertexArray(0);
 }
 
-void ImguiDraw::render(const ImDrawData& data, int width, int height) {
-  if (data.CmdListsCount == 0) return;
+void ImguiDraw::begin(int width, int height, bool picture) {
   glViewport(0, 0, width, height);
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_CULL_FACE);
@@ -38,9 +37,34 @@ void ImguiDraw::render(const ImDrawData& data, int width, int height) {
   glUseProgram(shader_.id());
   glUniform2f(shader_.uniform("u_size"), static_cast<float>(width), static_cast<float>(height));
   glUniform1i(shader_.uniform("u_atlas"), 0);
+  glUniform1i(shader_.uniform("u_image"), picture ? 1 : 0);
   glActiveTexture(GL_TEXTURE0);
   glBindVertexArray(vao_.id());
   glBindBuffer(GL_ARRAY_BUFFER, vertices_.id());
+}
+
+void ImguiDraw::picture(GLuint texture, int width, int height) {
+  begin(width, height, true);
+  const float w = static_cast<float>(width), h = static_cast<float>(height);
+  const ImDrawVert quad[4] = {{ImVec2(0, 0), ImVec2(0, 0), 0xFFFFFFFF},
+                              {ImVec2(w, 0), ImVec2(1, 0), 0xFFFFFFFF},
+                              {ImVec2(w, h), ImVec2(1, 1), 0xFFFFFFFF},
+                              {ImVec2(0, h), ImVec2(0, 1), 0xFFFFFFFF}};
+  const ImDrawIdx corners[6] = {0, 1, 2, 0, 2, 3};
+  glBufferData(GL_ARRAY_BUFFER, sizeof quad, quad, GL_STREAM_DRAW);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, sizeof corners, corners, GL_STREAM_DRAW);
+  glScissor(0, 0, width, height);
+  glBindTexture(GL_TEXTURE_2D, texture);
+  glDrawElements(GL_TRIANGLES, 6, sizeof(ImDrawIdx) == 2 ? GL_UNSIGNED_SHORT : GL_UNSIGNED_INT,
+                 nullptr);
+  glBindVertexArray(0);
+  glDisable(GL_SCISSOR_TEST);
+  glDisable(GL_BLEND);
+}
+
+void ImguiDraw::render(const ImDrawData& data, int width, int height) {
+  if (data.CmdListsCount == 0) return;
+  begin(width, height, false);
   static_assert(sizeof(ImDrawIdx) == 2 || sizeof(ImDrawIdx) == 4);
   const GLenum index_type = sizeof(ImDrawIdx) == 2 ? GL_UNSIGNED_SHORT : GL_UNSIGNED_INT;
   for (int n = 0; n < data.CmdListsCount; ++n) {

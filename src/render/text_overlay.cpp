@@ -80,10 +80,13 @@ Eigen::Vector2d text_size(ImFont* f, const std::string& text) {
 
 }  // namespace
 
-TextOverlay::TextOverlay() : context_(ImGui::CreateContext(fonts_.atlas())) {
+TextOverlay::TextOverlay() {
+  ImGuiContext* const caller = ImGui::GetCurrentContext();
+  context_ = ImGui::CreateContext(fonts_.atlas());
   ImGuiIO& io = ImGui::GetIO();
   io.IniFilename = nullptr;  // no imgui.ini: nothing is read or written
   io.LogFilename = nullptr;
+  ImGui::SetCurrentContext(caller);  // CreateContext made it current only if none was
 }
 
 TextOverlay::~TextOverlay() { ImGui::DestroyContext(context_); }
@@ -124,6 +127,7 @@ void TextOverlay::draw(const scene::Scene& scene, const Eigen::Matrix4d& view_pr
   }
   prepare(scene, height);
 
+  ImGuiContext* const caller = ImGui::GetCurrentContext();  // the viewer's UI, if any
   ImGui::SetCurrentContext(context_);
   ImGuiIO& io = ImGui::GetIO();
   io.DisplaySize = ImVec2(static_cast<float>(width), static_cast<float>(height));
@@ -219,6 +223,7 @@ void TextOverlay::draw(const scene::Scene& scene, const Eigen::Matrix4d& view_pr
 
   ImGui::Render();
   draw_.render(*ImGui::GetDrawData(), width, height);
+  ImGui::SetCurrentContext(caller);
 }
 
 }  // namespace rotviz

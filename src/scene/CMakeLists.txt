@@ -11,6 +11,7 @@ add_library(rotviz_scene STATIC
   preset.cpp
   readout.cpp
   rotation_spec.cpp
+  saved_scene.cpp
   scene_description.cpp
   sphere_grid.cpp
   text_template.cpp

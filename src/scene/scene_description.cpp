@@ -281,7 +281,8 @@ SceneDescription parse_scene(const std::string& json_text, const std::string& or
                      ": " + what);
   }
   check_keys(j, origin, {"name", "title", "caption", "description", "parameters", "readout",
-                         "timeline", "camera", "lights", "ambient", "elements"});
+                         "labels", "show_title", "timeline", "camera", "lights", "ambient",
+                         "elements"});
   SceneDescription d;
   d.source = json_text;
   d.name = string_field(j, "name", origin, "");
@@ -303,10 +304,10 @@ SceneDescription parse_scene(const std::string& json_text, const std::string& or
     }
   }
   parse_camera(j.value("camera", json()), d);
-  add_reserved(d, {"labels", ParameterType::boolean, true,
+  add_reserved(d, {"labels", ParameterType::boolean, !j.contains("labels") || flag(j, "labels", origin),
                    "draw the text labels of axes, vectors, points and angles", {}, {}, {}},
                "every scene has it");
-  add_reserved(d, {"title", ParameterType::boolean, true,
+  add_reserved(d, {"title", ParameterType::boolean, !j.contains("show_title") || flag(j, "show_title", origin),
                    "draw the scene's title at the top and its caption at the bottom", {}, {}, {}},
                "every scene has it");
   if (j.contains("readout")) {
