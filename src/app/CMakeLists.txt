@@ -1,4 +1,5 @@
 add_executable(rotviz
+  contact_sheet.cpp
   convert.cpp
   convert_json.cpp
   convert_rotation.cpp
@@ -6,12 +7,16 @@ add_executable(rotviz
   diff.cpp
   frame_range.cpp
   gallery.cpp
+  interrupt_signals.cpp
   list.cpp
   main.cpp
   output_directory.cpp
+  output_format.cpp
+  progress.cpp
   render_command.cpp
+  render_sequence.cpp
+  render_sheet.cpp
   scene_arguments.cpp
-  strip.cpp
 )
 target_include_directories(rotviz PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(rotviz PRIVATE rotviz_so3 rotviz_scene rotviz_render rotviz_output

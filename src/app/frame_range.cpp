@@ -36,19 +36,19 @@ Size parse_size(const std::string& text) {
   return {static_cast<int>(w), static_cast<int>(h)};
 }
 
-FrameRange parse_frame_range(const std::string& text, int frames) {
+FrameRange parse_frame_range(const std::string& text, int frames, const std::string& option) {
   const std::size_t colon = text.find(':');
   if (colon == std::string::npos) {
-    throw std::invalid_argument("--frames '" + text + "': expected A:B (half-open), A:, :B or :");
+    throw std::invalid_argument(option + " '" + text + "': expected A:B (half-open), A:, :B or :");
   }
   const std::string a = text.substr(0, colon), b = text.substr(colon + 1);
   const long begin = a.empty() ? 0 : parse_count(a);
   const long end = b.empty() ? frames : parse_count(b);
   if (begin < 0 || end < 0) {
-    throw std::invalid_argument("--frames '" + text + "': A and B must be whole numbers ≥ 0");
+    throw std::invalid_argument(option + " '" + text + "': A and B must be whole numbers ≥ 0");
   }
   if (begin >= end || end > frames) {
-    throw std::invalid_argument("--frames " + text + ": the scene has frames 0.." +
+    throw std::invalid_argument(option + " " + text + ": the scene has frames 0.." +
                                 std::to_string(frames - 1) + ", so A:B needs 0 ≤ A < B ≤ " +
                                 std::to_string(frames));
   }

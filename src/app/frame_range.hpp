@@ -19,7 +19,9 @@ struct FrameRange {
 };
 
 /// "A:B" (half-open), "A:" (to the end), ":B", ":" (all). Checked against `frames`.
-/// Throws std::invalid_argument for a malformed or empty range or one outside [0, frames].
-FrameRange parse_frame_range(const std::string& text, int frames);
+/// Throws std::invalid_argument, naming `option`, for a malformed or empty range or one outside
+/// [0, frames].
+FrameRange parse_frame_range(const std::string& text, int frames,
+                             const std::string& option = "--frames");
 
 }  // namespace rotviz

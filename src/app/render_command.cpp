@@ -1,16 +1,19 @@
 #include "app/render_command.hpp"
 
+#include "app/contact_sheet.hpp"
 #include "app/frame_range.hpp"
+#include "app/interrupt_signals.hpp"
 #include "app/output_directory.hpp"
+#include "app/output_format.hpp"
+#include "app/progress.hpp"
+#include "app/render_sequence.hpp"
+#include "app/render_sheet.hpp"
 #include "app/scene_arguments.hpp"
-#include "app/strip.hpp"
-#include "output/frame_writer.hpp"
 #include "output/png.hpp"
 #include "render/context.hpp"
 #include "render/renderer.hpp"
 #include "scene/evaluate.hpp"
 
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -28,104 +31,114 @@ struct RenderArguments {
   std::optional<int> frame;
   std::string frames;
   std::string strip;
+  std::string sheet;
+  int columns = 0;
+  std::string format;
+  std::optional<double> fps;
+  bool resume = false;
   bool transparent = false;
   bool quiet = false;
 };
 
-std::string frame_file(const fs::path& dir, int frame) {
-  char name[32];
-  std::snprintf(name, sizeof name, "frame_%05d.png", frame);
-  return (dir / name).string();
+// -o, or renders/NAME + suffix; a single PNG's directory is created.
+fs::path png_output(const RenderArguments& args, const LoadedScene& s, const std::string& suffix) {
+  const fs::path out =
+      args.out.empty() ? fs::path("renders") / (s.description.name + suffix) : fs::path(args.out);
+  if (out.extension() != ".png") {
+    throw std::invalid_argument("-o " + out.string() + ": " +
+                                (suffix == ".png" ? "a single frame" : "a sheet or strip") +
+                                " is written to a .png file");
+  }
+  prepare_directory(out.has_parent_path() ? out.parent_path() : fs::path("."));
+  return out;
+}
+
+// --sheet LIST or --strip LIST: frames tiled into one PNG.
+int run_sheet(const RenderArguments& args, const LoadedScene& s, const RenderOptions& options,
+              int frames, InterruptSignals& signals) {
+  const bool strip = !args.strip.empty();
+  const std::string option = strip ? "--strip" : "--sheet";
+  const std::vector<int> list = parse_frame_list(option, strip ? args.strip : args.sheet, frames);
+  const int count = static_cast<int>(list.size());
+  const SheetLayout layout = strip
+                                 ? strip_layout(count, options.width, options.height)
+                                 : sheet_layout(count, args.columns, options.width, options.height);
+  check_sheet_size(layout, option);
+  const fs::path out = png_output(args, s, strip ? "-strip.png" : "-sheet.png");
+  return render_sheet(s, list, layout, options, out.string(), args.quiet, signals);
+}
+
+// --frames A:B, or any video: a PNG sequence or a video file.
+int run_sequence(const RenderArguments& args, const LoadedScene& s, const RenderOptions& options,
+                 std::optional<VideoFormat> video, int frames, InterruptSignals& signals) {
+  SequenceJob job;
+  job.range = parse_frame_range(args.frames.empty() ? ":" : args.frames, frames);
+  job.options = options;
+  job.options.transparent = options.transparent || video == VideoFormat::webm;  // overlays
+  job.video = video;
+  const std::string suffix = video ? video_extension(*video) : "";
+  job.out =
+      args.out.empty() ? (fs::path("renders") / (s.description.name + suffix)).string() : args.out;
+  job.fps = args.fps.value_or(s.description.timeline.fps);  // the scene's timeline by default
+  job.resume = args.resume;
+  job.quiet = args.quiet;
+  return render_sequence(s, job, signals);
 }
 
 int run(const RenderArguments& args) {
-  // --- Scene, size and frames -------------------------------------------------------------
+  // --- Signals first: every thread started later (llvmpipe's, the encoder) inherits the mask
+  InterruptSignals signals;
+
+  // --- Scene, size, and what to write -----------------------------------------------------
   const LoadedScene s = load_scene(args.scene);
   const Size size = parse_size(args.size);
   const int frames = scene::frame_count(s.description, s.params);
-  FrameRange range{};
-  bool sequence = false;
-  std::vector<int> strip;
-  if (!args.strip.empty()) {
-    strip = parse_frame_list(args.strip, frames);
-    if (static_cast<long long>(size.width) * static_cast<long long>(strip.size()) >
-        kMaxStripWidth) {
-      throw std::invalid_argument("--strip: " + std::to_string(strip.size()) + " frames of width " +
-                                  std::to_string(size.width) + " exceed " +
-                                  std::to_string(kMaxStripWidth) + " pixels");
-    }
-  } else if (!args.frames.empty()) {
-    range = parse_frame_range(args.frames, frames);
-    sequence = true;
-  } else {
-    const int f = args.frame ? *args.frame : scene::still_frame(s.description, s.params);
-    if (f < 0 || f >= frames) {
-      throw std::invalid_argument("--frame " + std::to_string(f) + ": the scene has frames 0.." +
-                                  std::to_string(frames - 1));
-    }
-    range = {f, f + 1};
-  }
-
-  // --- Output path, checked before any rendering ------------------------------------------
-  const std::string suffix = sequence ? "" : strip.empty() ? ".png" : "-strip.png";
-  const fs::path out =
-      args.out.empty() ? fs::path("renders") / (s.description.name + suffix) : fs::path(args.out);
-  if (sequence) {
-    if (out.extension() == ".png") {
-      throw std::invalid_argument("-o " + out.string() +
-                                  ": --frames writes a directory of frame_NNNNN.png files, not one .png");
-    }
-    prepare_directory(out);
-  } else {
-    if (out.extension() != ".png") {
-      throw std::invalid_argument("-o " + out.string() + ": a single frame is written to a .png file");
-    }
-    prepare_directory(out.has_parent_path() ? out.parent_path() : fs::path("."));
-  }
-
-  // Every frame's scene is evaluated before the first pixel, so a bad value cannot stop a
-  // sequence half-way.
-  std::vector<scene::Scene> scenes;
-  if (!strip.empty()) {
-    for (int f : strip) scenes.push_back(scene::evaluate(s.description, s.params, f));
-  }
-  for (int f = range.begin; f < range.end && strip.empty(); ++f) {
-    scenes.push_back(scene::evaluate(s.description, s.params, f));
-  }
-
-  // --- Render -----------------------------------------------------------------------------
-  const auto start = std::chrono::steady_clock::now();
-  Context context;
-  Renderer renderer(context);
   RenderOptions options;
   options.width = size.width;
   options.height = size.height;
   options.transparent = args.transparent;
-  if (!strip.empty()) {
-    std::vector<Image> tiles(scenes.size());
-    for (std::size_t i = 0; i < scenes.size(); ++i) renderer.render(scenes[i], options, tiles[i]);
-    save_png(out.string(), tile_horizontally(tiles), still_png_options(s.description));
-  } else if (!sequence) {
-    Image image;
-    renderer.render(scenes.front(), options, image);
-    save_png(out.string(), image, still_png_options(s.description));
-  } else {
-    // One encoder thread beside the renderer: encoding frame n overlaps rendering frame n + 1.
-    FrameWriter writer(1, 4, still_png_options(s.description));
-    for (std::size_t i = 0; i < scenes.size(); ++i) {
-      Image image = writer.take_buffer();
-      renderer.render(scenes[i], options, image);
-      writer.submit(std::move(image), frame_file(out, range.begin + static_cast<int>(i)));
-    }
-    writer.finish();
+  const std::optional<VideoFormat> video = choose_video_format(args.format, args.out);
+  const bool several = !args.strip.empty() || !args.sheet.empty();
+  if (video && several) {
+    throw std::invalid_argument(std::string(args.strip.empty() ? "--sheet" : "--strip") +
+                                " writes one .png, not a video");
   }
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (!args.quiet) {
-    const int n = strip.empty() ? range.end - range.begin : static_cast<int>(strip.size());
-    std::fprintf(stderr, "rotviz: wrote %d frame%s to %s in %.2f s (%.1f frames/s)\n", n,
-                 n == 1 ? "" : "s", out.c_str(), seconds, n / seconds);
+  if (video && args.frame) {
+    throw std::invalid_argument(
+        "--frame: a video holds a range of frames; use --frames A:B "
+        "(default: all of them)");
   }
+  if (args.fps && !video) {
+    throw std::invalid_argument(
+        "--fps applies to videos (-o NAME.mp4, .gif or .webm, or --format)");
+  }
+  if (args.resume && (several || (!video && args.frames.empty()))) {
+    throw std::invalid_argument(
+        "--resume applies to a PNG sequence (--frames A:B into a directory)");
+  }
+  if (several) return run_sheet(args, s, options, frames, signals);
+  if (video || !args.frames.empty()) return run_sequence(args, s, options, video, frames, signals);
+
+  // --- One frame to one PNG -----------------------------------------------------------------
+  const int f = args.frame ? *args.frame : scene::still_frame(s.description, s.params);
+  if (f < 0 || f >= frames) {
+    throw std::invalid_argument("--frame " + std::to_string(f) + ": the scene has frames 0.." +
+                                std::to_string(frames - 1));
+  }
+  const fs::path out = png_output(args, s, ".png");
+  const scene::Scene scene = scene::evaluate(s.description, s.params, f);
+  Progress progress(1, args.quiet);
+  Context context;
+  Renderer renderer(context);
+  Image image;
+  renderer.render(scene, options, image);
+  if (const int signal = signals.received(); signal != 0) {
+    std::fprintf(stderr, "rotviz: stopped by %s; %s was not written\n", signal_name(signal),
+                 out.c_str());
+    return interrupted_status(signal);
+  }
+  save_png(out.string(), image, still_png_options(s.description));
+  progress.summary(1, out.string());
   return 0;
 }
 
@@ -134,24 +147,40 @@ int run(const RenderArguments& args) {
 Command add_render_command(CLI::App& root) {
   Command cmd;
   auto args = std::make_shared<RenderArguments>();
-  cmd.app = root.add_subcommand("render", "Render a preset or scene file to PNG");
+  cmd.app = root.add_subcommand("render", "Render a preset or scene file to PNG or video");
   CLI::App& app = *cmd.app;
   args->scene.add_to(app, true);
   app.add_option("-o,--output", args->out,
-                 "a .png file for one frame, a directory for --frames (default: renders/NAME.png "
-                 "or renders/NAME/)");
-  app.add_option("--size", args->size, "image size WIDTHxHEIGHT")->capture_default_str();
-  auto* frame = app.add_option("--frame", args->frame,
-                               "render frame N (default: the scene's still figure)");
+                 "a .png file for one frame, a directory for --frames, or a .mp4, .gif or .webm "
+                 "video (default: renders/NAME.png, renders/NAME/ or renders/NAME.EXT)");
+  app.add_option("--size", args->size, "image size WIDTHxHEIGHT (of each tile of a sheet)")
+      ->capture_default_str();
+  auto* frame =
+      app.add_option("--frame", args->frame, "render frame N (default: the scene's still figure)");
   app.add_option("--frames", args->frames,
-                 "render frames A:B (half-open; A: and :B and : too) as frame_%05d.png")
+                 "render frames A:B (half-open; A: and :B and : too) as frame_%05d.png, or into "
+                 "a video (default for a video: all)")
       ->excludes(frame);
-  app.add_option("--strip", args->strip,
-                 "render frames F1,F2,... side by side into one .png (a handout strip)")
-      ->excludes(frame)
-      ->excludes("--frames");
-  app.add_flag("--transparent", args->transparent, "transparent background (straight alpha)");
-  app.add_flag("-q,--quiet", args->quiet, "print nothing on success");
+  app.add_option("--format", args->format,
+                 "png, mp4 (H.264), gif or webm (VP9 with alpha); default: from -o's extension");
+  app.add_option("--fps", args->fps, "frames per second of a video (default: the scene's)");
+  auto* strip = app.add_option("--strip", args->strip,
+                               "render frames F1,F2,... side by side into one .png (a handout "
+                               "strip)");
+  strip->excludes(frame)->excludes("--frames");
+  auto* sheet = app.add_option("--sheet", args->sheet,
+                               "render frames F1,F2,... or A:B:STEP into a grid in one .png (a "
+                               "contact sheet, a caption band under each frame)");
+  sheet->excludes(frame)->excludes("--frames")->excludes(strip);
+  app.add_option("--columns", args->columns, "columns of a --sheet (default: about a square)")
+      ->check(CLI::Range(1, kMaxSheetFrames))
+      ->needs(sheet);
+  app.add_flag("--resume", args->resume,
+               "with --frames into a directory: skip frames already complete (a decodable PNG "
+               "of the right size)");
+  app.add_flag("--transparent", args->transparent,
+               "transparent background (straight alpha); always on for .webm");
+  app.add_flag("-q,--quiet", args->quiet, "print nothing on success (no progress)");
   cmd.run = [args] { return run(*args); };
   return cmd;
 }

@@ -2,53 +2,70 @@
 
 #include "output/output_error.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 namespace rotviz {
+namespace {
+
+[[noreturn]] void cannot_write(const std::string& target, int err) {
+  throw OutputError("cannot write '" + target + "': " + std::strerror(err));
+}
+
+}  // namespace
+
+TemporaryFile::TemporaryFile(std::string target) : target_(std::move(target)) {
+  namespace fs = std::filesystem;
+  const fs::path t(target_);
+  const fs::path dir = t.has_parent_path() ? t.parent_path() : fs::path(".");
+  path_ = (dir / ("." + t.filename().string() + ".XXXXXX")).string();
+  fd_ = mkstemp(path_.data());
+  if (fd_ < 0) cannot_write(target_, errno);
+  fchmod(fd_, 0644);
+}
+
+TemporaryFile::~TemporaryFile() {
+  if (fd_ >= 0) close(fd_);
+  if (!renamed_) unlink(path_.c_str());
+}
+
+int TemporaryFile::release_fd() {
+  const int fd = fd_;
+  fd_ = -1;
+  return fd;
+}
+
+void TemporaryFile::rename_to_target() {
+  if (std::rename(path_.c_str(), target_.c_str()) != 0) cannot_write(target_, errno);
+  renamed_ = true;
+}
 
 void write_atomically(const std::string& path, const std::function<void(std::FILE*)>& write) {
-  namespace fs = std::filesystem;
-  const fs::path target(path);
-  const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  std::string temp = (dir / ("." + target.filename().string() + ".XXXXXX")).string();
-  const int fd = mkstemp(temp.data());
-  if (fd < 0) {
-    throw OutputError("cannot write '" + path + "': " + std::strerror(errno));
-  }
-  fchmod(fd, 0644);
+  TemporaryFile temp(path);
+  const int fd = temp.release_fd();
   std::FILE* f = fdopen(fd, "wb");
   if (!f) {
     const int err = errno;
     close(fd);
-    unlink(temp.c_str());
-    throw OutputError("cannot write '" + path + "': " + std::strerror(err));
+    cannot_write(path, err);
   }
   try {
     write(f);
   } catch (...) {
     std::fclose(f);
-    unlink(temp.c_str());
     throw;
   }
   // No fsync: rename is atomic against interruption of the process, which is what a reader
   // of a half-written frame would see; durability across power loss is not promised.
   const bool flushed = std::fflush(f) == 0;
   const int err = errno;
-  if (std::fclose(f) != 0 || !flushed) {
-    unlink(temp.c_str());
-    throw OutputError("cannot write '" + path + "': " + std::strerror(flushed ? errno : err));
-  }
-  if (std::rename(temp.c_str(), path.c_str()) != 0) {
-    const int rename_err = errno;
-    unlink(temp.c_str());
-    throw OutputError("cannot write '" + path + "': " + std::strerror(rename_err));
-  }
+  if (std::fclose(f) != 0 || !flushed) cannot_write(path, flushed ? errno : err);
+  temp.rename_to_target();
 }
 
 }  // namespace rotviz

@@ -1,9 +1,12 @@
 #include "output/frame_writer.hpp"
 
+#include <cassert>
+
 namespace rotviz {
 
-FrameWriter::FrameWriter(int threads, std::size_t queue_limit, PngWriteOptions options)
-    : options_(std::move(options)), queue_limit_(queue_limit) {
+FrameWriter::FrameWriter(FrameSink& sink, int threads, std::size_t queue_limit)
+    : sink_(sink), queue_limit_(queue_limit) {
+  assert((threads == 1 || sink.concurrent()) && "this sink takes its frames in order");
   for (int i = 0; i < threads; ++i) workers_.emplace_back([this] { work(); });
 }
 
@@ -20,11 +23,11 @@ void FrameWriter::rethrow_locked() {
   if (error_) std::rethrow_exception(error_);
 }
 
-void FrameWriter::submit(Image image, std::string path) {
+void FrameWriter::submit(Image image, int index) {
   std::unique_lock<std::mutex> lock(mutex_);
   changed_.wait(lock, [&] { return jobs_.size() < queue_limit_ || error_; });
   rethrow_locked();
-  jobs_.push_back({std::move(image), std::move(path)});
+  jobs_.push_back({std::move(image), index});
   changed_.notify_all();
 }
 
@@ -58,7 +61,7 @@ void FrameWriter::work() {
     std::exception_ptr failure;
     if (!skip) {
       try {
-        save_png(job.path, job.image, options_);
+        sink_.write(job.image, job.index);
       } catch (...) {
         failure = std::current_exception();
       }

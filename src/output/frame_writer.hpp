@@ -1,12 +1,11 @@
 #pragma once
-// Encodes and writes PNG frames on worker threads while the caller renders the next frame.
-#include "output/png.hpp"
+// Hands rendered frames to a FrameSink on worker threads while the caller renders the next one.
+#include "output/frame_sink.hpp"
 
 #include <condition_variable>
 #include <deque>
 #include <exception>
 #include <mutex>
-#include <string>
 #include <thread>
 #include <vector>
 
@@ -14,29 +13,31 @@ namespace rotviz {
 
 class FrameWriter {
  public:
-  /// `threads` encoders; at most `queue_limit` frames wait, so memory stays bounded.
-  FrameWriter(int threads, std::size_t queue_limit, PngWriteOptions options);
+  /// `threads` workers calling `sink.write` (more than one only for a concurrent sink); at most
+  /// `queue_limit` frames wait, so memory stays bounded. `sink` must outlive the writer.
+  FrameWriter(FrameSink& sink, int threads, std::size_t queue_limit);
   ~FrameWriter();  // waits for the queued frames; errors are reported by finish()
   FrameWriter(const FrameWriter&) = delete;
   FrameWriter& operator=(const FrameWriter&) = delete;
 
-  /// Queues `image` for `path` (written atomically); blocks while the queue is full. Rethrows
-  /// the first error of a worker.
-  void submit(Image image, std::string path);
+  /// Queues `image` as frame `index`; blocks while the queue is full. Rethrows the first error
+  /// of a worker.
+  void submit(Image image, int index);
   /// An image buffer to render the next frame into (recycled from written frames).
   Image take_buffer();
-  /// Waits until every queued frame is written; rethrows the first worker error.
+  /// Waits until every queued frame is written; rethrows the first worker error. Does not
+  /// commit the sink.
   void finish();
 
  private:
   struct Job {
     Image image;
-    std::string path;
+    int index = 0;
   };
   void work();
   void rethrow_locked();
 
-  PngWriteOptions options_;
+  FrameSink& sink_;
   std::size_t queue_limit_;
   std::mutex mutex_;
   std::condition_variable changed_;

@@ -1,5 +1,5 @@
 # CLI tests: the rotviz binary's exit codes, one-line errors and outputs (tests/cli/cli_test.py,
-# one ctest test per case), and unit tests of the render command's --size/--frames/--strip
+# one ctest test per case), and unit tests of the render command's --size/--frames/--strip/--sheet
 # parsing.
 set(ROTVIZ_CLI_CASES
   list_presets describe_lists_every_parameter preset_name_beside_a_directory_of_that_name
@@ -15,10 +15,10 @@ foreach(_case ${ROTVIZ_CLI_CASES})
   set_tests_properties(cli.${_case} PROPERTIES ENVIRONMENT "${ROTVIZ_TEST_ENV}" TIMEOUT 120)
 endforeach()
 
-# frame_range.cpp and strip.cpp belong to the rotviz executable; compile them into the test too.
+# frame_range.cpp and contact_sheet.cpp belong to the rotviz executable; compile them into the test too.
 rotviz_add_gtest(cli_parse_tests
   SOURCES frame_range_test.cpp ${PROJECT_SOURCE_DIR}/src/app/frame_range.cpp
-          strip_test.cpp ${PROJECT_SOURCE_DIR}/src/app/strip.cpp
+          contact_sheet_test.cpp ${PROJECT_SOURCE_DIR}/src/app/contact_sheet.cpp
   LIBS rotviz_render)
 target_include_directories(cli_parse_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 

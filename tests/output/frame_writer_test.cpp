@@ -1,10 +1,13 @@
-// The frame writer: every queued frame lands on disk intact; a worker's error reaches the caller.
+// The frame writer: every queued frame reaches its sink intact (a PNG sequence on disk); a
+// worker's error reaches the caller.
 #include "output/frame_writer.hpp"
 #include "output/output_error.hpp"
+#include "output/png_sequence.hpp"
 #include "output/temp_dir.hpp"
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <filesystem>
 #include <string>
 
@@ -22,8 +25,24 @@ Image numbered(int n) {
 }
 
 std::string frame_path(const TempDir& dir, int n) {
-  return dir / ("f" + std::to_string(n) + ".png");
+  return sequence_frame_path(dir.path().string(), n);
 }
+
+// Fails at one frame index, counts the others.
+class FailingSink : public FrameSink {
+ public:
+  explicit FailingSink(int bad) : bad_(bad) {}
+  void write(const Image&, int index) override {
+    if (index == bad_) throw OutputError("cannot write frame " + std::to_string(index));
+    ++written;
+  }
+  bool concurrent() const override { return true; }
+  void commit() override {}
+  std::atomic<int> written{0};
+
+ private:
+  int bad_;
+};
 
 TEST(FrameWriter, WritesEveryFrame) {
   for (int threads : {1, 2, 3}) {
@@ -31,8 +50,9 @@ TEST(FrameWriter, WritesEveryFrame) {
     TempDir dir;
     const int count = 20;
     {
-      FrameWriter writer(threads, 2, PngWriteOptions{});
-      for (int n = 0; n < count; ++n) writer.submit(numbered(n), frame_path(dir, n));
+      PngSequence sink(dir.path().string(), PngWriteOptions{});
+      FrameWriter writer(sink, threads, 2);
+      for (int n = 0; n < count; ++n) writer.submit(numbered(n), n);
       writer.finish();
     }
     EXPECT_EQ(dir.entries().size(), static_cast<std::size_t>(count));  // no temporaries left
@@ -47,17 +67,19 @@ TEST(FrameWriter, PassesTheOptions) {
   TempDir dir;
   PngWriteOptions options;
   options.text = {{"Software", "rotviz"}};
-  FrameWriter writer(1, 1, options);
-  writer.submit(numbered(1), frame_path(dir, 1));
+  PngSequence sink(dir.path().string(), options);
+  FrameWriter writer(sink, 1, 1);
+  writer.submit(numbered(1), 1);
   writer.finish();
   EXPECT_EQ(load_png(frame_path(dir, 1)).text, options.text);
 }
 
 TEST(FrameWriter, RecyclesBuffers) {
   TempDir dir;
-  FrameWriter writer(1, 2, PngWriteOptions{});
+  PngSequence sink(dir.path().string(), PngWriteOptions{});
+  FrameWriter writer(sink, 1, 2);
   EXPECT_TRUE(writer.take_buffer().rgba.empty());  // nothing written yet
-  writer.submit(numbered(0), frame_path(dir, 0));
+  writer.submit(numbered(0), 0);
   writer.finish();
   const Image reused = writer.take_buffer();
   EXPECT_EQ(reused.width, 16);
@@ -67,32 +89,50 @@ TEST(FrameWriter, RecyclesBuffers) {
 TEST(FrameWriter, DestructorWritesWhatWasQueued) {
   TempDir dir;
   {
-    FrameWriter writer(2, 8, PngWriteOptions{});
-    for (int n = 0; n < 6; ++n) writer.submit(numbered(n), frame_path(dir, n));
+    PngSequence sink(dir.path().string(), PngWriteOptions{});
+    FrameWriter writer(sink, 2, 8);
+    for (int n = 0; n < 6; ++n) writer.submit(numbered(n), n);
   }
   for (int n = 0; n < 6; ++n) EXPECT_EQ(load_png(frame_path(dir, n)).image.rgba, numbered(n).rgba);
 }
 
 TEST(FrameWriter, WorkerErrorReachesTheCaller) {
-  TempDir dir;
-  testing::write_bytes(dir / "plain", "x");
-  const std::string bad = dir / "plain/f.png";  // under a regular file: cannot be created
   for (int threads : {1, 2}) {
     SCOPED_TRACE("threads " + std::to_string(threads));
-    FrameWriter writer(threads, 2, PngWriteOptions{});
+    FailingSink sink(0);
+    FrameWriter writer(sink, threads, 2);
     try {
-      writer.submit(numbered(0), bad);
-      for (int n = 1; n < 30; ++n) writer.submit(numbered(n), frame_path(dir, n));
+      for (int n = 0; n < 30; ++n) writer.submit(numbered(n), n);
       writer.finish();
       ADD_FAILURE() << "the failed frame was not reported";
     } catch (const OutputError& e) {
-      EXPECT_NE(std::string(e.what()).find(bad), std::string::npos) << e.what();
+      EXPECT_STREQ(e.what(), "cannot write frame 0");
     }
     // Once reported, the error stays: later calls rethrow it.
     EXPECT_THROW(writer.finish(), OutputError);
-    EXPECT_THROW(writer.submit(numbered(99), frame_path(dir, 99)), OutputError);
+    EXPECT_THROW(writer.submit(numbered(99), 99), OutputError);
+    // With one worker the frames after the failed one are dropped, not written.
+    if (threads == 1) EXPECT_EQ(sink.written, 0);
   }
-  EXPECT_FALSE(std::filesystem::exists(frame_path(dir, 99)));
+}
+
+TEST(PngSequence, NamesFramesByAbsoluteIndex) {
+  EXPECT_EQ(sequence_frame_path("out", 7), "out/frame_00007.png");
+  EXPECT_EQ(sequence_frame_path("a/b", 123456), "a/b/frame_123456.png");
+}
+
+TEST(PngSequence, CompleteFramesAreDecodableAndOfTheRightSize) {
+  TempDir dir;
+  const std::string good = dir / "good.png";
+  save_png(good, numbered(3));
+  EXPECT_TRUE(is_complete_frame(good, 16, 9));
+  EXPECT_FALSE(is_complete_frame(good, 16, 10));  // another size
+  EXPECT_FALSE(is_complete_frame(dir / "missing.png", 16, 9));
+  const std::string bytes = testing::read_bytes(good);
+  testing::write_bytes(dir / "cut.png", bytes.substr(0, bytes.size() / 2));
+  EXPECT_FALSE(is_complete_frame(dir / "cut.png", 16, 9));  // truncated
+  std::filesystem::create_directory(dir / "dir.png");
+  EXPECT_FALSE(is_complete_frame(dir / "dir.png", 16, 9));
 }
 
 }  // namespace

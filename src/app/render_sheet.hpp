@@ -1,0 +1,20 @@
+#pragma once
+// `rotviz render --sheet LIST` (a contact sheet) and `--strip LIST` (a handout strip): chosen
+// frames tiled into one PNG.
+#include "app/contact_sheet.hpp"
+#include "app/interrupt_signals.hpp"
+#include "app/scene_arguments.hpp"
+#include "render/renderer.hpp"
+
+#include <string>
+#include <vector>
+
+namespace rotviz {
+
+/// Renders `frames` into the cells of `layout` and writes `out` (a .png). Returns the exit
+/// status: 0, or interrupted_status(signal) if stopped before the file was written.
+int render_sheet(const LoadedScene& scene, const std::vector<int>& frames,
+                 const SheetLayout& layout, const RenderOptions& options, const std::string& out,
+                 bool quiet, InterruptSignals& signals);
+
+}  // namespace rotviz

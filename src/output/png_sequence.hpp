@@ -1,0 +1,30 @@
+#pragma once
+// A directory of frame_%05d.png files named by absolute frame index, so that shards of one
+// animation rendered apart fit together. Each file is written atomically.
+#include "output/frame_sink.hpp"
+#include "output/png.hpp"
+
+#include <string>
+
+namespace rotviz {
+
+/// DIR/frame_NNNNN.png for frame `index` ≥ 0.
+std::string sequence_frame_path(const std::string& dir, int index);
+
+/// Whether `path` is a complete, decodable PNG of width × height (what --resume may skip).
+bool is_complete_frame(const std::string& path, int width, int height);
+
+class PngSequence : public FrameSink {
+ public:
+  /// Precondition: `dir` exists and is writable (see app/output_directory.hpp).
+  PngSequence(std::string dir, PngWriteOptions options);
+  void write(const Image& image, int index) override;
+  bool concurrent() const override { return true; }
+  void commit() override {}  // every frame is complete once written
+
+ private:
+  std::string dir_;
+  PngWriteOptions options_;
+};
+
+}  // namespace rotviz

@@ -1,0 +1,136 @@
+#include "output/video_writer.hpp"
+
+#include "output/output_error.hpp"
+
+#include <unistd.h>
+#include <cassert>
+#include <cstdio>
+
+namespace rotviz {
+namespace {
+
+std::string decimal(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", x);
+  return text;
+}
+
+}  // namespace
+
+const char* video_format_name(VideoFormat format) {
+  switch (format) {
+    case VideoFormat::mp4:
+      return "mp4";
+    case VideoFormat::gif:
+      return "gif";
+    case VideoFormat::webm:
+      return "webm";
+  }
+  return "?";
+}
+
+std::vector<std::string> ffmpeg_arguments(const VideoSpec& spec, const std::string& output) {
+  std::vector<std::string> a = {
+      "ffmpeg", "-hide_banner", "-nostdin", "-nostats", "-loglevel", "error",
+      // The input: raw straight-alpha RGBA frames on stdin, row 0 at the top.
+      "-f", "rawvideo", "-pix_fmt", "rgba", "-video_size",
+      std::to_string(spec.width) + "x" + std::to_string(spec.height), "-framerate",
+      decimal(spec.fps), "-i", "pipe:0"};
+  switch (spec.format) {
+    case VideoFormat::mp4:
+      // BT.709 matrix and tags (HD players assume them; swscale's default is BT.601).
+      // veryfast: see the README's benchmark (encoding overlaps rendering).
+      a.insert(a.end(), {"-vf",
+                         "scale=out_color_matrix=bt709:out_range=tv",
+                         "-c:v",
+                         "libx264",
+                         "-preset",
+                         "veryfast",
+                         "-crf",
+                         "18",
+                         "-pix_fmt",
+                         "yuv420p",
+                         "-colorspace",
+                         "bt709",
+                         "-color_primaries",
+                         "bt709",
+                         "-color_trc",
+                         "bt709",
+                         "-color_range",
+                         "tv",
+                         "-movflags",
+                         "+faststart",
+                         "-f",
+                         "mp4"});
+      break;
+    case VideoFormat::gif:
+      // One palette from every frame (stats_mode=full), then mapped with it: palettegen only
+      // answers at the end of the input, so ffmpeg holds all frames meanwhile.
+      a.insert(a.end(), {"-vf", "split[a][b];[a]palettegen=stats_mode=full[p];[b][p]paletteuse",
+                         "-f", "gif"});
+      break;
+    case VideoFormat::webm:
+      // Constant quality (-b:v 0); alpha goes into a second VP9 stream (alpha_mode=1).
+      a.insert(a.end(), {"-c:v", "libvpx-vp9", "-pix_fmt", "yuva420p", "-crf", "30", "-b:v", "0",
+                         "-deadline", "good", "-cpu-used", "4", "-row-mt", "1", "-f", "webm"});
+      break;
+  }
+  a.insert(a.end(), {"-y", output});
+  return a;
+}
+
+namespace {
+
+// The temporary file's descriptor is closed at once: ffmpeg opens the file by name.
+const std::string& closed(TemporaryFile& temp) {
+  close(temp.release_fd());
+  return temp.path();
+}
+
+ChildProcess start_ffmpeg(const VideoSpec& spec, const std::string& output,
+                          const std::string& target) {
+  try {
+    return ChildProcess(ffmpeg_arguments(spec, output));
+  } catch (const ProgramNotFound&) {
+    throw OutputError("cannot write '" + target +
+                      "': ffmpeg is not installed (not found on PATH); it is Debian's ffmpeg "
+                      "package: apt-get install ffmpeg");
+  }
+}
+
+}  // namespace
+
+VideoWriter::VideoWriter(std::string path, const VideoSpec& spec)
+    : temp_(std::move(path)),
+      spec_(spec),
+      ffmpeg_(start_ffmpeg(spec, closed(temp_), temp_.target())) {
+  assert(spec.width > 0 && spec.height > 0 && spec.fps > 0 && "a video needs a size and a rate");
+}
+
+VideoWriter::~VideoWriter() = default;  // ffmpeg_ is killed first, then temp_ removed
+
+void VideoWriter::write(const Image& image, int index) {
+  assert(image.width == spec_.width && image.height == spec_.height &&
+         "every frame of a video has the video's size");
+  assert((next_index_ < 0 || index == next_index_) && "video frames come in order");
+  next_index_ = index + 1;
+  if (!ffmpeg_.write_stdin(image.rgba.data(), image.rgba.size())) {
+    fail_with_ffmpeg_error("at frame " + std::to_string(index));
+  }
+}
+
+void VideoWriter::commit() {
+  const int status = ffmpeg_.close_and_wait();
+  if (status != 0)
+    fail_with_ffmpeg_error("finishing the file (exit status " + std::to_string(status) + ")");
+  temp_.rename_to_target();
+}
+
+void VideoWriter::fail_with_ffmpeg_error(const std::string& when) {
+  ffmpeg_.close_and_wait();
+  const std::string line = ffmpeg_.last_error_line();
+  throw OutputError("cannot write '" + temp_.target() + "': ffmpeg failed " + when +
+                    (line.empty() ? std::string() : ": " + line));
+}
+
+}  // namespace rotviz
