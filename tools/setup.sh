@@ -8,6 +8,7 @@ packages=(
   build-essential cmake ninja-build pkg-config git
   libeigen3-dev libosmesa6-dev nlohmann-json3-dev libcli11-dev libpng-dev libdeflate-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  ffmpeg
   python3 python3-matplotlib python3-scipy python3-numpy
 )
 

@@ -56,6 +56,9 @@ void write_atomically(const std::string& path, const std::function<void(std::FIL
   }
   try {
     write(f);
+  } catch (const OutputError& e) {  // e.g. the encoder's "No space left on device"
+    std::fclose(f);
+    throw OutputError("cannot write '" + path + "': " + e.what());
   } catch (...) {
     std::fclose(f);
     throw;

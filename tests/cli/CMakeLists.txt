@@ -26,3 +26,19 @@ target_include_directories(cli_parse_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 add_test(NAME cli.render_strip
   COMMAND sh -c "$<TARGET_FILE:rotviz> render euler-gimbal --strip 0,60,120 --size 64x36 -q -o ${PROJECT_BINARY_DIR}/test-output/strip.png && od -An -tu1 -j16 -N8 ${PROJECT_BINARY_DIR}/test-output/strip.png | tr -s ' ' | grep -qx ' 0 0 0 192 0 0 0 36'")
 set_tests_properties(cli.render_strip PROPERTIES ENVIRONMENT "${ROTVIZ_TEST_ENV}" TIMEOUT 120)
+
+# Animation output (issue 7): formats checked with ffprobe and decoded by ffmpeg, contact sheets,
+# shards, --resume, progress, signals, missing ffmpeg, full disk (tests/cli/animation_test.py).
+set(ROTVIZ_ANIMATION_CASES
+  mp4_format gif_format webm_format_has_alpha contact_sheet shards_equal_full_run
+  resume_renders_only_missing_frames progress_plain_lines progress_on_a_terminal
+  sigint_leaves_complete_frames sigterm_leaves_no_partial_video missing_ffmpeg_names_the_package
+  video_option_errors full_disk)
+foreach(_case ${ROTVIZ_ANIMATION_CASES})
+  add_test(NAME animation.${_case}
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/animation_test.py $<TARGET_FILE:rotviz>
+            ${PROJECT_SOURCE_DIR} ${_case})
+  # full_disk exits 77 when it cannot mount a tmpfs (not root).
+  set_tests_properties(animation.${_case} PROPERTIES ENVIRONMENT "${ROTVIZ_TEST_ENV}" TIMEOUT 180
+                       SKIP_RETURN_CODE 77)
+endforeach()
