@@ -1,19 +1,22 @@
 #!/usr/bin/python3
-"""Frames/s of the 120-frame 1280x720 rotating-frame animation written as PNGs, rotviz beside
-an equivalent matplotlib mplot3d script in the same run, plus one 1920x1080 figure's
-whole-process time.
+"""Frames/s of the 120-frame 1280x720 rotating-frame animation: rotviz writing PNGs, rotviz
+writing an MP4 (ffmpeg fed on a pipe), and an equivalent matplotlib mplot3d script writing PNGs,
+measured in the same run; plus one 1920x1080 figure's whole-process time.
 
     bench/frames_benchmark.py [--rotviz build/rotviz] [--frames 120] [--repeats 3]
 
-Both sides draw the same elements (muted world frame, body frame exp(ω̂ t), the axis u,
-trails of the body axes' tips) at the same size and write one PNG per frame; each side's time
-is the whole process (start-up included), best of --repeats. matplotlib draws with the
-painter's algorithm (depth order wrong where arrows cross); rotviz with 4x MSAA and a depth
-buffer.
+The sides draw the same elements (muted world frame, body frame exp(ω̂ t), the axis u, trails
+of the body axes' tips) at the same size; each time is the whole process (start-up included,
+and for the MP4 ffmpeg's finishing of the file), best of --repeats, the sides interleaved so
+that a busy machine slows all of them alike. The CPU time (user + system, children included:
+ffmpeg for the MP4) is printed too: on a shared machine it varies less than the wall time.
+matplotlib draws with the painter's algorithm (depth order wrong where arrows cross); rotviz
+with 4x MSAA and a depth buffer.
 """
 import argparse
 import os
 import platform
+import resource
 import shutil
 import statistics
 import subprocess
@@ -57,9 +60,20 @@ for f in range(frames):
 
 
 def timed(cmd, env=None):
+    """(wall seconds, CPU seconds of the process and its waited-for children)."""
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
     start = time.perf_counter()
     subprocess.run(cmd, check=True, env=env, stdout=subprocess.DEVNULL)
-    return time.perf_counter() - start
+    wall = time.perf_counter() - start
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return wall, (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+
+
+def frames_of(video):
+    p = subprocess.run(["ffprobe", "-v", "error", "-count_frames", "-show_entries",
+                        "stream=nb_read_frames", "-of", "csv=p=0", video],
+                       check=True, capture_output=True, text=True)
+    return int(p.stdout.strip())
 
 
 def main():
@@ -74,25 +88,32 @@ def main():
     work = tempfile.mkdtemp(prefix="rotviz-bench-")
     try:
         rv = os.path.join(work, "rotviz"); mp = os.path.join(work, "mpl")
+        video = os.path.join(work, "rotviz.mp4")
         os.makedirs(mp)
         script = os.path.join(work, "mpl_frames.py")
         open(script, "w").write(MATPLOTLIB_SIDE)
         n = args.frames
-        rotviz_times, mpl_times = [], []
+        render = [args.rotviz, "render", "rotating-frame", "--frames", f"0:{n}", "--size",
+                  "1280x720", "-q", "-o"]
+        png_times, mp4_times, mpl_times = [], [], []
         for _ in range(args.repeats):
             shutil.rmtree(rv, ignore_errors=True)
-            rotviz_times.append(timed([args.rotviz, "render", "rotating-frame", "--frames", f"0:{n}",
-                                       "--size", "1280x720", "-q", "-o", rv]))
+            png_times.append(timed(render + [rv]))
+            mp4_times.append(timed(render + [video]))
             mpl_times.append(timed([sys.executable, script, mp, str(n)]))
-        assert len(os.listdir(rv)) == n and len(os.listdir(mp)) == n, "both sides must write every frame"
-        r, m = min(rotviz_times), min(mpl_times)
-        print(f"{n} frames 1280x720 to PNG, best of {args.repeats} (whole process):")
-        print(f"  rotviz      {r:7.2f} s  {n / r:7.1f} frames/s")
-        print(f"  matplotlib  {m:7.2f} s  {n / m:7.1f} frames/s")
-        print(f"  ratio       {m / r:7.1f}x matplotlib's frames/s (target: 10x)")
+        assert len(os.listdir(rv)) == n and len(os.listdir(mp)) == n, "every side must write every frame"
+        assert frames_of(video) == n, "the MP4 must hold every frame"
+        (r, r_cpu), (v, v_cpu), (m, m_cpu) = min(png_times), min(mp4_times), min(mpl_times)
+        print(f"{n} frames 1280x720, best of {args.repeats} (whole process; CPU = user + system):")
+        print(f"  rotviz PNG  {r:7.2f} s  {n / r:7.1f} frames/s  CPU {1000 * r_cpu / n:5.1f} ms a frame")
+        print(f"  rotviz MP4  {v:7.2f} s  {n / v:7.1f} frames/s  CPU {1000 * v_cpu / n:5.1f} ms a frame"
+              f"  ({os.path.getsize(video) / 1e6:.2f} MB)")
+        print(f"  matplotlib  {m:7.2f} s  {n / m:7.1f} frames/s  CPU {1000 * m_cpu / n:5.1f} ms a frame")
+        print(f"  MP4 / PNG   {r / v:7.2f}x the PNG path's frames/s (target: 1.5x)")
+        print(f"  PNG / mpl   {m / r:7.1f}x matplotlib's frames/s (target: 10x)")
 
         fig = os.path.join(work, "fig1080.png")
-        single = [timed([args.rotviz, "render", "rotating-frame", "--size", "1920x1080", "-q", "-o", fig])
+        single = [timed([args.rotviz, "render", "rotating-frame", "--size", "1920x1080", "-q", "-o", fig])[0]
                   for _ in range(5)]
         print(f"one 1920x1080 figure, whole process: median {statistics.median(single):.3f} s "
               f"(target: under 0.5 s)")

@@ -2,12 +2,23 @@
 
 #include "output/output_error.hpp"
 
-#include <unistd.h>
+#include <algorithm>
 #include <cassert>
 #include <cstdio>
+#include <unistd.h>
 
 namespace rotviz {
 namespace {
+
+// Appends the space-separated words of `text` (none of them contains a space).
+void words(std::vector<std::string>& args, const std::string& text) {
+  std::size_t start = 0;
+  while (start < text.size()) {
+    const std::size_t end = std::min(text.find(' ', start), text.size());
+    args.push_back(text.substr(start, end - start));
+    start = end + 1;
+  }
+}
 
 std::string decimal(double x) {
   char text[32];
@@ -30,52 +41,33 @@ const char* video_format_name(VideoFormat format) {
 }
 
 std::vector<std::string> ffmpeg_arguments(const VideoSpec& spec, const std::string& output) {
-  std::vector<std::string> a = {
-      "ffmpeg", "-hide_banner", "-nostdin", "-nostats", "-loglevel", "error",
-      // The input: raw straight-alpha RGBA frames on stdin, row 0 at the top.
-      "-f", "rawvideo", "-pix_fmt", "rgba", "-video_size",
-      std::to_string(spec.width) + "x" + std::to_string(spec.height), "-framerate",
-      decimal(spec.fps), "-i", "pipe:0"};
+  std::vector<std::string> a;
+  // The input: raw straight-alpha RGBA frames on stdin, row 0 at the top.
+  words(a, "ffmpeg -hide_banner -nostdin -nostats -loglevel error -f rawvideo -pix_fmt rgba");
+  a.insert(a.end(), {"-video_size", std::to_string(spec.width) + "x" + std::to_string(spec.height),
+                     "-framerate", decimal(spec.fps), "-i", "pipe:0"});
   switch (spec.format) {
     case VideoFormat::mp4:
       // BT.709 matrix and tags (HD players assume them; swscale's default is BT.601).
-      // veryfast: see the README's benchmark (encoding overlaps rendering).
-      a.insert(a.end(), {"-vf",
-                         "scale=out_color_matrix=bt709:out_range=tv",
-                         "-c:v",
-                         "libx264",
-                         "-preset",
-                         "veryfast",
-                         "-crf",
-                         "18",
-                         "-pix_fmt",
-                         "yuv420p",
-                         "-colorspace",
-                         "bt709",
-                         "-color_primaries",
-                         "bt709",
-                         "-color_trc",
-                         "bt709",
-                         "-color_range",
-                         "tv",
-                         "-movflags",
-                         "+faststart",
-                         "-f",
-                         "mp4"});
+      // ultrafast at CRF 18: measured here it costs 5.6 CPU-ms a 1280x720 frame against
+      // veryfast's 8.8, with no visible difference on these figures; the file is about 4x
+      // larger (0.9 MB for 120 frames). See the README's benchmark.
+      words(a, "-vf scale=out_color_matrix=bt709:out_range=tv -c:v libx264 -preset ultrafast");
+      words(a, "-crf 18 -pix_fmt yuv420p -colorspace bt709 -color_primaries bt709");
+      words(a, "-color_trc bt709 -color_range tv -movflags +faststart -f mp4");
       break;
     case VideoFormat::gif:
       // One palette from every frame (stats_mode=full), then mapped with it: palettegen only
       // answers at the end of the input, so ffmpeg holds all frames meanwhile.
-      a.insert(a.end(), {"-vf", "split[a][b];[a]palettegen=stats_mode=full[p];[b][p]paletteuse",
-                         "-f", "gif"});
+      words(a, "-vf split[a][b];[a]palettegen=stats_mode=full[p];[b][p]paletteuse -f gif");
       break;
     case VideoFormat::webm:
       // Constant quality (-b:v 0); alpha goes into a second VP9 stream (alpha_mode=1).
-      a.insert(a.end(), {"-c:v", "libvpx-vp9", "-pix_fmt", "yuva420p", "-crf", "30", "-b:v", "0",
-                         "-deadline", "good", "-cpu-used", "4", "-row-mt", "1", "-f", "webm"});
+      words(a, "-c:v libvpx-vp9 -pix_fmt yuva420p -crf 30 -b:v 0 -deadline good -cpu-used 4");
+      words(a, "-row-mt 1 -f webm");
       break;
   }
-  a.insert(a.end(), {"-y", output});
+  a.insert(a.end(), {"-y", "file:" + output});  // file: so that "a:b/x.mp4" is not a protocol
   return a;
 }
 

@@ -27,7 +27,7 @@ struct VideoSpec {
   double fps = 30.0;
 };
 
-/// ffmpeg's command line for `spec`, reading raw RGBA from stdin and writing `output`.
+/// ffmpeg's command line for `spec`, reading raw RGBA from stdin and writing the file `output`.
 std::vector<std::string> ffmpeg_arguments(const VideoSpec& spec, const std::string& output);
 
 class VideoWriter : public FrameSink {
