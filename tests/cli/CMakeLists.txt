@@ -15,10 +15,11 @@ foreach(_case ${ROTVIZ_CLI_CASES})
   set_tests_properties(cli.${_case} PROPERTIES ENVIRONMENT "${ROTVIZ_TEST_ENV}" TIMEOUT 120)
 endforeach()
 
-# frame_range.cpp and contact_sheet.cpp belong to the rotviz executable; compile them into the test too.
+# frame_range.cpp, contact_sheet.cpp and progress.cpp belong to the rotviz executable; compile them into the test too.
 rotviz_add_gtest(cli_parse_tests
   SOURCES frame_range_test.cpp ${PROJECT_SOURCE_DIR}/src/app/frame_range.cpp
           contact_sheet_test.cpp ${PROJECT_SOURCE_DIR}/src/app/contact_sheet.cpp
+          progress_test.cpp ${PROJECT_SOURCE_DIR}/src/app/progress.cpp
   LIBS rotviz_render)
 target_include_directories(cli_parse_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 

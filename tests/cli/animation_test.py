@@ -350,7 +350,8 @@ def ffmpeg_writing(temp_prefix):
                 argv = f.read().split(b"\0")
         except OSError:
             continue
-        if argv and argv[0].endswith(b"ffmpeg") and any(a.startswith(temp_prefix.encode()) for a in argv):
+        named = any(temp_prefix.encode() in a for a in argv)  # ffmpeg's output is file:PATH
+        if argv and argv[0].endswith(b"ffmpeg") and named:
             pids.append(pid)
     return pids
 

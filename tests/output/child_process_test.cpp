@@ -1,0 +1,59 @@
+// Child processes fed on a pipe (ffmpeg's runner): input arrives, exit status and the last
+// stderr line come back, a reader that has gone is a false return (no SIGPIPE), a missing
+// program is ProgramNotFound, and a child still running is killed.
+#include "output/child_process.hpp"
+#include "output/temp_dir.hpp"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <csignal>
+#include <string>
+
+namespace rotviz {
+namespace {
+
+using testing::read_bytes;
+using testing::TempDir;
+
+TEST(ChildProcess, FeedsStdinAndReportsTheExitStatus) {
+  TempDir dir;
+  const std::string out = dir / "copy";
+  ChildProcess child({"sh", "-c", "cat > '" + out + "'"});
+  std::string data(3 << 20, 'x');  // larger than a pipe's buffer
+  for (std::size_t i = 0; i < data.size(); i += 4097) data[i] = static_cast<char>(i % 251);
+  ASSERT_TRUE(child.write_stdin(data.data(), data.size()));
+  EXPECT_EQ(child.close_and_wait(), 0);
+  EXPECT_EQ(read_bytes(out), data);
+}
+
+TEST(ChildProcess, KeepsTheLastStderrLine) {
+  ChildProcess child({"sh", "-c", "echo first >&2; echo 'the last line  ' >&2; echo >&2; exit 3"});
+  EXPECT_EQ(child.close_and_wait(), 3);
+  EXPECT_EQ(child.last_error_line(), "the last line");
+}
+
+TEST(ChildProcess, AReaderThatHasGoneIsFalseNotSigpipe) {
+  ChildProcess child({"sh", "-c", "exit 0"});  // reads nothing and exits
+  const std::string data(4 << 20, 'y');
+  bool written = true;
+  for (int i = 0; i < 50 && written; ++i) written = child.write_stdin(data.data(), data.size());
+  EXPECT_FALSE(written);  // and this process is still alive
+  sigset_t pending;
+  sigpending(&pending);
+  EXPECT_EQ(sigismember(&pending, SIGPIPE), 0) << "the SIGPIPE was not consumed";
+  EXPECT_EQ(child.close_and_wait(), 0);
+}
+
+TEST(ChildProcess, AMissingProgramIsProgramNotFound) {
+  EXPECT_THROW(ChildProcess({"rotviz-test-no-such-program"}), ProgramNotFound);
+}
+
+TEST(ChildProcess, DestructionKillsARunningChild) {
+  const auto start = std::chrono::steady_clock::now();
+  { ChildProcess child({"sleep", "100"}); }
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(10));
+}
+
+}  // namespace
+}  // namespace rotviz
