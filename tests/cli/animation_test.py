@@ -73,6 +73,16 @@ def render_png(d, frame, size, *extra):
     return path
 
 
+def render_alone(d, name, size, *extra):
+    """Renders 12-frame rotating-frame into d/name, checks that nothing else is left in d, and
+    returns (path, its ffprobe stream)."""
+    out = os.path.join(d, name)
+    expect_ok("render", "rotating-frame", "--set", "frames=12", "--size", size, "-q", "-o", out,
+              *extra)
+    check(os.listdir(d) == [name], f"stray files: {os.listdir(d)}")
+    return out, probe(out)
+
+
 def hidden(directory):
     return [n for n in os.listdir(directory) if n.startswith(".")]
 
@@ -82,11 +92,7 @@ def hidden(directory):
 @case
 def mp4_format():
     with tempfile.TemporaryDirectory() as d:
-        out = os.path.join(d, "spin.mp4")
-        expect_ok("render", "rotating-frame", "--set", "frames=12", "--size", "160x90", "-q",
-                  "-o", out)
-        check(os.listdir(d) == ["spin.mp4"], f"stray files: {os.listdir(d)}")
-        s = probe(out)
+        out, s = render_alone(d, "spin.mp4", "160x90")
         check((s["codec_name"], s["width"], s["height"], s["pix_fmt"], s["nb_read_frames"],
                s["r_frame_rate"]) == ("h264", 160, 90, "yuv420p", "12", "30/1"),
               f"stream {s}")
@@ -109,11 +115,7 @@ def mp4_format():
 @case
 def gif_format():
     with tempfile.TemporaryDirectory() as d:
-        out = os.path.join(d, "spin.gif")
-        expect_ok("render", "rotating-frame", "--set", "frames=12", "--frames", "2:10", "--size",
-                  "96x54", "-q", "-o", out)
-        check(os.listdir(d) == ["spin.gif"], f"stray files: {os.listdir(d)}")
-        s = probe(out)
+        out, s = render_alone(d, "spin.gif", "96x54", "--frames", "2:10")
         check((s["codec_name"], s["width"], s["height"], s["nb_read_frames"]) ==
               ("gif", 96, 54, "8"), f"stream {s}")
         frames = decode(out, 96, 54)
@@ -131,11 +133,7 @@ def gif_format():
 @case
 def webm_format_has_alpha():
     with tempfile.TemporaryDirectory() as d:
-        out = os.path.join(d, "overlay.webm")
-        expect_ok("render", "rotating-frame", "--set", "frames=12", "--size", "160x90", "-q",
-                  "-o", out)
-        check(os.listdir(d) == ["overlay.webm"], f"stray files: {os.listdir(d)}")
-        s = probe(out)
+        out, s = render_alone(d, "overlay.webm", "160x90")
         check((s["codec_name"], s["width"], s["height"], s["nb_read_frames"]) ==
               ("vp9", 160, 90, "12"), f"stream {s}")
         check(s.get("tags", {}).get("alpha_mode") == "1", f"no alpha_mode=1 tag: {s}")
@@ -450,22 +448,5 @@ def full_disk():
             subprocess.run(["umount", d], check=True)
 
 
-def main():
-    if len(sys.argv) == 2 and sys.argv[1] == "--list":
-        print("\n".join(CASES))
-        return 0
-    if len(sys.argv) != 4 or sys.argv[3] not in CASES:
-        print(__doc__ + "\ncases: " + " ".join(CASES), file=sys.stderr)
-        return 2
-    cli_test.ROTVIZ, cli_test.SOURCE = os.path.abspath(sys.argv[1]), sys.argv[2]
-    try:
-        CASES[sys.argv[3]]()
-    except Failure as e:
-        print(f"FAIL {sys.argv[3]}: {e}", file=sys.stderr)
-        return 1
-    print(f"ok {sys.argv[3]}")
-    return 0
-
-
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(cli_test.main(CASES, __doc__))

@@ -399,17 +399,18 @@ def diff_exit_codes():
         check(pixel(rows_a, 0, 0)[:3] == (255, 255, 255), "actual corner not white")
 
 
-def main():
+def main(cases=CASES, doc=__doc__):
+    """Runs the case named on the command line (animation_test.py shares this)."""
     global ROTVIZ, SOURCE
     if len(sys.argv) == 2 and sys.argv[1] == "--list":
-        print("\n".join(CASES))
+        print("\n".join(cases))
         return 0
-    if len(sys.argv) != 4 or sys.argv[3] not in CASES:
-        print(__doc__ + "\ncases: " + " ".join(CASES), file=sys.stderr)
+    if len(sys.argv) != 4 or sys.argv[3] not in cases:
+        print(doc + "\ncases: " + " ".join(cases), file=sys.stderr)
         return 2
     ROTVIZ, SOURCE = os.path.abspath(sys.argv[1]), sys.argv[2]
     try:
-        CASES[sys.argv[3]]()
+        cases[sys.argv[3]]()
     except Failure as e:
         print(f"FAIL {sys.argv[3]}: {e}", file=sys.stderr)
         return 1
