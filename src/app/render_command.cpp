@@ -165,8 +165,8 @@ Command add_render_command(CLI::App& root) {
                  "png, mp4 (H.264), gif or webm (VP9 with alpha); default: from -o's extension");
   app.add_option("--fps", args->fps, "frames per second of a video (default: the scene's)");
   auto* strip = app.add_option("--strip", args->strip,
-                               "render frames F1,F2,... side by side into one .png (a handout "
-                               "strip)");
+                               "render frames F1,F2,... or A:B:STEP side by side into one .png (a "
+                               "handout strip)");
   strip->excludes(frame)->excludes("--frames");
   auto* sheet = app.add_option("--sheet", args->sheet,
                                "render frames F1,F2,... or A:B:STEP into a grid in one .png (a "

@@ -2,10 +2,10 @@
 
 #include "output/output_error.hpp"
 
+#include <unistd.h>
 #include <algorithm>
 #include <cassert>
 #include <cstdio>
-#include <unistd.h>
 
 namespace rotviz {
 namespace {
