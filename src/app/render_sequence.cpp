@@ -86,10 +86,18 @@ int render_sequence(const LoadedScene& scene, const SequenceJob& job, InterruptS
     std::fprintf(stderr, "rotviz: %d of %d frames are complete in %s; rendering the other %zu\n",
                  total - static_cast<int>(frames.size()), total, job.out.c_str(), frames.size());
   }
-  // Every frame's scene is evaluated first, so a bad value cannot stop a sequence half-way.
+  // Every frame's scene is evaluated first, so a bad value cannot stop a sequence half-way
+  // (for 100000 frames that takes seconds: a stop signal is honoured here too).
   std::vector<scene::Scene> scenes;
   scenes.reserve(frames.size());
-  for (int f : frames) scenes.push_back(scene::evaluate(scene.description, scene.params, f));
+  for (int f : frames) {
+    if (const int signal = signals.received(); signal != 0) {
+      std::fprintf(stderr, "rotviz: stopped by %s before the first frame; nothing was written\n",
+                   signal_name(signal));
+      return interrupted_status(signal);
+    }
+    scenes.push_back(scene::evaluate(scene.description, scene.params, f));
+  }
 
   // --- Render frame n+1 while a worker hands frame n to the sink ----------------------------
   // The sink first (a missing ffmpeg is reported before the renderer starts), the writer after

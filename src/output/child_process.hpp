@@ -24,7 +24,8 @@ class ChildProcess {
   /// Writes all `size` bytes to the child's stdin. False if the child closed it or exited
   /// (EPIPE); SIGPIPE is never raised in this process.
   bool write_stdin(const void* data, std::size_t size);
-  /// Closes stdin (end of input) and waits for the child: its exit status, or 128 + signal.
+  /// Closes stdin (end of input) and waits for the child: its exit status, or 128 + signal
+  /// (-1 once it has been reaped).
   int close_and_wait();
   /// Kills the child (SIGKILL) and reaps it; nothing if it has already been reaped.
   void kill();

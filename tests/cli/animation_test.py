@@ -337,6 +337,15 @@ def sigint_leaves_complete_frames():
             check(complete_png(os.path.join(seq, n)), f"{n} is not a complete PNG")
         m = re.search(r"after (\d+) of 5000 frames", err)
         check(m and int(m.group(1)) == len(names), f"{len(names)} files, message:\n{err}")
+        # While the scenes of 100000 frames are evaluated (seconds), before any frame.
+        early = os.path.join(d, "early")
+        start = time.monotonic()
+        code, err = stop_with(signal.SIGINT, ["render", "rotating-frame", "--set", "frames=100000",
+                                              "--frames", ":", "--size", "64x36", "-q", "-o", early],
+                              lambda: os.path.isdir(early))
+        check(code == 130 and "before the first frame" in err, f"exit {code}:\n{err}")
+        check(time.monotonic() - start < 10, "the stop waited for the evaluation")
+        check(os.listdir(early) == [], f"files in {early}: {os.listdir(early)}")
 
 
 def ffmpeg_writing(temp_prefix):
