@@ -16,6 +16,10 @@ class Progress {
   Progress(int total, bool quiet, bool terminal, std::FILE* out, Clock::time_point start);
   /// For stderr, now.
   Progress(int total, bool quiet);
+  /// Clears a terminal line still shown, so that an error printed next starts on a clean line.
+  ~Progress() { end(); }
+  Progress(const Progress&) = delete;
+  Progress& operator=(const Progress&) = delete;
 
   /// One more frame done at `now`.
   void frame_done(Clock::time_point now = Clock::now());
