@@ -10,6 +10,7 @@ packages=(
   libimgui-dev libstb-dev libfreetype-dev fonts-dejavu-core fonts-dejavu-extra libsdl2-dev
   xvfb xauth
   libgtest-dev libgmock-dev libbenchmark-dev
+  ffmpeg
   python3 python3-matplotlib python3-scipy python3-numpy
 )
 

@@ -1,4 +1,5 @@
 add_executable(rotviz
+  contact_sheet.cpp
   convert.cpp
   convert_json.cpp
   convert_rotation.cpp
@@ -7,13 +8,17 @@ add_executable(rotviz
   figure_record.cpp
   frame_range.cpp
   gallery.cpp
+  interrupt_signals.cpp
   list.cpp
   main.cpp
   output_directory.cpp
+  output_format.cpp
+  progress.cpp
   render_command.cpp
-  script_runner.cpp
+  render_sequence.cpp
+  render_sheet.cpp
   scene_arguments.cpp
-  strip.cpp
+  script_runner.cpp
   supersample.cpp
   ui_script.cpp
   view_command.cpp

@@ -1,5 +1,5 @@
 # CLI tests: the rotviz binary's exit codes, one-line errors and outputs (tests/cli/cli_test.py,
-# one ctest test per case), and unit tests of the render command's --size/--frames/--strip
+# one ctest test per case), and unit tests of the render command's --size/--frames/--strip/--sheet
 # parsing.
 set(ROTVIZ_CLI_CASES
   list_presets describe_lists_every_parameter preset_name_beside_a_directory_of_that_name
@@ -24,10 +24,11 @@ foreach(_case supersample_and_dpi from_png_renders_the_same_figure from_png_erro
   set_tests_properties(cli.${_case} PROPERTIES ENVIRONMENT "${ROTVIZ_TEST_ENV}" TIMEOUT 120)
 endforeach()
 
-# frame_range.cpp and strip.cpp belong to the rotviz executable; compile them into the test too.
+# frame_range.cpp, contact_sheet.cpp and progress.cpp belong to the rotviz executable; compile them into the test too.
 rotviz_add_gtest(cli_parse_tests
   SOURCES frame_range_test.cpp ${PROJECT_SOURCE_DIR}/src/app/frame_range.cpp
-          strip_test.cpp ${PROJECT_SOURCE_DIR}/src/app/strip.cpp
+          contact_sheet_test.cpp ${PROJECT_SOURCE_DIR}/src/app/contact_sheet.cpp
+          progress_test.cpp ${PROJECT_SOURCE_DIR}/src/app/progress.cpp
   LIBS rotviz_render)
 target_include_directories(cli_parse_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 
@@ -35,3 +36,19 @@ target_include_directories(cli_parse_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 add_test(NAME cli.render_strip
   COMMAND sh -c "$<TARGET_FILE:rotviz> render euler-gimbal --strip 0,60,120 --size 64x36 -q -o ${PROJECT_BINARY_DIR}/test-output/strip.png && od -An -tu1 -j16 -N8 ${PROJECT_BINARY_DIR}/test-output/strip.png | tr -s ' ' | grep -qx ' 0 0 0 192 0 0 0 36'")
 set_tests_properties(cli.render_strip PROPERTIES ENVIRONMENT "${ROTVIZ_TEST_ENV}" TIMEOUT 120)
+
+# Animation output (issue 7): formats checked with ffprobe and decoded by ffmpeg, contact sheets,
+# shards, --resume, progress, signals, missing ffmpeg, full disk (tests/cli/animation_test.py).
+set(ROTVIZ_ANIMATION_CASES
+  mp4_format gif_format webm_format_has_alpha contact_sheet shards_equal_full_run
+  resume_renders_only_missing_frames progress_plain_lines progress_on_a_terminal
+  sigint_leaves_complete_frames sigterm_leaves_no_partial_video missing_ffmpeg_names_the_package
+  video_option_errors full_disk)
+foreach(_case ${ROTVIZ_ANIMATION_CASES})
+  add_test(NAME animation.${_case}
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/animation_test.py $<TARGET_FILE:rotviz>
+            ${PROJECT_SOURCE_DIR} ${_case})
+  # full_disk exits 77 when it cannot mount a tmpfs (not root).
+  set_tests_properties(animation.${_case} PROPERTIES ENVIRONMENT "${ROTVIZ_TEST_ENV}" TIMEOUT 180
+                       SKIP_RETURN_CODE 77)
+endforeach()

@@ -12,3 +12,16 @@ add_test(NAME cli_render_matches_golden
 set_tests_properties(cli_render_matches_golden PROPERTIES ENVIRONMENT "${ROTVIZ_TEST_ENV}")
 
 include(mesh.cmake)
+
+# Figure text without GL: label markup, label placement and occlusion of label anchors.
+rotviz_add_gtest(text_layout_tests
+  SOURCES text_markup_test.cpp label_layout_test.cpp
+  LIBS rotviz_render)
+
+# Figure text drawn (one GL context): labels and title where expected, the same layout at
+# 720p and 4K, the readout panel moving the figure right.
+rotviz_add_gtest(rotviz_text_render_test
+  SOURCES text_render_test.cpp
+  LIBS rotviz_scene rotviz_render rotviz_output)
+target_compile_definitions(rotviz_text_render_test PRIVATE
+  ROTVIZ_TEST_OUTPUT_DIR="${PROJECT_BINARY_DIR}/test-output")

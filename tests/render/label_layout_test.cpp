@@ -1,0 +1,193 @@
+// Label placement (no overlaps, clear of taken boxes, inside the bounds, first place at the gap
+// along `away`) and the occlusion test of label anchors behind occluder spheres.
+#include "render/label_layout.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+namespace rotviz {
+
+std::ostream& operator<<(std::ostream& os, const Box& b) {
+  return os << "[" << b.min.x() << ", " << b.min.y() << " + " << b.size.x() << "×" << b.size.y()
+            << "]";
+}
+
+namespace {
+
+// No two boxes overlap, none overlaps a taken box, every one is inside the bounds.
+void expect_free(const std::vector<Box>& boxes, const Box& bounds, const std::vector<Box>& taken) {
+  for (std::size_t i = 0; i < boxes.size(); ++i) {
+    EXPECT_TRUE(boxes[i].inside(bounds)) << "box " << i << " " << boxes[i];
+    for (std::size_t j = 0; j < i; ++j) {
+      EXPECT_FALSE(boxes[i].overlaps(boxes[j]))
+          << "boxes " << j << " " << boxes[j] << " and " << i << " " << boxes[i];
+    }
+    for (const Box& t : taken) {
+      EXPECT_FALSE(boxes[i].overlaps(t)) << "box " << i << " " << boxes[i] << " on taken " << t;
+    }
+  }
+}
+
+// min over the box of (p − anchor)·d: the distance of the box's nearest point along d.
+double support_distance(const Box& b, const Eigen::Vector2d& anchor, const Eigen::Vector2d& d) {
+  double best = 1e300;
+  for (int cx = 0; cx < 2; ++cx) {
+    for (int cy = 0; cy < 2; ++cy) {
+      const Eigen::Vector2d corner(cx ? b.max().x() : b.min.x(), cy ? b.max().y() : b.min.y());
+      best = std::min(best, (corner - anchor).dot(d));
+    }
+  }
+  return best;
+}
+
+const Box kBounds{{0, 0}, {640, 360}};
+
+TEST(BoxGeometry, OverlapsAndInside) {
+  const Box a{{0, 0}, {10, 10}};
+  EXPECT_TRUE(a.overlaps(Box{{5, 5}, {10, 10}}));
+  EXPECT_FALSE(a.overlaps(Box{{10, 0}, {5, 5}}));  // touching edges do not overlap
+  EXPECT_FALSE(a.overlaps(Box{{0, 11}, {5, 5}}));
+  EXPECT_TRUE(Box({{2, 2}, {3, 3}}).inside(a));
+  EXPECT_FALSE(Box({{8, 2}, {3, 3}}).inside(a));
+}
+
+TEST(PlaceLabels, FirstPlaceIsAtTheGapAlongAway) {
+  const Eigen::Vector2d anchor(300, 200);
+  const Eigen::Vector2d size(24, 12);
+  const double gap = 5;
+  // Along +x: the left edge at anchor.x + gap, centred vertically.
+  Box b = place_labels({{anchor, {2, 0}, size}}, gap, kBounds, {})[0];
+  EXPECT_NEAR(b.min.x(), anchor.x() + gap, 1e-9);
+  EXPECT_NEAR(b.min.y() + 0.5 * size.y(), anchor.y(), 1e-9);
+  // Up the screen (y down): the bottom edge at anchor.y − gap.
+  b = place_labels({{anchor, {0, -7}, size}}, gap, kBounds, {})[0];
+  EXPECT_NEAR(b.max().y(), anchor.y() - gap, 1e-9);
+  EXPECT_NEAR(b.min.x() + 0.5 * size.x(), anchor.x(), 1e-9);
+  // Any direction: the box's nearest point along d is at the gap, its centre on the ray.
+  for (double a_deg = 0; a_deg < 360; a_deg += 25) {
+    const Eigen::Vector2d d(std::cos(a_deg * M_PI / 180), std::sin(a_deg * M_PI / 180));
+    b = place_labels({{anchor, 3.0 * d, size}}, gap, kBounds, {})[0];
+    EXPECT_NEAR(support_distance(b, anchor, d), gap, 1e-9) << a_deg << "°";
+    const Eigen::Vector2d c = b.min + 0.5 * b.size - anchor;
+    EXPECT_NEAR(c.x() * d.y() - c.y() * d.x(), 0.0, 1e-9) << a_deg << "°";
+    EXPECT_GT(c.dot(d), 0.0);
+    EXPECT_EQ(b.size, size);
+  }
+  // No direction: above right, along (1, −1)/√2.
+  b = place_labels({{anchor, {0, 0}, size}}, gap, kBounds, {})[0];
+  const Eigen::Vector2d up_right(std::sqrt(0.5), -std::sqrt(0.5));
+  EXPECT_NEAR(support_distance(b, anchor, up_right), gap, 1e-9);
+  EXPECT_GT(b.min.x(), anchor.x());
+  EXPECT_LT(b.max().y(), anchor.y());
+}
+
+TEST(PlaceLabels, KeptInsideTheBounds) {
+  // Anchors at the edges and corners, pushed outwards.
+  const std::vector<LabelRequest> labels{{{638, 180}, {1, 0}, {30, 12}},
+                                         {{2, 2}, {-1, -1}, {30, 12}},
+                                         {{320, 359}, {0, 1}, {30, 12}},
+                                         {{639, 1}, {0, 0}, {30, 12}}};
+  expect_free(place_labels(labels, 4, kBounds, {}), kBounds, {});
+}
+
+TEST(PlaceLabels, AvoidsEachOtherAndTakenBoxes) {
+  // A title across the top and a panel at the left; the first places of these labels overlap
+  // them (and each other), turned places are free.
+  const std::vector<Box> taken{{{200, 10}, {240, 24}}, {{10, 10}, {150, 200}}};
+  const std::vector<LabelRequest> labels{{{300, 36}, {1, 0}, {20, 14}},
+                                         {{175, 100}, {-1, 0}, {20, 14}},
+                                         {{300, 38}, {1, 0}, {20, 14}}};
+  for (const LabelRequest& l : labels) {
+    const Box first = place_labels({l}, 4, kBounds, {})[0];
+    EXPECT_TRUE(first.overlaps(taken[0]) || first.overlaps(taken[1])) << first;
+  }
+  const std::vector<Box> boxes = place_labels(labels, 4, kBounds, taken);
+  ASSERT_EQ(boxes.size(), labels.size());
+  expect_free(boxes, kBounds, taken);
+}
+
+TEST(PlaceLabels, RandomScenesHaveNoOverlaps) {
+  std::mt19937_64 rng(42);
+  std::uniform_real_distribution<double> x(40, 600), y(40, 320), s(-1, 1), w(10, 40);
+  const std::vector<Box> taken{{{220, 10}, {200, 20}}};
+  for (int scene = 0; scene < 50; ++scene) {
+    std::vector<LabelRequest> labels;
+    for (int i = 0; i < 8; ++i)
+      labels.push_back({{x(rng), y(rng)}, {s(rng), s(rng)}, {w(rng), 14}});
+    SCOPED_TRACE("scene " + std::to_string(scene));
+    expect_free(place_labels(labels, 4, kBounds, taken), kBounds, taken);
+  }
+}
+
+// Several labels at one anchor (the tips of a frame seen end-on): with room around, all are
+// placed apart. (Measured: 4 labels without `away` and 6 with or without it still overlap, as
+// the search covers ±70° and 5 quarter-height steps only.)
+TEST(PlaceLabels, CrowdedAnchorStillYieldsDisjointBoxes) {
+  for (int n : {2, 3}) {
+    for (const Eigen::Vector2d& away : {Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 0)}) {
+      const std::vector<LabelRequest> labels(n, LabelRequest{{320, 180}, away, {18, 14}});
+      SCOPED_TRACE(std::to_string(n) + " labels, away " + std::to_string(away.x()));
+      expect_free(place_labels(labels, 4, kBounds, {}), kBounds, {});
+    }
+  }
+}
+
+// --- hidden_from_viewer -----------------------------------------------------------------------
+
+// Eye on +x at distance 5 looking at the origin; a unit occluder sphere at the origin.
+scene::Scene sphere_scene(scene::Projection projection, bool occluder = true) {
+  scene::Scene s;
+  s.camera.projection = projection;
+  s.camera.azimuth = 0;
+  s.camera.elevation = 0;
+  s.camera.distance = 5;
+  s.camera.target = Eigen::Vector3d::Zero();
+  scene::Sphere sphere;
+  sphere.radius = 1;
+  sphere.occluder = occluder;
+  s.primitives.push_back(sphere);
+  return s;
+}
+
+TEST(HiddenFromViewer, BehindAndInFrontOfTheSphere) {
+  for (scene::Projection p : {scene::Projection::perspective, scene::Projection::orthographic}) {
+    const scene::Scene s = sphere_scene(p);
+    SCOPED_TRACE(p == scene::Projection::perspective ? "perspective" : "orthographic");
+    ASSERT_TRUE(s.camera.eye().isApprox(Eigen::Vector3d(5, 0, 0)));
+    EXPECT_TRUE(hidden_from_viewer({-2, 0, 0}, s));         // behind
+    EXPECT_TRUE(hidden_from_viewer({-1, 0, 0}, s));         // on the back surface
+    EXPECT_TRUE(hidden_from_viewer({0, 0, 0}, s));          // inside
+    EXPECT_TRUE(hidden_from_viewer({-1.5, 0.3, -0.2}, s));  // behind, off axis
+    EXPECT_FALSE(hidden_from_viewer({2, 0, 0}, s));         // in front
+    EXPECT_FALSE(hidden_from_viewer({1, 0, 0}, s));         // on the front surface
+    const Eigen::Vector3d front = Eigen::Vector3d(1, 0.5, 0.3).normalized();
+    EXPECT_FALSE(hidden_from_viewer(front, s));  // on the front surface, off axis
+    EXPECT_TRUE(hidden_from_viewer(Eigen::Vector3d(-front.x(), front.y(), front.z()), s));
+    EXPECT_FALSE(hidden_from_viewer({-2, 0, 1.5}, s));  // behind but beside it
+    EXPECT_FALSE(hidden_from_viewer({6, 0, 0}, s));     // behind the eye is not hidden
+  }
+}
+
+// A point whose ray to the eye crosses the sphere though it lies outside the sphere's
+// silhouette cylinder: hidden in perspective only. From (−2, 1.2, 0) towards the eye at (5, 0, 0)
+// the line passes 0.845 from the centre; along +x it stays 1.2 away.
+TEST(HiddenFromViewer, PerspectiveAndOrthographicDiffer) {
+  const Eigen::Vector3d p(-2, 1.2, 0);
+  EXPECT_TRUE(hidden_from_viewer(p, sphere_scene(scene::Projection::perspective)));
+  EXPECT_FALSE(hidden_from_viewer(p, sphere_scene(scene::Projection::orthographic)));
+}
+
+TEST(HiddenFromViewer, OnlyOccludersHide) {
+  for (scene::Projection p : {scene::Projection::perspective, scene::Projection::orthographic}) {
+    const scene::Scene s = sphere_scene(p, false);
+    EXPECT_FALSE(hidden_from_viewer({-2, 0, 0}, s));
+    EXPECT_FALSE(hidden_from_viewer({-1, 0, 0}, s));
+  }
+  EXPECT_FALSE(hidden_from_viewer({-2, 0, 0}, scene::Scene{}));  // no spheres at all
+}
+
+}  // namespace
+}  // namespace rotviz
