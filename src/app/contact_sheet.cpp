@@ -126,13 +126,26 @@ Image blank_sheet(const SheetLayout& l, bool transparent) {
   return sheet;
 }
 
+namespace {
+
+void copy_into(Image& sheet, int x, int y, const Image& part) {
+  for (int row = 0; row < part.height; ++row) {
+    std::memcpy(sheet.pixel(x, y + row), part.pixel(0, row), static_cast<std::size_t>(part.width) * 4);
+  }
+}
+
+}  // namespace
+
 void place_tile(Image& sheet, const SheetLayout& l, int i, const Image& tile) {
   assert(tile.width == l.tile_width && tile.height == l.tile_height && 0 <= i && i < l.count &&
          "a tile of the layout's size, in a cell of the layout");
-  for (int y = 0; y < l.tile_height; ++y) {
-    std::memcpy(sheet.pixel(l.tile_x(i), l.tile_y(i) + y), tile.pixel(0, y),
-                static_cast<std::size_t>(l.tile_width) * 4);
-  }
+  copy_into(sheet, l.tile_x(i), l.tile_y(i), tile);
+}
+
+void place_caption(Image& sheet, const SheetLayout& l, int i, const Image& band) {
+  assert(band.width == l.tile_width && band.height == l.caption_height && 0 <= i && i < l.count &&
+         "a band of the layout's size, under a cell of the layout");
+  copy_into(sheet, l.tile_x(i), l.caption_y(i), band);
 }
 
 }  // namespace rotviz

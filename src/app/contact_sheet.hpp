@@ -56,5 +56,7 @@ constexpr std::uint8_t kSheetLineColor[4] = {200, 200, 200, 255};
 Image blank_sheet(const SheetLayout& layout, bool transparent);
 /// Copies `tile` (tile_width × tile_height) into cell `i`.
 void place_tile(Image& sheet, const SheetLayout& layout, int i, const Image& tile);
+/// Copies `band` (tile_width × caption_height) into the caption band under cell `i`.
+void place_caption(Image& sheet, const SheetLayout& layout, int i, const Image& band);
 
 }  // namespace rotviz

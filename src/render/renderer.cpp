@@ -357,15 +357,37 @@ void Renderer::render(const scene::Scene& scene, const RenderOptions& options, I
   target_.resolve_to_default(content);
   text_.draw(scene, projection_d * view_, options.width, options.height);
   glFinish();
-  if (options.transparent) {  // premultiplied → straight alpha, as PNG expects
-    for (std::size_t i = 0; i < out.rgba.size(); i += 4) {
-      const unsigned a = out.rgba[i + 3];
-      if (a == 0 || a == 255) continue;
-      for (int c = 0; c < 3; ++c) {
-        out.rgba[i + c] = static_cast<std::uint8_t>(std::min(255u, (out.rgba[i + c] * 255u + a / 2) / a));
-      }
+  if (options.transparent) unpremultiply(out);
+}
+
+void Renderer::unpremultiply(Image& image) {
+  for (std::size_t i = 0; i < image.rgba.size(); i += 4) {
+    const unsigned a = image.rgba[i + 3];
+    if (a == 0 || a == 255) continue;
+    for (int c = 0; c < 3; ++c) {
+      image.rgba[i + c] =
+          static_cast<std::uint8_t>(std::min(255u, (image.rgba[i + c] * 255u + a / 2) / a));
     }
   }
+}
+
+void Renderer::render_band(const std::string& text, const RenderOptions& options,
+                           int type_height, Image& out) {
+  if (out.width != options.width || out.height != options.height) {
+    out = Image(options.width, options.height);
+  }
+  context_.bind_default_framebuffer(out.rgba.data(), out.width, out.height);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glDisable(GL_SCISSOR_TEST);
+  if (options.transparent) {
+    glClearColor(0, 0, 0, 0);
+  } else {
+    glClearColor(1, 1, 1, 1);
+  }
+  glClear(GL_COLOR_BUFFER_BIT);
+  text_.draw_band(text, options.width, options.height, type_height);
+  glFinish();
+  if (options.transparent) unpremultiply(out);
 }
 
 }  // namespace rotviz

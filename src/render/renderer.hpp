@@ -41,6 +41,11 @@ class Renderer {
   /// driver's limits.
   void render(const scene::Scene& scene, const RenderOptions& options, Image& out);
 
+  /// A band of text alone: `text` centred on the background of `options`, in the caption font
+  /// of a figure `type_height` pixels high (a contact sheet's label under a tile).
+  void render_band(const std::string& text, const RenderOptions& options, int type_height,
+                   Image& out);
+
  private:
   void draw_mesh(const GpuMesh& mesh, const Eigen::Matrix4d& model, const scene::Color& color,
                  GLsizei first = 0, GLsizei count = -1);
@@ -49,6 +54,8 @@ class Renderer {
   void draw(const scene::Sphere& sphere);
   void draw(const scene::Ring& ring);
   void draw(const scene::Patch& patch);
+  /// Premultiplied → straight alpha in place, as PNG expects.
+  static void unpremultiply(Image& image);
 
   Context& context_;
   Shader shader_;

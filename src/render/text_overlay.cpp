@@ -226,4 +226,25 @@ void TextOverlay::draw(const scene::Scene& scene, const Eigen::Matrix4d& view_pr
   ImGui::SetCurrentContext(caller);
 }
 
+void TextOverlay::draw_band(const std::string& text, int width, int height, int type_height) {
+  if (text.empty()) return;
+  fonts_.prepare(type_height, {text});
+  ImGuiContext* const caller = ImGui::GetCurrentContext();
+  ImGui::SetCurrentContext(context_);
+  ImGuiIO& io = ImGui::GetIO();
+  io.DisplaySize = ImVec2(static_cast<float>(width), static_cast<float>(height));
+  io.DeltaTime = 1.0f / 60.0f;
+  ImGui::NewFrame();
+  ImFont* f = fonts_.font(FontRole::caption);
+  const Eigen::Vector2d s = text_size(f, text);
+  ImGui::GetForegroundDrawList()->AddText(
+      f, f->FontSize,
+      ImVec2(std::round(0.5f * (static_cast<float>(width) - static_cast<float>(s.x()))),
+             std::round(0.5f * (static_cast<float>(height) - static_cast<float>(s.y())))),
+      rgba(kInk, 0.85f), text.c_str());
+  ImGui::Render();
+  draw_.render(*ImGui::GetDrawData(), width, height);
+  ImGui::SetCurrentContext(caller);
+}
+
 }  // namespace rotviz

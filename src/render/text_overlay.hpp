@@ -28,6 +28,10 @@ class TextOverlay {
   void draw(const scene::Scene& scene, const Eigen::Matrix4d& view_projection, int width,
             int height);
 
+  /// Draws `text` centred in the bound framebuffer (`width` × `height`) in the caption font of
+  /// a figure `type_height` pixels high: a contact sheet's band under a tile.
+  void draw_band(const std::string& text, int width, int height, int type_height);
+
   /// The width in pixels the readout panel takes at the left of an image `height` pixels high,
   /// margins included (0 without a readout): the renderer centres the figure in the rest.
   double reserved_left(const scene::Scene& scene, int height);

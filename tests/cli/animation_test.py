@@ -159,13 +159,17 @@ def contact_sheet():
         check(png_header(out)[:2] == (w, h), f"sheet {png_header(out)[:2]}, expected {w}x{h}")
         sheet = decode(out, w, h)[0]
         for cell, frame in enumerate([0, 3, 6, 9]):
-            tile = decode(render_png(d, frame, "64x36"), 64, 36)[0]
+            # A tile is the figure without its title and caption (the band names the frame).
+            tile = decode(render_png(d, frame, "64x36", "--set", "title=false"), 64, 36)[0]
             x0, y0 = 1 + (cell % 3) * 65, 1 + (cell // 3) * 53
             for y in range(36):
                 row = sheet[((y0 + y) * w + x0) * 4:((y0 + y) * w + x0 + 64) * 4]
                 check(row == tile[y * 256:(y + 1) * 256], f"cell {cell} row {y} is not frame {frame}")
             band = sheet[((y0 + 36) * w + x0) * 4:((y0 + 36) * w + x0 + 64) * 4]
-            check(set(band) == {255}, f"caption band of cell {cell} is not white")
+            check(set(band) == {255}, f"caption band of cell {cell} does not start white")
+            text = b"".join(sheet[((y0 + 36 + y) * w + x0) * 4:((y0 + 36 + y) * w + x0 + 64) * 4]
+                            for y in range(16))
+            check(min(text) < 160, f"caption band of cell {cell} has no text")
         expect_one_line_error("render", "rotating-frame", "--sheet", "0:999:10", "-o", out,
                               contains=("--sheet",))
         expect_one_line_error("render", "rotating-frame", "--sheet", "0,1", "-o",
