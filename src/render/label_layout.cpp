@@ -47,12 +47,13 @@ std::vector<Box> place_labels(const std::vector<LabelRequest>& labels, double ga
     const Box first = clamp_into(box_along(l, d, gap));
     Box chosen = first;
     bool found = free(first);
-    for (int step = 0; step < 6 && !found; ++step) {
-      for (double turn : {0.0, 35.0, -35.0, 70.0, -70.0}) {
+    for (int step = 0; step < 8 && !found; ++step) {
+      for (double turn : {0.0, 30.0, -30.0, 60.0, -60.0, 90.0, -90.0, 120.0, -120.0, 150.0,
+                          -150.0, 180.0}) {
         const double a = turn * M_PI / 180.0;
         const Eigen::Vector2d dt(std::cos(a) * d.x() - std::sin(a) * d.y(),
                                  std::sin(a) * d.x() + std::cos(a) * d.y());
-        const Box b = box_along(l, dt, gap + 0.25 * l.size.y() * step);
+        const Box b = box_along(l, dt, gap + 0.5 * l.size.y() * step);
         if (b.inside(bounds) && free(b)) {
           chosen = b;
           found = true;

@@ -28,8 +28,9 @@ struct LabelRequest {
 
 /// Boxes for the labels, in order. Each is placed `gap` pixels beyond its anchor along `away`
 /// (its nearest edge at that distance), then, if it overlaps a box placed before or a box of
-/// `taken`, moved outwards in steps of a quarter of its height and turned by up to ±70° until
-/// it is free; a label that is free nowhere keeps its first place. All are kept in `bounds`.
+/// `taken`, moved outwards in steps of half its height (up to 7) and turned in steps of 30°
+/// (nearest first, all round) until it is free; a label that is free nowhere keeps its first
+/// place. All are kept in `bounds`.
 std::vector<Box> place_labels(const std::vector<LabelRequest>& labels, double gap,
                               const Box& bounds, const std::vector<Box>& taken);
 

@@ -123,10 +123,9 @@ TEST(PlaceLabels, RandomScenesHaveNoOverlaps) {
 }
 
 // Several labels at one anchor (the tips of a frame seen end-on): with room around, all are
-// placed apart. (Measured: 4 labels without `away` and 6 with or without it still overlap, as
-// the search covers ±70° and 5 quarter-height steps only.)
+// placed apart.
 TEST(PlaceLabels, CrowdedAnchorStillYieldsDisjointBoxes) {
-  for (int n : {2, 3}) {
+  for (int n : {2, 3, 4, 6}) {
     for (const Eigen::Vector2d& away : {Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 0)}) {
       const std::vector<LabelRequest> labels(n, LabelRequest{{320, 180}, away, {18, 14}});
       SCOPED_TRACE(std::to_string(n) + " labels, away " + std::to_string(away.x()));
