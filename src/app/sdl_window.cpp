@@ -25,6 +25,9 @@ const char* key_name(SDL_Keycode k) {
 }  // namespace
 
 SdlWindow::SdlWindow(const std::string& title, int width, int height) {
+  // The window surface in plain memory (X11 shared memory), not through GLX: a second GL
+  // driver in the process beside OSMesa crashes in swrast_dri (design.md, "two GL providers").
+  SDL_SetHint(SDL_HINT_FRAMEBUFFER_ACCELERATION, "0");
   if (SDL_Init(SDL_INIT_VIDEO) != 0) {
     throw std::runtime_error(std::string("cannot open a window: ") + SDL_GetError() +
                              " (use --headless without a display)");

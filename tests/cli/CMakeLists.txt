@@ -24,6 +24,16 @@ foreach(_case supersample_and_dpi from_png_renders_the_same_figure from_png_erro
   set_tests_properties(cli.${_case} PROPERTIES ENVIRONMENT "${ROTVIZ_TEST_ENV}" TIMEOUT 120)
 endforeach()
 
+# The viewer (rotviz view): scripts through the real widgets, and the window under Xvfb.
+foreach(_case export_equals_render typing_the_singular_value_changes_the_figure
+              dragging_the_view_turns_the_camera play_and_scrub script_errors
+              screenshot_without_script windowed_under_xvfb)
+  add_test(NAME view.${_case}
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/view_test.py $<TARGET_FILE:rotviz>
+            ${PROJECT_SOURCE_DIR} ${_case})
+  set_tests_properties(view.${_case} PROPERTIES ENVIRONMENT "${ROTVIZ_TEST_ENV}" TIMEOUT 120)
+endforeach()
+
 # frame_range.cpp, contact_sheet.cpp and progress.cpp belong to the rotviz executable; compile them into the test too.
 rotviz_add_gtest(cli_parse_tests
   SOURCES frame_range_test.cpp ${PROJECT_SOURCE_DIR}/src/app/frame_range.cpp
