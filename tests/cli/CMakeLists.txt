@@ -24,6 +24,14 @@ foreach(_case supersample_and_dpi from_png_renders_the_same_figure from_png_erro
   set_tests_properties(cli.${_case} PROPERTIES ENVIRONMENT "${ROTVIZ_TEST_ENV}" TIMEOUT 120)
 endforeach()
 
+# The gallery (every still, the animations as GIF and MP4, index.html) and every preset.
+foreach(_case gallery_writes_everything every_preset_renders_at_two_sizes)
+  add_test(NAME gallery.${_case}
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/gallery_test.py $<TARGET_FILE:rotviz>
+            ${PROJECT_SOURCE_DIR} ${_case})
+  set_tests_properties(gallery.${_case} PROPERTIES ENVIRONMENT "${ROTVIZ_TEST_ENV}" TIMEOUT 300)
+endforeach()
+
 # The viewer (rotviz view): scripts through the real widgets, and the window under Xvfb.
 foreach(_case export_equals_render typing_the_singular_value_changes_the_figure
               dragging_the_view_turns_the_camera play_and_scrub script_errors
