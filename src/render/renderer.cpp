@@ -199,13 +199,17 @@ void Renderer::render(const scene::Scene& scene, const RenderOptions& options, I
   // --- Frame state --------------------------------------------------------------------------
   view_ = scene.camera.view();
   projection_ = scene.camera.projection_matrix(static_cast<double>(options.width) / options.height);
-  // With a readout panel at the left, the figure is centred in the rest of the image: a lens
-  // shift of half the panel's width (x_ndc += s; perspective through P₀₂ since w = −z_eye).
-  const double shift = text_.reserved_left(scene, options.height) / options.width;
+  // With a readout panel at the left or a table at the bottom, the figure is centred in the
+  // rest: a lens shift of half the panel's size (x_ndc += s; perspective through P₀₂, P₁₂ as
+  // w = −z_eye).
+  const double shift_x = text_.reserved_left(scene, options.height) / options.width;
+  const double shift_y = text_.reserved_bottom(scene, options.height) / options.height;
   if (projection_(3, 3) == 1.0) {
-    projection_(0, 3) += shift;
+    projection_(0, 3) += shift_x;
+    projection_(1, 3) += shift_y;
   } else {
-    projection_(0, 2) -= shift;
+    projection_(0, 2) -= shift_x;
+    projection_(1, 2) -= shift_y;
   }
   height_ = options.height;
   const Eigen::Matrix4d& projection_d = projection_;

@@ -93,6 +93,8 @@ TextOverlay::~TextOverlay() { ImGui::DestroyContext(context_); }
 
 void TextOverlay::prepare(const scene::Scene& scene, int height) {
   std::vector<std::string> texts{scene.title, scene.caption, scene.readout.warning};
+  for (const std::string& h : scene.table.header) texts.push_back(h);
+  for (const auto& row : scene.table.rows) texts.insert(texts.end(), row.begin(), row.end());
   for (const scene::Label& l : scene.labels) texts.push_back(l.text);
   for (const std::string& l : scene.readout.lines) texts.push_back(l);
   fonts_.prepare(height, texts);
@@ -112,6 +114,33 @@ Eigen::Vector2d TextOverlay::panel_size(const scene::Readout& readout) const {
   return {width + 2 * pad, line * static_cast<double>(rows) + 2 * pad};
 }
 
+// Caption-font cells, 1.5 em apart, rows 1.4 em high, the header in bold.
+TextOverlay::TableLayout TextOverlay::table_layout(const scene::Table& table) const {
+  ImFont* f = fonts_.font(FontRole::caption);
+  ImFont* bold = fonts_.font(FontRole::title);
+  TableLayout l;
+  l.row = std::round(1.4 * f->FontSize);
+  l.pad = std::round(0.6 * f->FontSize);
+  const double gap = std::round(1.5 * f->FontSize);
+  l.columns.assign(table.header.size(), 0.0);
+  for (std::size_t c = 0; c < table.header.size(); ++c) {
+    l.columns[c] = text_size(bold, table.header[c]).x() * f->FontSize / bold->FontSize;
+    for (const auto& row : table.rows) l.columns[c] = std::max(l.columns[c], text_size(f, row[c]).x());
+  }
+  double width = 0;
+  for (double w : l.columns) width += w;
+  width += gap * static_cast<double>(l.columns.size() - 1);
+  l.size = Eigen::Vector2d(width + 2 * l.pad,
+                           l.row * static_cast<double>(table.rows.size() + 1) + 2 * l.pad);
+  return l;
+}
+
+double TextOverlay::reserved_bottom(const scene::Scene& scene, int height) {
+  if (scene.table.header.empty()) return 0.0;
+  prepare(scene, height);
+  return table_layout(scene.table).size.y() + 0.03 * height;
+}
+
 double TextOverlay::reserved_left(const scene::Scene& scene, int height) {
   if (scene.readout.lines.empty()) return 0.0;
   prepare(scene, height);
@@ -122,7 +151,7 @@ void TextOverlay::draw(const scene::Scene& scene, const Eigen::Matrix4d& view_pr
                        int width, int height) {
   const scene::Readout& readout = scene.readout;
   if (scene.labels.empty() && scene.title.empty() && scene.caption.empty() &&
-      readout.lines.empty()) {
+      readout.lines.empty() && scene.table.header.empty()) {
     return;
   }
   prepare(scene, height);
@@ -188,6 +217,38 @@ void TextOverlay::draw(const scene::Scene& scene, const Eigen::Matrix4d& view_pr
                     rgba({0.78f, 0.24f, 0.0f, 1.0f}), readout.warning.c_str());
     }
     taken.push_back(panel);
+  }
+
+  // --- Table, bottom centre (above the caption) ---------------------------------------------
+  if (!scene.table.header.empty()) {
+    const TableLayout l = table_layout(scene.table);
+    ImFont* f = fonts_.font(FontRole::caption);
+    ImFont* bold = fonts_.font(FontRole::title);
+    Box box{{std::round(0.5 * (width - l.size.x())), std::round(h - margin - l.size.y())},
+            l.size};
+    for (const Box& t : taken) {
+      if (box.overlaps(t)) box.min.y() = std::round(t.min.y() - 0.5 * margin - l.size.y());
+    }
+    const ImVec2 a(static_cast<float>(box.min.x()), static_cast<float>(box.min.y()));
+    const ImVec2 b(static_cast<float>(box.max().x()), static_cast<float>(box.max().y()));
+    list->AddRectFilled(a, b, rgba({0.97f, 0.97f, 0.98f, 0.92f}), static_cast<float>(0.5 * l.pad));
+    list->AddRect(a, b, rgba({0.75f, 0.76f, 0.8f, 1.0f}), static_cast<float>(0.5 * l.pad), 0,
+                  std::max(1.0f, std::round(static_cast<float>(h) / 720.0f)));
+    const double gap = std::round(1.5 * f->FontSize);
+    auto row_of = [&](const std::vector<std::string>& cells, double y, ImFont* font, float size) {
+      double x = box.min.x() + l.pad;
+      for (std::size_t c = 0; c < cells.size(); ++c) {
+        list->AddText(font, size, ImVec2(static_cast<float>(x), static_cast<float>(y)), rgba(kInk),
+                      cells[c].c_str());
+        x += l.columns[c] + gap;
+      }
+    };
+    row_of(scene.table.header, box.min.y() + l.pad, bold, f->FontSize);
+    for (std::size_t r = 0; r < scene.table.rows.size(); ++r) {
+      row_of(scene.table.rows[r], box.min.y() + l.pad + l.row * static_cast<double>(r + 1), f,
+             f->FontSize);
+    }
+    taken.push_back(box);
   }
 
   // --- Labels at their anchors ---------------------------------------------------------------

@@ -35,10 +35,19 @@ class TextOverlay {
   /// The width in pixels the readout panel takes at the left of an image `height` pixels high,
   /// margins included (0 without a readout): the renderer centres the figure in the rest.
   double reserved_left(const scene::Scene& scene, int height);
+  /// The height in pixels the table takes at the bottom (0 without one), margins included.
+  double reserved_bottom(const scene::Scene& scene, int height);
 
  private:
   void prepare(const scene::Scene& scene, int height);
   Eigen::Vector2d panel_size(const scene::Readout& readout) const;
+  /// The table's column widths and row height, and its size with padding.
+  struct TableLayout {
+    std::vector<double> columns;
+    double row = 0, pad = 0;
+    Eigen::Vector2d size = Eigen::Vector2d::Zero();
+  };
+  TableLayout table_layout(const scene::Table& table) const;
 
   FontAtlas fonts_;  // before the context, which refers to it
   ImGuiContext* context_ = nullptr;

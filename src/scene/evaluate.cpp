@@ -256,6 +256,7 @@ Scene evaluate(const SceneDescription& d, const ParameterSet& params, int frame)
   }
   if (switched_on(params, "title", true)) {
     s.title = d.title;
+    s.table = d.table;
     try {
       s.caption = d.caption.format(build.variables(), params);
     } catch (const SceneError& err) {

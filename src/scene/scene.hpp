@@ -94,6 +94,13 @@ struct Readout {
   std::string warning;
 };
 
+/// A table of text under the figure (bottom centre, above the caption), e.g. the lecture's trade-offs between the
+/// coordinate systems: a header row and rows of cells.
+struct Table {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+};
+
 struct Scene {
   Camera camera;
   std::vector<Light> lights;
@@ -103,6 +110,7 @@ struct Scene {
   std::string title;    // top centre
   std::string caption;  // bottom centre
   Readout readout;      // top left, when it has lines
+  Table table;          // top right, when it has a header
 };
 
 }  // namespace rotviz::scene

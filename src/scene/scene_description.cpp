@@ -225,6 +225,37 @@ Element parse_element(const json& j, const std::string& where) {
   return e;
 }
 
+// {"columns": [..], "rows": [[..], ..]}: strings, every row as long as the header.
+Table parse_table(const json& j, const std::string& where) {
+  check_keys(j, where, {"columns", "rows"});
+  auto strings = [&](const json& a, const std::string& here) {
+    if (!a.is_array() || a.empty() || a.size() > kMaxTableCells) {
+      throw SceneError(here + ": expected 1 to " + std::to_string(kMaxTableCells) + " strings");
+    }
+    std::vector<std::string> out;
+    for (const json& c : a) {
+      if (!c.is_string()) throw SceneError(here + ": expected strings");
+      out.push_back(c.get<std::string>());
+    }
+    return out;
+  };
+  Table t;
+  t.header = strings(require(j, "columns", where), where + ".columns");
+  const json& rows = require(j, "rows", where);
+  if (!rows.is_array() || rows.size() > kMaxTableCells) {
+    throw SceneError(where + ".rows: expected at most " + std::to_string(kMaxTableCells) + " rows");
+  }
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const std::string here = where + ".rows[" + std::to_string(i) + "]";
+    t.rows.push_back(strings(rows[i], here));
+    if (t.rows.back().size() != t.header.size()) {
+      throw SceneError(here + ": " + std::to_string(t.rows.back().size()) + " cells for " +
+                       std::to_string(t.header.size()) + " columns");
+    }
+  }
+  return t;
+}
+
 // A parameter every scene has; a scene may not declare one of the same name.
 void add_reserved(SceneDescription& d, ParameterSpec p, const char* hint) {
   for (const ParameterSpec& q : d.parameters) {
@@ -281,7 +312,7 @@ SceneDescription parse_scene(const std::string& json_text, const std::string& or
                      ": " + what);
   }
   check_keys(j, origin, {"name", "title", "caption", "description", "parameters", "readout",
-                         "labels", "show_title", "timeline", "camera", "lights", "ambient",
+                         "table", "labels", "show_title", "timeline", "camera", "lights", "ambient",
                          "elements"});
   SceneDescription d;
   d.source = json_text;
@@ -289,6 +320,7 @@ SceneDescription parse_scene(const std::string& json_text, const std::string& or
   if (d.name.empty()) throw SceneError(origin + ": a scene needs a \"name\"");
   d.title = string_field(j, "title", origin, "");
   d.caption = text_field(j, "caption", origin);
+  if (j.contains("table")) d.table = parse_table(j["table"], origin + ".table");
   d.description = string_field(j, "description", origin, "");
 
   std::set<std::string> names;

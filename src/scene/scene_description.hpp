@@ -129,6 +129,7 @@ struct SceneDescription {
   TextTemplate caption;     // drawn at the bottom, with values filled in per frame
   std::string description;
   std::optional<ReadoutSpec> readout;
+  Table table;
   std::vector<ParameterSpec> parameters;
   Timeline timeline;
   CameraSpec camera;
@@ -137,6 +138,9 @@ struct SceneDescription {
   std::vector<Element> elements;
   std::string source;  // the JSON text it was read from (recorded in rendered PNGs)
 };
+
+/// A table has at most this many columns and rows.
+inline constexpr std::size_t kMaxTableCells = 16;
 
 /// Parses scene JSON. `origin` names the file or preset in messages. Throws SceneError, for
 /// malformed JSON with line and column. The camera parameters camera.azimuth, camera.elevation,
