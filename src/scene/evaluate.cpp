@@ -68,6 +68,13 @@ class Builder {
       throw SceneError("trail samples must lie in [2, " + std::to_string(kMaxTrailSamples) + "]");
     }
     if (std::abs(to - from) < 1e-12) return;  // nothing travelled yet
+    // The rotation is evaluated once a sample: bound the frame's total before any of it.
+    trail_work_ += static_cast<std::size_t>(n) * t.rotation.size();
+    if (trail_work_ > kMaxTrailWork) {
+      throw SceneError("the trails of one frame would evaluate more than " +
+                       std::to_string(kMaxTrailWork) +
+                       " expression nodes (fewer samples or simpler rotations)");
+    }
     const Eigen::Vector3d point = t.point.vector(vars_);
     Tube tube{{}, t.radius.scalar(vars_), t.color, t.hidden};
     const int samples = static_cast<int>(n);
@@ -119,12 +126,21 @@ class Builder {
     if (out_.primitives.size() >= kMaxPrimitives) {
       throw SceneError("more than " + std::to_string(kMaxPrimitives) + " primitives");
     }
+    if (const auto* tube = std::get_if<Tube>(&p)) {
+      points_ += tube->points.size();
+      if (points_ > kMaxPointsPerFrame) {
+        throw SceneError("the tubes of one frame have more than " +
+                         std::to_string(kMaxPointsPerFrame) + " points");
+      }
+    }
     out_.primitives.push_back(std::move(p));
   }
 
   const Context& ctx_;
   Variables vars_;
   Scene& out_;
+  std::size_t points_ = 0;      // tube points added so far (kMaxPointsPerFrame)
+  std::size_t trail_work_ = 0;  // expression nodes the trails evaluate (kMaxTrailWork)
 };
 
 }  // namespace

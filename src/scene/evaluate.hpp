@@ -3,13 +3,9 @@
 #include "scene/parameter.hpp"
 #include "scene/scene.hpp"
 #include "scene/scene_description.hpp"
+#include "scene/scene_limits.hpp"
 
 namespace rotviz::scene {
-
-/// Limits that keep a hostile or mistaken scene from exhausting memory or time.
-constexpr int kMaxFrames = 100000;
-constexpr int kMaxTrailSamples = 20000;
-constexpr std::size_t kMaxPrimitives = 100000;
 
 /// The timeline's frame count for these parameters; throws SceneError outside [1, kMaxFrames].
 int frame_count(const SceneDescription& d, const ParameterSet& params);

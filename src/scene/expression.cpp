@@ -1,6 +1,7 @@
 #include "scene/expression.hpp"
 
 #include "scene/scene_error.hpp"
+#include "scene/scene_limits.hpp"
 
 #include <Eigen/Geometry>
 
@@ -24,9 +25,6 @@ namespace {
 
 using Node = Expression::Node;
 using NodePtr = std::shared_ptr<const Node>;
-
-// Nesting deeper than this is refused, so hostile input cannot exhaust the stack.
-constexpr int kMaxDepth = 64;
 
 class Parser {
  public:
@@ -100,7 +98,10 @@ class Parser {
     }
   }
   NodePtr unary(int depth) {
-    if (depth > kMaxDepth) fail("nested more than " + std::to_string(kMaxDepth) + " deep");
+    // Nesting deeper than this is refused, so hostile input cannot exhaust the stack.
+    if (depth > kMaxExpressionDepth) {
+      fail("nested more than " + std::to_string(kMaxExpressionDepth) + " deep");
+    }
     if (accept('-')) {
       auto n = std::make_shared<Node>();
       n->kind = Node::Kind::negate;
@@ -314,6 +315,13 @@ class Evaluator {
   const Variables& vars_;
 };
 
+// Recursion depth is bounded by the parser's nesting limit (chains are flat).
+std::size_t count_nodes(const Node& n) {
+  std::size_t count = 1;
+  for (const auto& c : n.children) count += count_nodes(*c);
+  return count;
+}
+
 void collect_names(const Node& n, std::set<std::string>& out) {
   if (n.kind == Node::Kind::name) out.insert(n.name);
   for (const auto& c : n.children) collect_names(*c, out);
@@ -325,6 +333,7 @@ Expression Expression::parse(const std::string& text) {
   Expression e;
   e.text_ = text;
   e.root_ = Parser(text).parse();
+  e.size_ = count_nodes(*e.root_);
   return e;
 }
 
@@ -347,6 +356,7 @@ Expression Expression::constant(const Eigen::Vector3d& value) {
     n->children.push_back(c);
   }
   e.root_ = n;
+  e.size_ = 4;
   e.text_ = "[" + std::to_string(value[0]) + ", " + std::to_string(value[1]) + ", " +
             std::to_string(value[2]) + "]";
   return e;

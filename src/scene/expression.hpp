@@ -51,12 +51,15 @@ class Expression {
   /// The names this expression reads (for checking a scene against its parameters).
   std::vector<std::string> names() const;
   const std::string& text() const { return text_; }
+  /// The number of nodes of the parsed tree: the work of one evaluation.
+  std::size_t size() const { return size_; }
 
   struct Node;
 
  private:
   std::shared_ptr<const Node> root_;
   std::string text_;
+  std::size_t size_ = 1;
 };
 
 }  // namespace rotviz::scene

@@ -3,6 +3,7 @@
 #include "scene/frame_style.hpp"
 #include "scene/json_field.hpp"
 #include "scene/scene_error.hpp"
+#include "scene/scene_limits.hpp"
 #include "so3/error.hpp"
 #include "so3/so3.hpp"
 
@@ -21,8 +22,6 @@ using D = GimbalDimensions;
 constexpr double kFamilyAlpha = 0.22;
 /// Darkening of an axle relative to its ring, so the axle reads as a separate part.
 constexpr double kAxleDarkening = 0.35;
-/// Most family copies per side.
-constexpr int kMaxFamily = 12;
 
 const char* const kAxisColor[3] = {"x", "y", "z"};
 const char* const kAxisLetter[3] = {"x", "y", "z"};
@@ -269,8 +268,8 @@ std::vector<Eigen::Vector3d> gimbal_angles(const GimbalElement& g, const Variabl
   const Eigen::Vector3d main = slide == 0.0 ? angles : along_family(sol, angles, slide);
   std::vector<Eigen::Vector3d> all{main};
   const double n = std::round(g.family.scalar(vars));
-  if (!(n >= 0 && n <= kMaxFamily)) {
-    throw SceneError("family: expected 0 to " + std::to_string(kMaxFamily) + " copies per side");
+  if (!(n >= 0 && n <= kMaxGimbalFamily)) {
+    throw SceneError("family: expected 0 to " + std::to_string(kMaxGimbalFamily) + " copies per side");
   }
   const double spread = g.spread.scalar(vars);
   for (int k = -static_cast<int>(n); k <= static_cast<int>(n); ++k) {

@@ -2,6 +2,7 @@
 
 #include "scene/json_field.hpp"
 #include "scene/scene_error.hpp"
+#include "scene/scene_limits.hpp"
 #include "so3/so3.hpp"
 
 #include <nlohmann/json.hpp>
@@ -10,13 +11,6 @@
 #include <cmath>
 
 namespace rotviz::scene {
-namespace {
-
-constexpr int kMaxSamples = 20000;
-constexpr int kMaxMarks = 360;
-
-}  // namespace
-
 OrbitElement parse_orbit(const nlohmann::json& j, const std::string& where) {
   check_keys(j, where,
              {"type", "visible", "axis", "angle", "point", "from", "to", "samples", "ticks",
@@ -47,9 +41,9 @@ void expand_orbit(const OrbitElement& o, const Variables& vars, std::vector<Prim
   const double angle = o.angle.scalar(vars);
   const double from = std::clamp(o.from.scalar(vars), 0.0, 1.0);
   const double to = std::clamp(o.to.scalar(vars), 0.0, 1.0);
-  const int samples = o.samples.count(vars, "orbit samples", 2, kMaxSamples);
-  const int ticks = o.ticks.count(vars, "orbit ticks", 0, kMaxMarks);
-  const int arrows = o.arrows.count(vars, "orbit arrows", 0, kMaxMarks);
+  const int samples = o.samples.count(vars, "orbit samples", 2, kMaxOrbitSamples);
+  const int ticks = o.ticks.count(vars, "orbit ticks", 0, kMaxOrbitMarks);
+  const int arrows = o.arrows.count(vars, "orbit arrows", 0, kMaxOrbitMarks);
   const double r = o.radius.scalar(vars);
   if (!(r > 0)) throw SceneError("orbit radius must be > 0");
   auto at = [&](double tau) -> Eigen::Vector3d { return so3::rot(u, angle * tau) * p; };

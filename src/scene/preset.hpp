@@ -1,6 +1,7 @@
 #pragma once
 // Preset scenes: the JSON files under assets/scenes/, embedded at build time.
 #include "scene/scene_description.hpp"
+#include "scene/scene_limits.hpp"
 
 #include <string>
 #include <vector>
@@ -14,8 +15,5 @@ std::vector<std::string> preset_names();
 /// existing file. Throws SceneError: an unknown preset lists the closest names; an unreadable
 /// or oversized file says so.
 SceneDescription load_scene(const std::string& name_or_path);
-
-/// The largest scene file rotviz reads.
-constexpr std::size_t kMaxSceneFileBytes = 4u << 20;
 
 }  // namespace rotviz::scene

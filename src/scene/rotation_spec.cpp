@@ -74,6 +74,13 @@ RotationSpec RotationSpec::parse(const nlohmann::json& j, const std::string& whe
   return r;
 }
 
+std::size_t RotationSpec::size() const {
+  std::size_t n = 1;
+  for (const Expression& e : numbers) n += e.size();
+  for (const RotationSpec& f : factors) n += f.size();
+  return n;
+}
+
 Eigen::Matrix3d RotationSpec::evaluate(const Variables& vars, const ParameterSet& params) const {
   try {
     switch (kind) {

@@ -29,6 +29,8 @@ struct RotationSpec {
   static RotationSpec parse(const nlohmann::json& j, const std::string& where);
   /// The rotation matrix R (body → world). Throws SceneError with `where` context.
   Eigen::Matrix3d evaluate(const Variables& vars, const ParameterSet& params) const;
+  /// Expression nodes of one evaluation, plus one per rotation: the work of evaluate().
+  std::size_t size() const;
 };
 
 }  // namespace rotviz::scene

@@ -2,10 +2,12 @@
 
 #include "scene/json_field.hpp"
 #include "scene/scene_error.hpp"
+#include "scene/scene_limits.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cctype>
 #include <set>
 
 namespace rotviz::scene {
@@ -33,6 +35,47 @@ std::string string_field(const json& j, const char* key, const std::string& wher
   if (it == j.end()) return fallback;
   if (!it->is_string()) throw SceneError(where + "." + key + ": expected a string");
   return it->get<std::string>();
+}
+
+// A title or description: bounded, since the title is copied into every PNG written.
+std::string text_field(const json& j, const char* key, const std::string& where) {
+  std::string text = string_field(j, key, where, "");
+  if (text.size() > kMaxTextBytes) {
+    throw SceneError(where + "." + key + ": " + std::to_string(text.size()) +
+                     " bytes; the limit is " + std::to_string(kMaxTextBytes));
+  }
+  return text;
+}
+
+// The scene's name names the default output file renders/NAME.png, so it must be a plain file
+// name: no '/', no "..", nothing hidden.
+std::string scene_name(const json& j, const std::string& origin) {
+  const std::string name = string_field(j, "name", origin, "");
+  if (name.empty()) throw SceneError(origin + ": a scene needs a \"name\"");
+  const bool plain = std::all_of(name.begin(), name.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.';
+  });
+  if (!plain || name.size() > kMaxNameLength || name[0] == '.') {
+    throw SceneError(origin + ".name: '" + name.substr(0, kMaxNameLength) +
+                     (name.size() > kMaxNameLength ? "…" : "") + "' is not allowed (1 to " +
+                     std::to_string(kMaxNameLength) +
+                     " of the characters A-Z a-z 0-9 - _ ., not starting with '.')");
+  }
+  return name;
+}
+
+// A list member of at most `limit` entries; an empty list when absent.
+const json& bounded_list(const json& j, const char* key, std::size_t limit,
+                         const std::string& where) {
+  static const json empty = json::array();
+  const auto it = j.find(key);
+  if (it == j.end()) return empty;
+  if (!it->is_array()) throw SceneError(where + "." + key + ": expected a list");
+  if (it->size() > limit) {
+    throw SceneError(where + "." + key + ": " + std::to_string(it->size()) +
+                     " entries; the limit is " + std::to_string(limit));
+  }
+  return *it;
 }
 
 // A field evaluated when the scene is read (no parameters in scope), naming the field in errors.
@@ -100,10 +143,9 @@ ParameterSpec parse_parameter(const json& j, const std::string& where) {
   if (j.contains("min")) p.min = parse_expression(j["min"], here + ".min").scalar(nullptr);
   if (j.contains("max")) p.max = parse_expression(j["max"], here + ".max").scalar(nullptr);
   if (j.contains("choices")) {
-    if (!j["choices"].is_array() || j["choices"].empty()) {
-      throw SceneError(here + ".choices: expected a non-empty list of strings");
-    }
-    for (const json& c : j["choices"]) {
+    const json& choices = bounded_list(j, "choices", kMaxChoices, here);
+    if (choices.empty()) throw SceneError(here + ".choices: expected a non-empty list of strings");
+    for (const json& c : choices) {
       if (!c.is_string()) throw SceneError(here + ".choices: expected strings");
       p.choices.push_back(c.get<std::string>());
     }
@@ -157,8 +199,9 @@ Element parse_element(const json& j, const std::string& where) {
     check_keys(j, where, {"type", "visible", "points", "radius", "color", "hidden"});
     TubeElement t;
     t.hidden = flag(j, "hidden", where);
-    const json& pts = require(j, "points", where);
-    if (!pts.is_array() || pts.size() < 2) throw SceneError(where + ".points: expected at least 2 points");
+    require(j, "points", where);
+    const json& pts = bounded_list(j, "points", kMaxTubePoints, where);
+    if (pts.size() < 2) throw SceneError(where + ".points: expected at least 2 points");
     for (std::size_t i = 0; i < pts.size(); ++i) {
       t.points.push_back(parse_expression(pts[i], where + ".points[" + std::to_string(i) + "]"));
     }
@@ -247,9 +290,21 @@ void parse_camera(const json& j, SceneDescription& d) {
 }  // namespace
 
 SceneDescription parse_scene(const std::string& json_text, const std::string& origin) {
+  if (json_text.size() > kMaxSceneFileBytes) {  // before any parsing or allocation
+    throw SceneError(origin + ": " + std::to_string(json_text.size()) +
+                     " bytes of scene JSON; the limit is " + std::to_string(kMaxSceneFileBytes));
+  }
   json j;
   try {
-    j = json::parse(json_text);
+    // Refused while parsing, before deeper values exist (see kMaxJsonDepth).
+    const json::parser_callback_t depth_limit = [&](int depth, json::parse_event_t, json&) {
+      if (depth > kMaxJsonDepth) {
+        throw SceneError(origin + ": JSON nested more than " + std::to_string(kMaxJsonDepth) +
+                         " deep");
+      }
+      return true;
+    };
+    j = json::parse(json_text, depth_limit);
   } catch (const json::parse_error& e) {
     std::string what = e.what();
     const std::size_t colon = what.rfind(": ");
@@ -260,22 +315,19 @@ SceneDescription parse_scene(const std::string& json_text, const std::string& or
   check_keys(j, origin, {"name", "title", "description", "parameters", "timeline", "camera",
                          "lights", "ambient", "elements"});
   SceneDescription d;
-  d.name = string_field(j, "name", origin, "");
-  if (d.name.empty()) throw SceneError(origin + ": a scene needs a \"name\"");
-  d.title = string_field(j, "title", origin, "");
-  d.description = string_field(j, "description", origin, "");
+  d.name = scene_name(j, origin);
+  d.title = text_field(j, "title", origin);
+  d.description = text_field(j, "description", origin);
 
   std::set<std::string> names;
-  if (j.contains("parameters")) {
-    if (!j["parameters"].is_array()) throw SceneError(origin + ".parameters: expected a list");
-    for (std::size_t i = 0; i < j["parameters"].size(); ++i) {
-      ParameterSpec p =
-          parse_parameter(j["parameters"][i], origin + ".parameters[" + std::to_string(i) + "]");
-      if (!names.insert(p.name).second) {
-        throw SceneError(origin + ": parameter '" + p.name + "' is declared twice");
-      }
-      d.parameters.push_back(std::move(p));
+  const json& parameters = bounded_list(j, "parameters", kMaxParameters, origin);
+  for (std::size_t i = 0; i < parameters.size(); ++i) {
+    ParameterSpec p =
+        parse_parameter(parameters[i], origin + ".parameters[" + std::to_string(i) + "]");
+    if (!names.insert(p.name).second) {
+      throw SceneError(origin + ": parameter '" + p.name + "' is declared twice");
     }
+    d.parameters.push_back(std::move(p));
   }
   parse_camera(j.value("camera", json()), d);
 
@@ -311,12 +363,9 @@ SceneDescription parse_scene(const std::string& json_text, const std::string& or
     d.lights = {{{-0.45, 0.65, 0.62}, 0.75}, {{0.7, 0.05, 0.7}, 0.25}, {{0.0, -0.3, 1.0}, 0.12}};
   }
   if (j.contains("ambient")) d.ambient = constant_scalar(j, "ambient", "0.35", origin);
-  if (j.contains("elements")) {
-    if (!j["elements"].is_array()) throw SceneError(origin + ".elements: expected a list");
-    for (std::size_t i = 0; i < j["elements"].size(); ++i) {
-      d.elements.push_back(
-          parse_element(j["elements"][i], origin + ".elements[" + std::to_string(i) + "]"));
-    }
+  const json& elements = bounded_list(j, "elements", kMaxElements, origin);
+  for (std::size_t i = 0; i < elements.size(); ++i) {
+    d.elements.push_back(parse_element(elements[i], origin + ".elements[" + std::to_string(i) + "]"));
   }
   return d;
 }

@@ -2,6 +2,7 @@
 
 #include "scene/json_field.hpp"
 #include "scene/scene_error.hpp"
+#include "scene/scene_limits.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -13,7 +14,6 @@
 namespace rotviz::scene {
 namespace {
 
-constexpr int kMaxGridLines = 64;
 constexpr int kCircleSamples = 144;  // 2.5° a sample: smooth at 4K for a unit sphere
 
 }  // namespace

@@ -2,5 +2,6 @@
 rotviz_add_gtest(scene_tests
   SOURCES expression_test.cpp parameter_test.cpp scene_description_test.cpp evaluate_test.cpp
           camera_test.cpp preset_test.cpp gimbal_test.cpp sphere_figure_test.cpp
+          scene_limits_test.cpp
   LIBS rotviz_scene)
 target_compile_definitions(scene_tests PRIVATE ROTVIZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
