@@ -44,12 +44,20 @@ bool decode(std::FILE* in, PngFile& result, std::vector<std::uint8_t>& pixels,
   png_init_io(png, in);
   png_set_user_limits(png, kMaxPngSide, kMaxPngSide);  // refuse before allocating
   png_set_chunk_malloc_max(png, kMaxPngTextBytes);
+  // libpng counts this down once a chunk and refuses the chunk that brings it to 1.
+  png_set_chunk_cache_max(png, kMaxPngTextChunks + 2);
   png_set_benign_errors(png, 0);  // an oversized chunk is refused, not merely warned about
   png_read_info(png, info);
   const png_uint_32 width = png_get_image_width(png, info);
   const png_uint_32 height = png_get_image_height(png, info);
   const int color = png_get_color_type(png, info);
   const int depth = png_get_bit_depth(png, info);
+  if (static_cast<long>(width) * static_cast<long>(height) > kMaxPngPixels) {
+    std::snprintf(sink.message, sizeof sink.message,
+                  "%ux%u pixels is beyond the limit of %ld pixels", width, height, kMaxPngPixels);
+    png_destroy_read_struct(&png, &info, nullptr);
+    return false;
+  }
   if (depth == 16) png_set_strip_16(png);
   if (color == PNG_COLOR_TYPE_PALETTE) png_set_palette_to_rgb(png);
   if (color == PNG_COLOR_TYPE_GRAY && depth < 8) png_set_expand_gray_1_2_4_to_8(png);
@@ -163,17 +171,21 @@ void save_png(const std::string& path, const Image& image, const PngWriteOptions
 PngFile load_png(const std::string& path) {
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> in(std::fopen(path.c_str(), "rb"), &std::fclose);
   if (!in) throw OutputError("cannot open '" + path + "': " + std::strerror(errno));
+  return read_png(in.get(), path);
+}
+
+PngFile read_png(std::FILE* in, const std::string& name) {
   unsigned char signature[8] = {};
-  if (std::fread(signature, 1, 8, in.get()) != 8 || png_sig_cmp(signature, 0, 8) != 0) {
-    throw OutputError("'" + path + "' is not a PNG file");
+  if (std::fread(signature, 1, 8, in) != 8 || png_sig_cmp(signature, 0, 8) != 0) {
+    throw OutputError("'" + name + "' is not a PNG file");
   }
-  std::rewind(in.get());
+  std::rewind(in);
   PngFile result;
   std::vector<png_bytep> rows;
   ErrorSink sink;
-  if (!decode(in.get(), result, result.image.rgba, rows, sink)) {
+  if (!decode(in, result, result.image.rgba, rows, sink)) {
     const std::string why = sink.warning[0] != 0 ? std::string(" (") + sink.warning + ")" : "";
-    throw OutputError("cannot decode '" + path + "': " + sink.message + why);
+    throw OutputError("cannot decode '" + name + "': " + sink.message + why);
   }
   return result;
 }

@@ -25,9 +25,14 @@ void write_png(std::FILE* out, const Image& image, const PngWriteOptions& option
 /// Writes `path` atomically (temporary file, then rename).
 void save_png(const std::string& path, const Image& image, const PngWriteOptions& options = {});
 
-/// The limits a PNG must respect before any pixel memory is allocated.
+/// The limits a PNG must respect, checked from its header before any pixel memory is
+/// allocated: each side, and the area (decoded to RGBA8: 4 bytes a pixel, 256 MiB at the limit).
+/// Ancillary chunks (text) are read only up to kMaxPngTextBytes each (decompressed) and the first
+/// kMaxPngTextChunks of them: at most 32 MiB of text.
 constexpr int kMaxPngSide = 16384;
+constexpr long kMaxPngPixels = 8192L * 8192L;
 constexpr std::size_t kMaxPngTextBytes = 1u << 20;
+constexpr int kMaxPngTextChunks = 32;
 
 struct PngFile {
   Image image;  // converted to 8-bit straight RGBA whatever the file's colour type
@@ -35,7 +40,9 @@ struct PngFile {
 };
 
 /// Reads any PNG colour type into RGBA8. Throws OutputError for a missing, unreadable,
-/// truncated or corrupt file, or one larger than kMaxPngSide per side.
+/// truncated or corrupt file, or one beyond the limits above.
 PngFile load_png(const std::string& path);
+/// The same from an open stream; `name` names it in messages.
+PngFile read_png(std::FILE* in, const std::string& name);
 
 }  // namespace rotviz

@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 #include <random>
 #include <string>
 #include <utility>
@@ -354,6 +355,46 @@ TEST(Png, SideLimitIsExact) {
 // Disabled: a known bug, reported to the lead. png_set_chunk_malloc_max() only raises a
 // *benign* error ("chunk data is too large"), which libpng's reader treats as a warning by
 // default, so a text chunk beyond kMaxPngTextBytes is still read whole. Enable once fixed.
+TEST(Png, AreaLimitIsCheckedFromTheHeader) {
+  TempDir dir;
+  const std::string path = dir / "area.png";
+  // The header and the start of an image data chunk: all that is read before the check.
+  const std::string data = chunk("IDAT", std::string(16, '\0'));
+  write_bytes(path, header_only(9000, 9000) + data);  // each side allowed, 81 M pixels are not
+  std::string m = output_error([&] { load_png(path); });
+  EXPECT_TRUE(contains(m, "9000x9000 pixels is beyond the limit of 67108864 pixels")) << m;
+  // At the limit the header is accepted (and decoding then fails on the bad data).
+  write_bytes(path, header_only(8192, 8192) + data);
+  m = output_error([&] { load_png(path); });
+  EXPECT_FALSE(contains(m, "limit")) << m;
+}
+
+TEST(Png, TextChunkCountIsBounded) {
+  TempDir dir;
+  PngWriteOptions options;
+  for (int i = 0; i < kMaxPngTextChunks; ++i) options.text.push_back({"Comment", std::to_string(i)});
+  save_png(dir / "many.png", Image(1, 1), options);
+  EXPECT_EQ(load_png(dir / "many.png").text.size(), static_cast<std::size_t>(kMaxPngTextChunks));
+  options.text.push_back({"Comment", "one too many"});
+  save_png(dir / "many.png", Image(1, 1), options);
+  const std::string m = output_error([&] { load_png(dir / "many.png"); });
+  EXPECT_TRUE(contains(m, "chunk cache")) << m;
+}
+
+TEST(Png, ReadsFromAStream) {
+  TempDir dir;
+  Image image(3, 2);
+  image.rgba[5] = 200;
+  save_png(dir / "s.png", image);
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> in(std::fopen((dir / "s.png").c_str(), "rb"),
+                                                     &std::fclose);
+  ASSERT_TRUE(in);
+  EXPECT_EQ(read_png(in.get(), "stream").image.rgba, image.rgba);
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> empty(std::tmpfile(), &std::fclose);
+  EXPECT_TRUE(contains(output_error([&] { read_png(empty.get(), "stream"); }),
+                       "'stream' is not a PNG file"));
+}
+
 TEST(Png, OversizedTextChunkIsRefused) {
   TempDir dir;
   PngWriteOptions options;
