@@ -311,6 +311,12 @@ SceneDescription parse_scene(const std::string& json_text, const std::string& or
     if (colon != std::string::npos) what = what.substr(colon + 2);
     throw SceneError(origin + ": malformed JSON at " + line_column(json_text, e.byte - (e.byte > 0)) +
                      ": " + what);
+  } catch (const json::out_of_range& e) {
+    // A number beyond the range of a double (1e999): found by fuzzing; it used to escape as an
+    // uncaught exception and abort.
+    const std::string what = e.what();
+    throw SceneError(origin + ": malformed JSON: " + what.substr(what.find(']') + 2) +
+                     " (numbers must lie within ±1.8e308)");
   }
   check_keys(j, origin, {"name", "title", "description", "parameters", "timeline", "camera",
                          "lights", "ambient", "elements"});

@@ -361,6 +361,92 @@ def failed_render_keeps_existing_file():
         check(sorted(os.listdir(d)) == ["dir.png", "keep.png"], f"stray files: {os.listdir(d)}")
 
 
+# --- hostile input (README, "Hardening") ---------------------------------------------------
+
+def files_under(directory):
+    return sorted(os.path.relpath(os.path.join(root, f), directory)
+                  for root, _, names in os.walk(directory) for f in names)
+
+
+@case
+def scene_name_cannot_steer_output():
+    with tempfile.TemporaryDirectory() as d:
+        work = os.path.join(d, "a", "b")
+        os.makedirs(work)
+        for name in ("../../escape", "/tmp/escape", ".hidden", "x/y"):
+            with open(os.path.join(work, "s.json"), "w") as f:
+                json.dump({"name": name, "elements": [{"type": "sphere"}]}, f)
+            expect_one_line_error("render", "s.json", "--size", "40x30", "-q", code=2, cwd=work,
+                                  contains=("s.json.name", "is not allowed"))
+            check(files_under(d) == ["a/b/s.json"], f"{name}: files written: {files_under(d)}")
+        # A plain name goes to renders/NAME.png under the working directory, and -o anywhere.
+        with open(os.path.join(work, "s.json"), "w") as f:
+            json.dump({"name": "plain", "elements": [{"type": "sphere"}]}, f)
+        expect_ok("render", "s.json", "--size", "40x30", "-q", cwd=work)
+        expect_ok("render", "s.json", "--size", "40x30", "-q", "-o", os.path.join(d, "o.png"),
+                  cwd=work)
+        check(files_under(d) == ["a/b/renders/plain.png", "a/b/s.json", "o.png"],
+              f"files written: {files_under(d)}")
+
+
+@case
+def hostile_scene_files():
+    import time
+    with tempfile.TemporaryDirectory() as d:
+        def scene(name, text):
+            path = os.path.join(d, name)
+            with open(path, "w") as f:
+                f.write(text)
+            return path
+
+        huge = scene("huge.json", '{"name": "h", "elements": [' +
+                     ",".join(['{"type": "frame"}'] * 2_000_000) + "]}")
+        start = time.monotonic()
+        expect_one_line_error("render", huge, "-q", code=2, contains=("the limit is 4194304",))
+        seconds = time.monotonic() - start
+        check(seconds < 2.0, f"a 34 MB scene took {seconds:.2f} s to refuse")  # a stat(), not a parse
+        deep = scene("deep.json", '{"name": "d", "elements": [{"type": "frame", "rotation": ' +
+                     '{"compose": [' * 100_000 + '"identity"' + "]}" * 100_000 + "}]}")
+        expect_one_line_error("render", deep, "-q", code=2, contains=("nested more than 64",))
+        many = scene("many.json", json.dumps({"name": "m", "elements": [
+            {"type": "trail", "point": [1, 0, 0], "to": 1, "samples": 20000,
+             "rotation": {"rotvec": [0, 0, "t"]}}] * 200}))
+        expect_one_line_error("render", many, "-q", code=2,
+                              contains=("expression nodes",))
+        fifo = os.path.join(d, "fifo.json")
+        os.mkfifo(fifo)  # would block a reader forever
+        expect_one_line_error("render", fifo, "-q", code=2, contains=("not a regular file",))
+        os.symlink("/dev/zero", os.path.join(d, "zero.json"))
+        expect_one_line_error("render", os.path.join(d, "zero.json"), "-q", code=2,
+                              contains=("not a regular file",))
+        check(files_under(d) == ["deep.json", "fifo.json", "huge.json", "many.json", "zero.json"],
+              f"files written: {files_under(d)}")
+
+
+@case
+def hostile_png_files():
+    with tempfile.TemporaryDirectory() as d:
+        def chunk(kind, data):
+            return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data))
+
+        def header(width, height):
+            return (b"\x89PNG\r\n\x1a\n" +
+                    chunk(b"IHDR", struct.pack(">IIBBBBB", width, height, 8, 6, 0, 0, 0)) +
+                    chunk(b"IDAT", zlib.compress(b"\0" * 64)))
+
+        good = os.path.join(d, "good.png")
+        expect_ok("render", "rotating-frame", "--size", "40x30", "-q", "-o", good)
+        for name, data, message in (
+                ("area.png", header(9000, 9000), "beyond the limit of 67108864 pixels"),
+                ("side.png", header(20000, 1), "limit"),
+                ("cut.png", header(40, 30)[:40], "cannot decode"),
+                ("empty.png", b"", "is not a PNG file")):
+            path = os.path.join(d, name)
+            with open(path, "wb") as f:
+                f.write(data)
+            expect_one_line_error("diff", path, good, code=2, contains=(path, message))
+
+
 # --- diff ---------------------------------------------------------------------------------
 
 @case

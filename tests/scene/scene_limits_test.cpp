@@ -88,6 +88,16 @@ TEST(SceneLimits, DeepJsonIsRefusedWhileParsing) {
   EXPECT_NO_THROW(parse_scene(ok, "ok.json"));
 }
 
+// Found by fuzzing (fuzz/regressions/scene_json/): nlohmann's out_of_range for a number beyond
+// a double escaped parse_scene and aborted rotviz.
+TEST(SceneLimits, NumberBeyondADoubleIsASceneError) {
+  for (const char* number : {"1e999", "-1e400", "99.9999999E9999999999999999"}) {
+    const std::string m = parse_error(std::string(R"({"name": "s", "ambient": )") + number + "}");
+    EXPECT_TRUE(contains(m, std::string("test.json: malformed JSON: number overflow parsing '") +
+                                number + "'")) << m;
+  }
+}
+
 TEST(SceneLimits, TubePoints) {
   const std::string m =
       parse_error(scene_with(R"({"type": "tube", "points": [)" +
