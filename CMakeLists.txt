@@ -13,8 +13,15 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(ROTVIZ_BUILD_TESTS "Build the test suite" ON)
 option(ROTVIZ_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(ROTVIZ_FUZZ "Build the fuzz targets as libFuzzer programs (clang; see tools/fuzz.sh)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+if(ROTVIZ_FUZZ)
+  # Every library is instrumented for libFuzzer's coverage and checked by ASan and UBSan.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # Every dependency is a Debian 12 package (see tools/setup.sh); nothing is downloaded.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -39,6 +46,11 @@ if(ROTVIZ_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   add_subdirectory(tests)
+endif()
+
+# The fuzz targets: libFuzzer programs with ROTVIZ_FUZZ, corpus-replay tests otherwise.
+if(ROTVIZ_FUZZ OR ROTVIZ_BUILD_TESTS)
+  add_subdirectory(fuzz)
 endif()
 
 if(ROTVIZ_BUILD_BENCHMARKS)

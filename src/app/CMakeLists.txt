@@ -1,6 +1,7 @@
 add_executable(rotviz
   convert.cpp
   convert_json.cpp
+  convert_line.cpp
   convert_rotation.cpp
   describe.cpp
   diff.cpp

@@ -3,6 +3,7 @@
 #include "app/convert.hpp"
 
 #include "app/convert_json.hpp"
+#include "app/convert_line.hpp"
 #include "app/convert_rotation.hpp"
 
 #include <unistd.h>
@@ -50,44 +51,6 @@ bool write_all(const std::string& s) {
   return true;
 }
 
-// One input line -> one output line appended to out. Returns false when the line failed.
-bool convert_line(std::string_view line, long number, const Request& req, const Options& opt,
-                  std::string& out) {
-  const size_t mark = out.size();
-  std::string_view id;
-  try {
-    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-    if (line.find_first_not_of(" \t") == std::string_view::npos)
-      throw so3::InputError("empty line; every line must hold one JSON object");
-    if (!convert::valid_utf8(line)) throw so3::InputError("the line is not valid UTF-8");
-    const convert::JsonValue v = convert::parse_json(line);
-    if (v.type == convert::JsonValue::Type::Object)
-      if (const convert::JsonValue* idv = v.find("id")) id = idv->raw;
-    const convert::Rotation rot = convert::rotation_from_line(v, opt);
-    out += '{';
-    if (!id.empty()) {
-      out += "\"id\":";
-      out += id;
-      out += ',';
-    }
-    convert::append_json_members(out, rot, req, opt);
-    out += "}\n";
-    return true;
-  } catch (const std::exception& e) {  // InputError, JsonError, and never a crash on bad_alloc
-    out.resize(mark);
-    out += "{\"error\":";
-    convert::append_string(out, e.what());
-    out += ",\"line\":";
-    out += std::to_string(number);
-    if (!id.empty()) {
-      out += ",\"id\":";
-      out += id;
-    }
-    out += "}\n";
-    return false;
-  }
-}
-
 int run_stream(const Request& req, const Options& opt) {
   constexpr size_t kChunk = 1 << 20;    // read up to 1 MiB at a time
   constexpr size_t kFlushAt = 1 << 20;  // write when 1 MiB of output is buffered
@@ -115,7 +78,7 @@ int run_stream(const Request& req, const Options& opt) {
         pending.append(line);
         line = pending;
       }
-      failed |= !convert_line(line, ++number, req, opt, out);
+      failed |= !convert::convert_line(line, ++number, req, opt, out);
       pending.clear();
       start = nl + 1;
       if (out.size() >= kFlushAt) {
@@ -130,7 +93,7 @@ int run_stream(const Request& req, const Options& opt) {
       out.clear();
     }
   }
-  if (!pending.empty()) failed |= !convert_line(pending, ++number, req, opt, out);
+  if (!pending.empty()) failed |= !convert::convert_line(pending, ++number, req, opt, out);
   if (!write_all(out)) return 1;
   return failed ? 1 : 0;
 }

@@ -1,0 +1,37 @@
+// Fuzz target: `--set name=value` as `rotviz render` applies it. Each line of the input is one
+// assignment, applied in order to the parameters of the presets rotating-frame (vec3, angle,
+// integer, boolean) and euler-gimbal (choice), first in radians and then with --degrees; the
+// still frame is then evaluated with the values that were accepted. A SceneError is the expected
+// answer to a bad assignment; anything else is a bug.
+#include "scene/evaluate.hpp"
+#include "scene/preset.hpp"
+#include "scene/scene_error.hpp"
+
+#include <cstdint>
+#include <sstream>
+#include <string>
+#include <vector>
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  using namespace rotviz::scene;
+  static const std::vector<SceneDescription> presets = {load_scene("rotating-frame"),
+                                                        load_scene("euler-gimbal")};
+  const std::string input(reinterpret_cast<const char*>(data), size);
+  for (const SceneDescription& d : presets) {
+    for (const bool degrees : {false, true}) {
+      ParameterSet params(d.parameters);
+      std::istringstream lines(input);
+      for (std::string line; std::getline(lines, line);) {
+        try {
+          params.set(line, degrees);
+        } catch (const SceneError&) {
+        }
+      }
+      try {
+        evaluate(d, params, still_frame(d, params));
+      } catch (const SceneError&) {
+      }
+    }
+  }
+  return 0;
+}

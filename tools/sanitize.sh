@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# The whole test suite under AddressSanitizer + UndefinedBehaviorSanitizer (issue 9, item 1).
+# Configures build-asan/ (GCC, RelWithDebInfo, every finding fatal), builds it and runs every
+# ctest test there. Leaks inside Mesa are suppressed by tools/lsan.supp (see the reasons there).
+# Exit status: ctest's (0 when every test passed with zero findings).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+sanitize="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
+launcher=()
+if command -v ccache >/dev/null; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
+cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo "${launcher[@]}" \
+  -DCMAKE_CXX_FLAGS="$sanitize" -DCMAKE_EXE_LINKER_FLAGS="$sanitize" \
+  -DROTVIZ_BUILD_BENCHMARKS=OFF >/dev/null
+cmake --build build-asan -j"$(nproc)"
+
+# abort_on_error: a finding kills the test (ctest reports it); detect_leaks: LSan at exit;
+# print_suppressions=0: the suppressed Mesa leaks are not listed in every test's output.
+export ASAN_OPTIONS=abort_on_error=1:detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1
+export LSAN_OPTIONS="suppressions=$PWD/tools/lsan.supp:print_suppressions=0"
+export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+ctest --test-dir build-asan --output-on-failure -j2
