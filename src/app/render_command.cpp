@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <utility>
 
 namespace rotviz {
 namespace {
@@ -84,13 +85,15 @@ int run(const RenderArguments& args) {
   }
 
   // Every frame's scene is evaluated before the first pixel, so a bad value cannot stop a
-  // sequence half-way.
+  // sequence half-way. A sequence's scenes are evaluated again as they are rendered rather than
+  // kept: up to kMaxFrames of them could not all be held in memory.
   std::vector<scene::Scene> scenes;
   if (!strip.empty()) {
     for (int f : strip) scenes.push_back(scene::evaluate(s.description, s.params, f));
   }
   for (int f = range.begin; f < range.end && strip.empty(); ++f) {
-    scenes.push_back(scene::evaluate(s.description, s.params, f));
+    scene::Scene checked = scene::evaluate(s.description, s.params, f);
+    if (!sequence) scenes.push_back(std::move(checked));
   }
 
   // --- Render -----------------------------------------------------------------------------
@@ -112,10 +115,10 @@ int run(const RenderArguments& args) {
   } else {
     // One encoder thread beside the renderer: encoding frame n overlaps rendering frame n + 1.
     FrameWriter writer(1, 4, still_png_options(s.description));
-    for (std::size_t i = 0; i < scenes.size(); ++i) {
+    for (int f = range.begin; f < range.end; ++f) {
       Image image = writer.take_buffer();
-      renderer.render(scenes[i], options, image);
-      writer.submit(std::move(image), frame_file(out, range.begin + static_cast<int>(i)));
+      renderer.render(scene::evaluate(s.description, s.params, f), options, image);
+      writer.submit(std::move(image), frame_file(out, f));
     }
     writer.finish();
   }
