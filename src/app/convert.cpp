@@ -55,11 +55,14 @@ int run_stream(const Request& req, const Options& opt) {
   constexpr size_t kChunk = 1 << 20;    // read up to 1 MiB at a time
   constexpr size_t kFlushAt = 1 << 20;  // write when 1 MiB of output is buffered
   std::unique_ptr<char[]> buf(new char[kChunk]);
-  std::string pending;  // an incomplete last line
+  std::string pending;     // an incomplete last line
+  bool overlong = false;   // the current line is beyond kMaxLineBytes: skipped up to its end
   std::string out;
   out.reserve(2 * kFlushAt);
   long number = 0;
   bool failed = false;
+  const std::string too_long =
+      "the line is longer than " + std::to_string(convert::kMaxLineBytes) + " bytes";
   for (;;) {
     const ssize_t n = ::read(STDIN_FILENO, buf.get(), kChunk);
     if (n < 0) {
@@ -74,26 +77,42 @@ int run_stream(const Request& req, const Options& opt) {
       const size_t nl = chunk.find('\n', start);
       if (nl == std::string_view::npos) break;
       std::string_view line = chunk.substr(start, nl - start);
-      if (!pending.empty()) {
-        pending.append(line);
-        line = pending;
+      if (overlong || pending.size() + line.size() > convert::kMaxLineBytes) {
+        convert::append_line_error(out, too_long, ++number);
+        failed = true;
+      } else {
+        if (!pending.empty()) {
+          pending.append(line);
+          line = pending;
+        }
+        failed |= !convert::convert_line(line, ++number, req, opt, out);
       }
-      failed |= !convert::convert_line(line, ++number, req, opt, out);
       pending.clear();
+      overlong = false;
       start = nl + 1;
       if (out.size() >= kFlushAt) {
         if (!write_all(out)) return 1;
         out.clear();
       }
     }
-    pending.append(chunk.substr(start));
+    if (overlong || pending.size() + (chunk.size() - start) > convert::kMaxLineBytes) {
+      overlong = true;
+      pending.clear();
+    } else {
+      pending.append(chunk.substr(start));
+    }
     // Flush what is done before blocking on the next read (interactive use sees each line).
     if (!out.empty()) {
       if (!write_all(out)) return 1;
       out.clear();
     }
   }
-  if (!pending.empty()) failed |= !convert::convert_line(pending, ++number, req, opt, out);
+  if (overlong) {
+    convert::append_line_error(out, too_long, ++number);
+    failed = true;
+  } else if (!pending.empty()) {
+    failed |= !convert::convert_line(pending, ++number, req, opt, out);
+  }
   if (!write_all(out)) return 1;
   return failed ? 1 : 0;
 }

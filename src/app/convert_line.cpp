@@ -30,17 +30,22 @@ bool convert_line(std::string_view line, long number, const Request& req, const 
     return true;
   } catch (const std::exception& e) {  // InputError, JsonError, and never a crash on bad_alloc
     out.resize(mark);
-    out += "{\"error\":";
-    append_string(out, e.what());
-    out += ",\"line\":";
-    out += std::to_string(number);
-    if (!id.empty()) {
-      out += ",\"id\":";
-      out += id;
-    }
-    out += "}\n";
+    append_line_error(out, e.what(), number, id);
     return false;
   }
+}
+
+void append_line_error(std::string& out, std::string_view message, long number,
+                       std::string_view id) {
+  out += "{\"error\":";
+  append_string(out, message);
+  out += ",\"line\":";
+  out += std::to_string(number);
+  if (!id.empty()) {
+    out += ",\"id\":";
+    out += id;
+  }
+  out += "}\n";
 }
 
 }  // namespace rotviz::convert

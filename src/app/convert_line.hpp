@@ -13,4 +13,12 @@ namespace rotviz::convert {
 bool convert_line(std::string_view line, long number, const Request& req, const Options& opt,
                   std::string& out);
 
+/// The longest input line read: a longer one is answered with an error line and skipped
+/// without being held in memory (a stream with no newline cannot exhaust it).
+constexpr std::size_t kMaxLineBytes = 1u << 20;
+
+/// Appends {"error": message, "line": number} (and "id": id when `id` is not empty).
+void append_line_error(std::string& out, std::string_view message, long number,
+                       std::string_view id = {});
+
 }  // namespace rotviz::convert

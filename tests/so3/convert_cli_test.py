@@ -9,6 +9,7 @@ scipy's from_euler, every range against the conventions of design.md.
 """
 import json
 import math
+import os
 import subprocess
 import sys
 import unittest
@@ -260,6 +261,7 @@ class BadInput(unittest.TestCase):
         ('', "empty line"),
         ('[' * 100000, "malformed JSON"),
         ('{"rotvec":[1,0,0],"id":"\xff"}', "UTF-8"),
+        ('{"quat": [1' + ' ' * (1 << 20) + ',0,0,0]}', "longer than 1048576 bytes"),
     ]
 
     def test_each_bad_line_gives_one_error_line_and_the_rest_go_on(self):
@@ -279,6 +281,20 @@ class BadInput(unittest.TestCase):
             self.assertIn(expect, err["error"], bad)
             self.assertNotIn("\n", err["error"])
             self.assertEqual(ok, {"id": 2 * k, "quat": [1, 0, 0, 0]})
+
+    def test_endless_line_is_not_held_in_memory(self):
+        # 256 MiB without a newline, then one good line: answered in turn within 320 MiB of
+        # address space (rotviz and its libraries take about 200), because the long line is
+        # skipped as it arrives, not accumulated. ASan's shadow memory needs more: no limit there.
+        data = b"x" * (256 << 20) + b'\n{"quat":[1,0,0,0]}\n' + b"[" * (3 << 20)
+        limit = [] if "ASAN_OPTIONS" in os.environ else ["prlimit", "--as=%d" % (320 << 20)]
+        p = subprocess.run(limit + [ROTVIZ, "convert", "--to", "quat"], input=data,
+                           capture_output=True, timeout=120)
+        self.assertEqual(p.returncode, 1, p.stderr)
+        out = [json.loads(l) for l in p.stdout.decode().splitlines()]
+        self.assertEqual(out, [{"error": "the line is longer than 1048576 bytes", "line": 1},
+                               {"quat": [1, 0, 0, 0]},
+                               {"error": "the line is longer than 1048576 bytes", "line": 3}])
 
     def test_error_line_echoes_the_id(self):
         _, o, _ = stream(['{"quat":[0,0,0,0],"id":{"frame":7}}'], "quat")
