@@ -9,6 +9,7 @@ packages=(
   libeigen3-dev libosmesa6-dev nlohmann-json3-dev libcli11-dev libpng-dev libdeflate-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-matplotlib python3-scipy python3-numpy
+  clang-14 libclang-rt-14-dev valgrind
 )
 
 missing=()
