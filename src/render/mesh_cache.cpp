@@ -12,7 +12,12 @@ constexpr int kLevels[] = {6, 8, 12, 16, 24, 32, 48, 64};
 template <typename Key, typename Build>
 const GpuMesh& find_or_build(std::map<Key, GpuMesh>& cache, const Key& key, Build build) {
   auto it = cache.find(key);
-  if (it == cache.end()) it = cache.emplace(key, GpuMesh(build())).first;
+  if (it == cache.end()) {
+    // Safe: a mesh is drawn as soon as it is returned, and GL keeps deleted buffers alive
+    // until the draws that use them are done.
+    if (cache.size() >= kMaxCachedMeshes) cache.clear();
+    it = cache.emplace(key, GpuMesh(build())).first;
+  }
   return it->second;
 }
 
@@ -24,6 +29,10 @@ int segments_for(double pixels) {
     if (level >= wanted) return level;
   }
   return kLevels[std::size(kLevels) - 1];
+}
+
+std::size_t MeshCache::size() const {
+  return cylinders_.size() + cones_.size() + spheres_.size() + tori_.size() + bands_.size();
 }
 
 const GpuMesh& MeshCache::cylinder(int segments) {

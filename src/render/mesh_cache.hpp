@@ -5,6 +5,7 @@
 // wide ones).
 #include "render/gpu_mesh.hpp"
 
+#include <cstddef>
 #include <map>
 #include <tuple>
 
@@ -13,6 +14,11 @@ namespace rotviz {
 /// Segments around a circle of `pixels` radius: one per kPixelsPerSegment of circumference,
 /// rounded up to one of a few levels (so few meshes are built) between 6 and 64.
 int segments_for(double pixels);
+
+/// Meshes kept per kind. Bands and tori are keyed by angles and ratios a scene may animate, so
+/// a long sequence could otherwise build a new mesh every frame and keep them all; beyond this
+/// the kind's cache starts again (the presets use fewer than 20 meshes of a kind).
+constexpr std::size_t kMaxCachedMeshes = 256;
 
 class MeshCache {
  public:
@@ -23,6 +29,8 @@ class MeshCache {
   const GpuMesh& band(double theta0, double theta1, int segments);
   /// Tube radius `minor` (relative to the centre circle), with the given segment counts.
   const GpuMesh& torus(double minor, int segments, int tube_segments);
+  /// Meshes held now, of all kinds.
+  std::size_t size() const;
 
  private:
   std::map<int, GpuMesh> cylinders_, cones_, spheres_;
