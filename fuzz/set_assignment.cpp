@@ -1,8 +1,9 @@
 // Fuzz target: `--set name=value` as `rotviz render` applies it. Each line of the input is one
 // assignment, applied in order to the parameters of the presets rotating-frame (vec3, angle,
 // integer, boolean) and euler-gimbal (choice), first in radians and then with --degrees; the
-// still frame is then evaluated with the values that were accepted. A SceneError is the expected
-// answer to a bad assignment; anything else is a bug.
+// frame count and still frame are then computed from the values that were accepted (evaluating
+// whole scenes is the scene_json target's work, and made this one 100 times slower). A
+// SceneError is the expected answer to a bad assignment; anything else is a bug.
 #include "scene/evaluate.hpp"
 #include "scene/preset.hpp"
 #include "scene/scene_error.hpp"
@@ -28,7 +29,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         }
       }
       try {
-        evaluate(d, params, still_frame(d, params));
+        still_frame(d, params);
       } catch (const SceneError&) {
       }
     }

@@ -3,8 +3,8 @@
 # fuzzes one of them:
 #   tools/fuzz.sh TARGET SECONDS    TARGET: scene_json, set_assignment, convert_line, png_reader
 # It starts from the committed corpus fuzz/corpus/TARGET/, keeps new inputs in
-# build-fuzz/corpus/TARGET/, writes crashers as build-fuzz/crash-*, and at the end minimizes
-# (-merge=1) the committed corpus together with the new inputs back into fuzz/corpus/TARGET/.
+# build-fuzz/corpus/TARGET/, writes crashers as build-fuzz/crash-*, and at the end merges
+# (-merge=1) into fuzz/corpus/TARGET/ only the new inputs that add coverage.
 # One job on one core: the machine is shared.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -31,9 +31,7 @@ export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 "build-fuzz/fuzz/fuzz_$target" -max_total_time="$seconds" -max_len="$max_len" -timeout=10 \
   -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix=build-fuzz/ "$work" "$committed"
 
-minimized=$(mktemp -d)
-"build-fuzz/fuzz/fuzz_$target" -merge=1 -max_len="$max_len" "$minimized" "$committed" "$work"
-rm -f "$committed"/*
-cp "$minimized"/* "$committed"/
-rm -rf "$minimized"
+# Keep every committed input (the seeds exercise libpng paths that, uninstrumented, count no
+# coverage) and add only the new inputs that reach features the corpus does not.
+"build-fuzz/fuzz/fuzz_$target" -merge=1 -max_len="$max_len" "$committed" "$work"
 echo "fuzz: $committed holds $(ls "$committed" | wc -l) inputs ($(du -sh "$committed" | cut -f1))"

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The whole test suite under AddressSanitizer + UndefinedBehaviorSanitizer (issue 9, item 1).
-# Configures build-asan/ (GCC, RelWithDebInfo, every finding fatal), builds it and runs every
-# ctest test there. Leaks inside Mesa are suppressed by tools/lsan.supp (see the reasons there).
-# Exit status: ctest's (0 when every test passed with zero findings).
+# Configures build-asan/ (GCC, RelWithDebInfo at -O1 -g1: ASan's recommended optimisation, and
+# line tables are all its reports need, and -O2 -g built too slowly on the shared 2-core
+# machine: 18 of 99 steps in 16 minutes; every finding fatal), builds it and runs every ctest test there. Leaks inside Mesa are suppressed by
+# tools/lsan.supp (see the reason there). Exit status: ctest's (0: every test passed, no finding).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -10,6 +11,7 @@ sanitize="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame
 launcher=()
 if command -v ccache >/dev/null; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
 cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo "${launcher[@]}" \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
   -DCMAKE_CXX_FLAGS="$sanitize" -DCMAKE_EXE_LINKER_FLAGS="$sanitize" \
   -DROTVIZ_BUILD_BENCHMARKS=OFF >/dev/null
 cmake --build build-asan -j"$(nproc)"
