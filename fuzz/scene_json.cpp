@@ -14,8 +14,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   using namespace rotviz::scene;
   if (size > kMaxSceneFileBytes) return 0;  // load_scene refuses such files unread
   try {
-    const SceneDescription d = parse_scene(std::string(reinterpret_cast<const char*>(data), size),
-                                           "fuzz.json");
+    const SceneDescription d =
+        parse_scene(std::string(reinterpret_cast<const char*>(data), size), "fuzz.json");
     const ParameterSet params(d.parameters);
     evaluate(d, params, still_frame(d, params));
   } catch (const SceneError&) {

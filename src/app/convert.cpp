@@ -55,8 +55,8 @@ int run_stream(const Request& req, const Options& opt) {
   constexpr size_t kChunk = 1 << 20;    // read up to 1 MiB at a time
   constexpr size_t kFlushAt = 1 << 20;  // write when 1 MiB of output is buffered
   std::unique_ptr<char[]> buf(new char[kChunk]);
-  std::string pending;     // an incomplete last line
-  bool overlong = false;   // the current line is beyond kMaxLineBytes: skipped up to its end
+  std::string pending;    // an incomplete last line
+  bool overlong = false;  // the current line is beyond kMaxLineBytes: skipped up to its end
   std::string out;
   out.reserve(2 * kFlushAt);
   long number = 0;

@@ -269,7 +269,8 @@ std::vector<Eigen::Vector3d> gimbal_angles(const GimbalElement& g, const Variabl
   std::vector<Eigen::Vector3d> all{main};
   const double n = std::round(g.family.scalar(vars));
   if (!(n >= 0 && n <= kMaxGimbalFamily)) {
-    throw SceneError("family: expected 0 to " + std::to_string(kMaxGimbalFamily) + " copies per side");
+    throw SceneError("family: expected 0 to " + std::to_string(kMaxGimbalFamily) +
+                     " copies per side");
   }
   const double spread = g.spread.scalar(vars);
   for (int k = -static_cast<int>(n); k <= static_cast<int>(n); ++k) {

@@ -371,7 +371,8 @@ SceneDescription parse_scene(const std::string& json_text, const std::string& or
   if (j.contains("ambient")) d.ambient = constant_scalar(j, "ambient", "0.35", origin);
   const json& elements = bounded_list(j, "elements", kMaxElements, origin);
   for (std::size_t i = 0; i < elements.size(); ++i) {
-    d.elements.push_back(parse_element(elements[i], origin + ".elements[" + std::to_string(i) + "]"));
+    d.elements.push_back(
+        parse_element(elements[i], origin + ".elements[" + std::to_string(i) + "]"));
   }
   return d;
 }

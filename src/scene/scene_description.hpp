@@ -125,8 +125,9 @@ struct SceneDescription {
 };
 
 /// Parses scene JSON. `origin` names the file or preset in messages. Throws SceneError, for
-/// malformed JSON with line and column, and for input beyond the limits of scene_limits.hpp. The camera parameters camera.azimuth, camera.elevation,
-/// camera.distance and camera.projection are added to every scene.
+/// malformed JSON with line and column, and for input beyond the limits of scene_limits.hpp. The
+/// camera parameters camera.azimuth, camera.elevation, camera.distance and camera.projection are
+/// added to every scene.
 SceneDescription parse_scene(const std::string& json_text, const std::string& origin);
 
 }  // namespace rotviz::scene

@@ -372,7 +372,8 @@ TEST(Png, AreaLimitIsCheckedFromTheHeader) {
 TEST(Png, TextChunkCountIsBounded) {
   TempDir dir;
   PngWriteOptions options;
-  for (int i = 0; i < kMaxPngTextChunks; ++i) options.text.push_back({"Comment", std::to_string(i)});
+  for (int i = 0; i < kMaxPngTextChunks; ++i)
+    options.text.push_back({"Comment", std::to_string(i)});
   save_png(dir / "many.png", Image(1, 1), options);
   EXPECT_EQ(load_png(dir / "many.png").text.size(), static_cast<std::size_t>(kMaxPngTextChunks));
   options.text.push_back({"Comment", "one too many"});

@@ -1,6 +1,6 @@
 // The renderer's mesh cache stays bounded when a scene animates the keys of its meshes.
-#include "render/context.hpp"
 #include "render/mesh_cache.hpp"
+#include "render/context.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,9 +1,9 @@
 // The limits of scene_limits.hpp: hostile or mistaken scenes are refused with one clear error,
 // before the memory or work the limit bounds (README, "Hardening").
+#include "scene/scene_limits.hpp"
 #include "scene/evaluate.hpp"
 #include "scene/scene_description.hpp"
 #include "scene/scene_error_of.hpp"
-#include "scene/scene_limits.hpp"
 
 #include <gtest/gtest.h>
 
@@ -62,7 +62,8 @@ TEST(SceneLimits, ParametersAndChoicesAreCounted) {
   EXPECT_TRUE(contains(m, "test.json.parameters: 1001 entries; the limit is 1000")) << m;
   const std::string choices = repeated(R"("c")", kMaxChoices + 1);
   m = parse_error(R"({"name": "s", "parameters": [{"name": "c", "type": "choice", "default": "c",
-                    "choices": [)" + choices + "]}]}");
+                    "choices": [)" +
+                  choices + "]}]}");
   EXPECT_TRUE(contains(m, ".choices: 101 entries; the limit is 100")) << m;
 }
 
@@ -77,7 +78,8 @@ TEST(SceneLimits, DeepJsonIsRefusedWhileParsing) {
   ASSERT_LE(json.size(), kMaxSceneFileBytes);
   std::string m = parse_error(json);
   EXPECT_TRUE(contains(m, "test.json: JSON nested more than 64 deep")) << m;
-  m = parse_error(std::string(kMaxSceneFileBytes / 2, '[') + std::string(kMaxSceneFileBytes / 2, ']'));
+  m = parse_error(std::string(kMaxSceneFileBytes / 2, '[') +
+                  std::string(kMaxSceneFileBytes / 2, ']'));
   EXPECT_TRUE(contains(m, "nested more than 64 deep")) << m;
   // The presets' nesting (at most 8) is far below the limit: 64 levels still parse.
   std::string ok = R"({"name": "s", "elements": [{"type": "frame", "rotation": )";
@@ -93,15 +95,15 @@ TEST(SceneLimits, DeepJsonIsRefusedWhileParsing) {
 TEST(SceneLimits, NumberBeyondADoubleIsASceneError) {
   for (const char* number : {"1e999", "-1e400", "99.9999999E9999999999999999"}) {
     const std::string m = parse_error(std::string(R"({"name": "s", "ambient": )") + number + "}");
-    EXPECT_TRUE(contains(m, std::string("test.json: malformed JSON: number overflow parsing '") +
-                                number + "'")) << m;
+    EXPECT_TRUE(contains(
+        m, std::string("test.json: malformed JSON: number overflow parsing '") + number + "'"))
+        << m;
   }
 }
 
 TEST(SceneLimits, TubePoints) {
-  const std::string m =
-      parse_error(scene_with(R"({"type": "tube", "points": [)" +
-                             repeated("[0,0,0]", kMaxTubePoints + 1) + "]}"));
+  const std::string m = parse_error(scene_with(R"({"type": "tube", "points": [)" +
+                                               repeated("[0,0,0]", kMaxTubePoints + 1) + "]}"));
   EXPECT_TRUE(contains(m, "elements[0].points: 20001 entries; the limit is 20000")) << m;
 }
 
@@ -121,13 +123,16 @@ TEST(SceneLimits, TrailWorkIsBoundedBeforeSampling) {
   std::string angle = "0";
   for (int i = 0; i < 499; ++i) angle += "+0";
   const std::string trail = R"({"type": "trail", "point": [1, 0, 0], "to": 1, "samples": 20000,
-      "rotation": {"axis_angle": {"axis": [0, 0, 1], "angle": ")" + angle + R"("}}})";
+      "rotation": {"axis_angle": {"axis": [0, 0, 1], "angle": ")" +
+                            angle + R"("}}})";
   const auto start = std::chrono::steady_clock::now();
   const std::string m = evaluate_error(scene_with(trail));
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  EXPECT_TRUE(contains(m, "elements[0]: the trails of one frame would evaluate more than 2000000 "
-                          "expression nodes")) << m;
+  EXPECT_TRUE(contains(m,
+                       "elements[0]: the trails of one frame would evaluate more than 2000000 "
+                       "expression nodes"))
+      << m;
   EXPECT_LT(seconds, 0.5);  // refused from the sizes, not after 2e7 evaluations
 }
 
