@@ -312,6 +312,7 @@ TEST(Png, CraftedHeaderIsWellFormed) {
   EXPECT_FALSE(contains(m, "limit")) << m;
 }
 
+#ifndef __SANITIZE_ADDRESS__  // used only where the address space can be limited (below)
 // Exits 0 for an OutputError, 1 for any other exception (bad_alloc), 2 for success.
 [[noreturn]] void load_with_little_memory(const std::string& path) {
   const rlim_t bytes = rlim_t{256} << 20;
@@ -326,6 +327,7 @@ TEST(Png, CraftedHeaderIsWellFormed) {
   }
   std::exit(2);
 }
+#endif
 
 TEST(Png, HugeHeaderIsRefusedBeforeAllocating) {
   TempDir dir;
