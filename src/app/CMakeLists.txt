@@ -2,6 +2,7 @@ add_executable(rotviz
   contact_sheet.cpp
   convert.cpp
   convert_json.cpp
+  convert_line.cpp
   convert_rotation.cpp
   describe.cpp
   diff.cpp

@@ -3,6 +3,7 @@
 #include "app/convert.hpp"
 
 #include "app/convert_json.hpp"
+#include "app/convert_line.hpp"
 #include "app/convert_rotation.hpp"
 
 #include <unistd.h>
@@ -50,53 +51,18 @@ bool write_all(const std::string& s) {
   return true;
 }
 
-// One input line -> one output line appended to out. Returns false when the line failed.
-bool convert_line(std::string_view line, long number, const Request& req, const Options& opt,
-                  std::string& out) {
-  const size_t mark = out.size();
-  std::string_view id;
-  try {
-    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-    if (line.find_first_not_of(" \t") == std::string_view::npos)
-      throw so3::InputError("empty line; every line must hold one JSON object");
-    if (!convert::valid_utf8(line)) throw so3::InputError("the line is not valid UTF-8");
-    const convert::JsonValue v = convert::parse_json(line);
-    if (v.type == convert::JsonValue::Type::Object)
-      if (const convert::JsonValue* idv = v.find("id")) id = idv->raw;
-    const convert::Rotation rot = convert::rotation_from_line(v, opt);
-    out += '{';
-    if (!id.empty()) {
-      out += "\"id\":";
-      out += id;
-      out += ',';
-    }
-    convert::append_json_members(out, rot, req, opt);
-    out += "}\n";
-    return true;
-  } catch (const std::exception& e) {  // InputError, JsonError, and never a crash on bad_alloc
-    out.resize(mark);
-    out += "{\"error\":";
-    convert::append_string(out, e.what());
-    out += ",\"line\":";
-    out += std::to_string(number);
-    if (!id.empty()) {
-      out += ",\"id\":";
-      out += id;
-    }
-    out += "}\n";
-    return false;
-  }
-}
-
 int run_stream(const Request& req, const Options& opt) {
   constexpr size_t kChunk = 1 << 20;    // read up to 1 MiB at a time
   constexpr size_t kFlushAt = 1 << 20;  // write when 1 MiB of output is buffered
   std::unique_ptr<char[]> buf(new char[kChunk]);
-  std::string pending;  // an incomplete last line
+  std::string pending;    // an incomplete last line
+  bool overlong = false;  // the current line is beyond kMaxLineBytes: skipped up to its end
   std::string out;
   out.reserve(2 * kFlushAt);
   long number = 0;
   bool failed = false;
+  const std::string too_long =
+      "the line is longer than " + std::to_string(convert::kMaxLineBytes) + " bytes";
   for (;;) {
     const ssize_t n = ::read(STDIN_FILENO, buf.get(), kChunk);
     if (n < 0) {
@@ -111,26 +77,42 @@ int run_stream(const Request& req, const Options& opt) {
       const size_t nl = chunk.find('\n', start);
       if (nl == std::string_view::npos) break;
       std::string_view line = chunk.substr(start, nl - start);
-      if (!pending.empty()) {
-        pending.append(line);
-        line = pending;
+      if (overlong || pending.size() + line.size() > convert::kMaxLineBytes) {
+        convert::append_line_error(out, too_long, ++number);
+        failed = true;
+      } else {
+        if (!pending.empty()) {
+          pending.append(line);
+          line = pending;
+        }
+        failed |= !convert::convert_line(line, ++number, req, opt, out);
       }
-      failed |= !convert_line(line, ++number, req, opt, out);
       pending.clear();
+      overlong = false;
       start = nl + 1;
       if (out.size() >= kFlushAt) {
         if (!write_all(out)) return 1;
         out.clear();
       }
     }
-    pending.append(chunk.substr(start));
+    if (overlong || pending.size() + (chunk.size() - start) > convert::kMaxLineBytes) {
+      overlong = true;
+      pending.clear();
+    } else {
+      pending.append(chunk.substr(start));
+    }
     // Flush what is done before blocking on the next read (interactive use sees each line).
     if (!out.empty()) {
       if (!write_all(out)) return 1;
       out.clear();
     }
   }
-  if (!pending.empty()) failed |= !convert_line(pending, ++number, req, opt, out);
+  if (overlong) {
+    convert::append_line_error(out, too_long, ++number);
+    failed = true;
+  } else if (!pending.empty()) {
+    failed |= !convert::convert_line(pending, ++number, req, opt, out);
+  }
   if (!write_all(out)) return 1;
   return failed ? 1 : 0;
 }

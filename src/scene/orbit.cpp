@@ -2,6 +2,7 @@
 
 #include "scene/json_field.hpp"
 #include "scene/scene_error.hpp"
+#include "scene/scene_limits.hpp"
 #include "so3/so3.hpp"
 
 #include <nlohmann/json.hpp>
@@ -11,9 +12,6 @@
 
 namespace rotviz::scene {
 namespace {
-
-constexpr int kMaxSamples = 20000;
-constexpr int kMaxMarks = 360;
 
 // p(τ) = exp(ω̂ · angle · τ) p for τ in [from, to].
 struct Path {
@@ -66,9 +64,9 @@ OrbitElement parse_orbit(const nlohmann::json& j, const std::string& where) {
 void expand_orbit(const OrbitElement& o, const Variables& vars, std::vector<Primitive>& out) {
   const Path path = path_of(o, vars);
   const double angle = path.angle, from = path.from, to = path.to;
-  const int samples = o.samples.count(vars, "orbit samples", 2, kMaxSamples);
-  const int ticks = o.ticks.count(vars, "orbit ticks", 0, kMaxMarks);
-  const int arrows = o.arrows.count(vars, "orbit arrows", 0, kMaxMarks);
+  const int samples = o.samples.count(vars, "orbit samples", 2, kMaxOrbitSamples);
+  const int ticks = o.ticks.count(vars, "orbit ticks", 0, kMaxOrbitMarks);
+  const int arrows = o.arrows.count(vars, "orbit arrows", 0, kMaxOrbitMarks);
   const double r = o.radius.scalar(vars);
   if (!(r > 0)) throw SceneError("orbit radius must be > 0");
   auto at = [&](double tau) { return path.at(tau); };

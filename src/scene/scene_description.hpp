@@ -143,9 +143,10 @@ struct SceneDescription {
 inline constexpr std::size_t kMaxTableCells = 16;
 
 /// Parses scene JSON. `origin` names the file or preset in messages. Throws SceneError, for
-/// malformed JSON with line and column. The camera parameters camera.azimuth, camera.elevation,
-/// camera.distance and camera.projection, and the text switches `labels` and `title`, are added
-/// to every scene; `readout` to a scene with a "readout" block.
+/// malformed JSON with line and column, and for input beyond the limits of scene_limits.hpp. The
+/// camera parameters camera.azimuth, camera.elevation, camera.distance and camera.projection, and
+/// the text switches `labels` and `title`, are added to every scene; `readout` to a scene with a
+/// "readout" block.
 SceneDescription parse_scene(const std::string& json_text, const std::string& origin);
 
 }  // namespace rotviz::scene
