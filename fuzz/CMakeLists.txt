@@ -30,3 +30,5 @@ rotviz_fuzz_target(convert_line
           ${PROJECT_SOURCE_DIR}/src/app/convert_rotation.cpp
   LIBS rotviz_so3)
 rotviz_fuzz_target(png_reader LIBS rotviz_output)
+rotviz_fuzz_target(view_script SOURCES ${PROJECT_SOURCE_DIR}/src/app/ui_script.cpp
+  LIBS nlohmann_json::nlohmann_json)

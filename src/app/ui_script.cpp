@@ -68,6 +68,8 @@ std::vector<ScriptStep> parse_script(const std::string& json_text, const std::st
     j = json::parse(json_text);
   } catch (const json::parse_error& e) {
     throw std::invalid_argument(origin + ": malformed JSON at byte " + std::to_string(e.byte));
+  } catch (const json::exception& e) {  // e.g. out_of_range: a number beyond a double (1e999)
+    throw std::invalid_argument(origin + ": " + e.what());
   }
   if (!j.is_array()) throw std::invalid_argument(origin + ": a script is a JSON array of steps");
   if (j.size() > kMaxScriptSteps) {
