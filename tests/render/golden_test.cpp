@@ -181,6 +181,17 @@ INSTANTIATE_TEST_SUITE_P(
         GoldenCase{"labelled_sphere-atlas", "sphere-atlas", {}, 0, false, true}),
     golden_test_name);
 
+// The lecture's figures (issue 8): each preset's still figure with its labels, title and caption.
+INSTANTIATE_TEST_SUITE_P(
+    LectureFigures, Golden,
+    ::testing::Values(
+        GoldenCase{"lecture_axis-angle", "axis-angle", {}, 90, false, true},
+        GoldenCase{"lecture_fixed-point-rotation", "fixed-point-rotation", {}, 90, false, true},
+        GoldenCase{"lecture_composition", "composition", {}, 120, false, true},
+        GoldenCase{"lecture_euler-zyz", "euler-zyz", {}, 120, false, true},
+        GoldenCase{"lecture_euler-xyz-rpy", "euler-xyz-rpy", {}, 120, false, true}),
+    golden_test_name);
+
 // design.md's policy pins llvmpipe in tests; the goldens were made with the same pin.
 TEST_F(Golden, RendererIsPinned) {
   const char* width = std::getenv("LP_NATIVE_VECTOR_WIDTH");
