@@ -6,6 +6,7 @@
 // and look at every image before committing it.
 #include "output/image_diff.hpp"
 #include "output/png.hpp"
+#include "gl_suite.hpp"
 #include "render/context.hpp"
 #include "render/renderer.hpp"
 #include "scene/evaluate.hpp"
@@ -49,18 +50,8 @@ std::string golden_test_name(const ::testing::TestParamInfo<GoldenCase>& param) 
   return n;
 }
 
-class Golden : public ::testing::TestWithParam<GoldenCase> {
+class Golden : public GlSuite<::testing::TestWithParam<GoldenCase>> {
  protected:
-  // One GL context for the whole suite.
-  static void SetUpTestSuite() {
-    context_ = std::make_unique<Context>();
-    renderer_ = std::make_unique<Renderer>(*context_);
-  }
-  static void TearDownTestSuite() {
-    renderer_.reset();
-    context_.reset();
-  }
-
   static Image render(const GoldenCase& c) {
     const scene::SceneDescription d = scene::load_scene(c.preset);
     scene::ParameterSet params(d.parameters);
@@ -74,16 +65,12 @@ class Golden : public ::testing::TestWithParam<GoldenCase> {
     options.height = 360;
     options.transparent = c.transparent;
     Image image;
-    renderer_->render(scene::evaluate(d, params, c.frame), options, image);
+    renderer().render(scene::evaluate(d, params, c.frame), options, image);
     return image;
   }
 
-  static std::unique_ptr<Context> context_;
-  static std::unique_ptr<Renderer> renderer_;
 };
 
-std::unique_ptr<Context> Golden::context_;
-std::unique_ptr<Renderer> Golden::renderer_;
 
 TEST_P(Golden, MatchesReference) {
   const GoldenCase& c = GetParam();
@@ -92,7 +79,7 @@ TEST_P(Golden, MatchesReference) {
   if (updating()) {
     save_png(golden.string(), actual);
     std::ofstream(fs::path(ROTVIZ_GOLDEN_DIR) / "RENDERER.txt")
-        << context_->renderer() << "\n" << context_->version() << "\n";
+        << context().renderer() << "\n" << context().version() << "\n";
     GTEST_SKIP() << "updated " << golden;
   }
   ASSERT_TRUE(fs::exists(golden)) << "missing golden " << golden
@@ -110,7 +97,7 @@ TEST_P(Golden, MatchesReference) {
                   << r.largest << ", " << r.beyond << " pixels (" << 100 * r.fraction
                   << "%) beyond tolerance, RMS " << r.rms << "\n  actual:   " << stem
                   << ".actual.png\n  expected: " << stem << ".expected.png\n  diff:     " << stem
-                  << ".diff.png\n  renderer now: " << context_->renderer();
+                  << ".diff.png\n  renderer now: " << context().renderer();
   }
 }
 
@@ -200,7 +187,7 @@ TEST_F(Golden, RendererIsPinned) {
   ASSERT_NE(threads, nullptr);
   EXPECT_STREQ(width, "128");
   EXPECT_STREQ(threads, "2");
-  EXPECT_NE(context_->renderer().find("128 bits"), std::string::npos) << context_->renderer();
+  EXPECT_NE(context().renderer().find("128 bits"), std::string::npos) << context().renderer();
 }
 
 // The same input gives the same pixels: twice in a row, and after other frames were drawn

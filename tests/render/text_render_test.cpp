@@ -3,6 +3,7 @@
 // moves the figure right by half the width it reserves. One GL context for the suite.
 #include "output/downsample.hpp"
 #include "output/png.hpp"
+#include "gl_suite.hpp"
 #include "render/context.hpp"
 #include "render/renderer.hpp"
 #include "scene/evaluate.hpp"
@@ -56,17 +57,8 @@ double mean_abs_difference(const Image& a, const Image& b, const std::vector<boo
   return n ? sum / static_cast<double>(n) : 0.0;
 }
 
-class TextRender : public ::testing::Test {
+class TextRender : public GlSuite<::testing::Test> {
  protected:
-  static void SetUpTestSuite() {
-    context_ = std::make_unique<Context>();
-    renderer_ = std::make_unique<Renderer>(*context_);
-  }
-  static void TearDownTestSuite() {
-    renderer_.reset();
-    context_.reset();
-  }
-
   static Rendered render(const std::vector<std::string>& assignments, int width, int height,
                          int frame = 36) {
     const scene::SceneDescription d = scene::load_scene("rotating-frame");
@@ -76,7 +68,7 @@ class TextRender : public ::testing::Test {
     RenderOptions options;
     options.width = width;
     options.height = height;
-    renderer_->render(r.scene, options, r.image);
+    renderer().render(r.scene, options, r.image);
     return r;
   }
 
@@ -87,12 +79,8 @@ class TextRender : public ::testing::Test {
     save_png((dir / ("text_" + name + ".png")).string(), image);
   }
 
-  static std::unique_ptr<Context> context_;
-  static std::unique_ptr<Renderer> renderer_;
 };
 
-std::unique_ptr<Context> TextRender::context_;
-std::unique_ptr<Renderer> TextRender::renderer_;
 
 const std::vector<std::string> kNoText{"labels=false", "title=false"};
 
