@@ -93,19 +93,27 @@ def main():
         script = os.path.join(work, "mpl_frames.py")
         open(script, "w").write(MATPLOTLIB_SIDE)
         n = args.frames
-        render = [args.rotviz, "render", "rotating-frame", "--frames", f"0:{n}", "--size",
-                  "1280x720", "-q", "-o"]
-        png_times, mp4_times, mpl_times = [], [], []
+        # The same elements as the matplotlib side, which draws no text; the figure's labels,
+        # title and caption are timed on their own line.
+        with_text = [args.rotviz, "render", "rotating-frame",
+                     "--frames", f"0:{n}", "--size", "1280x720", "-q"]
+        render = with_text + ["--set", "labels=false", "--set", "title=false", "-o"]
+        png_times, text_times, mp4_times, mpl_times = [], [], [], []
         for _ in range(args.repeats):
             shutil.rmtree(rv, ignore_errors=True)
             png_times.append(timed(render + [rv]))
+            shutil.rmtree(rv, ignore_errors=True)
+            text_times.append(timed(with_text + ["-o", rv]))
             mp4_times.append(timed(render + [video]))
             mpl_times.append(timed([sys.executable, script, mp, str(n)]))
         assert len(os.listdir(rv)) == n and len(os.listdir(mp)) == n, "every side must write every frame"
         assert frames_of(video) == n, "the MP4 must hold every frame"
         (r, r_cpu), (v, v_cpu), (m, m_cpu) = min(png_times), min(mp4_times), min(mpl_times)
+        t, t_cpu = min(text_times)
         print(f"{n} frames 1280x720, best of {args.repeats} (whole process; CPU = user + system):")
         print(f"  rotviz PNG  {r:7.2f} s  {n / r:7.1f} frames/s  CPU {1000 * r_cpu / n:5.1f} ms a frame")
+        print(f"  with text   {t:7.2f} s  {n / t:7.1f} frames/s  CPU {1000 * t_cpu / n:5.1f} ms a frame"
+              "  (labels, title, caption: not in the comparison)")
         print(f"  rotviz MP4  {v:7.2f} s  {n / v:7.1f} frames/s  CPU {1000 * v_cpu / n:5.1f} ms a frame"
               f"  ({os.path.getsize(video) / 1e6:.2f} MB)")
         print(f"  matplotlib  {m:7.2f} s  {n / m:7.1f} frames/s  CPU {1000 * m_cpu / n:5.1f} ms a frame")
