@@ -92,4 +92,20 @@ Color parse_color_field(const nlohmann::json& j, const std::string& where) {
   }
 }
 
+void parse_texts(const nlohmann::json& j, const char* key, std::vector<TextTemplate>& out,
+                 const char* what, const std::string& where) {
+  const auto it = j.find(key);
+  if (it == j.end()) return;
+  const std::string here = where + "." + key;
+  if (!it->is_array() || it->size() != out.size() ||
+      !std::all_of(it->begin(), it->end(), [](const nlohmann::json& t) { return t.is_string(); })) {
+    static const char* const words[] = {"no", "one", "two", "three", "four", "five"};
+    const std::string count = out.size() < 6 ? words[out.size()] : std::to_string(out.size());
+    throw SceneError(here + ": expected " + count + " strings, for " + what);
+  }
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    out[i] = TextTemplate::parse((*it)[i].get<std::string>(), here + "[" + std::to_string(i) + "]");
+  }
+}
+
 }  // namespace rotviz::scene

@@ -2,6 +2,7 @@
 // Reading scene JSON with errors that name the place: "elements[2].color: …".
 #include "scene/color.hpp"
 #include "scene/expression.hpp"
+#include "scene/text_template.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -21,6 +22,10 @@ Expression parse_expression(const nlohmann::json& j, const std::string& where);
 /// An array of exactly `count` numbers or expression strings.
 std::vector<Expression> parse_expressions(const nlohmann::json& j, std::size_t count,
                                           const std::string& where);
+/// `j[key]`, when present, as exactly `out.size()` texts with {expression} fields, for `what`
+/// (e.g. "the x, y and z arrows"); absent leaves `out` as it is.
+void parse_texts(const nlohmann::json& j, const char* key, std::vector<TextTemplate>& out,
+                 const char* what, const std::string& where);
 /// `j[key]` as an expression, or `fallback` (itself an expression text) when absent.
 Expression expression_or(const nlohmann::json& j, const char* key, const char* fallback,
                          const std::string& where);

@@ -48,16 +48,7 @@ OrbitElement parse_orbit(const nlohmann::json& j, const std::string& where) {
   o.marker_color = j.contains("marker_color")
                        ? parse_color_field(j["marker_color"], where + ".marker_color")
                        : parse_color("point");
-  if (j.contains("labels")) {
-    const nlohmann::json& l = j["labels"];
-    if (!l.is_array() || l.size() != 2 || !l[0].is_string() || !l[1].is_string()) {
-      throw SceneError(where + ".labels: expected two strings, for p and R p");
-    }
-    for (std::size_t i = 0; i < 2; ++i) {
-      o.labels[i] = TextTemplate::parse(l[i].get<std::string>(),
-                                        where + ".labels[" + std::to_string(i) + "]");
-    }
-  }
+  parse_texts(j, "labels", o.labels, "p and R p", where);
   return o;
 }
 

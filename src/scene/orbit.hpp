@@ -29,7 +29,7 @@ struct OrbitElement {
   Expression radius = Expression::constant(0.012);
   Color color;
   Color marker_color;  // p; R p takes the curve's colour
-  std::array<TextTemplate, 2> labels;  // beside p and R p, e.g. "p(0)" and "p(t)"
+  std::vector<TextTemplate> labels = std::vector<TextTemplate>(2);  // beside p and R p, e.g. "p(0)" and "p(t)"
 };
 
 /// Reads {"type": "orbit", "axis", "angle", "point", "from", "to", "samples", "ticks",

@@ -170,17 +170,7 @@ Element parse_element(const json& j, const std::string& where) {
   if (type == "frame") {
     check_keys(j, where, {"type", "visible", "rotation", "origin", "scale", "style", "labels"});
     FrameElement f;
-    if (j.contains("labels")) {
-      const json& l = j["labels"];
-      if (!l.is_array() || l.size() != 3) {
-        throw SceneError(where + ".labels: expected three strings, for the x, y and z arrows");
-      }
-      for (std::size_t i = 0; i < 3; ++i) {
-        if (!l[i].is_string()) throw SceneError(where + ".labels: expected three strings");
-        f.labels[i] = TextTemplate::parse(l[i].get<std::string>(),
-                                          where + ".labels[" + std::to_string(i) + "]");
-      }
-    }
+    parse_texts(j, "labels", f.labels, "the x, y and z arrows", where);
     if (j.contains("rotation")) f.rotation = RotationSpec::parse(j["rotation"], where + ".rotation");
     f.origin = expr("origin", "[0, 0, 0]");
     f.scale = expr("scale", "1");

@@ -29,7 +29,7 @@ struct FrameElement {
   Expression origin = Expression::constant(Eigen::Vector3d::Zero());
   Expression scale = Expression::constant(1.0);
   bool world = false;
-  std::array<TextTemplate, 3> labels;  // at the x, y, z tips, e.g. x′ y′ z′ for a body frame
+  std::vector<TextTemplate> labels = std::vector<TextTemplate>(3);  // at the x, y, z tips, e.g. x′ y′ z′ for a body frame
 };
 
 struct ArrowElement {
