@@ -7,6 +7,7 @@ add_library(rotviz_scene STATIC
   gimbal.cpp
   json_field.cpp
   orbit.cpp
+  quaternion_path.cpp
   parameter.cpp
   preset.cpp
   readout.cpp

@@ -89,13 +89,7 @@ class Builder {
       throw SceneError("trail samples must lie in [2, " + std::to_string(kMaxTrailSamples) + "]");
     }
     if (std::abs(to - from) < 1e-12) return;  // nothing travelled yet
-    // The rotation is evaluated once a sample: bound the frame's total before any of it.
-    trail_work_ += static_cast<std::size_t>(n) * t.rotation.size();
-    if (trail_work_ > kMaxTrailWork) {
-      throw SceneError("the trails of one frame would evaluate more than " +
-                       std::to_string(kMaxTrailWork) +
-                       " expression nodes (fewer samples or simpler rotations)");
-    }
+    count_trail_work(static_cast<std::size_t>(n), t.rotation);
     const Eigen::Vector3d point = t.point.vector(vars_);
     Tube tube{{}, t.radius.scalar(vars_), t.color, t.hidden};
     const int samples = static_cast<int>(n);
@@ -148,6 +142,23 @@ class Builder {
     }
   }
 
+  void operator()(const QuaternionPathElement& e) {
+    const double n = e.samples.scalar(vars_);
+    if (n > 0 && n <= kMaxTrailSamples) count_trail_work(static_cast<std::size_t>(n), e.rotation);
+    // q(τ): the rotation's quaternion with the scene's expressions read at time τ, as a trail.
+    const QuaternionAt q_at = [&](double tau) {
+      Context at = ctx_;
+      at.t = tau;
+      return e.rotation.quaternion(at.variables(), ctx_.params);
+    };
+    std::vector<Primitive> parts;
+    expand_quaternion_path(e, vars_, q_at, parts);
+    for (Primitive& p : parts) add(std::move(p));
+    if (labels_) {
+      for (Label& l : quaternion_path_labels(e, vars_, ctx_.params, q_at)) add(std::move(l));
+    }
+  }
+
   void operator()(const GimbalElement& g) {
     std::vector<Primitive> parts;
     expand_gimbal(g, vars_, ctx_.params, parts);
@@ -164,6 +175,15 @@ class Builder {
   const Variables& variables() const { return vars_; }
 
  private:
+  // A trail's rotation is evaluated once a sample: bound the frame's total before any of it.
+  void count_trail_work(std::size_t samples, const RotationSpec& rotation) {
+    trail_work_ += samples * rotation.size();
+    if (trail_work_ > kMaxTrailWork) {
+      throw SceneError("the trails of one frame would evaluate more than " +
+                       std::to_string(kMaxTrailWork) +
+                       " expression nodes (fewer samples or simpler rotations)");
+    }
+  }
   void label(const TextTemplate& text, const Eigen::Vector3d& anchor, const Eigen::Vector3d& away,
              const Color& color) {
     if (labels_ && !text.empty()) add(Label{anchor, away, text.format(vars_, ctx_.params), color});

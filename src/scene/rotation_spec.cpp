@@ -148,6 +148,38 @@ Eigen::Matrix3d RotationSpec::evaluate(const Variables& vars, const ParameterSet
   return Eigen::Matrix3d::Identity();
 }
 
+so3::Quaternion RotationSpec::quaternion(const Variables& vars,
+                                         const ParameterSet& params) const {
+  try {
+    switch (kind) {
+      case Kind::identity:
+        return so3::Quaternion{};
+      case Kind::rotvec:
+        return so3::from_rotvec_input(numbers[0].vector(vars));
+      case Kind::axis_angle:
+        return so3::from_axis_angle_input(numbers[0].vector(vars), numbers[1].scalar(vars));
+      case Kind::quat:
+        return so3::normalize({numbers[0].scalar(vars), numbers[1].scalar(vars),
+                               numbers[2].scalar(vars), numbers[3].scalar(vars)});
+      case Kind::compose: {
+        so3::Quaternion q;
+        for (const RotationSpec& f : factors) q = so3::compose(q, f.quaternion(vars, params));
+        return q;
+      }
+      case Kind::euler:
+      case Kind::matrix:
+      case Kind::slerp:
+      case Kind::track:
+        break;
+    }
+  } catch (const so3::InputError& e) {
+    throw SceneError(std::string("rotation: ") + e.what());
+  }
+  throw SceneError(
+      "a quaternion path needs a rotation written as rotvec, axis_angle, quat, identity or a "
+      "compose of them (the other forms give a matrix, whose quaternion sign is not continuous)");
+}
+
 Variables euler_variables(const Variables& vars, const so3::Sequence& seq) {
   const double singular = seq.proper() ? 0.0 : 0.5 * so3::kPi;
   const double away = seq.proper() ? 1.0 : -1.0;

@@ -10,6 +10,7 @@
 #include "scene/expression.hpp"
 #include "scene/parameter.hpp"
 #include "so3/euler.hpp"
+#include "so3/quaternion.hpp"
 
 #include <Eigen/Core>
 #include <nlohmann/json_fwd.hpp>
@@ -32,6 +33,11 @@ struct RotationSpec {
   static RotationSpec parse(const nlohmann::json& j, const std::string& where);
   /// The rotation matrix R (body → world). Throws SceneError with `where` context.
   Eigen::Matrix3d evaluate(const Variables& vars, const ParameterSet& params) const;
+  /// The unit quaternion written, continuous in the numbers (no canonical sign): rotvec u φ and
+  /// axis_angle give (cos φ/2, u sin φ/2), so φ = 2π gives −1 and φ = 4π gives 1 again; quat is
+  /// normalized as written; compose is the Hamilton product of its factors' quaternions.
+  /// The other forms are matrices, whose quaternion has no continuous sign: SceneError.
+  so3::Quaternion quaternion(const Variables& vars, const ParameterSet& params) const;
   /// Expression nodes of one evaluation, plus one per rotation: the work of evaluate().
   std::size_t size() const;
 };

@@ -233,6 +233,8 @@ Element parse_element(const json& j, const std::string& where) {
     e.shape = parse_sphere_grid(j, where);
   } else if (type == "orbit") {
     e.shape = parse_orbit(j, where);
+  } else if (type == "quaternion_path") {
+    e.shape = parse_quaternion_path(j, where);
   } else if (type == "patch") {
     check_keys(j, where, {"type", "visible", "center", "pole", "radius", "theta", "color"});
     PatchElement p{expr("center", "[0, 0, 0]"), expr("pole", "[0, 0, 1]"), expr("radius", "1"),
@@ -252,7 +254,7 @@ Element parse_element(const json& j, const std::string& where) {
   } else {
     throw SceneError(where + ".type: unknown element type '" + type +
                      "' (allowed: frame, arrow, axis, sphere, tube, trail, ring, gimbal, "
-                     "sphere_grid, orbit, patch, label)");
+                     "sphere_grid, orbit, patch, quaternion_path, label)");
   }
   return e;
 }

@@ -6,6 +6,7 @@
 #include "scene/expression.hpp"
 #include "scene/gimbal.hpp"
 #include "scene/orbit.hpp"
+#include "scene/quaternion_path.hpp"
 #include "scene/sphere_grid.hpp"
 #include "scene/parameter.hpp"
 #include "scene/readout.hpp"
@@ -110,7 +111,7 @@ struct Element {
   Expression visible = Expression::constant(1.0);
   std::variant<FrameElement, ArrowElement, AxisElement, SphereElement, TubeElement, TrailElement,
                RingElement, GimbalElement, SphereGridElement, OrbitElement, PatchElement,
-               LabelElement>
+               QuaternionPathElement, LabelElement>
       shape;
 };
 
