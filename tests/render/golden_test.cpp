@@ -1,6 +1,6 @@
-// Image-regression tests: rotating-frame and the Euler gimbal presets rendered through the same
-// code as `rotviz render`,
-// compared with the goldens in tests/goldens/ by the same code as `rotviz diff`.
+// Image-regression tests: every preset's still figure and chosen frames and variants of the
+// presets, rendered through the same code as `rotviz render`, compared with the goldens in
+// tests/goldens/ by the same code as `rotviz diff`.
 //
 // Regenerate on purpose with  ROTVIZ_UPDATE_GOLDENS=1 ctest --test-dir build -R Golden
 // and look at every image before committing it.
@@ -14,6 +14,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -25,11 +26,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// The frame of a GoldenCase that means the preset's still figure (its timeline's "still").
+constexpr int kStill = -1;
+
 struct GoldenCase {
   std::string name;  // golden file stem
   std::string preset;
   std::vector<std::string> assignments;
-  int frame;
+  int frame;  // or kStill
   bool transparent;
   bool text = false;  // labels, title and caption (the geometry goldens are drawn without)
 };
@@ -64,8 +68,9 @@ class Golden : public GlSuite<::testing::TestWithParam<GoldenCase>> {
     options.width = 640;
     options.height = 360;
     options.transparent = c.transparent;
+    const int frame = c.frame == kStill ? scene::still_frame(d, params) : c.frame;
     Image image;
-    renderer().render(scene::evaluate(d, params, c.frame), options, image);
+    renderer().render(scene::evaluate(d, params, frame), options, image);
     return image;
   }
 
@@ -82,8 +87,9 @@ TEST_P(Golden, MatchesReference) {
         << context().renderer() << "\n" << context().version() << "\n";
     GTEST_SKIP() << "updated " << golden;
   }
-  ASSERT_TRUE(fs::exists(golden)) << "missing golden " << golden
-                                  << " (ROTVIZ_UPDATE_GOLDENS=1 creates it)";
+  ASSERT_TRUE(fs::exists(golden))
+      << "missing golden " << golden << ": create it with\n  ROTVIZ_UPDATE_GOLDENS=1 ctest "
+      << "--test-dir build -R Golden\nand look at it before committing it";
   const Image expected = load_png(golden.string()).image;
   const DiffResult r = compare(actual, expected, DiffTolerance{});
   if (!r.pass) {
@@ -178,6 +184,35 @@ INSTANTIATE_TEST_SUITE_P(
         GoldenCase{"lecture_euler-zyz", "euler-zyz", {}, 120, false, true},
         GoldenCase{"lecture_euler-xyz-rpy", "euler-xyz-rpy", {}, 120, false, true}),
     golden_test_name);
+
+// Every preset's still figure as `rotviz gallery` draws it (default parameters, labels, title
+// and caption, the timeline's still frame), one case per preset in the embedded registry (the
+// list of `rotviz list`): a new preset fails here until its golden is made and looked at.
+std::vector<GoldenCase> still_cases() {
+  std::vector<GoldenCase> cases;
+  for (const std::string& name : scene::preset_names()) {
+    cases.push_back(GoldenCase{"still_" + name, name, {}, kStill, false, true});
+  }
+  return cases;
+}
+
+INSTANTIATE_TEST_SUITE_P(Stills, Golden, ::testing::ValuesIn(still_cases()), golden_test_name);
+
+// The other way round: every still golden belongs to a preset, so a renamed or removed preset
+// leaves no stale image behind.
+TEST(StillGoldens, EachBelongsToAPreset) {
+  const std::vector<std::string> presets = scene::preset_names();
+  int count = 0;
+  for (const fs::directory_entry& e : fs::directory_iterator(ROTVIZ_GOLDEN_DIR)) {
+    const std::string file = e.path().filename().string();
+    if (file.rfind("still_", 0) != 0 || e.path().extension() != ".png") continue;
+    const std::string preset = e.path().stem().string().substr(6);
+    EXPECT_NE(std::find(presets.begin(), presets.end(), preset), presets.end())
+        << e.path() << " is the still of no preset named " << preset;
+    ++count;
+  }
+  EXPECT_GT(count, 0);
+}
 
 // design.md's policy pins llvmpipe in tests; the goldens were made with the same pin.
 TEST_F(Golden, RendererIsPinned) {
