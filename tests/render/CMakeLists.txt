@@ -5,10 +5,10 @@ target_compile_definitions(rotviz_golden_test PRIVATE
   ROTVIZ_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/goldens"
   ROTVIZ_TEST_OUTPUT_DIR="${PROJECT_BINARY_DIR}/test-output")
 
-# The CLI draws the same pixels as the library: `rotviz render` of a golden case, checked by
-# `rotviz diff` against the golden (labels, title and caption included).
+# The CLI draws the same pixels as the library: `rotviz render` without --frame (the still),
+# checked by `rotviz diff` against the still's golden (labels, title and caption included).
 add_test(NAME cli_render_matches_golden
-  COMMAND sh -c "$<TARGET_FILE:rotviz> render rotating-frame --frame 36 --size 640x360 -q -o ${PROJECT_BINARY_DIR}/test-output/cli_f036.png && $<TARGET_FILE:rotviz> diff ${PROJECT_BINARY_DIR}/test-output/cli_f036.png ${PROJECT_SOURCE_DIR}/tests/goldens/labelled_rotating-frame_f036.png")
+  COMMAND sh -c "$<TARGET_FILE:rotviz> render rotating-frame --size 640x360 -q -o ${PROJECT_BINARY_DIR}/test-output/cli_still.png && $<TARGET_FILE:rotviz> diff ${PROJECT_BINARY_DIR}/test-output/cli_still.png ${PROJECT_SOURCE_DIR}/tests/goldens/still_rotating-frame.png")
 set_tests_properties(cli_render_matches_golden PROPERTIES ENVIRONMENT "${ROTVIZ_TEST_ENV}")
 
 include(mesh.cmake)

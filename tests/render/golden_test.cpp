@@ -158,36 +158,24 @@ INSTANTIATE_TEST_SUITE_P(
                    {"camera.projection=orthographic", "camera.azimuth=-60*deg"}, 0, true}),
     golden_test_name);
 
-// Text (issue 6): labels at their anchors, title and caption, the readout panel with and
-// without the singularity warning, and labels fading behind the sphere.
+// Text (issue 6): the readout panel with and without the singularity warning, and labels fading
+// behind the sphere (labels, title and caption at the stills are in Stills below).
 INSTANTIATE_TEST_SUITE_P(
     Labelled, Golden,
     ::testing::Values(
-        GoldenCase{"labelled_rotating-frame_f036", "rotating-frame", {}, 36, false, true},
         GoldenCase{"labelled_rotating-frame_readout_transparent", "rotating-frame",
                    {"readout=true"}, 36, true, true},
         GoldenCase{"labelled_euler-gimbal_ZYZ_f100_readout", "euler-gimbal", {"readout=true"}, 100,
                    false, true},
         GoldenCase{"labelled_euler-gimbal_XYZ_f120_singular_readout", "euler-gimbal",
                    {"sequence=XYZ", "readout=true"}, 120, false, true},
-        GoldenCase{"labelled_exp-map-sphere_f066", "exp-map-sphere", {}, 66, false, true},
-        GoldenCase{"labelled_sphere-atlas", "sphere-atlas", {}, 0, false, true}),
-    golden_test_name);
-
-// The lecture's figures (issue 8): each preset's still figure with its labels, title and caption.
-INSTANTIATE_TEST_SUITE_P(
-    LectureFigures, Golden,
-    ::testing::Values(
-        GoldenCase{"lecture_axis-angle", "axis-angle", {}, 90, false, true},
-        GoldenCase{"lecture_fixed-point-rotation", "fixed-point-rotation", {}, 90, false, true},
-        GoldenCase{"lecture_composition", "composition", {}, 120, false, true},
-        GoldenCase{"lecture_euler-zyz", "euler-zyz", {}, 120, false, true},
-        GoldenCase{"lecture_euler-xyz-rpy", "euler-xyz-rpy", {}, 120, false, true}),
+        GoldenCase{"labelled_exp-map-sphere_f066", "exp-map-sphere", {}, 66, false, true}),
     golden_test_name);
 
 // Every preset's still figure as `rotviz gallery` draws it (default parameters, labels, title
 // and caption, the timeline's still frame), one case per preset in the embedded registry (the
-// list of `rotviz list`): a new preset fails here until its golden is made and looked at.
+// list of `rotviz list`): a new preset fails here until its golden is made and looked at. These
+// include the lecture figures (issue 8) and rotating-frame's labelled frame 36.
 std::vector<GoldenCase> still_cases() {
   std::vector<GoldenCase> cases;
   for (const std::string& name : scene::preset_names()) {
@@ -207,7 +195,7 @@ TEST(StillGoldens, EachBelongsToAPreset) {
     const std::string file = e.path().filename().string();
     if (file.rfind("still_", 0) != 0 || e.path().extension() != ".png") continue;
     const std::string preset = e.path().stem().string().substr(6);
-    EXPECT_NE(std::find(presets.begin(), presets.end(), preset), presets.end())
+    EXPECT_TRUE(std::find(presets.begin(), presets.end(), preset) != presets.end())
         << e.path() << " is the still of no preset named " << preset;
     ++count;
   }
