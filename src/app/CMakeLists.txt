@@ -9,6 +9,7 @@ add_executable(rotviz
   figure_record.cpp
   frame_range.cpp
   gallery.cpp
+  huge_pages.cpp
   interrupt_signals.cpp
   list.cpp
   main.cpp

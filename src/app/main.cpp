@@ -4,6 +4,7 @@
 #include "app/describe.hpp"
 #include "app/diff.hpp"
 #include "app/gallery.hpp"
+#include "app/huge_pages.hpp"
 #include "app/list.hpp"
 #include "app/render_command.hpp"
 #include "app/view_command.hpp"
@@ -12,18 +13,13 @@
 #include "scene/scene_error.hpp"
 #include "so3/error.hpp"
 
-#include <malloc.h>
-
 #include <cstdio>
 #include <stdexcept>
 #include <vector>
 
 int main(int argc, char** argv) {
   // --- Process set-up ------------------------------------------------------------------------
-  // Keep large blocks in the heap: Mesa allocates vertex buffers per draw, and returning each
-  // to the kernel made ~150 page faults a frame.
-  mallopt(M_MMAP_THRESHOLD, 256 << 20);
-  mallopt(M_TRIM_THRESHOLD, 512 << 20);
+  rotviz::keep_heap_on_huge_pages();
 
   // --- Command line --------------------------------------------------------------------------
   CLI::App root{"rotviz: figures and animations of 3D rotations, rendered off-screen"};

@@ -71,3 +71,8 @@ foreach(_case ${ROTVIZ_ANIMATION_CASES})
   set_tests_properties(animation.${_case} PROPERTIES ENVIRONMENT "${ROTVIZ_TEST_ENV}" TIMEOUT 180
                        SKIP_RETURN_CODE 77)
 endforeach()
+
+# The heap on transparent huge pages (src/app/huge_pages): its own process, as it changes malloc.
+rotviz_add_gtest(huge_pages_tests
+  SOURCES huge_pages_test.cpp ${PROJECT_SOURCE_DIR}/src/app/huge_pages.cpp)
+target_include_directories(huge_pages_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)

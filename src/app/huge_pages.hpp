@@ -1,0 +1,18 @@
+#pragma once
+// The process's heap on transparent huge pages. llvmpipe zero-fills its multisample buffers
+// (66 MB at 1920x1080 with 4x MSAA) and the kernel faults them in 4 KiB at a time: 60% of the
+// time of one figure went to those ~30,000 page faults and the zeroing. Debian's kernel gives
+// huge pages only to memory advised MADV_HUGEPAGE (transparent_hugepage=madvise).
+
+namespace rotviz {
+
+/// Makes malloc take every block from one heap that is never returned to the kernel
+/// (M_MMAP_MAX 0, no trimming), reserves kHugeHeapReserve of it up front and advises it
+/// MADV_HUGEPAGE, so large blocks (Mesa's buffers, frames) are faulted in 2 MiB at a time and
+/// reused from frame to frame. Best effort: where the advice or the options are not honoured
+/// (another allocator under a sanitizer or valgrind, THP disabled) nothing changes but speed.
+/// Call first in main, before any thread starts. Returns whether the heap was set up (false
+/// when the allocator ignores mallopt or the reserve cannot be had).
+bool keep_heap_on_huge_pages();
+
+}  // namespace rotviz
