@@ -1,5 +1,7 @@
 #include "render/label_layout.hpp"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cmath>
 
@@ -15,8 +17,28 @@ bool Box::inside(const Box& o) const {
          max().y() <= o.max().y();
 }
 
+bool Capsule::overlaps(const Box& box) const {
+  // Slab test of the segment a + τ (b − a), τ in [0, 1], against the grown box.
+  const Eigen::Vector2d lo = box.min.array() - radius, hi = box.max().array() + radius;
+  const Eigen::Vector2d d = b - a;
+  double t0 = 0.0, t1 = 1.0;
+  for (int i = 0; i < 2; ++i) {
+    if (std::abs(d[i]) < 1e-12) {
+      if (a[i] < lo[i] || a[i] > hi[i]) return false;
+      continue;
+    }
+    double u = (lo[i] - a[i]) / d[i], v = (hi[i] - a[i]) / d[i];
+    if (u > v) std::swap(u, v);
+    t0 = std::max(t0, u);
+    t1 = std::min(t1, v);
+    if (t0 > t1) return false;
+  }
+  return true;
+}
+
 std::vector<Box> place_labels(const std::vector<LabelRequest>& labels, double gap,
-                              const Box& bounds, const std::vector<Box>& taken) {
+                              const Box& bounds, const std::vector<Box>& taken,
+                              const std::vector<Capsule>& figure) {
   std::vector<Box> placed;
   placed.reserve(labels.size());
   // A box beyond `anchor` along the unit direction `d`: its centre at the gap plus the box's
@@ -31,12 +53,19 @@ std::vector<Box> place_labels(const std::vector<LabelRequest>& labels, double ga
     b.min = b.min.cwiseMax(bounds.min).cwiseMin(hi);
     return b;
   };
-  auto free = [&](const Box& b) {
+  constexpr int kSteps = 8, kStepsClearOfFigure = 5;
+  std::vector<const Capsule*> near;  // the capsules within reach of the current label's search
+  auto free = [&](const Box& b, bool of_figure) {
     for (const Box& o : placed) {
       if (b.overlaps(o)) return false;
     }
     for (const Box& o : taken) {
       if (b.overlaps(o)) return false;
+    }
+    if (of_figure) {
+      for (const Capsule* c : near) {
+        if (c->overlaps(b)) return false;
+      }
     }
     return true;
   };
@@ -44,26 +73,89 @@ std::vector<Box> place_labels(const std::vector<LabelRequest>& labels, double ga
     const double n = l.away.norm();
     const Eigen::Vector2d d = n > 1e-3 ? Eigen::Vector2d(l.away / n)
                                        : Eigen::Vector2d(std::sqrt(0.5), -std::sqrt(0.5));
+    const double reach = gap + 0.5 * l.size.y() * kStepsClearOfFigure + l.size.norm();
+    const Box region{l.anchor.array() - reach, Eigen::Vector2d::Constant(2 * reach)};
+    near.clear();
+    for (const Capsule& c : figure) {
+      if (c.overlaps(region)) near.push_back(&c);
+    }
     const Box first = clamp_into(box_along(l, d, gap));
     Box chosen = first;
-    bool found = free(first);
-    for (int step = 0; step < 8 && !found; ++step) {
-      for (double turn : {0.0, 30.0, -30.0, 60.0, -60.0, 90.0, -90.0, 120.0, -120.0, 150.0,
-                          -150.0, 180.0}) {
-        const double a = turn * M_PI / 180.0;
-        const Eigen::Vector2d dt(std::cos(a) * d.x() - std::sin(a) * d.y(),
-                                 std::sin(a) * d.x() + std::cos(a) * d.y());
-        const Box b = box_along(l, dt, gap + 0.5 * l.size.y() * step);
-        if (b.inside(bounds) && free(b)) {
-          chosen = b;
-          found = true;
-          break;
+    bool found = false;
+    for (bool of_figure : {true, false}) {
+      if (free(first, of_figure)) {
+        found = true;
+        break;
+      }
+      for (int step = 0; step < (of_figure ? kStepsClearOfFigure : kSteps) && !found; ++step) {
+        for (double turn : {0.0, 30.0, -30.0, 60.0, -60.0, 90.0, -90.0, 120.0, -120.0, 150.0,
+                            -150.0, 180.0}) {
+          const double a = turn * M_PI / 180.0;
+          const Eigen::Vector2d dt(std::cos(a) * d.x() - std::sin(a) * d.y(),
+                                   std::sin(a) * d.x() + std::cos(a) * d.y());
+          const Box b = box_along(l, dt, gap + 0.5 * l.size.y() * step);
+          if (b.inside(bounds) && free(b, of_figure)) {
+            chosen = b;
+            found = true;
+            break;
+          }
         }
       }
+      if (found) break;
     }
     placed.push_back(chosen);
   }
   return placed;
+}
+
+std::vector<Capsule> figure_capsules(const scene::Scene& scene,
+                                     const Eigen::Matrix4d& view_projection, int width,
+                                     int height, double thin, double margin) {
+  // The camera's right axis (the view matrix's first row): a world length r at p covers
+  // |P(p + r right) − P(p)| pixels.
+  const Eigen::Vector3d right = scene.camera.view().block<1, 3>(0, 0).transpose();
+  auto project = [&](const Eigen::Vector3d& p, Eigen::Vector2d& out) {
+    const Eigen::Vector4d c = view_projection * p.homogeneous();
+    if (c.w() <= 1e-9) return false;  // behind the eye
+    out = Eigen::Vector2d((c.x() / c.w() * 0.5 + 0.5) * width, (0.5 - c.y() / c.w() * 0.5) * height);
+    return true;
+  };
+  std::vector<Capsule> out;
+  auto add = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b, double r) {
+    Eigen::Vector2d pa, pb, edge;
+    if (!project(a, pa) || !project(b, pb) || !project(a + r * right, edge)) return;
+    const double radius = (edge - pa).norm();
+    if (radius >= thin) out.push_back({pa, pb, radius + margin});
+  };
+  auto opaque = [](const scene::Color& c) { return c.a >= 1.0f; };
+  for (const scene::Primitive& p : scene.primitives) {
+    if (const auto* a = std::get_if<scene::Arrow>(&p)) {
+      if (!opaque(a->color) || !(a->vector.norm() > 0)) continue;
+      const double length = a->vector.norm();
+      const double head = std::min(a->head_length, length);
+      const Eigen::Vector3d neck = a->origin + a->vector * (1.0 - head / length);
+      add(a->origin, neck, a->radius);
+      add(neck, a->origin + a->vector, 0.6 * a->head_radius);
+    } else if (const auto* g = std::get_if<scene::Segment>(&p)) {
+      if (opaque(g->color)) add(g->a, g->b, g->radius);
+    } else if (const auto* s = std::get_if<scene::Sphere>(&p)) {
+      if (opaque(s->color)) add(s->center, s->center, s->radius);
+    } else if (const auto* t = std::get_if<scene::Tube>(&p)) {
+      if (!opaque(t->color)) continue;
+      for (std::size_t i = 1; i < t->points.size(); ++i) add(t->points[i - 1], t->points[i], t->radius);
+    } else if (const auto* r = std::get_if<scene::Ring>(&p)) {
+      if (!opaque(r->color) || !(r->normal.norm() > 0)) continue;
+      const Eigen::Vector3d n = r->normal.normalized();
+      const Eigen::Vector3d u = n.unitOrthogonal(), v = n.cross(u);
+      constexpr int kSamples = 48;
+      for (int i = 0; i < kSamples; ++i) {
+        const double a0 = 2 * M_PI * i / kSamples, a1 = 2 * M_PI * (i + 1) / kSamples;
+        add(r->center + r->radius * (std::cos(a0) * u + std::sin(a0) * v),
+            r->center + r->radius * (std::cos(a1) * u + std::sin(a1) * v), r->thickness);
+      }
+    }
+  }
+  return out;
 }
 
 bool hidden_from_viewer(const Eigen::Vector3d& point, const scene::Scene& scene) {

@@ -18,6 +18,17 @@ struct Box {
   bool inside(const Box& o) const;  // entirely within o
 };
 
+/// A piece of the drawn figure on screen, for labels to keep clear of: the segment a–b with
+/// `radius` pixels around it (a disc when a = b).
+struct Capsule {
+  Eigen::Vector2d a = Eigen::Vector2d::Zero();
+  Eigen::Vector2d b = Eigen::Vector2d::Zero();
+  double radius = 0.0;
+  /// Whether the segment meets the box grown by `radius` on every side (a square-cornered
+  /// Minkowski sum: conservative by at most 0.41 radius at the box's corners).
+  bool overlaps(const Box& box) const;
+};
+
 /// A label to place: its anchor's projection, the screen direction to push it along (zero:
 /// above right) and the size of its text.
 struct LabelRequest {
@@ -27,12 +38,24 @@ struct LabelRequest {
 };
 
 /// Boxes for the labels, in order. Each is placed `gap` pixels beyond its anchor along `away`
-/// (its nearest edge at that distance), then, if it overlaps a box placed before or a box of
-/// `taken`, moved outwards in steps of half its height (up to 7) and turned in steps of 30°
-/// (nearest first, all round) until it is free; a label that is free nowhere keeps its first
-/// place. All are kept in `bounds`.
+/// (its nearest edge at that distance), then, if it overlaps a box placed before, a box of
+/// `taken` or a capsule of `figure`, moved outwards in steps of half its height (up to 4) and
+/// turned in steps of 30° (nearest first, all round) until it is free. Where no place that near
+/// is clear of the figure, the search runs again clear of the other text only, out to 7 steps;
+/// a label that is free nowhere keeps its first place. All are kept in `bounds`.
 std::vector<Box> place_labels(const std::vector<LabelRequest>& labels, double gap,
-                              const Box& bounds, const std::vector<Box>& taken);
+                              const Box& bounds, const std::vector<Box>& taken,
+                              const std::vector<Capsule>& figure = {});
+
+/// The opaque primitives of `scene` as capsules on a width × height screen through
+/// `view_projection` (world to clip): arrows (shaft and head), segments, spheres, tubes and rings
+/// sampled every 7.5°, each widened by `margin` pixels. Left out, as labels may sit over them:
+/// translucent primitives (alpha < 1: an occluder sphere, a chart's patch), lines thinner than
+/// `thin` pixels in radius (guides and axes, which the labels' halo covers), and anything behind
+/// the eye.
+std::vector<Capsule> figure_capsules(const scene::Scene& scene,
+                                     const Eigen::Matrix4d& view_projection, int width,
+                                     int height, double thin, double margin);
 
 /// Whether an occluder sphere (the hidden-line convention's, scene::Sphere::occluder) lies
 /// between the viewer and `point`: crossed by the ray from `point` towards the eye

@@ -188,5 +188,58 @@ TEST(HiddenFromViewer, OnlyOccludersHide) {
   EXPECT_FALSE(hidden_from_viewer({-2, 0, 0}, scene::Scene{}));  // no spheres at all
 }
 
+TEST(CapsuleGeometry, SegmentAgainstTheGrownBox) {
+  const Box box{{10, 10}, {20, 10}};  // x 10..30, y 10..20
+  EXPECT_TRUE((Capsule{{0, 15}, {40, 15}, 0}).overlaps(box));   // straight through
+  EXPECT_FALSE((Capsule{{0, 25}, {40, 25}, 0}).overlaps(box));  // 5 px below
+  EXPECT_TRUE((Capsule{{0, 25}, {40, 25}, 6}).overlaps(box));   // ... within its radius
+  EXPECT_FALSE((Capsule{{0, 0}, {5, 5}, 4}).overlaps(box));     // ends before the corner
+  EXPECT_TRUE((Capsule{{20, 15}, {20, 15}, 1}).overlaps(box));  // a disc inside
+  EXPECT_TRUE((Capsule{{35, 0}, {35, 40}, 5}).overlaps(box));   // vertical, touching
+  EXPECT_FALSE((Capsule{{36, 0}, {36, 40}, 5}).overlaps(box));
+}
+
+// A thick line across the first place moves the label off it; with no room clear of the figure
+// within reach, the label takes the place clear of the other text only.
+TEST(PlaceLabels, KeepsClearOfTheFigureWhereItCan) {
+  const Box bounds{{0, 0}, {400, 300}};
+  const LabelRequest l{{200, 150}, {1, 0}, {40, 20}};
+  const std::vector<Box> alone = place_labels({l}, 4, bounds, {});
+  const Capsule across{{alone[0].min.x() + 20, 0}, {alone[0].min.x() + 20, 300}, 3};
+  const std::vector<Box> moved = place_labels({l}, 4, bounds, {}, {across});
+  EXPECT_TRUE(alone[0].overlaps(Box{{across.a.x() - 3, 0}, {6, 300}}));
+  EXPECT_FALSE(across.overlaps(moved[0])) << moved[0];
+  EXPECT_LT((moved[0].min - l.anchor).norm(), 4 + 5 * 10 + 45) << "it stays near its anchor";
+  // Everything within reach is figure: the label keeps the place it had without a figure.
+  const Capsule everywhere{{0, 150}, {400, 150}, 400};
+  const std::vector<Box> fallback = place_labels({l}, 4, bounds, {}, {everywhere});
+  EXPECT_TRUE(fallback[0].min.isApprox(alone[0].min)) << fallback[0] << " vs " << alone[0];
+}
+
+// figure_capsules: an opaque arrow gives its shaft and head, a translucent sphere and a line
+// thinner than `thin` give nothing.
+TEST(FigureCapsules, OpaqueAndThickOnly) {
+  scene::Scene s = sphere_scene(scene::Projection::orthographic, false);
+  s.primitives.clear();
+  scene::Arrow arrow;
+  arrow.origin = Eigen::Vector3d(0, -1, 0);
+  arrow.vector = Eigen::Vector3d(0, 2, 0);
+  arrow.radius = 0.05;
+  s.primitives.push_back(arrow);
+  scene::Sphere glass;
+  glass.radius = 1;
+  glass.color.a = 0.4f;
+  s.primitives.push_back(glass);
+  scene::Tube thin;
+  thin.points = {Eigen::Vector3d(0, 0, -1), Eigen::Vector3d(0, 0, 1)};
+  thin.radius = 0.001;
+  s.primitives.push_back(thin);
+  const Eigen::Matrix4d vp = s.camera.projection_matrix(1.0) * s.camera.view();
+  const std::vector<Capsule> c = figure_capsules(s, vp, 400, 400, 1.0, 2.0);
+  ASSERT_EQ(c.size(), 2u) << "shaft and head of the arrow only";
+  EXPECT_GT(c[0].radius, 2.0 + 1.0);  // the shaft's pixel radius plus the margin
+  EXPECT_NEAR((c[0].a - c[1].b).norm(), (c[0].a - c[0].b).norm() + (c[1].a - c[1].b).norm(), 1e-9);
+}
+
 }  // namespace
 }  // namespace rotviz
