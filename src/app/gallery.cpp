@@ -1,5 +1,6 @@
 #include "app/gallery.hpp"
 
+#include "app/figure_record.hpp"
 #include "app/frame_range.hpp"
 #include "app/interrupt_signals.hpp"
 #include "app/output_directory.hpp"
@@ -100,9 +101,16 @@ int run(const GalleryArguments& args) {
       const auto t0 = std::chrono::steady_clock::now();
       const scene::SceneDescription d = scene::load_scene(name);
       const scene::ParameterSet params(d.parameters);
-      renderer.render(scene::evaluate(d, params, scene::still_frame(d, params)), options, image);
+      const int still = scene::still_frame(d, params);
+      renderer.render(scene::evaluate(d, params, still), options, image);
       const std::string path = (dir / (name + ".png")).string();
-      save_png(path, image, still_png_options(d));
+      // The record of `rotviz render NAME --frame STILL --size SIZE`: --from-png renders it again.
+      PngWriteOptions png = still_png_options(d);
+      png.dpi = 96;
+      png.text.emplace_back(kFigureRecordKeyword,
+                            to_json({d.source, name, {}, false, still, {}, args.size, false, 1,
+                                     png.dpi}));
+      save_png(path, image, png);
       entries.push_back(
           {name, d.title, d.description, !args.stills_only && scene::frame_count(d, params) > 1});
       if (!args.quiet) std::fprintf(stderr, "rotviz: %s (%.2f s)\n", path.c_str(), seconds_since(t0));

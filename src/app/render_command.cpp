@@ -66,26 +66,35 @@ RenderArguments recorded_arguments(const RenderArguments& given) {
   return a;
 }
 
-// A figure's PNG metadata: its resolution, and the record of what made it (unless too large
-// for a PNG reader's text limit, which is then said).
-PngWriteOptions figure_png_options(const RenderArguments& args, const LoadedScene& s,
-                                   std::optional<int> frame) {
-  PngWriteOptions png = still_png_options(s.description);
-  png.dpi = args.dpi;
+// The record of what made a figure (one frame, or the strip or sheet when `frame` is nullopt)
+// as PNG text; empty when it is too large for a PNG reader's text limit.
+std::string record_text(const RenderArguments& args, const LoadedScene& s,
+                        std::optional<int> frame) {
   const FigureRecord record{s.description.source,
                             args.recorded_origin.empty() ? args.scene.scene : args.recorded_origin,
                             args.scene.assignments, args.scene.degrees, frame, args.strip,
                             args.size, args.transparent, args.supersample, args.dpi};
   std::string text = to_json(record);
-  if (text.size() + 64 > kMaxPngTextBytes) {
-    std::fprintf(stderr,
-                 "rotviz: warning: the scene is too large to record in the PNG (%zu bytes; the "
-                 "limit is %zu), so --from-png cannot render this figure again\n",
-                 text.size(), kMaxPngTextBytes);
-  } else {
-    png.text.emplace_back(kFigureRecordKeyword, std::move(text));
-  }
+  return text.size() + 64 > kMaxPngTextBytes ? std::string() : text;
+}
+
+// A figure's PNG metadata: its resolution, and the record of what made it (unless too large,
+// which warn_if_unrecorded says once).
+PngWriteOptions figure_png_options(const RenderArguments& args, const LoadedScene& s,
+                                   std::optional<int> frame) {
+  PngWriteOptions png = still_png_options(s.description);
+  png.dpi = args.dpi;
+  std::string text = record_text(args, s, frame);
+  if (!text.empty()) png.text.emplace_back(kFigureRecordKeyword, std::move(text));
   return png;
+}
+
+void warn_if_unrecorded(const RenderArguments& args, const LoadedScene& s) {
+  if (!record_text(args, s, 0).empty()) return;
+  std::fprintf(stderr,
+               "rotviz: warning: the scene is too large to record in the PNG (the limit is %zu "
+               "bytes), so --from-png cannot render this figure again\n",
+               kMaxPngTextBytes);
 }
 
 // -o, or renders/NAME + suffix; a single PNG's directory is created.
@@ -131,7 +140,8 @@ int run_sequence(const RenderArguments& args, const LoadedScene& s, const Render
   job.fps = args.fps.value_or(s.description.timeline.fps);  // the scene's timeline by default
   job.resume = args.resume;
   job.supersample = args.supersample;
-  job.dpi = args.dpi;
+  // Each PNG frame records what made it, as a single figure does: --from-png renders it again.
+  job.png_options = [&args, &s](int frame) { return figure_png_options(args, s, frame); };
   job.quiet = args.quiet;
   return render_sequence(s, job, signals);
 }
@@ -172,6 +182,7 @@ int run(const RenderArguments& given) {
     throw std::invalid_argument(
         "--resume applies to a PNG sequence (--frames A:B into a directory)");
   }
+  if (!video) warn_if_unrecorded(args, s);
   if (several) return run_sheet(args, s, options, frames, signals);
   if (video || !args.frames.empty()) return run_sequence(args, s, options, video, frames, signals);
 

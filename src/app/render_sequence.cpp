@@ -58,11 +58,9 @@ std::vector<int> frames_to_render(const SequenceJob& job) {
   return frames;
 }
 
-std::unique_ptr<FrameSink> make_sink(const LoadedScene& scene, const SequenceJob& job) {
+std::unique_ptr<FrameSink> make_sink(const SequenceJob& job) {
   if (!job.video) {
-    PngWriteOptions png = still_png_options(scene.description);
-    png.dpi = job.dpi;
-    return std::make_unique<PngSequence>(job.out, png);
+    return std::make_unique<PngSequence>(job.out, job.png_options);
   }
   VideoSpec spec;
   spec.format = *job.video;
@@ -105,7 +103,7 @@ int render_sequence(const LoadedScene& scene, const SequenceJob& job, InterruptS
   // --- Render frame n+1 while a worker hands frame n to the sink ----------------------------
   // The sink first (a missing ffmpeg is reported before the renderer starts), the writer after
   // it: the writer drains into the sink before the sink is destroyed.
-  const std::unique_ptr<FrameSink> sink = make_sink(scene, job);
+  const std::unique_ptr<FrameSink> sink = make_sink(job);
   Progress progress(static_cast<int>(frames.size()), job.quiet);
   Context context;
   Renderer gl_renderer(context);

@@ -5,6 +5,7 @@
 #include "app/frame_range.hpp"
 #include "app/interrupt_signals.hpp"
 #include "app/scene_arguments.hpp"
+#include "output/png_sequence.hpp"
 #include "output/video_writer.hpp"
 #include "render/renderer.hpp"
 
@@ -21,7 +22,7 @@ struct SequenceJob {
   double fps = 30;                   // of the video
   bool resume = false;               // skip the PNG frames already complete
   int supersample = 1;               // render K× larger, filter down
-  double dpi = 96;                   // of the PNG frames
+  PngSequence::OptionsOf png_options;  // of PNG frame N: resolution, the record of what made it
   bool quiet = false;
 };
 

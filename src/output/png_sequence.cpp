@@ -24,11 +24,11 @@ bool is_complete_frame(const std::string& path, int width, int height) {
   }
 }
 
-PngSequence::PngSequence(std::string dir, PngWriteOptions options)
-    : dir_(std::move(dir)), options_(std::move(options)) {}
+PngSequence::PngSequence(std::string dir, OptionsOf options_of)
+    : dir_(std::move(dir)), options_of_(std::move(options_of)) {}
 
 void PngSequence::write(const Image& image, int index) {
-  save_png(sequence_frame_path(dir_, index), image, options_);
+  save_png(sequence_frame_path(dir_, index), image, options_of_(index));
 }
 
 }  // namespace rotviz

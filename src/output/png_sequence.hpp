@@ -4,6 +4,7 @@
 #include "output/frame_sink.hpp"
 #include "output/png.hpp"
 
+#include <functional>
 #include <string>
 
 namespace rotviz {
@@ -16,15 +17,18 @@ bool is_complete_frame(const std::string& path, int width, int height);
 
 class PngSequence : public FrameSink {
  public:
+  /// The metadata of frame `index` (its resolution, the record of what made it); called from
+  /// several threads at once.
+  using OptionsOf = std::function<PngWriteOptions(int index)>;
   /// Precondition: `dir` exists and is writable (see app/output_directory.hpp).
-  PngSequence(std::string dir, PngWriteOptions options);
+  PngSequence(std::string dir, OptionsOf options_of);
   void write(const Image& image, int index) override;
   bool concurrent() const override { return true; }
   void commit() override {}  // every frame is complete once written
 
  private:
   std::string dir_;
-  PngWriteOptions options_;
+  OptionsOf options_of_;
 };
 
 }  // namespace rotviz

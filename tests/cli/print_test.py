@@ -109,6 +109,24 @@ def from_png_renders_the_same_figure():
         check(png_header(again) == (128, 48, 8, 6) and png_pixels(again) == png_pixels(strip),
               "--from-png of a strip gave other pixels")
         check(json.loads(itxt(strip, "rotviz:scene"))["origin"] == "euler-gimbal", "origin")
+        # Every frame of a sequence records its own frame, and renders again to the same file.
+        seq = os.path.join(d, "seq")
+        expect_ok("render", "rotating-frame", "--frames", "30:33", "--size", "96x64",
+                  "--set", "angle=90", "--degrees", "-q", "-o", seq)
+        for n in (30, 32):
+            frame = os.path.join(seq, "frame_%05d.png" % n)
+            record = json.loads(itxt(frame, "rotviz:scene"))
+            check((record["frame"], record["set"], record["size"]) == (n, ["angle=90"], "96x64"),
+                  str(record))
+            expect_ok("render", "--from-png", frame, "-q", "-o", again)
+            check(read(again) == read(frame), "--from-png of sequence frame %d gave another file" % n)
+        # A gallery still, likewise.
+        gallery = os.path.join(d, "gallery")
+        expect_ok("gallery", "--stills", "--size", "96x64", "-q", "-o", gallery)
+        still = os.path.join(gallery, "composition.png")
+        check(json.loads(itxt(still, "rotviz:scene"))["origin"] == "composition", "gallery origin")
+        expect_ok("render", "--from-png", still, "-q", "-o", again)
+        check(read(again) == read(still), "--from-png of a gallery still gave another file")
 
 
 @case

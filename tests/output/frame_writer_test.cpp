@@ -50,7 +50,7 @@ TEST(FrameWriter, WritesEveryFrame) {
     TempDir dir;
     const int count = 20;
     {
-      PngSequence sink(dir.path().string(), PngWriteOptions{});
+      PngSequence sink(dir.path().string(), [](int) { return PngWriteOptions{}; });
       FrameWriter writer(sink, threads, 2);
       for (int n = 0; n < count; ++n) writer.submit(numbered(n), n);
       writer.finish();
@@ -63,20 +63,24 @@ TEST(FrameWriter, WritesEveryFrame) {
   }
 }
 
-TEST(FrameWriter, PassesTheOptions) {
+// Each frame gets the options made for its own index.
+TEST(FrameWriter, PassesEachFramesOptions) {
   TempDir dir;
-  PngWriteOptions options;
-  options.text = {{"Software", "rotviz"}};
-  PngSequence sink(dir.path().string(), options);
-  FrameWriter writer(sink, 1, 1);
-  writer.submit(numbered(1), 1);
+  auto options_of = [](int index) {
+    PngWriteOptions options;
+    options.text = {{"Software", "rotviz"}, {"frame", std::to_string(index)}};
+    return options;
+  };
+  PngSequence sink(dir.path().string(), options_of);
+  FrameWriter writer(sink, 2, 2);
+  for (int n : {1, 2, 5}) writer.submit(numbered(n), n);
   writer.finish();
-  EXPECT_EQ(load_png(frame_path(dir, 1)).text, options.text);
+  for (int n : {1, 2, 5}) EXPECT_EQ(load_png(frame_path(dir, n)).text, options_of(n).text);
 }
 
 TEST(FrameWriter, RecyclesBuffers) {
   TempDir dir;
-  PngSequence sink(dir.path().string(), PngWriteOptions{});
+  PngSequence sink(dir.path().string(), [](int) { return PngWriteOptions{}; });
   FrameWriter writer(sink, 1, 2);
   EXPECT_TRUE(writer.take_buffer().rgba.empty());  // nothing written yet
   writer.submit(numbered(0), 0);
@@ -89,7 +93,7 @@ TEST(FrameWriter, RecyclesBuffers) {
 TEST(FrameWriter, DestructorWritesWhatWasQueued) {
   TempDir dir;
   {
-    PngSequence sink(dir.path().string(), PngWriteOptions{});
+    PngSequence sink(dir.path().string(), [](int) { return PngWriteOptions{}; });
     FrameWriter writer(sink, 2, 8);
     for (int n = 0; n < 6; ++n) writer.submit(numbered(n), n);
   }
