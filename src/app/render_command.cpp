@@ -225,21 +225,25 @@ Command add_render_command(CLI::App& root) {
       ->capture_default_str();
   auto* frame =
       app.add_option("--frame", args->frame, "render frame N (default: the scene's still figure)");
+  // An empty range or list would read as no option at all (one still instead of frames).
+  const CLI::Validator non_empty(
+      [](std::string& v) { return v.empty() ? std::string("is empty") : std::string(); }, "");
   app.add_option("--frames", args->frames,
                  "render frames A:B (half-open; A: and :B and : too) as frame_%05d.png, or into "
                  "a video (default for a video: all)")
-      ->excludes(frame);
+      ->excludes(frame)
+      ->check(non_empty);
   app.add_option("--format", args->format,
                  "png, mp4 (H.264), gif or webm (VP9 with alpha); default: from -o's extension");
   app.add_option("--fps", args->fps, "frames per second of a video (default: the scene's)");
   auto* strip = app.add_option("--strip", args->strip,
                                "render frames F1,F2,... or A:B:STEP side by side into one .png (a "
                                "handout strip)");
-  strip->excludes(frame)->excludes("--frames");
+  strip->excludes(frame)->excludes("--frames")->check(non_empty);
   auto* sheet = app.add_option("--sheet", args->sheet,
                                "render frames F1,F2,... or A:B:STEP into a grid in one .png (a "
                                "contact sheet, a caption band under each frame)");
-  sheet->excludes(frame)->excludes("--frames")->excludes(strip);
+  sheet->excludes(frame)->excludes("--frames")->excludes(strip)->check(non_empty);
   app.add_option("--columns", args->columns, "columns of a --sheet (default: about a square)")
       ->check(CLI::Range(1, kMaxSheetFrames))
       ->needs(sheet);

@@ -282,6 +282,10 @@ def bad_frame_ranges():
             expect_one_line_error(*base, os.path.join(d, "o.png"), f"--frame={frame}")
         expect_one_line_error(*base, os.path.join(d, "o.png"), "--frame", "1", "--frames", "1:2")
         expect_one_line_error(*base, os.path.join(d, "o.jpg"), "--frame", "1")
+        # An empty range or list is an error, not a still figure.
+        for option in ["--frames", "--strip", "--sheet"]:
+            expect_one_line_error(*base, os.path.join(d, "o.png"), option, "",
+                                  contains=(option, "empty"))
         expect_nothing_written(d)
 
 
