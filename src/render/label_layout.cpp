@@ -128,6 +128,11 @@ std::vector<Capsule> figure_capsules(const scene::Scene& scene,
     if (radius >= thin) out.push_back({pa, pb, radius + margin});
   };
   auto opaque = [](const scene::Color& c) { return c.a >= 1.0f; };
+  std::size_t segments = 0;
+  for (const scene::Primitive& p : scene.primitives) {
+    if (const auto* t = std::get_if<scene::Tube>(&p)) segments += t->points.size();
+  }
+  const std::size_t stride = segments / kMaxTubeCapsules + 1;
   for (const scene::Primitive& p : scene.primitives) {
     if (const auto* a = std::get_if<scene::Arrow>(&p)) {
       if (!opaque(a->color) || !(a->vector.norm() > 0)) continue;
@@ -142,7 +147,10 @@ std::vector<Capsule> figure_capsules(const scene::Scene& scene,
       if (opaque(s->color)) add(s->center, s->center, s->radius);
     } else if (const auto* t = std::get_if<scene::Tube>(&p)) {
       if (!opaque(t->color)) continue;
-      for (std::size_t i = 1; i < t->points.size(); ++i) add(t->points[i - 1], t->points[i], t->radius);
+      const std::size_t n = t->points.size();
+      for (std::size_t i = 0; i + 1 < n; i += stride) {
+        add(t->points[i], t->points[std::min(i + stride, n - 1)], t->radius);
+      }
     } else if (const auto* r = std::get_if<scene::Ring>(&p)) {
       if (!opaque(r->color) || !(r->normal.norm() > 0)) continue;
       const Eigen::Vector3d n = r->normal.normalized();

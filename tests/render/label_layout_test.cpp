@@ -2,6 +2,7 @@
 // along `away`) and the occlusion test of label anchors behind occluder spheres.
 #include "render/label_layout.hpp"
 
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -239,6 +240,27 @@ TEST(FigureCapsules, OpaqueAndThickOnly) {
   ASSERT_EQ(c.size(), 2u) << "shaft and head of the arrow only";
   EXPECT_GT(c[0].radius, 2.0 + 1.0);  // the shaft's pixel radius plus the margin
   EXPECT_NEAR((c[0].a - c[1].b).norm(), (c[0].a - c[0].b).norm() + (c[1].a - c[1].b).norm(), 1e-9);
+}
+
+// A long tube is followed by at most kMaxTubeCapsules chords, from its first point to its last.
+TEST(FigureCapsules, LongTubesAreBounded) {
+  scene::Scene s = sphere_scene(scene::Projection::orthographic, false);
+  s.primitives.clear();
+  scene::Tube tube;
+  tube.radius = 0.02;
+  const int n = 100001;
+  for (int i = 0; i < n; ++i) tube.points.emplace_back(0, -1 + 2.0 * i / (n - 1), 0.1 * std::sin(i * 0.01));
+  s.primitives.push_back(tube);
+  const Eigen::Matrix4d vp = s.camera.projection_matrix(1.0) * s.camera.view();
+  const std::vector<Capsule> c = figure_capsules(s, vp, 400, 400, 1.0, 2.0);
+  EXPECT_LE(c.size(), kMaxTubeCapsules);
+  EXPECT_GT(c.size(), kMaxTubeCapsules / 2);
+  Eigen::Vector2d first, last;
+  const Eigen::Vector4d a = vp * tube.points.front().homogeneous(), b = vp * tube.points.back().homogeneous();
+  first = Eigen::Vector2d((a.x() / a.w() * 0.5 + 0.5) * 400, (0.5 - a.y() / a.w() * 0.5) * 400);
+  last = Eigen::Vector2d((b.x() / b.w() * 0.5 + 0.5) * 400, (0.5 - b.y() / b.w() * 0.5) * 400);
+  EXPECT_LT((c.front().a - first).norm(), 1e-9);
+  EXPECT_LT((c.back().b - last).norm(), 1e-9);
 }
 
 }  // namespace
