@@ -21,6 +21,14 @@ std::string format_number(double value, int decimals) {
 }
 
 TextTemplate TextTemplate::parse(const std::string& text, const std::string& where) {
+  // Columns count characters: UTF-8 continuation bytes (10xxxxxx) start none.
+  auto column = [&](std::size_t byte) {
+    std::size_t n = 0;
+    for (std::size_t k = 0; k <= byte && k < text.size(); ++k) {
+      n += (static_cast<unsigned char>(text[k]) & 0xC0) != 0x80;
+    }
+    return std::to_string(n);
+  };
   TextTemplate t;
   Piece piece;
   for (std::size_t i = 0; i < text.size(); ++i) {
@@ -30,14 +38,14 @@ TextTemplate TextTemplate::parse(const std::string& text, const std::string& whe
       ++i;
       continue;
     }
-    if (c == '}') throw SceneError(where + ": unmatched '}' at column " + std::to_string(i + 1));
+    if (c == '}') throw SceneError(where + ": unmatched '}' at column " + column(i));
     if (c != '{') {
       piece.literal += c;
       continue;
     }
     const std::size_t close = text.find('}', i);
     if (close == std::string::npos) {
-      throw SceneError(where + ": '{' at column " + std::to_string(i + 1) + " is never closed");
+      throw SceneError(where + ": '{' at column " + column(i) + " is never closed");
     }
     std::string field = text.substr(i + 1, close - i - 1);
     const std::size_t colon = field.rfind(':');

@@ -79,11 +79,14 @@ TEST(TextTemplate, ParseErrorsNameThePlaceAndTheProblem) {
   auto parse_error = [](const std::string& text) {
     return error_of([&] { TextTemplate::parse(text, "scene.caption"); });
   };
-  const std::string unclosed =
-      parse_error("t = {x");  // columns count bytes: ASCII keeps them characters
+  const std::string unclosed = parse_error("t = {x");
   EXPECT_TRUE(contains(unclosed, "scene.caption")) << unclosed;
   EXPECT_TRUE(contains(unclosed, "never closed")) << unclosed;
   EXPECT_TRUE(contains(unclosed, "column 5")) << unclosed;
+  // Columns count characters, not bytes: θ and ° are two bytes each in UTF-8.
+  const std::string greek = parse_error("θ = 30° {x");
+  EXPECT_TRUE(contains(greek, "column 9")) << greek;
+  EXPECT_TRUE(contains(parse_error("φ}"), "column 2")) << parse_error("φ}");
   const std::string stray = parse_error("x}");
   EXPECT_TRUE(contains(stray, "unmatched '}'")) << stray;
   for (const char* bad : {"{x:.7f}", "{x:3f}", "{x:.2e}", "{x:}", "{x:.12f}", "{x:.f}"}) {
