@@ -93,7 +93,9 @@ void expand_quaternion_path(const QuaternionPathElement& e, const Variables& var
   const double r = e.thickness.scalar(vars);
   if (!(r > 0)) throw SceneError("quaternion_path thickness must be > 0");
 
-  Tube path{{}, r, e.color, false}, antipode{{}, r, e.antipode_color, false};
+  // −q's path is thinner: past 2π the two paths run over the same points, and q's then covers
+  // −q's instead of fighting it for the depth.
+  Tube path{{}, r, e.color, false}, antipode{{}, 0.6 * r, e.antipode_color, false};
   const int n = span.to != span.from ? samples : 1;
   for (int i = 0; i < n; ++i) {
     const double tau = n > 1 ? span.from + (span.to - span.from) * i / (n - 1) : span.from;

@@ -64,8 +64,8 @@ inline constexpr double kMinPoleDistance = 0.05;
 /// expressions at τ).
 using QuaternionAt = std::function<so3::Quaternion(double tau)>;
 
-/// Emits the curves σ(q(τ)) and σ(−q(τ)) for τ in [from, to] (Tubes), and markers at their ends
-/// (Spheres), placed at center + radius · σ. Throws SceneError for a pole of zero length, bad
+/// Emits the curves σ(q(τ)) and σ(−q(τ)) for τ in [from, to] (Tubes, −q's 0.6 times as thick),
+/// and markers at their ends (Spheres), placed at center + radius · σ. Throws SceneError for a pole of zero length, bad
 /// counts, or a path within kMinPoleDistance of the pole.
 void expand_quaternion_path(const QuaternionPathElement& e, const Variables& vars,
                             const QuaternionAt& q_at, std::vector<Primitive>& out);
