@@ -107,9 +107,13 @@ int run(const GalleryArguments& args) {
       // The record of `rotviz render NAME --frame STILL --size SIZE`: --from-png renders it again.
       PngWriteOptions png = still_png_options(d);
       png.dpi = 96;
-      png.text.emplace_back(kFigureRecordKeyword,
-                            to_json({d.source, name, {}, false, still, {}, args.size, false, 1,
-                                     png.dpi}));
+      FigureRecord record;
+      record.scene = d.source;
+      record.origin = name;
+      record.frame = still;
+      record.size = args.size;
+      record.dpi = png.dpi;
+      png.text.emplace_back(kFigureRecordKeyword, to_json(record));
       save_png(path, image, png);
       entries.push_back(
           {name, d.title, d.description, !args.stills_only && scene::frame_count(d, params) > 1});

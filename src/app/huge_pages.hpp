@@ -6,13 +6,13 @@
 
 namespace rotviz {
 
-/// Makes malloc take every block from one heap that is never returned to the kernel
-/// (M_MMAP_MAX 0, no trimming), reserves kHugeHeapReserve of it up front and advises it
-/// MADV_HUGEPAGE, so large blocks (Mesa's buffers, frames) are faulted in 2 MiB at a time and
-/// reused from frame to frame. Best effort: where the advice or the options are not honoured
-/// (another allocator under a sanitizer or valgrind, THP disabled) nothing changes but speed.
-/// Call first in main, before any thread starts. Returns whether the heap was set up (false
-/// when the allocator ignores mallopt or the reserve cannot be had).
+/// Makes malloc take the main thread's blocks (Mesa's buffers, frames) from one heap that is
+/// never returned to the kernel (M_MMAP_MAX 0, no trimming), reserves kHugeHeapReserve of it up
+/// front and advises it MADV_HUGEPAGE, so large blocks are faulted in 2 MiB at a time and reused
+/// from frame to frame. Other threads (the PNG encoders, llvmpipe's) keep glibc's own arenas.
+/// Best effort: where the options or the advice are not honoured (another allocator under a
+/// sanitizer or valgrind, an address-space limit, THP disabled) nothing changes but speed.
+/// Call first in main, before any thread starts. Returns whether the heap was set up.
 bool keep_heap_on_huge_pages();
 
 }  // namespace rotviz

@@ -9,6 +9,7 @@
 #include "render/context.hpp"
 #include "scene/evaluate.hpp"
 
+#include <cassert>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -60,6 +61,7 @@ std::vector<int> frames_to_render(const SequenceJob& job) {
 
 std::unique_ptr<FrameSink> make_sink(const SequenceJob& job) {
   if (!job.video) {
+    assert(job.png_options && "a PNG sequence needs SequenceJob::png_options");
     return std::make_unique<PngSequence>(job.out, job.png_options);
   }
   VideoSpec spec;

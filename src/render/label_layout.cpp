@@ -74,12 +74,16 @@ std::vector<Box> place_labels(const std::vector<LabelRequest>& labels, double ga
     const Eigen::Vector2d d = n > 1e-3 ? Eigen::Vector2d(l.away / n)
                                        : Eigen::Vector2d(std::sqrt(0.5), -std::sqrt(0.5));
     const double reach = gap + 0.5 * l.size.y() * kStepsClearOfFigure + l.size.norm();
-    const Box region{l.anchor.array() - reach, Eigen::Vector2d::Constant(2 * reach)};
+    const Box first = clamp_into(box_along(l, d, gap));
+    // Every box the search tries: within `reach` of the anchor, or the first one, which clamping
+    // into the bounds may have moved.
+    const Eigen::Vector2d lo = (l.anchor.array() - reach).min(first.min.array());
+    const Eigen::Vector2d hi = (l.anchor.array() + reach).max(first.max().array());
+    const Box region{lo, hi - lo};
     near.clear();
     for (const Capsule& c : figure) {
       if (c.overlaps(region)) near.push_back(&c);
     }
-    const Box first = clamp_into(box_along(l, d, gap));
     Box chosen = first;
     bool found = false;
     for (bool of_figure : {true, false}) {
@@ -116,21 +120,25 @@ std::vector<Capsule> figure_capsules(const scene::Scene& scene,
   const Eigen::Vector3d right = scene.camera.view().block<1, 3>(0, 0).transpose();
   auto project = [&](const Eigen::Vector3d& p, Eigen::Vector2d& out) {
     const Eigen::Vector4d c = view_projection * p.homogeneous();
-    if (c.w() <= 1e-9) return false;  // behind the eye
+    if (!c.allFinite() || c.w() <= 1e-9) return false;  // not a number, or behind the eye
     out = Eigen::Vector2d((c.x() / c.w() * 0.5 + 0.5) * width, (0.5 - c.y() / c.w() * 0.5) * height);
     return true;
   };
   std::vector<Capsule> out;
   auto add = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b, double r) {
-    Eigen::Vector2d pa, pb, edge;
-    if (!project(a, pa) || !project(b, pb) || !project(a + r * right, edge)) return;
-    const double radius = (edge - pa).norm();
+    Eigen::Vector2d pa, pb, ea, eb;
+    if (!project(a, pa) || !project(b, pb) || !project(a + r * right, ea) ||
+        !project(b + r * right, eb)) {
+      return;
+    }
+    const double radius = std::max((ea - pa).norm(), (eb - pb).norm());  // the nearer end's
     if (radius >= thin) out.push_back({pa, pb, radius + margin});
   };
   auto opaque = [](const scene::Color& c) { return c.a >= 1.0f; };
   std::size_t segments = 0;
   for (const scene::Primitive& p : scene.primitives) {
-    if (const auto* t = std::get_if<scene::Tube>(&p)) segments += t->points.size();
+    const auto* t = std::get_if<scene::Tube>(&p);
+    if (t && opaque(t->color)) segments += t->points.size();
   }
   const std::size_t stride = segments / kMaxTubeCapsules + 1;
   for (const scene::Primitive& p : scene.primitives) {
@@ -162,6 +170,7 @@ std::vector<Capsule> figure_capsules(const scene::Scene& scene,
             r->center + r->radius * (std::cos(a1) * u + std::sin(a1) * v), r->thickness);
       }
     }
+    if (out.size() > kMaxFigureCapsules) return {};
   }
   return out;
 }

@@ -52,9 +52,11 @@ std::vector<Box> place_labels(const std::vector<LabelRequest>& labels, double ga
 /// sampled every 7.5°, each widened by `margin` pixels. Left out, as labels may sit over them:
 /// translucent primitives (alpha < 1: an occluder sphere, a chart's patch), lines thinner than
 /// `thin` pixels in radius (guides and axes, which the labels' halo covers), and anything behind
-/// the eye. Tubes of more than kMaxTubeCapsules segments in all are followed by chords over every
-/// k-th point, so that placing kMaxLabels labels stays a bounded amount of work.
+/// the eye. Opaque tubes of more than kMaxTubeCapsules segments in all are followed by chords over
+/// every k-th point; a figure of more than kMaxFigureCapsules capsules in all gives none (its labels
+/// are then placed clear of the text only), so that placing kMaxLabels labels stays bounded work.
 inline constexpr std::size_t kMaxTubeCapsules = 20000;
+inline constexpr std::size_t kMaxFigureCapsules = 40000;
 std::vector<Capsule> figure_capsules(const scene::Scene& scene,
                                      const Eigen::Matrix4d& view_projection, int width,
                                      int height, double thin, double margin);

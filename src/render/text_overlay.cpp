@@ -273,10 +273,11 @@ void TextOverlay::draw(const scene::Scene& scene, const Eigen::Matrix4d& view_pr
     shown.push_back(&l);
   }
   const double label_size = fonts_.font(FontRole::label)->FontSize;
-  const std::vector<Box> boxes =
-      place_labels(requests, 0.25 * label_size, inner, taken,
-                   figure_capsules(scene, view_projection, width, height, 0.1 * label_size,
-                                   0.08 * label_size));
+  const std::vector<Box> boxes = place_labels(
+      requests, 0.25 * label_size, inner, taken,
+      requests.empty() ? std::vector<Capsule>()
+                       : figure_capsules(scene, view_projection, width, height, 0.1 * label_size,
+                                         0.08 * label_size));
   for (std::size_t i = 0; i < boxes.size(); ++i) {
     const Eigen::Vector2d origin = boxes[i].min.array().round();
     for (const LabelText::Piece& p : texts_of[i].pieces) {

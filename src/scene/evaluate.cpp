@@ -143,8 +143,9 @@ class Builder {
   }
 
   void operator()(const QuaternionPathElement& e) {
-    const double n = e.samples.scalar(vars_);
-    if (n > 0 && n <= kMaxTrailSamples) count_trail_work(static_cast<std::size_t>(n), e.rotation);
+    const int samples = e.samples.count(vars_, "quaternion_path samples", 2, kMaxTrailSamples);
+    const bool moving = e.from.scalar(vars_) != e.to.scalar(vars_);
+    count_trail_work(moving ? static_cast<std::size_t>(samples) : 1, e.rotation);
     // q(τ): the rotation's quaternion with the scene's expressions read at time τ, as a trail.
     const QuaternionAt q_at = [&](double tau) {
       Context at = ctx_;
@@ -152,7 +153,7 @@ class Builder {
       return e.rotation.quaternion(at.variables(), ctx_.params);
     };
     std::vector<Primitive> parts;
-    expand_quaternion_path(e, vars_, q_at, parts);
+    expand_quaternion_path(e, vars_, samples, q_at, parts);
     for (Primitive& p : parts) add(std::move(p));
     if (labels_) {
       for (Label& l : quaternion_path_labels(e, vars_, ctx_.params, q_at)) add(std::move(l));

@@ -2,7 +2,6 @@
 
 #include "scene/json_field.hpp"
 #include "scene/scene_error.hpp"
-#include "scene/scene_limits.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -85,11 +84,10 @@ QuaternionPathElement parse_quaternion_path(const nlohmann::json& j, const std::
   return e;
 }
 
-void expand_quaternion_path(const QuaternionPathElement& e, const Variables& vars,
+void expand_quaternion_path(const QuaternionPathElement& e, const Variables& vars, int samples,
                             const QuaternionAt& q_at, std::vector<Primitive>& out) {
   const Picture pic = picture_of(e, vars);
   const Span span = span_of(e, vars);
-  const int samples = e.samples.count(vars, "quaternion_path samples", 2, kMaxTrailSamples);
   const double r = e.thickness.scalar(vars);
   if (!(r > 0)) throw SceneError("quaternion_path thickness must be > 0");
 

@@ -22,7 +22,9 @@ namespace rotviz::scene {
 
 struct QuaternionPathElement {
   RotationSpec rotation;  // q(τ) = rotation.quaternion() at time τ: rotvec, axis_angle, quat
-  Expression pole = Expression::constant(Eigen::Vector3d::UnitX());  // n: projected from (0, n)
+  // n: projected from (0, n); meant to stay fixed (the picture's basis jumps by 90° where two
+  // of n's components cross in size)
+  Expression pole = Expression::constant(Eigen::Vector3d::UnitX());
   Expression center = Expression::constant(Eigen::Vector3d::Zero());  // the picture's origin
   Expression radius = Expression::constant(1.0);  // the image of the great sphere q ⊥ (0, n)
   Expression from = Expression::constant(0.0);    // drawn for τ in [from, to]
@@ -64,10 +66,12 @@ inline constexpr double kMinPoleDistance = 0.05;
 /// expressions at τ).
 using QuaternionAt = std::function<so3::Quaternion(double tau)>;
 
-/// Emits the curves σ(q(τ)) and σ(−q(τ)) for τ in [from, to] (Tubes, −q's 0.6 times as thick),
-/// and markers at their ends (Spheres), placed at center + radius · σ. Throws SceneError for a pole of zero length, bad
-/// counts, or a path within kMinPoleDistance of the pole.
-void expand_quaternion_path(const QuaternionPathElement& e, const Variables& vars,
+/// Emits the curves σ(q(τ)) and σ(−q(τ)) at `samples` times τ evenly in [from, to] (Tubes,
+/// −q's 0.6 times as thick; the caller has counted `samples` from the element and charged the
+/// work), and markers at their ends (Spheres), placed at center + radius · σ. Throws SceneError
+/// for a pole of zero length, a radius or thickness that is not positive, or a sample within
+/// kMinPoleDistance of the pole (between samples the path is not checked: sample it finely).
+void expand_quaternion_path(const QuaternionPathElement& e, const Variables& vars, int samples,
                             const QuaternionAt& q_at, std::vector<Primitive>& out);
 
 /// The labels beside the markers of q(to) and −q(to), pointing away from the picture's origin.

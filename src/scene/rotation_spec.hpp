@@ -33,7 +33,7 @@ struct RotationSpec {
   static RotationSpec parse(const nlohmann::json& j, const std::string& where);
   /// The rotation matrix R (body → world). Throws SceneError with `where` context.
   Eigen::Matrix3d evaluate(const Variables& vars, const ParameterSet& params) const;
-  /// The unit quaternion written, continuous in the numbers (no canonical sign): rotvec u φ and
+  /// The unit quaternion written, continuous in the angle (no canonical sign): rotvec u φ and
   /// axis_angle give (cos φ/2, u sin φ/2), so φ = 2π gives −1 and φ = 4π gives 1 again; quat is
   /// normalized as written; compose is the Hamilton product of its factors' quaternions.
   /// The other forms are matrices, whose quaternion has no continuous sign: SceneError.

@@ -54,7 +54,9 @@ bool transparent_huge_pages_available() {
 }
 
 TEST(HugePages, LargeBlocksComeFromTheHeapOnHugePages) {
-  if (!keep_heap_on_huge_pages()) GTEST_SKIP() << "the allocator ignores mallopt (a sanitizer's)";
+  if (!keep_heap_on_huge_pages()) {
+    GTEST_SKIP() << "no heap on huge pages here (another allocator, or an address-space limit)";
+  }
   constexpr std::size_t kBlock = std::size_t{64} << 20;  // an MSAA buffer's size
   auto* block = static_cast<unsigned char*>(std::malloc(kBlock));
   ASSERT_NE(block, nullptr);

@@ -263,5 +263,21 @@ TEST(FigureCapsules, LongTubesAreBounded) {
   EXPECT_LT((c.back().b - last).norm(), 1e-9);
 }
 
+// Beyond kMaxFigureCapsules in all (here rings, 48 chords each) the figure gives no capsules.
+TEST(FigureCapsules, TooManyGiveNone) {
+  scene::Scene s = sphere_scene(scene::Projection::orthographic, false);
+  s.primitives.clear();
+  scene::Ring ring;
+  ring.normal = Eigen::Vector3d::UnitX();
+  ring.radius = 0.5;
+  ring.thickness = 0.05;
+  const Eigen::Matrix4d vp = s.camera.projection_matrix(1.0) * s.camera.view();
+  const std::size_t rings = kMaxFigureCapsules / 48;
+  for (std::size_t i = 0; i < rings; ++i) s.primitives.push_back(ring);
+  EXPECT_EQ(figure_capsules(s, vp, 400, 400, 1.0, 2.0).size(), rings * 48);
+  s.primitives.push_back(ring);
+  EXPECT_TRUE(figure_capsules(s, vp, 400, 400, 1.0, 2.0).empty());
+}
+
 }  // namespace
 }  // namespace rotviz

@@ -170,5 +170,26 @@ TEST(QuaternionPath, AnAxisThroughThePoleAndAMatrixRotationAreRefused) {
                        "rotvec, axis_angle, quat"));
 }
 
+// The pole guard at its threshold: a constant q with q·P = 1 − d is drawn for d = kMinPoleDistance
+// and refused just below it, whichever of q and −q is the nearer.
+TEST(QuaternionPath, PoleDistanceThresholdIsExact) {
+  auto scene_at = [](double x) {
+    const double w = std::sqrt(1 - x * x);
+    char json[512];
+    std::snprintf(json, sizeof json,
+                  R"({"name": "p", "elements": [{"type": "quaternion_path", "samples": 2,
+                      "rotation": {"quat": [%.17g, %.17g, 0, 0]}}]})",
+                  w, x);
+    return parse_scene(json, "p.json");
+  };
+  for (double sign : {1.0, -1.0}) {
+    const SceneDescription ok = scene_at(sign * (1 - kMinPoleDistance));
+    EXPECT_NO_THROW(evaluate(ok, ParameterSet(ok.parameters), 0));
+    const SceneDescription near = scene_at(sign * (1 - 0.999 * kMinPoleDistance));
+    EXPECT_TRUE(contains(error_of([&] { evaluate(near, ParameterSet(near.parameters), 0); }),
+                         "passes within"));
+  }
+}
+
 }  // namespace
 }  // namespace rotviz::scene
