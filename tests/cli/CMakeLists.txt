@@ -30,7 +30,7 @@ foreach(_case gallery_writes_everything every_preset_renders_at_two_sizes)
   add_test(NAME gallery.${_case}
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/gallery_test.py $<TARGET_FILE:rotviz>
             ${PROJECT_SOURCE_DIR} ${_case})
-  set_tests_properties(gallery.${_case} PROPERTIES ENVIRONMENT "${ROTVIZ_TEST_ENV}" TIMEOUT 300)
+  set_tests_properties(gallery.${_case} PROPERTIES ENVIRONMENT "${ROTVIZ_TEST_ENV}" TIMEOUT 600)
 endforeach()
 
 # The viewer (rotviz view): scripts through the real widgets, and the window under Xvfb.

@@ -30,8 +30,8 @@ def check(condition, message):
         raise Failure(message)
 
 
-def run(*args, cwd=None):
-    p = subprocess.run([ROTVIZ, *args], capture_output=True, text=True, cwd=cwd, timeout=120)
+def run(*args, cwd=None, timeout=120):
+    p = subprocess.run([ROTVIZ, *args], capture_output=True, text=True, cwd=cwd, timeout=timeout)
     return p.returncode, p.stdout, p.stderr
 
 
@@ -39,8 +39,8 @@ def describe(args, code, out, err):
     return f"rotviz {' '.join(args)} -> exit {code}\nstdout:\n{out}\nstderr:\n{err}"
 
 
-def expect_ok(*args, cwd=None):
-    code, out, err = run(*args, cwd=cwd)
+def expect_ok(*args, cwd=None, timeout=120):
+    code, out, err = run(*args, cwd=cwd, timeout=timeout)
     check(code == 0, "expected success: " + describe(args, code, out, err))
     return out, err
 

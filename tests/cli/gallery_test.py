@@ -39,7 +39,9 @@ def probe(path):
 @case
 def gallery_writes_everything():
     with tempfile.TemporaryDirectory() as d:
-        _, err = expect_ok("gallery", "-o", d, "--size", "320x180", "--animation-size", "96x54")
+        # Every preset's animations: about a minute, more than two under the sanitizers.
+        _, err = expect_ok("gallery", "-o", d, "--size", "320x180", "--animation-size", "96x54",
+                           timeout=540)
         check("index.html" in err and " s" in err, "no timing report:\n" + err)
         index = open(os.path.join(d, "index.html"), encoding="utf-8").read()
         for name in presets():
