@@ -92,6 +92,11 @@ Color parse_color_field(const nlohmann::json& j, const std::string& where) {
   }
 }
 
+Color color_or(const nlohmann::json& j, const char* key, const char* fallback,
+               const std::string& where) {
+  return j.contains(key) ? parse_color_field(j[key], where + "." + key) : parse_color(fallback);
+}
+
 void parse_texts(const nlohmann::json& j, const char* key, std::vector<TextTemplate>& out,
                  const char* what, const std::string& where) {
   const auto it = j.find(key);

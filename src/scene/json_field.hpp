@@ -35,5 +35,8 @@ double constant_scalar(const nlohmann::json& j, const char* key, const char* fal
                        const std::string& where);
 /// A colour name or hex string (see parse_color).
 Color parse_color_field(const nlohmann::json& j, const std::string& where);
+/// `j[key]` as a colour, or the colour `fallback` names when absent.
+Color color_or(const nlohmann::json& j, const char* key, const char* fallback,
+               const std::string& where);
 
 }  // namespace rotviz::scene

@@ -43,11 +43,8 @@ OrbitElement parse_orbit(const nlohmann::json& j, const std::string& where) {
   o.ticks = expression_or(j, "ticks", "12", where);
   o.arrows = expression_or(j, "arrows", "2", where);
   o.radius = expression_or(j, "radius", "0.012", where);
-  o.color = j.contains("color") ? parse_color_field(j["color"], where + ".color")
-                                : parse_color("warning");
-  o.marker_color = j.contains("marker_color")
-                       ? parse_color_field(j["marker_color"], where + ".marker_color")
-                       : parse_color("point");
+  o.color = color_or(j, "color", "warning", where);
+  o.marker_color = color_or(j, "marker_color", "point", where);
   parse_texts(j, "labels", o.labels, "p and R p", where);
   return o;
 }

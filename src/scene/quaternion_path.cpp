@@ -75,11 +75,8 @@ QuaternionPathElement parse_quaternion_path(const nlohmann::json& j, const std::
   e.to = expression_or(j, "to", "t", where);
   e.samples = expression_or(j, "samples", "256", where);
   e.thickness = expression_or(j, "thickness", "0.014", where);
-  e.color = j.contains("color") ? parse_color_field(j["color"], where + ".color")
-                                : parse_color("warning");
-  e.antipode_color = j.contains("antipode_color")
-                         ? parse_color_field(j["antipode_color"], where + ".antipode_color")
-                         : parse_color("point");
+  e.color = color_or(j, "color", "warning", where);
+  e.antipode_color = color_or(j, "antipode_color", "point", where);
   parse_texts(j, "labels", e.labels, "q and −q", where);
   return e;
 }

@@ -160,10 +160,7 @@ Element parse_element(const json& j, const std::string& where) {
   e.where = where;
   const std::string type = string_field(j, "type", where, "");
   if (j.contains("visible")) e.visible = parse_expression(j["visible"], where + ".visible");
-  auto color = [&](const char* fallback) {
-    return j.contains("color") ? parse_color_field(j["color"], where + ".color")
-                               : parse_color(fallback);
-  };
+  auto color = [&](const char* fallback) { return color_or(j, "color", fallback, where); };
   auto expr = [&](const char* key, const char* fallback) {
     return expression_or(j, key, fallback, where);
   };

@@ -34,12 +34,9 @@ SphereGridElement parse_sphere_grid(const nlohmann::json& j, const std::string& 
   g.latitudes = expression_or(j, "latitudes", "5", where);
   g.longitudes = expression_or(j, "longitudes", "12", where);
   g.line_radius = expression_or(j, "line_radius", "0.006", where);
-  auto color = [&](const char* key, const char* fallback) {
-    return j.contains(key) ? parse_color_field(j[key], where + "." + key) : parse_color(fallback);
-  };
-  g.color = color("color", "neutral");
-  g.equator_color = color("equator_color", "axis");
-  g.pole_color = color("pole_color", "axis");
+  g.color = color_or(j, "color", "neutral", where);
+  g.equator_color = color_or(j, "equator_color", "axis", where);
+  g.pole_color = color_or(j, "pole_color", "axis", where);
   return g;
 }
 

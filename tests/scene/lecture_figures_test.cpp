@@ -239,6 +239,22 @@ TEST_P(LectureFigures, CompositionCaptionAndReadoutShowTheLibrarysRotation) {
                     {psi, phi, theta}, "XYZ", A_R_D);
 }
 
+// so3::euler_to_matrix of (a, 0, 0), (a, b, 0) and (a, b, c) in the intrinsic sequence `seq`
+// ("ZYZ"), each checked to be a turn about the moving frame's own axis of its letter (body-fixed):
+// R1 = exp(a e₁), R2 = exp(b R1 e₂) R1, R3 = exp(c R2 e₃) R2.
+std::array<Eigen::Matrix3d, 3> partial_rotations(const std::string& seq,
+                                                 const Eigen::Vector3d& angles) {
+  const so3::Sequence s = so3::parse_sequence(seq);
+  auto axis = [&](int k) { return Eigen::Vector3d::Unit(seq[k] - 'X'); };
+  const std::array<Eigen::Matrix3d, 3> r{
+      so3::euler_to_matrix({angles[0], 0, 0}, s), so3::euler_to_matrix({angles[0], angles[1], 0}, s),
+      so3::euler_to_matrix(angles, s)};
+  EXPECT_EIGEN_NEAR(r[0], so3::exp(angles[0] * axis(0)), kTolerance);
+  EXPECT_EIGEN_NEAR(r[1], so3::exp(angles[1] * (r[0] * axis(1))) * r[0], kTolerance);
+  EXPECT_EIGEN_NEAR(r[2], so3::exp(angles[2] * (r[1] * axis(2))) * r[1], kTolerance);
+  return r;
+}
+
 // euler-zyz: the fixed frame, x′y′z′ and x″y″z″ (faint) and the body frame x‴y‴z‴ are
 // so3::euler_to_matrix of (0, 0, 0), (φ, 0, 0), (φ, θ, 0) and (φ, θ, ψ) in ZYZ; each turn is
 // about the body axis of the frame before it (θ about y′, ψ about z″); the arcs of the axis tips
@@ -247,14 +263,8 @@ TEST_P(LectureFigures, EulerZyzStepsAreTheLibrarysPartialSequences) {
   const double phi = 2 * kPi * unit_[0], theta = kPi * unit_[1], psi = 2 * kPi * unit_[2];
   const Scene s =
       angles_figure("euler-zyz", {{"phi", phi}, {"theta", theta}, {"psi", psi}}).at_still();
-  const so3::Sequence zyz = so3::parse_sequence("ZYZ");
-  const Eigen::Matrix3d R1 = so3::euler_to_matrix({phi, 0, 0}, zyz);
-  const Eigen::Matrix3d R2 = so3::euler_to_matrix({phi, theta, 0}, zyz);
-  const Eigen::Matrix3d R3 = so3::euler_to_matrix({phi, theta, psi}, zyz);
   // Body-fixed axes: a turn about the moving frame's own axis, R = Rz(φ) Ry(θ) Rz(ψ).
-  EXPECT_EIGEN_NEAR(R1, so3::exp(phi * kZ), kTolerance);
-  EXPECT_EIGEN_NEAR(R2, so3::exp(theta * R1.col(1)) * R1, kTolerance);
-  EXPECT_EIGEN_NEAR(R3, so3::exp(psi * R2.col(2)) * R2, kTolerance);
+  const auto [R1, R2, R3] = partial_rotations("ZYZ", {phi, theta, psi});
 
   const std::vector<DrawnFrame> faint = frames_of(s, kWorldStyle);
   ASSERT_EQ(faint.size(), 3u);
@@ -305,13 +315,7 @@ TEST_P(LectureFigures, EulerXyzRpyGimbalIsTheLibrarysPartialSequences) {
   const double psi = 2 * kPi * unit_[0], phi = kPi * unit_[1], theta = 2 * kPi * unit_[2];
   const Scene s =
       angles_figure("euler-xyz-rpy", {{"psi", psi}, {"phi", phi}, {"theta", theta}}).at_still();
-  const so3::Sequence xyz = so3::parse_sequence("XYZ");
-  const Eigen::Matrix3d R1 = so3::euler_to_matrix({psi, 0, 0}, xyz);
-  const Eigen::Matrix3d R2 = so3::euler_to_matrix({psi, phi, 0}, xyz);
-  const Eigen::Matrix3d R3 = so3::euler_to_matrix({psi, phi, theta}, xyz);
-  EXPECT_EIGEN_NEAR(R1, so3::exp(psi * kX), kTolerance);
-  EXPECT_EIGEN_NEAR(R2, so3::exp(phi * R1.col(1)) * R1, kTolerance);
-  EXPECT_EIGEN_NEAR(R3, so3::exp(theta * R2.col(2)) * R2, kTolerance);
+  const auto [R1, R2, R3] = partial_rotations("XYZ", {psi, phi, theta});
 
   const std::vector<DrawnFrame> body = frames_of(s, kBodyStyle);
   ASSERT_EQ(body.size(), 1u);
