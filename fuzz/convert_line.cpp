@@ -2,7 +2,7 @@
 // 24 Euler sequences, in radians and in degrees, exactly as the stream converter does it.
 // convert_line answers every input with one line and never throws; a crash, a hang or a
 // sanitizer finding is a bug.
-#include "app/convert_line.hpp"
+#include "app/convert/convert_line.hpp"
 
 #include <cstdint>
 #include <string>

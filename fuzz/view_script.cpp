@@ -1,7 +1,7 @@
 // Fuzz target: a `rotviz view --script` file, parsed as the viewer parses it. parse_script
 // either returns steps within the documented limits or throws std::invalid_argument with one
 // line; any other exception, a crash, a hang or a sanitizer finding is a bug.
-#include "app/ui_script.hpp"
+#include "app/viewer/ui_script.hpp"
 
 #include <cstdint>
 #include <cstdlib>

@@ -1,30 +1,35 @@
 add_executable(rotviz
-  contact_sheet.cpp
-  convert.cpp
-  convert_json.cpp
-  convert_line.cpp
-  convert_rotation.cpp
-  describe.cpp
-  diff.cpp
-  figure_record.cpp
-  frame_range.cpp
-  gallery.cpp
-  huge_pages.cpp
-  interrupt_signals.cpp
-  list.cpp
   main.cpp
-  output_directory.cpp
-  output_format.cpp
-  progress.cpp
-  render_command.cpp
-  render_sequence.cpp
-  render_sheet.cpp
-  scene_arguments.cpp
-  script_runner.cpp
-  supersample.cpp
-  ui_script.cpp
-  view_command.cpp
-  viewer.cpp
+  # commands
+  commands/describe.cpp
+  commands/diff.cpp
+  commands/figure_record.cpp
+  commands/frame_range.cpp
+  commands/gallery.cpp
+  commands/list.cpp
+  commands/output_directory.cpp
+  commands/render_command.cpp
+  commands/scene_arguments.cpp
+  commands/view_command.cpp
+  # convert
+  convert/convert.cpp
+  convert/convert_json.cpp
+  convert/convert_line.cpp
+  convert/convert_rotation.cpp
+  # viewer
+  viewer/script_runner.cpp
+  viewer/ui_script.cpp
+  viewer/viewer.cpp
+  # animation
+  animation/contact_sheet.cpp
+  animation/output_format.cpp
+  animation/progress.cpp
+  animation/render_sequence.cpp
+  animation/render_sheet.cpp
+  animation/supersample.cpp
+  # process
+  process/huge_pages.cpp
+  process/interrupt_signals.cpp
 )
 target_include_directories(rotviz PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(rotviz PRIVATE rotviz_so3 rotviz_scene rotviz_render rotviz_output
@@ -32,7 +37,7 @@ target_link_libraries(rotviz PRIVATE rotviz_so3 rotviz_scene rotviz_render rotvi
 # The viewer's window needs SDL2; without it `rotviz view` runs headless only.
 pkg_check_modules(SDL2 IMPORTED_TARGET sdl2)
 if(SDL2_FOUND)
-  target_sources(rotviz PRIVATE sdl_window.cpp)
+  target_sources(rotviz PRIVATE viewer/sdl_window.cpp)
   target_compile_definitions(rotviz PRIVATE ROTVIZ_HAVE_SDL2)
   target_link_libraries(rotviz PRIVATE PkgConfig::SDL2)
 else()

@@ -45,9 +45,9 @@ endforeach()
 
 # frame_range.cpp, contact_sheet.cpp and progress.cpp belong to the rotviz executable; compile them into the test too.
 rotviz_add_gtest(cli_parse_tests
-  SOURCES frame_range_test.cpp ${PROJECT_SOURCE_DIR}/src/app/frame_range.cpp
-          contact_sheet_test.cpp ${PROJECT_SOURCE_DIR}/src/app/contact_sheet.cpp
-          progress_test.cpp ${PROJECT_SOURCE_DIR}/src/app/progress.cpp
+  SOURCES frame_range_test.cpp ${PROJECT_SOURCE_DIR}/src/app/commands/frame_range.cpp
+          contact_sheet_test.cpp ${PROJECT_SOURCE_DIR}/src/app/animation/contact_sheet.cpp
+          progress_test.cpp ${PROJECT_SOURCE_DIR}/src/app/animation/progress.cpp
   LIBS rotviz_render)
 target_include_directories(cli_parse_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 
@@ -72,7 +72,7 @@ foreach(_case ${ROTVIZ_ANIMATION_CASES})
                        SKIP_RETURN_CODE 77)
 endforeach()
 
-# The heap on transparent huge pages (src/app/huge_pages): its own process, as it changes malloc.
+# The heap on transparent huge pages (src/app/process/huge_pages): its own process, as it changes malloc.
 rotviz_add_gtest(huge_pages_tests
-  SOURCES huge_pages_test.cpp ${PROJECT_SOURCE_DIR}/src/app/huge_pages.cpp)
+  SOURCES huge_pages_test.cpp ${PROJECT_SOURCE_DIR}/src/app/process/huge_pages.cpp)
 target_include_directories(huge_pages_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)

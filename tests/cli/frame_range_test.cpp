@@ -1,5 +1,5 @@
 // The render command's --size WxH and --frames A:B parsing.
-#include "app/frame_range.hpp"
+#include "app/commands/frame_range.hpp"
 #include "render/renderer.hpp"
 
 #include <gtest/gtest.h>

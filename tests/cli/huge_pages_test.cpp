@@ -1,7 +1,7 @@
 // keep_heap_on_huge_pages: after it, a large block comes from the heap (not a mapping of its own
 // that would be faulted in and returned to the kernel every frame), on transparent huge pages.
 // Its own process: the call changes malloc for the rest of the run.
-#include "app/huge_pages.hpp"
+#include "app/process/huge_pages.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // Progress lines: the status text, plain lines every 10% or 5 s, the terminal line redrawn at
 // most every 0.1 s and cleared at the end, nothing when quiet.
-#include "app/progress.hpp"
+#include "app/animation/progress.hpp"
 
 #include <gtest/gtest.h>
 

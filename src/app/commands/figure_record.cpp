@@ -1,0 +1,107 @@
+#include "app/commands/figure_record.hpp"
+
+#include "output/downsample.hpp"
+#include "output/output_error.hpp"
+#include "output/png.hpp"
+#include "scene/evaluate.hpp"
+#include "scene/json_field.hpp"
+#include "scene/scene_error.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+
+namespace rotviz {
+namespace {
+
+using nlohmann::json;
+
+// j[key], which must satisfy `is` (e.g. &json::is_string); `what` names the expected type.
+const json& field(const json& j, const char* key, const std::string& where,
+                  bool (json::*is)() const noexcept, const char* what) {
+  const json& v = scene::require(j, key, where);
+  if (!(v.*is)()) {
+    throw scene::SceneError(where + "." + key + ": expected " + what + ", got " + v.type_name());
+  }
+  return v;
+}
+
+// A whole number in [lo, hi].
+int whole(const json& j, const char* key, const std::string& where, int lo, int hi) {
+  const json& v = field(j, key, where, &json::is_number_integer, "a whole number");
+  const long long n = v.get<long long>();
+  if (n < lo || n > hi) {
+    throw scene::SceneError(where + "." + key + ": " + std::to_string(n) + " is outside [" +
+                            std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  }
+  return static_cast<int>(n);
+}
+
+}  // namespace
+
+std::string to_json(const FigureRecord& r) {
+  json j;
+  j["scene"] = json::parse(r.scene);
+  j["origin"] = r.origin;
+  j["set"] = r.assignments;
+  j["degrees"] = r.degrees;
+  if (r.frame) {
+    j["frame"] = *r.frame;
+  } else {
+    j["strip"] = r.strip;
+  }
+  j["size"] = r.size;
+  j["transparent"] = r.transparent;
+  j["supersample"] = r.supersample;
+  j["dpi"] = r.dpi;
+  return j.dump();
+}
+
+FigureRecord read_figure_record(const std::string& png_path) {
+  const PngFile png = load_png(png_path);
+  const std::string where = png_path + ": " + kFigureRecordKeyword;
+  const auto it = std::find_if(png.text.begin(), png.text.end(),
+                               [](const auto& t) { return t.first == kFigureRecordKeyword; });
+  if (it == png.text.end()) {
+    throw OutputError("'" + png_path + "' has no " + kFigureRecordKeyword +
+                      " text chunk; only figures written by `rotviz render` (one frame or a "
+                      "strip) carry the scene that made them");
+  }
+  json j;
+  try {
+    j = json::parse(it->second);
+  } catch (const json::parse_error& e) {
+    throw scene::SceneError(where + ": malformed JSON (" + e.what() + ")");
+  }
+  scene::check_keys(j, where,
+                    {"scene", "origin", "set", "degrees", "frame", "strip", "size", "transparent",
+                     "supersample", "dpi"});
+  FigureRecord r;
+  r.scene = scene::require(j, "scene", where).dump();
+  r.origin = field(j, "origin", where, &json::is_string, "a string").get<std::string>();
+  const json& set = scene::require(j, "set", where);
+  if (!set.is_array()) throw scene::SceneError(where + ".set: expected a list of name=value");
+  for (const json& a : set) {
+    if (!a.is_string()) throw scene::SceneError(where + ".set: expected a list of name=value");
+    r.assignments.push_back(a.get<std::string>());
+  }
+  r.degrees = field(j, "degrees", where, &json::is_boolean, "true or false").get<bool>();
+  if (j.contains("frame") == j.contains("strip")) {
+    throw scene::SceneError(where + ": expected one of \"frame\" and \"strip\"");
+  }
+  if (j.contains("frame")) {
+    r.frame = whole(j, "frame", where, 0, scene::kMaxFrames - 1);
+  } else {
+    r.strip = field(j, "strip", where, &json::is_string, "a string").get<std::string>();
+  }
+  r.size = field(j, "size", where, &json::is_string, "a string").get<std::string>();
+  r.transparent = field(j, "transparent", where, &json::is_boolean, "true or false").get<bool>();
+  r.supersample = whole(j, "supersample", where, 1, kMaxSupersample);
+  r.dpi = field(j, "dpi", where, &json::is_number, "a number").get<double>();
+  if (!(r.dpi >= kMinDpi && r.dpi <= kMaxDpi)) {
+    throw scene::SceneError(where + ".dpi: expected a number in [1, 100000]");
+  }
+  return r;
+}
+
+}  // namespace rotviz

@@ -1,0 +1,178 @@
+#include "app/commands/gallery.hpp"
+
+#include "app/commands/figure_record.hpp"
+#include "app/commands/frame_range.hpp"
+#include "app/process/interrupt_signals.hpp"
+#include "app/commands/output_directory.hpp"
+#include "app/animation/output_format.hpp"
+#include "app/animation/render_sequence.hpp"
+#include "output/atomic_file.hpp"
+#include "output/png.hpp"
+#include "render/context.hpp"
+#include "render/renderer.hpp"
+#include "scene/evaluate.hpp"
+#include "scene/preset.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+namespace rotviz {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct GalleryArguments {
+  std::string out = "renders";
+  std::string size = "1920x1080";
+  std::string animation_size = "640x360";
+  bool stills_only = false;
+  bool quiet = false;
+};
+
+// One preset's files in the gallery.
+struct Entry {
+  std::string name, title, description;
+  bool animated = false;
+};
+
+std::string html_escape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+// renders/index.html: every still, and for the animated presets the GIF and the MP4.
+std::string index_html(const std::vector<Entry>& entries) {
+  std::string h =
+      "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+      "<title>rotviz gallery</title>\n<style>\n"
+      "body { font-family: sans-serif; max-width: 1100px; margin: 2em auto; color: #222; }\n"
+      "figure { margin: 0 0 3em; } img { width: 100%; border: 1px solid #ddd; }\n"
+      "figcaption { margin-top: .5em; } .files { font-size: 90%; }\n"
+      "</style>\n</head>\n<body>\n<h1>rotviz gallery</h1>\n"
+      "<p>Every preset's still figure (<code>rotviz gallery</code>); animated presets link to "
+      "their GIF and MP4.</p>\n";
+  for (const Entry& e : entries) {
+    h += "<figure id=\"" + e.name + "\">\n<img src=\"" + e.name + ".png\" alt=\"" +
+         html_escape(e.title) + "\">\n<figcaption><b>" + e.name + "</b>: " +
+         html_escape(e.title) + "<br>" + html_escape(e.description) + "\n";
+    if (e.animated) {
+      h += "<div class=\"files\">Animation: <a href=\"" + e.name + ".gif\">GIF</a> · <a href=\"" +
+           e.name + ".mp4\">MP4</a></div>\n";
+    }
+    h += "</figcaption>\n</figure>\n";
+  }
+  return h + "</body>\n</html>\n";
+}
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+int run(const GalleryArguments& args) {
+  InterruptSignals signals;  // before any thread starts: a stop leaves complete files only
+  const Size size = parse_size(args.size);
+  const Size animation = parse_size(args.animation_size);
+  const fs::path dir(args.out);
+  prepare_directory(dir);
+  const auto start = std::chrono::steady_clock::now();
+
+  // --- Stills, with one renderer -------------------------------------------------------------
+  std::vector<Entry> entries;
+  {
+    Context context;
+    Renderer renderer(context);
+    RenderOptions options;
+    options.width = size.width;
+    options.height = size.height;
+    Image image;
+    for (const std::string& name : scene::preset_names()) {
+      if (const int signal = signals.received(); signal != 0) return interrupted_status(signal);
+      const auto t0 = std::chrono::steady_clock::now();
+      const scene::SceneDescription d = scene::load_scene(name);
+      const scene::ParameterSet params(d.parameters);
+      const int still = scene::still_frame(d, params);
+      renderer.render(scene::evaluate(d, params, still), options, image);
+      const std::string path = (dir / (name + ".png")).string();
+      // The record of `rotviz render NAME --frame STILL --size SIZE`: --from-png renders it again.
+      PngWriteOptions png = still_png_options(d);
+      png.dpi = 96;
+      FigureRecord record;
+      record.scene = d.source;
+      record.origin = name;
+      record.frame = still;
+      record.size = args.size;
+      record.dpi = png.dpi;
+      png.text.emplace_back(kFigureRecordKeyword, to_json(record));
+      save_png(path, image, png);
+      entries.push_back(
+          {name, d.title, d.description, !args.stills_only && scene::frame_count(d, params) > 1});
+      if (!args.quiet) std::fprintf(stderr, "rotviz: %s (%.2f s)\n", path.c_str(), seconds_since(t0));
+    }
+  }
+
+  // --- The animations: a GIF for web pages, an MP4 for slides --------------------------------
+  for (const Entry& e : entries) {
+    if (!e.animated) continue;
+    for (VideoFormat format : {VideoFormat::gif, VideoFormat::mp4}) {
+      const auto t0 = std::chrono::steady_clock::now();
+      LoadedScene s{scene::load_scene(e.name), scene::ParameterSet({})};
+      s.params = scene::ParameterSet(s.description.parameters);
+      SequenceJob job;
+      job.range = {0, scene::frame_count(s.description, s.params)};
+      job.options.width = animation.width;
+      job.options.height = animation.height;
+      job.video = format;
+      job.fps = s.description.timeline.fps;
+      job.out = (dir / (e.name + video_extension(format))).string();
+      job.quiet = true;
+      if (const int status = render_sequence(s, job, signals); status != 0) return status;
+      if (!args.quiet) {
+        std::fprintf(stderr, "rotviz: %s (%d frames, %.2f s)\n", job.out.c_str(), job.range.end,
+                     seconds_since(t0));
+      }
+    }
+  }
+
+  // --- The index ------------------------------------------------------------------------------
+  const std::string html = index_html(entries);
+  const std::string index = (dir / "index.html").string();
+  write_atomically(index, [&](std::FILE* f) { std::fwrite(html.data(), 1, html.size(), f); });
+  if (!args.quiet) {
+    std::fprintf(stderr, "rotviz: %s: %zu presets in %.1f s\n", index.c_str(), entries.size(),
+                 seconds_since(start));
+  }
+  return 0;
+}
+
+}  // namespace
+
+Command add_gallery_command(CLI::App& root) {
+  Command cmd;
+  auto args = std::make_shared<GalleryArguments>();
+  cmd.app = root.add_subcommand(
+      "gallery", "Render every preset's still figure, a GIF and an MP4 of the animated ones, "
+                 "and an index.html");
+  cmd.app->add_option("-o,--output", args->out, "directory for NAME.png, .gif, .mp4, index.html")
+      ->capture_default_str();
+  cmd.app->add_option("--size", args->size, "still size WIDTHxHEIGHT")->capture_default_str();
+  cmd.app->add_option("--animation-size", args->animation_size,
+                      "GIF and MP4 size WIDTHxHEIGHT (even numbers for MP4)")
+      ->capture_default_str();
+  cmd.app->add_flag("--stills", args->stills_only, "only the still figures (and the index)");
+  cmd.app->add_flag("-q,--quiet", args->quiet, "print nothing on success");
+  cmd.run = [args] { return run(*args); };
+  return cmd;
+}
+
+}  // namespace rotviz

@@ -1,0 +1,282 @@
+#include "app/commands/render_command.hpp"
+
+#include "app/animation/contact_sheet.hpp"
+#include "app/commands/figure_record.hpp"
+#include "app/commands/frame_range.hpp"
+#include "app/process/interrupt_signals.hpp"
+#include "app/commands/output_directory.hpp"
+#include "app/animation/output_format.hpp"
+#include "app/animation/progress.hpp"
+#include "app/animation/render_sequence.hpp"
+#include "app/animation/render_sheet.hpp"
+#include "app/commands/scene_arguments.hpp"
+#include "app/animation/supersample.hpp"
+#include "output/downsample.hpp"
+#include "output/png.hpp"
+#include "render/context.hpp"
+#include "render/renderer.hpp"
+#include "scene/evaluate.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <utility>
+
+namespace rotviz {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct RenderArguments {
+  SceneArguments scene;
+  std::string out;
+  std::string size = "1280x720";
+  std::optional<int> frame;
+  std::string frames;
+  std::string strip;
+  std::string sheet;
+  int columns = 0;
+  std::string format;
+  std::optional<double> fps;
+  bool resume = false;
+  bool transparent = false;
+  bool quiet = false;
+  int supersample = 1;
+  double dpi = 96;
+  std::string from_png;
+  std::string recorded_origin;  // --from-png: where the recorded scene first came from
+};
+
+// --from-png: the arguments recorded in the figure, with this call's -o and -q.
+RenderArguments recorded_arguments(const RenderArguments& given) {
+  const FigureRecord r = read_figure_record(given.from_png);
+  RenderArguments a;
+  a.scene = {given.from_png + " (the scene recorded from " + r.origin + ")", r.assignments,
+             r.degrees, r.scene};
+  a.recorded_origin = r.origin;
+  a.out = given.out;
+  a.quiet = given.quiet;
+  a.size = r.size;
+  a.frame = r.frame;
+  a.strip = r.strip;
+  a.transparent = r.transparent;
+  a.supersample = r.supersample;
+  a.dpi = r.dpi;
+  return a;
+}
+
+// The record of what made a figure (one frame, or the strip or sheet when `frame` is nullopt)
+// as PNG text; empty when it is too large for a PNG reader's text limit.
+std::string record_text(const RenderArguments& args, const LoadedScene& s,
+                        std::optional<int> frame) {
+  const FigureRecord record{s.description.source,
+                            args.recorded_origin.empty() ? args.scene.scene : args.recorded_origin,
+                            args.scene.assignments, args.scene.degrees, frame, args.strip,
+                            args.size, args.transparent, args.supersample, args.dpi};
+  std::string text = to_json(record);
+  return text.size() + 64 > kMaxPngTextBytes ? std::string() : text;
+}
+
+// A figure's PNG metadata: its resolution, and the record of what made it (unless too large,
+// which warn_if_unrecorded says once).
+PngWriteOptions figure_png_options(const RenderArguments& args, const LoadedScene& s,
+                                   std::optional<int> frame) {
+  PngWriteOptions png = still_png_options(s.description);
+  png.dpi = args.dpi;
+  std::string text = record_text(args, s, frame);
+  if (!text.empty()) png.text.emplace_back(kFigureRecordKeyword, std::move(text));
+  return png;
+}
+
+void warn_if_unrecorded(const RenderArguments& args, const LoadedScene& s) {
+  if (!record_text(args, s, 0).empty()) return;
+  std::fprintf(stderr,
+               "rotviz: warning: the scene is too large to record in the PNG (the limit is %zu "
+               "bytes), so --from-png cannot render this figure again\n",
+               kMaxPngTextBytes);
+}
+
+// -o, or renders/NAME + suffix; a single PNG's directory is created.
+fs::path png_output(const RenderArguments& args, const LoadedScene& s, const std::string& suffix) {
+  const fs::path out =
+      args.out.empty() ? fs::path("renders") / (s.description.name + suffix) : fs::path(args.out);
+  if (out.extension() != ".png") {
+    throw std::invalid_argument("-o " + out.string() + ": " +
+                                (suffix == ".png" ? "a single frame" : "a sheet or strip") +
+                                " is written to a .png file");
+  }
+  prepare_directory(out.has_parent_path() ? out.parent_path() : fs::path("."));
+  return out;
+}
+
+// --sheet LIST or --strip LIST: frames tiled into one PNG.
+int run_sheet(const RenderArguments& args, const LoadedScene& s, const RenderOptions& options,
+              int frames, InterruptSignals& signals) {
+  const bool strip = !args.strip.empty();
+  const std::string option = strip ? "--strip" : "--sheet";
+  const std::vector<int> list = parse_frame_list(option, strip ? args.strip : args.sheet, frames);
+  const int count = static_cast<int>(list.size());
+  const SheetLayout layout = strip
+                                 ? strip_layout(count, options.width, options.height)
+                                 : sheet_layout(count, args.columns, options.width, options.height);
+  check_sheet_size(layout, option);
+  const fs::path out = png_output(args, s, strip ? "-strip.png" : "-sheet.png");
+  return render_sheet(s, list, layout, options, args.supersample, out.string(),
+                      figure_png_options(args, s, std::nullopt), args.quiet, signals);
+}
+
+// --frames A:B, or any video: a PNG sequence or a video file.
+int run_sequence(const RenderArguments& args, const LoadedScene& s, const RenderOptions& options,
+                 std::optional<VideoFormat> video, int frames, InterruptSignals& signals) {
+  SequenceJob job;
+  job.range = parse_frame_range(args.frames.empty() ? ":" : args.frames, frames);
+  job.options = options;
+  job.options.transparent = options.transparent || video == VideoFormat::webm;  // overlays
+  job.video = video;
+  const std::string suffix = video ? video_extension(*video) : "";
+  job.out =
+      args.out.empty() ? (fs::path("renders") / (s.description.name + suffix)).string() : args.out;
+  job.fps = args.fps.value_or(s.description.timeline.fps);  // the scene's timeline by default
+  job.resume = args.resume;
+  job.supersample = args.supersample;
+  // Each PNG frame records what made it, as a single figure does: --from-png renders it again.
+  job.png_options = [&args, &s](int frame) { return figure_png_options(args, s, frame); };
+  job.quiet = args.quiet;
+  return render_sequence(s, job, signals);
+}
+
+int run(const RenderArguments& given) {
+  // --- Signals first: every thread started later (llvmpipe's, the encoder) inherits the mask
+  InterruptSignals signals;
+
+  // --- Scene, size, and what to write -----------------------------------------------------
+  const RenderArguments args = given.from_png.empty() ? given : recorded_arguments(given);
+  if (args.scene.scene.empty()) {
+    throw std::invalid_argument("render: give a PRESET or FILE.json, or --from-png FIG.png");
+  }
+  const LoadedScene s = load_scene(args.scene);
+  const Size size = parse_size(args.size);
+  check_supersample(size, args.supersample);
+  const int frames = scene::frame_count(s.description, s.params);
+  RenderOptions options;
+  options.width = size.width;
+  options.height = size.height;
+  options.transparent = args.transparent;
+  const std::optional<VideoFormat> video = choose_video_format(args.format, args.out);
+  const bool several = !args.strip.empty() || !args.sheet.empty();
+  if (video && several) {
+    throw std::invalid_argument(std::string(args.strip.empty() ? "--sheet" : "--strip") +
+                                " writes one .png, not a video");
+  }
+  if (video && args.frame) {
+    throw std::invalid_argument(
+        "--frame: a video holds a range of frames; use --frames A:B "
+        "(default: all of them)");
+  }
+  if (args.fps && !video) {
+    throw std::invalid_argument(
+        "--fps applies to videos (-o NAME.mp4, .gif or .webm, or --format)");
+  }
+  if (args.resume && (several || (!video && args.frames.empty()))) {
+    throw std::invalid_argument(
+        "--resume applies to a PNG sequence (--frames A:B into a directory)");
+  }
+  if (!video) warn_if_unrecorded(args, s);
+  if (several) return run_sheet(args, s, options, frames, signals);
+  if (video || !args.frames.empty()) return run_sequence(args, s, options, video, frames, signals);
+
+  // --- One frame to one PNG -----------------------------------------------------------------
+  const int f = args.frame ? *args.frame : scene::still_frame(s.description, s.params);
+  if (f < 0 || f >= frames) {
+    throw std::invalid_argument("--frame " + std::to_string(f) + ": the scene has frames 0.." +
+                                std::to_string(frames - 1));
+  }
+  const fs::path out = png_output(args, s, ".png");
+  const scene::Scene scene = scene::evaluate(s.description, s.params, f);
+  Progress progress(1, args.quiet);
+  Context context;
+  Renderer gl_renderer(context);
+  SupersampledRenderer renderer(gl_renderer, options, args.supersample);
+  Image image;
+  renderer.render(scene, image);
+  if (const int signal = signals.received(); signal != 0) {
+    std::fprintf(stderr, "rotviz: stopped by %s; %s was not written\n", signal_name(signal),
+                 out.c_str());
+    return interrupted_status(signal);
+  }
+  save_png(out.string(), image, figure_png_options(args, s, f));
+  progress.summary(1, out.string());
+  return 0;
+}
+
+}  // namespace
+
+Command add_render_command(CLI::App& root) {
+  Command cmd;
+  auto args = std::make_shared<RenderArguments>();
+  cmd.app = root.add_subcommand("render", "Render a preset or scene file to PNG or video");
+  CLI::App& app = *cmd.app;
+  args->scene.add_to(app, true);
+  app.add_option("-o,--output", args->out,
+                 "a .png file for one frame, a directory for --frames, or a .mp4, .gif or .webm "
+                 "video (default: renders/NAME.png, renders/NAME/ or renders/NAME.EXT)");
+  app.add_option("--size", args->size, "image size WIDTHxHEIGHT (of each tile of a sheet)")
+      ->capture_default_str();
+  auto* frame =
+      app.add_option("--frame", args->frame, "render frame N (default: the scene's still figure)");
+  // An empty range or list would read as no option at all (one still instead of frames).
+  const CLI::Validator non_empty(
+      [](std::string& v) { return v.empty() ? std::string("is empty") : std::string(); }, "");
+  app.add_option("--frames", args->frames,
+                 "render frames A:B (half-open; A: and :B and : too) as frame_%05d.png, or into "
+                 "a video (default for a video: all)")
+      ->excludes(frame)
+      ->check(non_empty);
+  app.add_option("--format", args->format,
+                 "png, mp4 (H.264), gif or webm (VP9 with alpha); default: from -o's extension");
+  app.add_option("--fps", args->fps, "frames per second of a video (default: the scene's)");
+  auto* strip = app.add_option("--strip", args->strip,
+                               "render frames F1,F2,... or A:B:STEP side by side into one .png (a "
+                               "handout strip)");
+  strip->excludes(frame)->excludes("--frames")->check(non_empty);
+  auto* sheet = app.add_option("--sheet", args->sheet,
+                               "render frames F1,F2,... or A:B:STEP into a grid in one .png (a "
+                               "contact sheet, a caption band under each frame)");
+  sheet->excludes(frame)->excludes("--frames")->excludes(strip)->check(non_empty);
+  app.add_option("--columns", args->columns, "columns of a --sheet (default: about a square)")
+      ->check(CLI::Range(1, kMaxSheetFrames))
+      ->needs(sheet);
+  app.add_flag("--resume", args->resume,
+               "with --frames into a directory: skip frames already complete (a decodable PNG "
+               "of the right size)");
+  app.add_flag("--transparent", args->transparent,
+               "transparent background (straight alpha); always on for .webm");
+  app.add_flag("-q,--quiet", args->quiet, "print nothing on success (no progress)");
+  app.add_option("--supersample", args->supersample,
+                 "render K times wider and taller with MSAA, then filter down (1..4)")
+      ->check(CLI::Range(1, kMaxSupersample))
+      ->capture_default_str();
+  app.add_option("--dpi", args->dpi, "resolution written to the PNG's pHYs chunk")
+      ->check(CLI::Range(kMinDpi, kMaxDpi))
+      ->capture_default_str();
+  app.get_option("scene")->required(false);
+  app.add_option("--from-png", args->from_png,
+                 "render again the figure recorded in FIG.png (by an earlier render)")
+      ->type_name("FIG.png")
+      ->excludes("scene")
+      ->excludes("--set")
+      ->excludes("--degrees")
+      ->excludes("--size")
+      ->excludes("--frame")
+      ->excludes("--frames")
+      ->excludes("--strip")
+      ->excludes("--sheet")
+      ->excludes("--transparent")
+      ->excludes("--supersample")
+      ->excludes("--dpi");
+  cmd.run = [args] { return run(*args); };
+  return cmd;
+}
+
+}  // namespace rotviz

@@ -1,0 +1,95 @@
+#include "app/viewer/sdl_window.hpp"
+
+#include <SDL.h>
+
+#include <stdexcept>
+
+namespace rotviz {
+namespace {
+
+const char* key_name(SDL_Keycode k) {
+  switch (k) {
+    case SDLK_SPACE: return "Space";
+    case SDLK_RETURN: return "Enter";
+    case SDLK_ESCAPE: return "Escape";
+    case SDLK_TAB: return "Tab";
+    case SDLK_BACKSPACE: return "Backspace";
+    case SDLK_LEFT: return "Left";
+    case SDLK_RIGHT: return "Right";
+    case SDLK_UP: return "Up";
+    case SDLK_DOWN: return "Down";
+    default: return nullptr;
+  }
+}
+
+}  // namespace
+
+SdlWindow::SdlWindow(const std::string& title, int width, int height) {
+  // The window surface in plain memory (X11 shared memory), not through GLX: a second GL
+  // driver in the process beside OSMesa crashes in swrast_dri (design.md, "two GL providers").
+  SDL_SetHint(SDL_HINT_FRAMEBUFFER_ACCELERATION, "0");
+  if (SDL_Init(SDL_INIT_VIDEO) != 0) {
+    throw std::runtime_error(std::string("cannot open a window: ") + SDL_GetError() +
+                             " (use --headless without a display)");
+  }
+  window_ = SDL_CreateWindow(title.c_str(), SDL_WINDOWPOS_CENTERED, SDL_WINDOWPOS_CENTERED, width,
+                             height, 0);
+  if (window_ == nullptr) {
+    const std::string error = SDL_GetError();
+    SDL_Quit();
+    throw std::runtime_error("cannot open a window: " + error);
+  }
+  SDL_StartTextInput();
+}
+
+SdlWindow::~SdlWindow() {
+  SDL_DestroyWindow(window_);
+  SDL_Quit();
+}
+
+bool SdlWindow::poll(UiInput& input) {
+  input.wheel = 0;
+  input.text.clear();
+  SDL_Event e;
+  while (SDL_PollEvent(&e)) {
+    switch (e.type) {
+      case SDL_QUIT: return false;
+      case SDL_MOUSEMOTION: input.mouse = Eigen::Vector2d(e.motion.x, e.motion.y); break;
+      case SDL_MOUSEBUTTONDOWN:
+      case SDL_MOUSEBUTTONUP: {
+        const int b = e.button.button == SDL_BUTTON_LEFT    ? 0
+                      : e.button.button == SDL_BUTTON_RIGHT ? 1
+                      : e.button.button == SDL_BUTTON_MIDDLE ? 2 : -1;
+        if (b >= 0) input.buttons[b] = e.type == SDL_MOUSEBUTTONDOWN;
+        break;
+      }
+      case SDL_MOUSEWHEEL: input.wheel += e.wheel.y; break;
+      case SDL_TEXTINPUT: input.text += e.text.text; break;
+      case SDL_KEYDOWN:
+      case SDL_KEYUP:
+        if (const char* k = key_name(e.key.keysym.sym)) {
+          if (e.type == SDL_KEYDOWN) held_.insert(k); else held_.erase(k);
+        }
+        input.ctrl = (SDL_GetModState() & KMOD_CTRL) != 0;
+        break;
+      default: break;
+    }
+  }
+  input.keys.assign(held_.begin(), held_.end());
+  return true;
+}
+
+void SdlWindow::present(const Image& image) {
+  SDL_Surface* target = SDL_GetWindowSurface(window_);
+  if (target == nullptr) return;
+  // RGBA bytes in memory are SDL's ABGR8888 on a little-endian machine (RGBA32 either way).
+  SDL_Surface* source = SDL_CreateRGBSurfaceWithFormatFrom(
+      const_cast<std::uint8_t*>(image.rgba.data()), image.width, image.height, 32, image.width * 4,
+      SDL_PIXELFORMAT_RGBA32);
+  if (source == nullptr) return;
+  SDL_BlitSurface(source, nullptr, target, nullptr);
+  SDL_FreeSurface(source);
+  SDL_UpdateWindowSurface(window_);
+}
+
+}  // namespace rotviz

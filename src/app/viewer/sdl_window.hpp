@@ -1,0 +1,32 @@
+#pragma once
+// The viewer's window (SDL2): shows the viewer's pixels as they are, with no GL of its own, and
+// turns SDL's events into UiInput. Built only where libsdl2-dev was found.
+#include "app/viewer/viewer.hpp"
+#include "render/image.hpp"
+
+#include <set>
+#include <string>
+
+struct SDL_Window;
+
+namespace rotviz {
+
+class SdlWindow {
+ public:
+  /// Opens a window; throws std::runtime_error with SDL's message (e.g. no display).
+  SdlWindow(const std::string& title, int width, int height);
+  ~SdlWindow();
+  SdlWindow(const SdlWindow&) = delete;
+  SdlWindow& operator=(const SdlWindow&) = delete;
+
+  /// Reads the pending events into `input`; false once the window was closed.
+  bool poll(UiInput& input);
+  /// Copies `image` (RGBA8, its size) to the window.
+  void present(const Image& image);
+
+ private:
+  SDL_Window* window_ = nullptr;
+  std::set<std::string> held_;
+};
+
+}  // namespace rotviz
