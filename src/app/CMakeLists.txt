@@ -28,6 +28,7 @@ add_executable(rotviz
   animation/render_sheet.cpp
   animation/supersample.cpp
   # process
+  process/file_watch.cpp
   process/huge_pages.cpp
   process/interrupt_signals.cpp
 )

@@ -3,6 +3,7 @@
 #include "app/animation/contact_sheet.hpp"
 #include "app/commands/figure_record.hpp"
 #include "app/commands/frame_range.hpp"
+#include "app/process/file_watch.hpp"
 #include "app/process/interrupt_signals.hpp"
 #include "app/commands/output_directory.hpp"
 #include "app/animation/output_format.hpp"
@@ -14,8 +15,10 @@
 #include "output/downsample.hpp"
 #include "output/png.hpp"
 #include "render/context.hpp"
+#include "render/render_error.hpp"
 #include "render/renderer.hpp"
 #include "scene/evaluate.hpp"
+#include "scene/scene_error.hpp"
 
 #include <cstdio>
 #include <filesystem>
@@ -42,6 +45,7 @@ struct RenderArguments {
   bool resume = false;
   bool transparent = false;
   bool quiet = false;
+  bool watch = false;
   int supersample = 1;
   double dpi = 96;
   std::string from_png;
@@ -98,9 +102,10 @@ void warn_if_unrecorded(const RenderArguments& args, const LoadedScene& s) {
 }
 
 // -o, or renders/NAME + suffix; a single PNG's directory is created.
-fs::path png_output(const RenderArguments& args, const LoadedScene& s, const std::string& suffix) {
+fs::path png_output(const RenderArguments& args, const std::string& name,
+                    const std::string& suffix) {
   const fs::path out =
-      args.out.empty() ? fs::path("renders") / (s.description.name + suffix) : fs::path(args.out);
+      args.out.empty() ? fs::path("renders") / (name + suffix) : fs::path(args.out);
   if (out.extension() != ".png") {
     throw std::invalid_argument("-o " + out.string() + ": " +
                                 (suffix == ".png" ? "a single frame" : "a sheet or strip") +
@@ -121,7 +126,7 @@ int run_sheet(const RenderArguments& args, const LoadedScene& s, const RenderOpt
                                  ? strip_layout(count, options.width, options.height)
                                  : sheet_layout(count, args.columns, options.width, options.height);
   check_sheet_size(layout, option);
-  const fs::path out = png_output(args, s, strip ? "-strip.png" : "-sheet.png");
+  const fs::path out = png_output(args, s.description.name, strip ? "-strip.png" : "-sheet.png");
   return render_sheet(s, list, layout, options, args.supersample, out.string(),
                       figure_png_options(args, s, std::nullopt), args.quiet, signals);
 }
@@ -146,9 +151,83 @@ int run_sequence(const RenderArguments& args, const LoadedScene& s, const Render
   return render_sequence(s, job, signals);
 }
 
+// One frame to one PNG: the still figure (or --frame) of `s` through `renderer`, written
+// atomically to -o. The one path of a single figure, for a plain render and every --watch update.
+int render_still(const RenderArguments& args, const LoadedScene& s, SupersampledRenderer& renderer,
+                 InterruptSignals& signals) {
+  const int frames = scene::frame_count(s.description, s.params);
+  const int f = args.frame ? *args.frame : scene::still_frame(s.description, s.params);
+  if (f < 0 || f >= frames) {
+    throw std::invalid_argument("--frame " + std::to_string(f) + ": the scene has frames 0.." +
+                                std::to_string(frames - 1));
+  }
+  warn_if_unrecorded(args, s);
+  const fs::path out = png_output(args, s.description.name, ".png");
+  Progress progress(1, args.quiet);
+  const scene::Scene scene = scene::evaluate(s.description, s.params, f);
+  Image image;
+  renderer.render(scene, image);
+  if (const int signal = signals.received(); signal != 0) {
+    std::fprintf(stderr, "rotviz: stopped by %s; %s was not written\n", signal_name(signal),
+                 out.c_str());
+    return interrupted_status(signal);
+  }
+  save_png(out.string(), image, figure_png_options(args, s, f));
+  progress.summary(1, out.string());
+  return 0;
+}
+
+RenderOptions render_options(const RenderArguments& args) {
+  const Size size = parse_size(args.size);
+  check_supersample(size, args.supersample);
+  RenderOptions options;
+  options.width = size.width;
+  options.height = size.height;
+  options.transparent = args.transparent;
+  return options;
+}
+
+// --watch: the still figure again after every save of the scene file, until SIGINT or SIGTERM
+// (exit 0). A scene that fails to load or render is one line on stderr and leaves -o as it was;
+// the next save is tried afresh. The context and the renderer live across updates.
+int run_watch(const RenderArguments& args, InterruptSignals& signals) {
+  const std::string& file = args.scene.scene;
+  check_watchable(file);
+  if (choose_video_format(args.format, args.out)) {
+    throw std::invalid_argument("--watch re-renders one still figure into a .png, not a video");
+  }
+  if (!args.out.empty()) png_output(args, "", ".png");  // a bad -o now, not at every update
+  const RenderOptions options = render_options(args);
+  FileWatch watch(file, "--watch");
+  Context context;
+  Renderer gl_renderer(context);
+  SupersampledRenderer renderer(gl_renderer, options, args.supersample);
+  std::fprintf(stderr, "rotviz: watching %s (Ctrl-C ends)\n", file.c_str());
+  const auto update = [&] {
+    try {
+      render_still(args, load_scene(args.scene), renderer, signals);
+    } catch (const scene::SceneError& e) {
+      std::fprintf(stderr, "rotviz: %s\n", e.what());
+    } catch (const std::invalid_argument& e) {
+      std::fprintf(stderr, "rotviz: %s\n", e.what());
+    } catch (const RenderError& e) {
+      std::fprintf(stderr, "rotviz: render error: %s\n", e.what());
+    } catch (const std::runtime_error& e) {  // OutputError, so3::InputError
+      std::fprintf(stderr, "rotviz: %s\n", e.what());
+    }
+  };
+  const auto removed = [&] {
+    std::fprintf(stderr, "rotviz: %s was removed; waiting for it to come back\n", file.c_str());
+  };
+  const int signal = watch_file(watch, signals, update, removed);
+  std::fprintf(stderr, "rotviz: stopped watching %s (%s)\n", file.c_str(), signal_name(signal));
+  return 0;
+}
+
 int run(const RenderArguments& given) {
   // --- Signals first: every thread started later (llvmpipe's, the encoder) inherits the mask
   InterruptSignals signals;
+  if (given.watch) return run_watch(given, signals);
 
   // --- Scene, size, and what to write -----------------------------------------------------
   const RenderArguments args = given.from_png.empty() ? given : recorded_arguments(given);
@@ -156,13 +235,8 @@ int run(const RenderArguments& given) {
     throw std::invalid_argument("render: give a PRESET or FILE.json, or --from-png FIG.png");
   }
   const LoadedScene s = load_scene(args.scene);
-  const Size size = parse_size(args.size);
-  check_supersample(size, args.supersample);
+  const RenderOptions options = render_options(args);
   const int frames = scene::frame_count(s.description, s.params);
-  RenderOptions options;
-  options.width = size.width;
-  options.height = size.height;
-  options.transparent = args.transparent;
   const std::optional<VideoFormat> video = choose_video_format(args.format, args.out);
   const bool several = !args.strip.empty() || !args.sheet.empty();
   if (video && several) {
@@ -182,32 +256,20 @@ int run(const RenderArguments& given) {
     throw std::invalid_argument(
         "--resume applies to a PNG sequence (--frames A:B into a directory)");
   }
-  if (!video) warn_if_unrecorded(args, s);
-  if (several) return run_sheet(args, s, options, frames, signals);
-  if (video || !args.frames.empty()) return run_sequence(args, s, options, video, frames, signals);
+  if (several) {
+    warn_if_unrecorded(args, s);
+    return run_sheet(args, s, options, frames, signals);
+  }
+  if (video || !args.frames.empty()) {
+    if (!video) warn_if_unrecorded(args, s);
+    return run_sequence(args, s, options, video, frames, signals);
+  }
 
   // --- One frame to one PNG -----------------------------------------------------------------
-  const int f = args.frame ? *args.frame : scene::still_frame(s.description, s.params);
-  if (f < 0 || f >= frames) {
-    throw std::invalid_argument("--frame " + std::to_string(f) + ": the scene has frames 0.." +
-                                std::to_string(frames - 1));
-  }
-  const fs::path out = png_output(args, s, ".png");
-  const scene::Scene scene = scene::evaluate(s.description, s.params, f);
-  Progress progress(1, args.quiet);
   Context context;
   Renderer gl_renderer(context);
   SupersampledRenderer renderer(gl_renderer, options, args.supersample);
-  Image image;
-  renderer.render(scene, image);
-  if (const int signal = signals.received(); signal != 0) {
-    std::fprintf(stderr, "rotviz: stopped by %s; %s was not written\n", signal_name(signal),
-                 out.c_str());
-    return interrupted_status(signal);
-  }
-  save_png(out.string(), image, figure_png_options(args, s, f));
-  progress.summary(1, out.string());
-  return 0;
+  return render_still(args, s, renderer, signals);
 }
 
 }  // namespace
@@ -253,6 +315,14 @@ Command add_render_command(CLI::App& root) {
   app.add_flag("--transparent", args->transparent,
                "transparent background (straight alpha); always on for .webm");
   app.add_flag("-q,--quiet", args->quiet, "print nothing on success (no progress)");
+  app.add_flag("--watch", args->watch,
+               "render the still figure again whenever FILE.json changes (one line a render; "
+               "Ctrl-C ends, exit 0)")
+      ->excludes("--frames")
+      ->excludes("--strip")
+      ->excludes("--sheet")
+      ->excludes("--resume")
+      ->excludes("--fps");
   app.add_option("--supersample", args->supersample,
                  "render K times wider and taller with MSAA, then filter down (1..4)")
       ->check(CLI::Range(1, kMaxSupersample))
@@ -274,7 +344,8 @@ Command add_render_command(CLI::App& root) {
       ->excludes("--sheet")
       ->excludes("--transparent")
       ->excludes("--supersample")
-      ->excludes("--dpi");
+      ->excludes("--dpi")
+      ->excludes("--watch");
   cmd.run = [args] { return run(*args); };
   return cmd;
 }

@@ -3,6 +3,7 @@
 #include "app/commands/frame_range.hpp"
 #include "app/commands/output_directory.hpp"
 #include "app/commands/scene_arguments.hpp"
+#include "app/process/file_watch.hpp"
 #include "app/viewer/script_runner.hpp"
 #include "app/viewer/ui_script.hpp"
 #include "app/viewer/viewer.hpp"
@@ -11,11 +12,15 @@
 #include "app/viewer/sdl_window.hpp"
 #endif
 
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <memory>
 #include <sstream>
 #include <stdexcept>
+#include <variant>
 
 namespace rotviz {
 namespace {
@@ -30,6 +35,7 @@ struct ViewArguments {
   std::string screenshot;
   std::string export_path;
   std::string save_path;
+  bool watch = false;
 };
 
 /// The largest script file read (a script of 10,000 steps fits in well under this).
@@ -46,6 +52,35 @@ std::string read_script(const std::string& path) {
   return text.str();
 }
 
+// --watch: re-reads the scene file into the viewer, one line on stderr either way ("reloaded
+// FILE in N ms", timed from the save seen to the new figure drawn; or the error, the panel showing
+// it under the last good figure). --set applied at the start only: its values live on as the
+// user's.
+void reload(Viewer& viewer, const SceneArguments& args) {
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point start = Clock::now();
+  SceneArguments file = args;
+  file.assignments.clear();
+  try {
+    viewer.reload(load_scene(file));
+    const double ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+    std::fprintf(stderr, "rotviz: reloaded %s in %.0f ms\n", args.scene.c_str(), ms);
+  } catch (const std::runtime_error& e) {  // SceneError, so3::InputError, RenderError
+    viewer.show_reload_error(e.what());
+    std::fprintf(stderr, "rotviz: %s (showing the last good figure)\n", e.what());
+  }
+}
+
+// What the viewer does with a change of the watched file.
+void follow(FileChange change, Viewer& viewer, const SceneArguments& args) {
+  if (change == FileChange::written) reload(viewer, args);
+  if (change == FileChange::removed) {
+    viewer.show_reload_error(args.scene + " was removed");
+    std::fprintf(stderr, "rotviz: %s was removed; waiting for it to come back\n",
+                 args.scene.c_str());
+  }
+}
+
 int run(const ViewArguments& args) {
   // --- Scene, script and output paths, all checked before a frame is drawn -----------------
   LoadedScene s = load_scene(args.scene);
@@ -56,6 +91,13 @@ int run(const ViewArguments& args) {
     throw std::invalid_argument("--headless needs --script STEPS.json or --screenshot PATH.png");
   }
   if (!args.screenshot.empty()) steps.push_back(ScreenshotStep{args.screenshot});
+  if (args.watch) check_watchable(args.scene.scene);
+  for (std::size_t i = 0; i < steps.size() && !args.watch; ++i) {
+    if (std::holds_alternative<WaitReloadStep>(steps[i])) {
+      throw std::invalid_argument("--script " + args.script + ": step " + std::to_string(i + 1) +
+                                  " waits for a reload; add --watch (and give a FILE.json)");
+    }
+  }
   ViewerOptions options;
   options.figure = size;
   const fs::path renders = "renders";
@@ -75,19 +117,40 @@ int run(const ViewArguments& args) {
     prepare_directory(parent.empty() ? fs::path(".") : parent);
   }
 
+  std::unique_ptr<FileWatch> watch;
+  if (args.watch) {
+    watch = std::make_unique<FileWatch>(args.scene.scene, "--watch");
+    std::fprintf(stderr, "rotviz: watching %s\n", args.scene.scene.c_str());
+  }
   Viewer viewer(std::move(s), options);
+  // A wait_reload step: the next save within the time, a removal on the way shown.
+  const ReloadWait wait_reload = [&](int timeout_ms) {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeout_ms);
+    for (;;) {
+      const auto left =
+          std::chrono::ceil<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+      const FileChange change = watch->wait(static_cast<int>(std::max<long long>(0, left.count())));
+      follow(change, viewer, args.scene);
+      if (change == FileChange::written) return true;
+      if (change == FileChange::none) return false;
+    }
+  };
+  const ReloadWait no_wait;
+  const ReloadWait& waits = watch ? wait_reload : no_wait;
   if (args.headless) {
-    run_script(steps, viewer);
+    run_script(steps, viewer, {}, waits);
     return 0;
   }
 #ifdef ROTVIZ_HAVE_SDL2
   SdlWindow window("rotviz view " + args.scene.scene, viewer.width(), viewer.height());
   if (!steps.empty()) {
-    run_script(steps, viewer, [&](const Viewer& v) { window.present(v.pixels()); });
+    run_script(
+        steps, viewer, [&](const Viewer& v) { window.present(v.pixels()); }, waits);
     return 0;
   }
   UiInput input;
   while (window.poll(input)) {
+    if (watch) follow(watch->wait(0), viewer, args.scene);
     viewer.frame(input);
     window.present(viewer.pixels());
   }
@@ -118,6 +181,9 @@ Command add_view_command(CLI::App& root) {
                  "where Export PNG writes (default: renders/NAME.png)");
   app.add_option("--save-scene", args->save_path,
                  "where Save scene writes (default: renders/NAME.json)");
+  app.add_flag("--watch", args->watch,
+               "re-read FILE.json whenever it is saved: the new figure, or the error in the "
+               "panel under the last good one");
   cmd.run = [args] { return run(*args); };
   return cmd;
 }

@@ -21,6 +21,8 @@ class InterruptSignals {
 
   /// The first stop signal received so far (SIGINT or SIGTERM), or 0. Never blocks.
   int received();
+  /// The signalfd, readable when a stop signal is pending: poll it beside other descriptors.
+  int fd() const { return fd_; }
 
  private:
   int fd_ = -1;

@@ -65,6 +65,7 @@ class Hand {
 struct Player {
   Hand& hand;
   Viewer& viewer;
+  const ReloadWait& wait_reload;
   std::size_t n;  // the step's number, from 1
 
   void operator()(const FramesStep& s) const {
@@ -98,15 +99,26 @@ struct Player {
   void operator()(const ButtonStep& s) const { hand.button(s.button, s.down); }
   void operator()(const ScrollStep& s) const { hand.scroll(s.dy); }
   void operator()(const ScreenshotStep& s) const { save_png(s.path, viewer.pixels()); }
+  void operator()(const WaitReloadStep& s) const {
+    const std::string where = "script step " + std::to_string(n) + " (wait_reload)";
+    if (!wait_reload) throw std::invalid_argument(where + ": the viewer watches no file (--watch)");
+    if (!wait_reload(s.timeout_ms)) {
+      throw std::invalid_argument(where + ": the scene file was not saved within " +
+                                  std::to_string(s.timeout_ms) + " ms");
+    }
+    hand.frame();  // the panel of the new scene, or the error under the last good figure
+  }
 };
 
 }  // namespace
 
 void run_script(const std::vector<ScriptStep>& steps, Viewer& viewer,
-                const std::function<void(const Viewer&)>& present) {
+                const std::function<void(const Viewer&)>& present, const ReloadWait& wait_reload) {
   Hand hand(viewer, present);
   hand.frame();  // the first frame lays the controls out
-  for (std::size_t i = 0; i < steps.size(); ++i) std::visit(Player{hand, viewer, i + 1}, steps[i]);
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    std::visit(Player{hand, viewer, wait_reload, i + 1}, steps[i]);
+  }
 }
 
 }  // namespace rotviz

@@ -128,10 +128,17 @@ std::vector<ScriptStep> parse_script(const std::string& json_text, const std::st
         r.fail("\"screenshot\" must name a .png file");
       }
       steps.push_back(ScreenshotStep{path});
+    } else if (j[i].contains("wait_reload")) {
+      r.only({"wait_reload"});
+      const double ms = r.number("wait_reload");
+      if (ms < 0 || ms > kMaxReloadWaitMs || ms != std::floor(ms)) {
+        r.fail("\"wait_reload\" must be a whole number of milliseconds in [0, 600000]");
+      }
+      steps.push_back(WaitReloadStep{static_cast<int>(ms)});
     } else {
       r.fail("unknown step \"" + kind +
              "\" (allowed: frames, click, drag, type, key, move, press, release, scroll, "
-             "screenshot)");
+             "screenshot, wait_reload)");
     }
   }
   return steps;

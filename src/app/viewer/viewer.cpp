@@ -3,6 +3,7 @@
 #include "app/viewer/ui_script.hpp"
 #include "output/atomic_file.hpp"
 #include "output/png.hpp"
+#include "scene/color.hpp"
 #include "scene/evaluate.hpp"
 #include "scene/saved_scene.hpp"
 #include "scene/scene_error.hpp"
@@ -35,6 +36,39 @@ ImGuiKey key_of(const std::string& name) {
 // The visible part of an ImGui label ("name##id" shows "name").
 std::string visible(const std::string& label) { return label.substr(0, label.find("##")); }
 
+// The viewer's own defaults: the readout on.
+void viewer_defaults(scene::ParameterSet& params) {
+  for (const scene::ParameterSpec& p : params.specs()) {
+    if (p.name == "readout") params.set("readout", scene::ParameterValue(true));
+  }
+}
+
+// The parameters of `next` with the values the user gave in `now` (those that differ from the
+// defaults of `before`, the scene they were given in) wherever `next` has the same name and type
+// and admits the value; the rest are `next`'s defaults.
+scene::ParameterSet carry_over(const scene::ParameterSet& now,
+                               const std::vector<scene::ParameterSpec>& before,
+                               const std::vector<scene::ParameterSpec>& next) {
+  scene::ParameterSet defaults(before);
+  viewer_defaults(defaults);
+  scene::ParameterSet result(next);
+  viewer_defaults(result);
+  for (const scene::ParameterSpec& spec : next) {
+    const auto old = std::find_if(before.begin(), before.end(), [&](const scene::ParameterSpec& p) {
+      return p.name == spec.name && p.type == spec.type;
+    });
+    if (old == before.end()) continue;
+    const scene::ParameterValue& value = now.get(spec.name);
+    if (value == defaults.get(spec.name)) continue;
+    try {
+      scene::check_value(spec, value);
+      result.set(spec.name, value);
+    } catch (const scene::SceneError&) {  // out of the new range or not a choice any more
+    }
+  }
+  return result;
+}
+
 }  // namespace
 
 Viewer::Viewer(LoadedScene scene, ViewerOptions options)
@@ -43,9 +77,7 @@ Viewer::Viewer(LoadedScene scene, ViewerOptions options)
       renderer_(context_),
       canvas_(context_) {
   // --- Defaults of the viewer: the readout on, the still figure's frame ---------------------
-  for (const scene::ParameterSpec& p : scene_.description.parameters) {
-    if (p.name == "readout") scene_.params.set("readout", scene::ParameterValue(true));
-  }
+  viewer_defaults(scene_.params);
   frame_ = scene::still_frame(scene_.description, scene_.params);
   const int h = options_.figure.height;
   panel_width_ = std::max(360, static_cast<int>(std::lround(0.5 * h)));
@@ -196,6 +228,13 @@ void Viewer::panel() {
   }
   record_last_item("Save scene", false);
   if (!status_.empty()) ImGui::TextWrapped("%s", status_.c_str());
+  if (!reload_error_.empty()) {
+    ImGui::Separator();
+    const scene::Color c = scene::ink(scene::parse_color("warning"));  // the palette's warning
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(c.r, c.g, c.b, 1.0f));
+    ImGui::TextWrapped("Not reloaded: %s", reload_error_.c_str());
+    ImGui::PopStyleColor();
+  }
   ImGui::PopItemWidth();
   ImGui::End();
 }
@@ -235,6 +274,26 @@ void Viewer::render_figure() {
   options.height = options_.figure.height;
   renderer_.render(scene::evaluate(scene_.description, scene_.params, frame_), options, figure_);
   dirty_ = false;
+}
+
+void Viewer::reload(LoadedScene scene) {
+  scene.params =
+      carry_over(scene_.params, scene_.description.parameters, scene.description.parameters);
+  // The frame, like a parameter: the user's (scrubbed or played to) is kept, within the new
+  // timeline; the still figure's follows the file.
+  const int frames = scene::frame_count(scene.description, scene.params);
+  const bool moved = frame_ != scene::still_frame(scene_.description, scene_.params);
+  const int f = moved ? std::clamp(frame_, 0, frames - 1)
+                      : scene::still_frame(scene.description, scene.params);
+  const scene::Scene evaluated = scene::evaluate(scene.description, scene.params, f);  // may throw
+  RenderOptions options;
+  options.width = options_.figure.width;
+  options.height = options_.figure.height;
+  renderer_.render(evaluated, options, figure_);
+  scene_ = std::move(scene);
+  frame_ = f;
+  dirty_ = false;
+  reload_error_.clear();
 }
 
 void Viewer::frame(const UiInput& input) {

@@ -60,6 +60,18 @@ class Viewer {
   int height() const { return window_.height; }
   /// The controls drawn in the last frame, plus "3D view" for the figure.
   const std::vector<Widget>& widgets() const { return widgets_; }
+  /// Swaps in a new version of the scene file (`rotviz view --watch`). A parameter the user
+  /// changed here (by a control, the camera or --set) keeps its value when the new scene has a
+  /// parameter of that name and type whose range admits it; every other one takes the new
+  /// scene's default, so an edited default shows. So with the frame: one scrubbed or played to is
+  /// kept (within the new timeline), the still figure's follows the new scene.
+  /// The new figure is drawn before it returns. Throws SceneError (or so3::InputError) when the
+  /// new scene cannot be evaluated, keeping the last good scene and figure.
+  void reload(LoadedScene scene);
+  /// Shows why the scene file was not reloaded (file, line, column, message) in the panel, in
+  /// the warning colour, under the last good figure; empty clears it. reload() clears it too.
+  void show_reload_error(std::string message) { reload_error_ = std::move(message); }
+
   /// What the last action said ("exported …", an invalid value), for the status line.
   const std::string& status() const { return status_; }
 
@@ -87,6 +99,7 @@ class Viewer {
   bool dirty_ = true;
   std::vector<Widget> widgets_;
   std::string status_;
+  std::string reload_error_;
   Eigen::Vector2d last_mouse_{-1.0, -1.0};
 };
 
