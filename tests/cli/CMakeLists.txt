@@ -43,6 +43,17 @@ foreach(_case export_equals_render typing_the_singular_value_changes_the_figure
   set_tests_properties(view.${_case} PROPERTIES ENVIRONMENT "${ROTVIZ_TEST_ENV}" TIMEOUT 120)
 endforeach()
 
+# Live reload (issue 16, item 1): render --watch and view --watch driven as an editor drives them,
+# the new flags' errors, and the tutorial's scene files (tests/cli/watch_test.py).
+foreach(_case render_follows_saves_in_place_and_by_rename render_error_keeps_the_output
+              render_delete_and_recreate render_signals_end_cleanly view_follows_saves
+              watch_option_errors tutorial_scenes_render)
+  add_test(NAME watch.${_case}
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/watch_test.py $<TARGET_FILE:rotviz>
+            ${PROJECT_SOURCE_DIR} ${_case})
+  set_tests_properties(watch.${_case} PROPERTIES ENVIRONMENT "${ROTVIZ_TEST_ENV}" TIMEOUT 240)
+endforeach()
+
 # frame_range.cpp, contact_sheet.cpp and progress.cpp belong to the rotviz executable; compile them into the test too.
 rotviz_add_gtest(cli_parse_tests
   SOURCES frame_range_test.cpp ${PROJECT_SOURCE_DIR}/src/app/commands/frame_range.cpp
