@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -52,19 +53,28 @@ std::string read_script(const std::string& path) {
   return text.str();
 }
 
+// The CPU time of the whole process (every thread, llvmpipe's too), in ms.
+double process_cpu_ms() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
+}
+
 // --watch: re-reads the scene file into the viewer, one line on stderr either way ("reloaded
-// FILE in N ms", timed from the save seen to the new figure drawn; or the error, the panel showing
-// it under the last good figure). --set applied at the start only: its values live on as the
-// user's.
+// FILE in N ms (CPU M ms)", timed from the save seen to the new figure drawn; or the error, the
+// panel showing it under the last good figure). --set applies at the start only: its values live
+// on as the user's.
 void reload(Viewer& viewer, const SceneArguments& args) {
   using Clock = std::chrono::steady_clock;
   const Clock::time_point start = Clock::now();
+  const double cpu_start = process_cpu_ms();
   SceneArguments file = args;
   file.assignments.clear();
   try {
     viewer.reload(load_scene(file));
     const double ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-    std::fprintf(stderr, "rotviz: reloaded %s in %.0f ms\n", args.scene.c_str(), ms);
+    std::fprintf(stderr, "rotviz: reloaded %s in %.0f ms (CPU %.0f ms)\n", args.scene.c_str(), ms,
+                 process_cpu_ms() - cpu_start);
   } catch (const std::runtime_error& e) {  // SceneError, so3::InputError, RenderError
     viewer.show_reload_error(e.what());
     std::fprintf(stderr, "rotviz: %s (showing the last good figure)\n", e.what());
@@ -118,10 +128,7 @@ int run(const ViewArguments& args) {
   }
 
   std::unique_ptr<FileWatch> watch;
-  if (args.watch) {
-    watch = std::make_unique<FileWatch>(args.scene.scene, "--watch");
-    std::fprintf(stderr, "rotviz: watching %s\n", args.scene.scene.c_str());
-  }
+  if (args.watch) watch = std::make_unique<FileWatch>(args.scene.scene, "--watch");
   Viewer viewer(std::move(s), options);
   // A wait_reload step: the next save within the time, a removal on the way shown.
   const ReloadWait wait_reload = [&](int timeout_ms) {
