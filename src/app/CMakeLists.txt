@@ -6,6 +6,7 @@ add_executable(rotviz
   commands/figure_record.cpp
   commands/frame_range.cpp
   commands/gallery.cpp
+  commands/json_location.cpp
   commands/list.cpp
   commands/output_directory.cpp
   commands/render_command.cpp

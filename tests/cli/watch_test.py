@@ -169,7 +169,10 @@ def render_error_keeps_the_output():
         check(path in line and "line 3" in line and "column" in line,
               "the error does not name file, line 3 and a column: " + line)
         write_by_rename(path, scene(30).replace('"style": "world"', '"style": "wrold"'))
-        w.wait_line(r"^rotviz: " + re.escape(path) + r"\.elements\[0\]\.style: .*'wrold'")
+        # A wrong value: its path, and the line and column where the value is (line 30: the
+        # first element's "style" in scene()'s layout).
+        w.wait_line(r"^rotviz: " + re.escape(path) +
+                    r"\.elements\[0\]\.style \(line 30, column 13\): .*'wrold'")
         check(read(out) == good and os.stat(out).st_mtime_ns == stamp,
               "a failed render touched the output")
         check(w.proc.poll() is None, "render --watch ended on a bad save:\n" + w.log())

@@ -153,8 +153,9 @@ int run_sequence(const RenderArguments& args, const LoadedScene& s, const Render
 
 // One frame to one PNG: the still figure (or --frame) of `s` through `renderer`, written
 // atomically to -o. The one path of a single figure, for a plain render and every --watch update.
+// `progress` times it (a plain render's from before the context is made, as a whole process).
 int render_still(const RenderArguments& args, const LoadedScene& s, SupersampledRenderer& renderer,
-                 InterruptSignals& signals) {
+                 Progress& progress, InterruptSignals& signals) {
   const int frames = scene::frame_count(s.description, s.params);
   const int f = args.frame ? *args.frame : scene::still_frame(s.description, s.params);
   if (f < 0 || f >= frames) {
@@ -163,7 +164,6 @@ int render_still(const RenderArguments& args, const LoadedScene& s, Supersampled
   }
   warn_if_unrecorded(args, s);
   const fs::path out = png_output(args, s.description.name, ".png");
-  Progress progress(1, args.quiet);
   const scene::Scene scene = scene::evaluate(s.description, s.params, f);
   Image image;
   renderer.render(scene, image);
@@ -205,7 +205,8 @@ int run_watch(const RenderArguments& args, InterruptSignals& signals) {
   std::fprintf(stderr, "rotviz: watching %s (Ctrl-C ends)\n", file.c_str());
   const auto update = [&] {
     try {
-      render_still(args, load_scene(args.scene), renderer, signals);
+      Progress progress(1, args.quiet);
+      render_still(args, load_scene(args.scene), renderer, progress, signals);
     } catch (const scene::SceneError& e) {
       std::fprintf(stderr, "rotviz: %s\n", e.what());
     } catch (const std::invalid_argument& e) {
@@ -266,10 +267,11 @@ int run(const RenderArguments& given) {
   }
 
   // --- One frame to one PNG -----------------------------------------------------------------
+  Progress progress(1, args.quiet);
   Context context;
   Renderer gl_renderer(context);
   SupersampledRenderer renderer(gl_renderer, options, args.supersample);
-  return render_still(args, s, renderer, signals);
+  return render_still(args, s, renderer, progress, signals);
 }
 
 }  // namespace

@@ -1,0 +1,20 @@
+#pragma once
+// Where in a scene file an error is: a scene error names its place as a JSON path
+// ("FILE.elements[2].color: ..."); a reader with the file in an editor wants the line and column.
+#include <string>
+
+namespace rotviz {
+
+/// "line L, column C" (from 1) where the value at `path` begins in the JSON `text`; `path` is a
+/// chain of ".key" and "[index]" steps (".elements[2].color"). Empty when the text holds no
+/// such value. Precondition: `text` parsed as JSON (a scan of the text, not a parser).
+std::string json_location(const std::string& text, const std::string& path);
+
+/// `message` with the line and column of its place added after the path, when it begins with
+/// `origin` and a path into `text` ("a.json.elements[0].style (line 14, column 16): ..."), or
+/// names an unknown key ("a.json (line 1, column 23): unknown key 'nmae' ..."); otherwise
+/// `message` unchanged.
+std::string with_location(const std::string& message, const std::string& origin,
+                          const std::string& text);
+
+}  // namespace rotviz
