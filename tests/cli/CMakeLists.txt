@@ -54,11 +54,12 @@ foreach(_case render_follows_saves_in_place_and_by_rename render_error_keeps_the
   set_tests_properties(watch.${_case} PROPERTIES ENVIRONMENT "${ROTVIZ_TEST_ENV}" TIMEOUT 240)
 endforeach()
 
-# frame_range.cpp, contact_sheet.cpp and progress.cpp belong to the rotviz executable; compile them into the test too.
+# frame_range.cpp, contact_sheet.cpp, progress.cpp and json_location.cpp belong to the rotviz executable; compile them into the test too.
 rotviz_add_gtest(cli_parse_tests
   SOURCES frame_range_test.cpp ${PROJECT_SOURCE_DIR}/src/app/commands/frame_range.cpp
           contact_sheet_test.cpp ${PROJECT_SOURCE_DIR}/src/app/animation/contact_sheet.cpp
           progress_test.cpp ${PROJECT_SOURCE_DIR}/src/app/animation/progress.cpp
+          json_location_test.cpp ${PROJECT_SOURCE_DIR}/src/app/commands/json_location.cpp
   LIBS rotviz_render)
 target_include_directories(cli_parse_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 
