@@ -43,13 +43,12 @@ TEST(JsonLocation, MissingPlacesAreEmpty) {
 TEST(JsonLocation, AddsTheLocationAfterThePath) {
   EXPECT_EQ(with_location("s.json.elements[1].color: unknown colour 'prple'", "s.json", kScene),
             "s.json.elements[1].color (line 6, column 32): unknown colour 'prple'");
-  EXPECT_EQ(with_location("s.json.elements[0]: unknown key 'labels' (allowed: type)", "s.json",
-                          kScene),
-            "s.json.elements[0] (line 4, column 33): unknown key 'labels' (allowed: type)");
+  EXPECT_EQ(
+      with_location("s.json.elements[0]: unknown key 'labels' (allowed: type)", "s.json", kScene),
+      "s.json.elements[0] (line 4, column 33): unknown key 'labels' (allowed: type)");
   // Not about this file, no path, or a path that is not there: unchanged.
-  for (const std::string m :
-       {"other.json.name: bad", "s.json: parameter 'a' is declared twice", "s.json.nope: bad",
-        "unknown parameter 'axs'", "s.json"}) {
+  for (const std::string m : {"other.json.name: bad", "s.json: parameter 'a' is declared twice",
+                              "s.json.nope: bad", "unknown parameter 'axs'", "s.json"}) {
     EXPECT_EQ(with_location(m, "s.json", kScene), m);
   }
 }

@@ -42,7 +42,7 @@ std::string scene_text(const SceneArguments& args) {
 LoadedScene load_scene(const SceneArguments& args) {
   try {
     LoadedScene loaded{args.text.empty() ? scene::load_scene(args.scene)
-                                          : scene::parse_scene(args.text, args.scene),
+                                         : scene::parse_scene(args.text, args.scene),
                        scene::ParameterSet({})};
     loaded.params = scene::ParameterSet(loaded.description.parameters);
     for (const std::string& a : args.assignments) loaded.params.set(a, args.degrees);
