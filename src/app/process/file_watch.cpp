@@ -14,9 +14,10 @@
 namespace rotviz {
 namespace {
 
-// A write ends with close (IN_CLOSE_WRITE); a rename onto the name is IN_MOVED_TO; touch is
-// IN_ATTRIB. IN_CREATE alone is not a change: the writer has not written yet.
-constexpr std::uint32_t kWritten = IN_CLOSE_WRITE | IN_MOVED_TO | IN_ATTRIB;
+// A write ends with close (IN_CLOSE_WRITE, touch too); a rename onto the name is IN_MOVED_TO.
+// IN_CREATE alone is not a change: the writer has not written yet. IN_ATTRIB is not watched: an
+// unlink or a rename over the file sends it for the old file, which would read as a second save.
+constexpr std::uint32_t kWritten = IN_CLOSE_WRITE | IN_MOVED_TO;
 constexpr std::uint32_t kRemoved = IN_DELETE | IN_MOVED_FROM;
 
 }  // namespace

@@ -11,8 +11,8 @@
 
 namespace rotviz {
 
-/// What a wait saw. `written`: the file was closed after writing, created by a rename onto its
-/// name, or had its attributes changed (touch); `removed`: it was deleted or renamed away and
+/// What a wait saw. `written`: the file was closed after writing (touch too) or created by a
+/// rename onto its name; `removed`: it was deleted or renamed away and
 /// not written since; `stopped`: SIGINT or SIGTERM; `none`: the time ran out.
 enum class FileChange { none, written, removed, stopped };
 
