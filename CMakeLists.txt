@@ -43,6 +43,74 @@ add_subdirectory(src/render)
 add_subdirectory(src/output)
 add_subdirectory(src/app)
 
+# --- What was built: version and git revision, regenerated on every build -------------------
+set(ROTVIZ_BUILD_INFO ${PROJECT_BINARY_DIR}/generated/build_info.cpp)
+add_custom_target(rotviz_build_info
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${ROTVIZ_BUILD_INFO}
+          -DVERSION=${PROJECT_VERSION} -P ${PROJECT_SOURCE_DIR}/cmake/build_info.cmake
+  BYPRODUCTS ${ROTVIZ_BUILD_INFO}
+  COMMENT "Reading the git revision"
+  VERBATIM)
+target_sources(rotviz PRIVATE ${ROTVIZ_BUILD_INFO})
+add_dependencies(rotviz rotviz_build_info)
+
+# --- Man page and bash completion, generated from the binary's own --help -------------------
+# help2man reads `rotviz --help` (the version is given, not read from `rotviz --version`: that
+# also names the build machine's git tree and renderer, which a man page must not); every
+# subcommand's --help is read by tools/cli_reference.py for the man page's SUBCOMMANDS section and for the completion, so a new
+# subcommand or flag appears in both with nothing to list by hand. Part of `all`, not of the
+# `rotviz` target: the first set-up command builds only the binary. The sanitizer build runs
+# the instrumented binary here, outside ctest's LSan suppressions: no leak check for these runs.
+include(GNUInstallDirs)
+find_program(HELP2MAN help2man)
+set(ROTVIZ_RUN_TOOL ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0)
+set(ROTVIZ_COMPLETION ${PROJECT_BINARY_DIR}/share/rotviz.bash-completion)
+add_custom_command(OUTPUT ${ROTVIZ_COMPLETION}
+  COMMAND ${ROTVIZ_RUN_TOOL} /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/cli_reference.py
+          bash-completion $<TARGET_FILE:rotviz> ${ROTVIZ_COMPLETION}
+  DEPENDS rotviz ${PROJECT_SOURCE_DIR}/tools/cli_reference.py
+  COMMENT "Generating the bash completion from rotviz --help"
+  VERBATIM)
+set(ROTVIZ_DOC_OUTPUTS ${ROTVIZ_COMPLETION})
+install(TARGETS rotviz RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES ${ROTVIZ_COMPLETION} DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions
+        RENAME rotviz)
+if(HELP2MAN)
+  set(ROTVIZ_MAN_INCLUDE ${PROJECT_BINARY_DIR}/share/rotviz.h2m)
+  set(ROTVIZ_MAN ${PROJECT_BINARY_DIR}/share/rotviz.1)
+  add_custom_command(OUTPUT ${ROTVIZ_MAN}
+    COMMAND ${ROTVIZ_RUN_TOOL} /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/cli_reference.py
+            man-include $<TARGET_FILE:rotviz> ${ROTVIZ_MAN_INCLUDE}
+    COMMAND ${ROTVIZ_RUN_TOOL} ${HELP2MAN} --no-info --section=1 --version-string=${PROJECT_VERSION}
+            "--name=figures and animations of 3D rotations, rendered off-screen"
+            --include=${ROTVIZ_MAN_INCLUDE} --output=${ROTVIZ_MAN} $<TARGET_FILE:rotviz>
+    DEPENDS rotviz ${PROJECT_SOURCE_DIR}/tools/cli_reference.py
+    COMMENT "Generating rotviz.1 with help2man"
+    VERBATIM)
+  list(APPEND ROTVIZ_DOC_OUTPUTS ${ROTVIZ_MAN})
+  install(FILES ${ROTVIZ_MAN} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+else()
+  message(STATUS "rotviz: help2man not found (tools/setup.sh --tests installs it): no man page")
+endif()
+add_custom_target(rotviz_docs ALL DEPENDS ${ROTVIZ_DOC_OUTPUTS})
+
+# --- Debian package: cpack -G DEB (tests/package checks it) ---------------------------------
+# The binary embeds the presets and shaders (cmake/embed.cmake); the fonts are read from
+# Debian's DejaVu packages, so those are declared by hand; the libraries are computed by
+# dpkg-shlibdeps from the binary.
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME rotviz)
+set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "figures and animations of 3D rotations, rendered off-screen")
+set(CPACK_PACKAGE_CONTACT "rotviz developers <rotviz@invalid>")
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "fonts-dejavu-core, fonts-dejavu-extra")
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "ffmpeg")
+set(CPACK_STRIP_FILES ON)
+include(CPack)
+
 if(ROTVIZ_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

@@ -1,19 +1,41 @@
 #!/usr/bin/env bash
-# Installs what rotviz needs from Debian 12's archive (only what is missing), then configures
-# and builds it in build/ (Release). Run as root, or with sudo available. Idempotent.
+# Set-up for rotviz on Debian 12, in two sizes (run as root, or with sudo available; idempotent):
+#   tools/setup.sh           installs what building and running rotviz needs (only what is missing),
+#                            configures a Release build in build/ and builds the binary build/rotviz
+#   tools/setup.sh --tests   also installs what the tests, benchmarks, fuzz targets, man page and
+#                            Debian package need, and builds everything (`cmake --build build`)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
+tests=0
+case "${1-}" in
+  "") ;;
+  --tests) tests=1 ;;
+  *) echo "setup.sh: unknown argument '$1'; use no argument (the binary) or --tests (everything)" >&2
+     exit 2 ;;
+esac
+
+# The binary: compiler, build tools, libraries, the DejaVu fonts of its text, SDL2 for the
+# viewer's window, ffmpeg for the videos `rotviz gallery` writes.
 packages=(
-  build-essential cmake ninja-build pkg-config git
+  build-essential cmake ninja-build pkg-config git python3
   libeigen3-dev libosmesa6-dev nlohmann-json3-dev libcli11-dev libpng-dev libdeflate-dev
   libimgui-dev libstb-dev libfreetype-dev fonts-dejavu-core fonts-dejavu-extra libsdl2-dev
-  xvfb xauth
-  libgtest-dev libgmock-dev libbenchmark-dev
   ffmpeg
-  python3 python3-matplotlib python3-scipy python3-numpy
-  clang-14 libclang-rt-14-dev valgrind
 )
+# Everything else: GoogleTest and Google Benchmark, Xvfb for the viewer's window test, the
+# comparison benchmarks' and reference data's Python, clang and valgrind for the fuzz targets
+# and memcheck, help2man for the man page, dpkg-dev (dpkg-shlibdeps) and man-db for the package
+# and its test.
+if ((tests)); then
+  packages+=(
+    xvfb xauth
+    libgtest-dev libgmock-dev libbenchmark-dev
+    python3-matplotlib python3-scipy python3-numpy
+    clang-14 libclang-rt-14-dev valgrind
+    help2man dpkg-dev man-db
+  )
+fi
 
 missing=()
 for p in "${packages[@]}"; do
@@ -27,5 +49,15 @@ if ((${#missing[@]})); then
   DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
-cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
-cmake --build build -j"$(nproc)"
+if ((tests)); then
+  cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DROTVIZ_BUILD_TESTS=ON \
+    -DROTVIZ_BUILD_BENCHMARKS=ON
+  cmake --build build -j"$(nproc)"
+else
+  # Tests and benchmarks stay off in a new build/ (their packages may be missing); a build/
+  # that the test command configured keeps them, and only the binary is rebuilt.
+  options=()
+  [[ -f build/CMakeCache.txt ]] || options=(-DROTVIZ_BUILD_TESTS=OFF -DROTVIZ_BUILD_BENCHMARKS=OFF)
+  cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release "${options[@]}"
+  cmake --build build -j"$(nproc)" --target rotviz
+fi

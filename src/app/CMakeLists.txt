@@ -10,6 +10,7 @@ add_executable(rotviz
   commands/output_directory.cpp
   commands/render_command.cpp
   commands/scene_arguments.cpp
+  commands/version.cpp
   commands/view_command.cpp
   # convert
   convert/convert.cpp

@@ -1,13 +1,14 @@
 // rotviz: figures and animations of 3D rotations, rendered off-screen.
 #include "app/command.hpp"
-#include "app/convert/convert.hpp"
 #include "app/commands/describe.hpp"
 #include "app/commands/diff.hpp"
 #include "app/commands/gallery.hpp"
-#include "app/process/huge_pages.hpp"
 #include "app/commands/list.hpp"
 #include "app/commands/render_command.hpp"
+#include "app/commands/version.hpp"
 #include "app/commands/view_command.hpp"
+#include "app/convert/convert.hpp"
+#include "app/process/huge_pages.hpp"
 #include "output/output_error.hpp"
 #include "render/render_error.hpp"
 #include "scene/scene_error.hpp"
@@ -24,9 +25,10 @@ int main(int argc, char** argv) {
   // --- Command line --------------------------------------------------------------------------
   CLI::App root{"rotviz: figures and animations of 3D rotations, rendered off-screen"};
   root.require_subcommand(1);
+  rotviz::add_version_flag(root);
   const std::vector<rotviz::Command> commands = {
-      rotviz::add_list_command(root),   rotviz::add_describe_command(root),
-      rotviz::add_render_command(root), rotviz::add_diff_command(root),
+      rotviz::add_list_command(root),    rotviz::add_describe_command(root),
+      rotviz::add_render_command(root),  rotviz::add_diff_command(root),
       rotviz::add_convert_command(root), rotviz::add_gallery_command(root),
       rotviz::add_view_command(root),
   };
@@ -35,6 +37,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForHelp& e) {
     return root.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
+    return root.exit(e);
+  } catch (const CLI::CallForVersion& e) {
     return root.exit(e);
   } catch (const CLI::ParseError& e) {
     std::fprintf(stderr, "rotviz: %s (see --help)\n", e.what());
