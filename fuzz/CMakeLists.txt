@@ -1,4 +1,4 @@
-# Fuzz targets (README, "Hardening"): one LLVMFuzzerTestOneInput per reader of untrusted input.
+# Fuzz targets (docs/hardening.md): one LLVMFuzzerTestOneInput per reader of untrusted input.
 #   -DROTVIZ_FUZZ=ON (clang-14): fuzz_NAME is a libFuzzer executable, with the whole project
 #     instrumented for coverage, ASan and UBSan (tools/fuzz.sh builds and runs them).
 #   otherwise: fuzz_NAME is the same target with replay_main.cpp; ctest's fuzz.NAME replays the

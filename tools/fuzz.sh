@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer targets (build-fuzz/, clang-14, ASan + UBSan, README "Hardening") and
+# Builds the libFuzzer targets (build-fuzz/, clang-14, ASan + UBSan, docs/hardening.md) and
 # fuzzes one of them:
 #   tools/fuzz.sh TARGET SECONDS    TARGET: scene_json, set_assignment, convert_line, png_reader
 # It starts from the committed corpus fuzz/corpus/TARGET/, keeps new inputs in

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# valgrind memcheck of one `rotviz render` and one `rotviz convert` (README, "Hardening"): any
+# valgrind memcheck of one `rotviz render` and one `rotviz convert` (docs/hardening.md): any
 # invalid read or write, use of uninitialised memory or definite leak fails (exit 1). valgrind
 # itself exits 99 on a finding, apart from rotviz's own status (convert exits 1 for bad lines).
 # Mesa's own findings are suppressed by tools/valgrind.supp, each entry with its reason.

@@ -4,7 +4,7 @@
 
 namespace rotviz {
 
-/// The largest supersampling factor: a k× render holds k² times the pixels (see README.md).
+/// The largest supersampling factor: a k× render holds k² times the pixels (see docs/cli.md).
 constexpr int kMaxSupersample = 4;
 
 /// Box filter of k×k pixels in linear light with premultiplied alpha:

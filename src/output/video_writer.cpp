@@ -51,7 +51,7 @@ std::vector<std::string> ffmpeg_arguments(const VideoSpec& spec, const std::stri
       // BT.709 matrix and tags (HD players assume them; swscale's default is BT.601).
       // ultrafast at CRF 18: measured here it costs 5.6 CPU-ms a 1280x720 frame against
       // veryfast's 8.8, with no visible difference on these figures; the file is about 4x
-      // larger (0.9 MB for 120 frames). See the README's benchmark.
+      // larger (0.9 MB for 120 frames). See docs/benchmarks.md.
       words(a, "-vf scale=out_color_matrix=bt709:out_range=tv -c:v libx264 -preset ultrafast");
       words(a, "-crf 18 -pix_fmt yuv420p -colorspace bt709 -color_primaries bt709");
       words(a, "-color_trc bt709 -color_range tv -movflags +faststart -f mp4");

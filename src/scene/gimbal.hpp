@@ -7,7 +7,7 @@
 // (lecture: "theta = 0 is a special (singular) case") the first and third axles come into line
 // and their rings blend towards the warning colour.
 //
-// JSON (README.md, "Scene format"):
+// JSON (docs/gimbals.md, docs/scene-format.md):
 //   {"type": "gimbal", "sequence": "ZYZ" | "$name", "angles": [a, b, c]}
 //   {"type": "gimbal", "sequence": ..., "rotation": R, "branch": "canonical" | "alternate"}
 // optional: "origin", "scale", "frame" (0/1), "aircraft" (0/1), "highlight" (0/1),

@@ -1,7 +1,7 @@
 #pragma once
 // A scene file (or preset) as read from JSON: its parameters, timeline, camera and elements,
 // with expressions still unevaluated. evaluate() turns it into a Scene for one frame.
-// The format is documented in README.md ("Scene format").
+// The format is documented in docs/scene-format.md.
 #include "scene/color.hpp"
 #include "scene/expression.hpp"
 #include "scene/gimbal.hpp"

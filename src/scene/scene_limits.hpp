@@ -1,5 +1,5 @@
 #pragma once
-// The documented limits of scene input (README, "Hardening"). Scene files come from other
+// The documented limits of scene input (docs/hardening.md). Scene files come from other
 // people; each limit keeps a hostile or mistaken file from exhausting memory, time or the stack,
 // and each is checked before the memory or work it bounds, with one clear SceneError beyond it.
 // The presets stay far below every limit.

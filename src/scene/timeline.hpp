@@ -1,7 +1,7 @@
 #pragma once
 // A scene's timeline: how many frames at what rate, and keyframed tracks that animate
 // parameters (the camera's among them) or define named rotations that elements reference with
-// {"track": NAME}. The JSON form (README.md, "Timeline"):
+// {"track": NAME}. The JSON form (docs/timeline.md):
 //   "timeline": {"frames": E | "duration": E, "fps": 30, "loop": false, "still": E,
 //                "tracks": [TRACK, ...]}
 //   TRACK := {"parameter": NAME | "camera": "azimuth"|"elevation"|"distance"|"fov"|"target",

@@ -191,7 +191,7 @@ def shards_equal_full_run():
               f"{len(names)} full frames, shards {len(os.listdir(shards))}")
         for n in names:  # the encoder is deterministic: equal bytes are equal pixels
             check(read(os.path.join(full, n)) == read(os.path.join(shards, n)), f"{n} differs")
-        # The README's joins: MP4 shards concatenated without re-encoding, and one encode of
+        # docs/animations.md's joins: MP4 shards concatenated without re-encoding, and one encode of
         # the PNG shards; both hold all 120 frames.
         parts = []
         for i, frames in enumerate(["0:40", "40:120"]):

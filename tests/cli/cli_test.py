@@ -365,7 +365,7 @@ def failed_render_keeps_existing_file():
         check(sorted(os.listdir(d)) == ["dir.png", "keep.png"], f"stray files: {os.listdir(d)}")
 
 
-# --- hostile input (README, "Hardening") ---------------------------------------------------
+# --- hostile input (docs/hardening.md) ---------------------------------------------------
 
 def files_under(directory):
     return sorted(os.path.relpath(os.path.join(root, f), directory)

@@ -158,7 +158,7 @@ def from_png_errors():
 
 @case
 def timeline_example_scene():
-    """The README's timeline example renders, with its tracks, to different frames."""
+    """docs/timeline.md's example renders, with its tracks, to different frames."""
     scene = os.path.join(cli_test.SOURCE, "examples", "timeline.json")
     out, _ = expect_ok("describe", scene)
     check("121 frames at 30 fps" in out, "describe:\n" + out)

@@ -3,3 +3,23 @@
 add_test(NAME docs.links
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/links_test.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(docs.links PROPERTIES TIMEOUT 60)
+
+# Every shell example of README.md and docs/*.md runs as shown (examples_test.py): one ctest
+# test a page, each in a scratch directory. They render real figures and videos: the longest
+# page (animations.md) takes about 25 CPU-seconds.
+# The pages are found at configure time; editing a page configures again.
+file(GLOB ROTVIZ_DOC_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/docs/*.md)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/README.md
+             ${ROTVIZ_DOC_SOURCES})
+execute_process(
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/examples_test.py --pages ${PROJECT_SOURCE_DIR}
+  OUTPUT_VARIABLE ROTVIZ_DOC_PAGES OUTPUT_STRIP_TRAILING_WHITESPACE COMMAND_ERROR_IS_FATAL ANY)
+string(REPLACE "\n" ";" ROTVIZ_DOC_PAGES "${ROTVIZ_DOC_PAGES}")
+foreach(_page ${ROTVIZ_DOC_PAGES})
+  string(REGEX REPLACE "^docs/|\\.md$" "" _name ${_page})
+  add_test(NAME docs.examples.${_name}
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/examples_test.py $<TARGET_FILE:rotviz>
+            ${PROJECT_SOURCE_DIR} ${_page})
+  set_tests_properties(docs.examples.${_name} PROPERTIES ENVIRONMENT "${ROTVIZ_TEST_ENV}"
+                       TIMEOUT 600)
+endforeach()

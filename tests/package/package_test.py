@@ -13,7 +13,6 @@ deb_package: `cpack -G DEB` builds the .deb; its Depends (dpkg-shlibdeps) names 
 """
 import os
 import re
-import shutil
 import struct
 import subprocess
 import sys

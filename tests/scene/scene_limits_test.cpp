@@ -1,5 +1,5 @@
 // The limits of scene_limits.hpp: hostile or mistaken scenes are refused with one clear error,
-// before the memory or work the limit bounds (README, "Hardening").
+// before the memory or work the limit bounds (docs/hardening.md).
 #include "scene/scene_limits.hpp"
 #include "scene/evaluate.hpp"
 #include "scene/scene_description.hpp"

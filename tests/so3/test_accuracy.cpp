@@ -2,7 +2,7 @@
 // trip reconstructs R within 1e-13 (geodesic angle; a singular Euler solution within its
 // distance to the singularity <= tolerance), every produced matrix is orthonormal within 1e-14
 // (||R^T R - I||_F), and every angle lies in its canonical range. The largest errors seen are
-// printed, and quoted in the README.
+// printed, and quoted in docs/benchmarks.md.
 #include "cases.hpp"
 #include "so3/axis_angle.hpp"
 #include "so3/euler.hpp"

@@ -30,7 +30,7 @@ void prepare_output(const SequenceJob& job) {
     if (job.resume) {
       throw std::invalid_argument(
           "--resume: a video cannot be resumed (its frames are not separate files); render a PNG "
-          "sequence (--frames into a directory) or shards, as the README shows");
+          "sequence (--frames into a directory) or shards, as docs/animations.md shows");
     }
     prepare_directory(out.has_parent_path() ? out.parent_path() : fs::path("."));
     if (fs::is_directory(out)) {

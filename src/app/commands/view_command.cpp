@@ -111,7 +111,7 @@ Command add_view_command(CLI::App& root) {
       ->capture_default_str();
   app.add_flag("--headless", args->headless, "no window: run --script or --screenshot and exit");
   app.add_option("--script", args->script,
-                 "drive the controls with a JSON script of steps (see README), then exit");
+                 "drive the controls with a JSON script of steps (see docs/cli.md), then exit");
   app.add_option("--screenshot", args->screenshot,
                  "write the window (figure and controls) to this .png after the script, then exit");
   app.add_option("-o,--output", args->export_path,

@@ -1,6 +1,6 @@
 #pragma once
 // `rotviz view PRESET|FILE.json`: the interactive viewer in a window, or headless, driven by a
-// script through the real controls (README.md, "rotviz view").
+// script through the real controls (docs/cli.md, "rotviz view").
 #include "app/command.hpp"
 
 namespace rotviz {

@@ -1,5 +1,5 @@
 // `rotviz convert`: JSON Lines on stdin -> JSON Lines on stdout, or one rotation from the command
-// line. The contract (issue 3 item 6) is documented in the README section "rotviz convert".
+// line. The contract (issue 3 item 6) is documented in docs/convert.md.
 #include "app/convert/convert.hpp"
 
 #include "app/convert/convert_json.hpp"

@@ -1,6 +1,6 @@
 #pragma once
 // The viewer's scripts: off-screen interaction through the real widgets, as a JSON array of
-// steps (README.md, "rotviz view"):
+// steps (docs/cli.md, "rotviz view"):
 //   {"frames": N}                          advance N frames
 //   {"click": "LABEL"}                     move to the widget with that visible label, click
 //   {"drag": "LABEL", "dx": px, "dy": px}  press on it, move by (dx, dy), release
