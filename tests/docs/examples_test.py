@@ -8,7 +8,8 @@ What is an example, in a fenced code block outside JSON:
 - a transcript: a line "$ COMMAND" and the lines under it, up to the next "$ " line or the end
   of the block, are what the command prints (stdout and stderr as a terminal interleaves them);
 - in a block without "$ " lines, every line that runs rotviz: starting with "build/rotviz " or
-  piping into it ("... | build/rotviz ..."); such a block shows no output.
+  piping into it ("... | build/rotviz ..."), and every "cp" line (how a page makes the file
+  that its later commands edit and render); such a block shows no output.
 Other lines (tools/..., ffmpeg, synopses, JSON) are not commands.
 
 How each runs: with `sh -c` in a scratch directory of its own per page, in page order (a
@@ -35,7 +36,7 @@ import tempfile
 
 FENCE = re.compile(r"^\s*```(\S*)\s*$")
 NOT_RUN = re.compile(r"<!--\s*not run:\s*`([^`]+)`\s*(.*?)\s*-->")
-RUNS_ROTVIZ = re.compile(r"^(build/rotviz\s|\S.*\|\s*build/rotviz\s)")
+RUNS_ROTVIZ = re.compile(r"^(build/rotviz\s|cp\s|\S.*\|\s*build/rotviz\s)")
 TIMEOUT = 300
 
 
