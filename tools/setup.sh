@@ -11,7 +11,8 @@ packages=(
   xvfb xauth
   libgtest-dev libgmock-dev libbenchmark-dev
   ffmpeg
-  python3 python3-matplotlib python3-scipy python3-numpy
+  python3 python3-matplotlib python3-scipy python3-numpy python3-pil python3-jsonschema
+  chromium
   clang-14 libclang-rt-14-dev valgrind
 )
 

@@ -10,6 +10,7 @@ add_executable(rotviz
   commands/output_directory.cpp
   commands/render_command.cpp
   commands/scene_arguments.cpp
+  commands/test_command.cpp
   commands/view_command.cpp
   # convert
   convert/convert.cpp
@@ -27,6 +28,20 @@ add_executable(rotviz
   animation/render_sequence.cpp
   animation/render_sheet.cpp
   animation/supersample.cpp
+  # test (rotviz test: manifest, workers, report)
+  test/figure_check.cpp
+  test/figure_render.cpp
+  test/figure_result.cpp
+  test/manifest.cpp
+  test/markup_text.cpp
+  test/report_html.cpp
+  test/report_junit.cpp
+  test/report_summary.cpp
+  test/suite_init.cpp
+  test/suite_run.cpp
+  test/suite_runner.cpp
+  test/test_worker.cpp
+  test/worker_pool.cpp
   # process
   process/huge_pages.cpp
   process/interrupt_signals.cpp

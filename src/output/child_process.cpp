@@ -70,10 +70,18 @@ struct SpawnSetup {
 
 }  // namespace
 
-ChildProcess::ChildProcess(const std::vector<std::string>& argv) {
+ChildProcess::ChildProcess(const std::vector<std::string>& argv, ChildOutput output) {
   const std::string& program = argv.at(0);
   int in[2];
   if (pipe2(in, O_CLOEXEC) != 0) fail(program, "pipe", errno);
+  int out[2] = {-1, -1};
+  if (output == ChildOutput::lines && pipe2(out, O_CLOEXEC) != 0) {
+    const int err = errno;
+    close(in[0]);
+    close(in[1]);
+    fail(program, "pipe", err);
+  }
+  stdout_fd_ = out[0];
   stdin_fd_ = in[1];
   // A larger pipe means fewer context switches per frame (a 1280x720 frame is 3.7 MB);
   // failure (a lower /proc/sys/fs/pipe-max-size) only costs speed.
@@ -83,12 +91,18 @@ ChildProcess::ChildProcess(const std::vector<std::string>& argv) {
     const int err = errno;
     close(in[0]);
     close(stdin_fd_);
+    if (out[0] >= 0) close(out[0]);
+    if (out[1] >= 0) close(out[1]);
     fail(program, "memfd_create", err);
   }
 
   SpawnSetup setup;
   posix_spawn_file_actions_adddup2(&setup.actions, in[0], STDIN_FILENO);
-  posix_spawn_file_actions_addopen(&setup.actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  if (out[1] >= 0) {
+    posix_spawn_file_actions_adddup2(&setup.actions, out[1], STDOUT_FILENO);
+  } else {
+    posix_spawn_file_actions_addopen(&setup.actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  }
   posix_spawn_file_actions_adddup2(&setup.actions, stderr_fd_, STDERR_FILENO);
   sigset_t none, defaults;
   sigemptyset(&none);
@@ -106,10 +120,12 @@ ChildProcess::ChildProcess(const std::vector<std::string>& argv) {
   const int err =
       posix_spawnp(&pid_, program.c_str(), &setup.actions, &setup.attr, args.data(), environ);
   close(in[0]);
+  if (out[1] >= 0) close(out[1]);  // the child's end: EOF once the child has gone
   if (err != 0) {
     pid_ = -1;
     close(stdin_fd_);
     close(stderr_fd_);
+    if (stdout_fd_ >= 0) close(stdout_fd_);
     if (err == ENOENT) throw ProgramNotFound(program + " not found on PATH");
     fail(program, "posix_spawnp", err);
   }
@@ -118,6 +134,24 @@ ChildProcess::ChildProcess(const std::vector<std::string>& argv) {
 ChildProcess::~ChildProcess() {
   kill();
   close(stderr_fd_);
+  if (stdout_fd_ >= 0) close(stdout_fd_);
+}
+
+bool ChildProcess::read_line(std::string& line) {
+  while (true) {
+    const std::size_t end = received_.find('\n');
+    if (end != std::string::npos) {
+      line = received_.substr(0, end);
+      received_.erase(0, end + 1);
+      return true;
+    }
+    if (stdout_fd_ < 0) return false;
+    char buffer[4096];
+    const ssize_t n = ::read(stdout_fd_, buffer, sizeof buffer);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    received_.append(buffer, static_cast<std::size_t>(n));
+  }
 }
 
 bool ChildProcess::write_stdin(const void* data, std::size_t size) {

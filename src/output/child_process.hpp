@@ -1,7 +1,8 @@
 #pragma once
 // A program run without a shell (posix_spawnp) with a pipe to its standard input, for encoders
-// such as ffmpeg. Its stdout goes to /dev/null; its stderr is kept in an anonymous temporary
-// file so that a failure can be reported in one line.
+// such as ffmpeg and rotviz's own test workers. Its stdout goes to /dev/null or, when asked, to a
+// pipe read line by line; its stderr is kept in an anonymous temporary file so that a failure
+// can be reported in one line.
 #include "output/output_error.hpp"
 
 #include <sys/types.h>
@@ -10,13 +11,17 @@
 
 namespace rotviz {
 
+/// Where the child's standard output goes.
+enum class ChildOutput { discard, lines };
+
 class ChildProcess {
  public:
   /// Starts `argv[0]`, looked up on PATH, in its own process group (a Ctrl-C at the terminal
   /// reaches only rotviz, which decides what to do with the child), with default signal
   /// handling and nothing blocked. Throws ProgramNotFound if it is not on PATH, OutputError for
   /// any other failure to start.
-  explicit ChildProcess(const std::vector<std::string>& argv);
+  explicit ChildProcess(const std::vector<std::string>& argv,
+                        ChildOutput output = ChildOutput::discard);
   ~ChildProcess();  // a child still running is killed (SIGKILL) and reaped
   ChildProcess(const ChildProcess&) = delete;
   ChildProcess& operator=(const ChildProcess&) = delete;
@@ -24,6 +29,9 @@ class ChildProcess {
   /// Writes all `size` bytes to the child's stdin. False if the child closed it or exited
   /// (EPIPE); SIGPIPE is never raised in this process.
   bool write_stdin(const void* data, std::size_t size);
+  /// With ChildOutput::lines: the next line the child wrote to stdout, without its '\n'. False
+  /// at the end of its output (it exited or closed stdout) before a complete line.
+  bool read_line(std::string& line);
   /// Closes stdin (end of input) and waits for the child: its exit status, or 128 + signal
   /// (-1 once it has been reaped).
   int close_and_wait();
@@ -36,6 +44,8 @@ class ChildProcess {
   pid_t pid_ = -1;
   int stdin_fd_ = -1;
   int stderr_fd_ = -1;
+  int stdout_fd_ = -1;     // ChildOutput::lines only
+  std::string received_;   // read from stdout, not yet returned by read_line
 };
 
 /// The program is not installed (not found on PATH).

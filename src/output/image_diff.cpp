@@ -59,10 +59,26 @@ DiffResult compare(const Image& actual, const Image& expected, const DiffToleran
   return r;
 }
 
+Image difference_x10(const Image& actual, const Image& expected) {
+  assert(actual.width == expected.width && actual.height == expected.height &&
+         "difference_x10 needs images of the same size");
+  Image out(actual.width, actual.height);
+  for (std::size_t i = 0; i < out.rgba.size(); i += 4) {
+    for (int c = 0; c < 3; ++c) {
+      const int d = std::abs(over_background(&actual.rgba[i], c) -
+                             over_background(&expected.rgba[i], c));
+      out.rgba[i + c] = static_cast<std::uint8_t>(std::min(255, 10 * d));
+    }
+    out.rgba[i + 3] = 255;
+  }
+  return out;
+}
+
 Image diff_strip(const Image& actual, const Image& expected) {
   assert(actual.width == expected.width && actual.height == expected.height &&
          "diff_strip needs images of the same size");
   const int w = actual.width;
+  const Image difference = difference_x10(actual, expected);
   Image out(3 * w, actual.height);
   for (int y = 0; y < actual.height; ++y) {
     for (int x = 0; x < w; ++x) {
@@ -70,14 +86,12 @@ Image diff_strip(const Image& actual, const Image& expected) {
       const std::uint8_t* e = expected.pixel(x, y);
       std::uint8_t* oa = out.pixel(x, y);
       std::uint8_t* oe = out.pixel(x + w, y);
-      std::uint8_t* od = out.pixel(x + 2 * w, y);
       for (int c = 0; c < 3; ++c) {
-        const int ca = over_background(a, c), ce = over_background(e, c);
-        oa[c] = static_cast<std::uint8_t>(ca);
-        oe[c] = static_cast<std::uint8_t>(ce);
-        od[c] = static_cast<std::uint8_t>(std::min(255, 10 * std::abs(ca - ce)));
+        oa[c] = static_cast<std::uint8_t>(over_background(a, c));
+        oe[c] = static_cast<std::uint8_t>(over_background(e, c));
       }
-      oa[3] = oe[3] = od[3] = 255;
+      oa[3] = oe[3] = 255;
+      std::copy_n(difference.pixel(x, y), 4, out.pixel(x + 2 * w, y));
     }
   }
   return out;

@@ -32,6 +32,10 @@ constexpr int kDiffBackground = 128;
 
 DiffResult compare(const Image& actual, const Image& expected, const DiffTolerance& tolerance);
 
+/// |actual − expected| × 10 per channel after compositing both over the background, clamped
+/// to 255, opaque. Precondition: same size.
+Image difference_x10(const Image& actual, const Image& expected);
+
 /// Actual | expected | |difference| × 10, side by side on the grey background (opaque).
 /// Precondition: same size.
 Image diff_strip(const Image& actual, const Image& expected);

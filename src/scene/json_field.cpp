@@ -1,11 +1,57 @@
 #include "scene/json_field.hpp"
 
 #include "scene/scene_error.hpp"
+#include "scene/scene_limits.hpp"
 
 #include <algorithm>
 #include <cstring>
 
 namespace rotviz::scene {
+namespace {
+
+// Line and column of a byte offset, for JSON syntax errors.
+std::string line_column(const std::string& text, std::size_t offset) {
+  std::size_t line = 1, column = 1;
+  for (std::size_t i = 0; i < offset && i < text.size(); ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+  }
+  return "line " + std::to_string(line) + ", column " + std::to_string(column);
+}
+
+}  // namespace
+
+nlohmann::json parse_json_text(const std::string& text, const std::string& origin) {
+  using nlohmann::json;
+  try {
+    // Refused while parsing, before deeper values exist (see kMaxJsonDepth).
+    const json::parser_callback_t depth_limit = [&](int depth, json::parse_event_t, json&) {
+      if (depth > kMaxJsonDepth) {
+        throw SceneError(origin + ": JSON nested more than " + std::to_string(kMaxJsonDepth) +
+                         " deep");
+      }
+      return true;
+    };
+    return json::parse(text, depth_limit);
+  } catch (const json::parse_error& e) {
+    std::string what = e.what();
+    const std::size_t colon = what.rfind(": ");
+    if (colon != std::string::npos) what = what.substr(colon + 2);
+    throw SceneError(origin + ": malformed JSON at " + line_column(text, e.byte - (e.byte > 0)) +
+                     ": " + what);
+  } catch (const json::out_of_range& e) {
+    // A number beyond the range of a double (1e999): found by fuzzing; it used to escape as an
+    // uncaught exception and abort.
+    const std::string what = e.what();
+    throw SceneError(origin + ": malformed JSON: " + what.substr(what.find(']') + 2) +
+                     " (numbers must lie within ±1.8e308)");
+  }
+}
+
 
 void check_keys(const nlohmann::json& j, const std::string& where,
                 std::initializer_list<const char*> allowed) {

@@ -12,6 +12,10 @@
 
 namespace rotviz::scene {
 
+/// Parses JSON text. Throws SceneError naming `origin`: a syntax error with its line and column,
+/// nesting deeper than kMaxJsonDepth (refused while parsing, before the deeper values exist),
+/// a number beyond the range of a double.
+nlohmann::json parse_json_text(const std::string& text, const std::string& origin);
 /// Throws SceneError if `j` is not an object or has a key outside `allowed`.
 void check_keys(const nlohmann::json& j, const std::string& where,
                 std::initializer_list<const char*> allowed);

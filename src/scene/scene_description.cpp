@@ -15,20 +15,6 @@ namespace {
 
 using nlohmann::json;
 
-// Line and column of a byte offset, for JSON syntax errors.
-std::string line_column(const std::string& text, std::size_t offset) {
-  std::size_t line = 1, column = 1;
-  for (std::size_t i = 0; i < offset && i < text.size(); ++i) {
-    if (text[i] == '\n') {
-      ++line;
-      column = 1;
-    } else {
-      ++column;
-    }
-  }
-  return "line " + std::to_string(line) + ", column " + std::to_string(column);
-}
-
 std::string string_field(const json& j, const char* key, const std::string& where,
                          const std::string& fallback) {
   const auto it = j.find(key);
@@ -336,30 +322,7 @@ SceneDescription parse_scene(const std::string& json_text, const std::string& or
     throw SceneError(origin + ": " + std::to_string(json_text.size()) +
                      " bytes of scene JSON; the limit is " + std::to_string(kMaxSceneFileBytes));
   }
-  json j;
-  try {
-    // Refused while parsing, before deeper values exist (see kMaxJsonDepth).
-    const json::parser_callback_t depth_limit = [&](int depth, json::parse_event_t, json&) {
-      if (depth > kMaxJsonDepth) {
-        throw SceneError(origin + ": JSON nested more than " + std::to_string(kMaxJsonDepth) +
-                         " deep");
-      }
-      return true;
-    };
-    j = json::parse(json_text, depth_limit);
-  } catch (const json::parse_error& e) {
-    std::string what = e.what();
-    const std::size_t colon = what.rfind(": ");
-    if (colon != std::string::npos) what = what.substr(colon + 2);
-    throw SceneError(origin + ": malformed JSON at " + line_column(json_text, e.byte - (e.byte > 0)) +
-                     ": " + what);
-  } catch (const json::out_of_range& e) {
-    // A number beyond the range of a double (1e999): found by fuzzing; it used to escape as an
-    // uncaught exception and abort.
-    const std::string what = e.what();
-    throw SceneError(origin + ": malformed JSON: " + what.substr(what.find(']') + 2) +
-                     " (numbers must lie within ±1.8e308)");
-  }
+  const json j = parse_json_text(json_text, origin);
   check_keys(j, origin, {"name", "title", "caption", "description", "parameters", "readout",
                          "table", "labels", "show_title", "timeline", "camera", "lights", "ambient",
                          "elements"});

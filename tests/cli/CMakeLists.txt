@@ -76,3 +76,19 @@ endforeach()
 rotviz_add_gtest(huge_pages_tests
   SOURCES huge_pages_test.cpp ${PROJECT_SOURCE_DIR}/src/app/process/huge_pages.cpp)
 target_include_directories(huge_pages_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
+
+# `rotviz test` (issue 15): manifests, the report, --update, --init, -j, bad manifests, the report
+# in headless Chromium, the manifest's JSON Schema (tests/cli/test_command_test.py), and the
+# project's own still and animation goldens run through it (project_goldens: tests/figures.json).
+set(ROTVIZ_TEST_COMMAND_CASES
+  mutation_fails_exactly_one_figure_and_update_fixes_it jobs_1_and_4_give_identical_reports
+  bad_manifests_are_one_line_and_write_nothing figures_equal_render_and_strip
+  init_starts_a_working_suite report_opens_in_chromium
+  schema_accepts_the_manifests_and_rejects_bad_ones project_goldens)
+foreach(_case ${ROTVIZ_TEST_COMMAND_CASES})
+  add_test(NAME test_command.${_case}
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_command_test.py $<TARGET_FILE:rotviz>
+            ${PROJECT_SOURCE_DIR} ${_case}
+    WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
+  set_tests_properties(test_command.${_case} PROPERTIES ENVIRONMENT "${ROTVIZ_TEST_ENV}" TIMEOUT 600)
+endforeach()

@@ -45,6 +45,20 @@ TEST(ChildProcess, AReaderThatHasGoneIsFalseNotSigpipe) {
   EXPECT_EQ(child.close_and_wait(), 0);
 }
 
+TEST(ChildProcess, ReadsStdoutLineByLine) {
+  ChildProcess child({"sh", "-c", "while read x; do echo \"got $x\"; done; printf partial"},
+                     ChildOutput::lines);
+  std::string line;
+  for (const std::string word : {"one", "two"}) {
+    const std::string input = word + "\n";
+    ASSERT_TRUE(child.write_stdin(input.data(), input.size()));
+    ASSERT_TRUE(child.read_line(line));  // an answer to each request, before the next one
+    EXPECT_EQ(line, "got " + word);
+  }
+  EXPECT_EQ(child.close_and_wait(), 0);
+  EXPECT_FALSE(child.read_line(line)) << "an unterminated last line is not a line";
+}
+
 TEST(ChildProcess, AMissingProgramIsProgramNotFound) {
   EXPECT_THROW(ChildProcess({"rotviz-test-no-such-program"}), ProgramNotFound);
 }

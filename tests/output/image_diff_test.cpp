@@ -163,5 +163,25 @@ TEST(ImageDiff, DiffStripLayout) {
   EXPECT_EQ(strip.pixel(w + 0, 0)[2], 100);
 }
 
+// The difference alone (the report of `rotviz test` shows it) is the strip's right third.
+TEST(ImageDiff, DifferenceIsTheStripsRightThird) {
+  const Image expected = filled(3, 2, 100, 100, 100, 255);
+  Image actual = expected;
+  actual.pixel(0, 1)[2] = 90;
+  actual.pixel(2, 0)[3] = 0;
+  const Image strip = diff_strip(actual, expected);
+  const Image difference = difference_x10(actual, expected);
+  ASSERT_EQ(difference.width, 3);
+  ASSERT_EQ(difference.height, 2);
+  for (int y = 0; y < 2; ++y) {
+    for (int x = 0; x < 3; ++x) {
+      for (int c = 0; c < 4; ++c) {
+        EXPECT_EQ(difference.pixel(x, y)[c], strip.pixel(6 + x, y)[c]) << x << "," << y << "," << c;
+      }
+    }
+  }
+  EXPECT_EQ(difference.pixel(0, 1)[2], 100);
+}
+
 }  // namespace
 }  // namespace rotviz

@@ -1,9 +1,8 @@
-rotviz_add_gtest(rotviz_golden_test
-  SOURCES golden_test.cpp
+# The renderer pinned, deterministic and straight-alpha; the goldens themselves are checked by
+# `rotviz test tests/figures.json` (tests/cli: test_command.project_goldens).
+rotviz_add_gtest(rotviz_renderer_pixels_test
+  SOURCES renderer_pixels_test.cpp
   LIBS rotviz_scene rotviz_render rotviz_output)
-target_compile_definitions(rotviz_golden_test PRIVATE
-  ROTVIZ_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/goldens"
-  ROTVIZ_TEST_OUTPUT_DIR="${PROJECT_BINARY_DIR}/test-output")
 
 # The CLI draws the same pixels as the library: `rotviz render` without --frame (the still),
 # checked by `rotviz diff` against the still's golden (labels, title and caption included).

@@ -13,18 +13,20 @@
 
 namespace rotviz {
 
+scene::Scene sheet_tile_scene(const LoadedScene& scene, int frame) {
+  scene::Scene tile = scene::evaluate(scene.description, scene.params, frame);
+  tile.title.clear();
+  tile.caption.clear();
+  return tile;
+}
+
 int render_sheet(const LoadedScene& scene, const std::vector<int>& frames,
                  const SheetLayout& layout, const RenderOptions& options, int supersample,
                  const std::string& out, const PngWriteOptions& png, bool quiet,
                  InterruptSignals& signals) {
-  // The tiles show the figure without its title and caption, which would repeat in every
-  // cell; the band under each tile says its frame and time.
+  // The band under each tile says its frame and time.
   std::vector<scene::Scene> scenes;
-  for (int f : frames) {
-    scenes.push_back(scene::evaluate(scene.description, scene.params, f));
-    scenes.back().title.clear();
-    scenes.back().caption.clear();
-  }
+  for (int f : frames) scenes.push_back(sheet_tile_scene(scene, f));
 
   Progress progress(static_cast<int>(frames.size()), quiet);
   Context context;

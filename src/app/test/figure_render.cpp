@@ -1,0 +1,62 @@
+#include "app/test/figure_render.hpp"
+
+#include "app/animation/contact_sheet.hpp"
+#include "app/animation/render_sheet.hpp"
+#include "app/animation/supersample.hpp"
+#include "scene/evaluate.hpp"
+#include "scene/scene_error.hpp"
+
+namespace rotviz {
+
+FigureScene load_figure(const Manifest& manifest, const FigureSpec& figure) {
+  const std::string where =
+      manifest.path.string() + ": figure '" + figure.name + "' (scene " + figure.scene_label + ")";
+  try {
+    FigureScene s{load_scene(SceneArguments{figure.scene, figure.assignments, figure.degrees, {}}),
+                  {},
+                  !figure.frames.empty()};
+    const int count = scene::frame_count(s.scene.description, s.scene.params);
+    if (s.strip) {
+      s.frames = parse_frame_list("frames", figure.frames, count);
+      const SheetLayout layout =
+          strip_layout(static_cast<int>(s.frames.size()), figure.size.width, figure.size.height);
+      check_sheet_size(layout, "frames");
+    } else {
+      const int f =
+          figure.frame ? *figure.frame : scene::still_frame(s.scene.description, s.scene.params);
+      if (f < 0 || f >= count) {
+        throw std::invalid_argument("frame " + std::to_string(f) + ": the scene has frames 0.." +
+                                    std::to_string(count - 1));
+      }
+      s.frames = {f};
+    }
+    return s;
+  } catch (const scene::SceneError& e) {
+    throw ManifestError(where + ": " + e.what());
+  } catch (const std::invalid_argument& e) {
+    throw ManifestError(where + ": " + e.what());
+  }
+}
+
+Image render_figure(const FigureSpec& figure, const FigureScene& s, Renderer& renderer) {
+  RenderOptions options;
+  options.width = figure.size.width;
+  options.height = figure.size.height;
+  options.transparent = figure.transparent;
+  SupersampledRenderer supersampled(renderer, options, figure.supersample);
+  Image image;
+  if (!s.strip) {
+    supersampled.render(scene::evaluate(s.scene.description, s.scene.params, s.frames[0]), image);
+    return image;
+  }
+  const int count = static_cast<int>(s.frames.size());
+  const SheetLayout layout = strip_layout(count, options.width, options.height);
+  Image strip = blank_sheet(layout, options.transparent);
+  for (int i = 0; i < count; ++i) {
+    supersampled.render(sheet_tile_scene(s.scene, s.frames[i]), image);
+    place_tile(strip, layout, i, image);
+  }
+  return strip;
+}
+
+}  // namespace rotviz

@@ -1,0 +1,55 @@
+#pragma once
+// The manifest of `rotviz test` (docs/testing.md, docs/test-manifest.schema.json): the figures
+// of a user's suite, each a scene with parameter values, a frame or a strip of frames, a size,
+// and the golden PNG it must match.
+#include "app/commands/frame_range.hpp"
+#include "output/image_diff.hpp"
+
+#include <filesystem>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace rotviz {
+
+/// A bad manifest (or a figure that cannot be made from it): one line naming the file and the
+/// place, exit 2.
+class ManifestError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// The most figures in one manifest.
+constexpr std::size_t kMaxManifestFigures = 10000;
+
+struct FigureSpec {
+  std::string name;         // [A-Za-z0-9_.-], 1..64 characters, not starting with '.'
+  std::string description;  // shown in the report
+  std::string scene;        // a preset's name, or a scene file's path (manifest directory applied)
+  std::string scene_label;  // as the manifest writes it
+  std::vector<std::string> assignments;  // name=value (--set syntax), sorted by name
+  bool degrees = false;
+  std::optional<int> frame;  // one frame; neither this nor `frames`: the scene's still
+  std::string frames;        // a strip: "F1,F2,..." or "A:B:STEP" (--strip syntax)
+  Size size;
+  bool transparent = false;
+  int supersample = 1;
+  DiffTolerance tolerance;
+  std::filesystem::path golden;  // the manifest directory applied
+  std::string golden_label;      // as the manifest writes it
+};
+
+struct Manifest {
+  std::filesystem::path path;
+  std::filesystem::path dir;  // the directory relative paths start from
+  std::vector<FigureSpec> figures;
+};
+
+/// Reads and checks a manifest: JSON syntax (line and column), known keys and types, names
+/// unique, goldens unique .png files inside the manifest's directory tree (unless
+/// "allow_golden_outside"), sizes within the renderer's limits. The scenes are not loaded
+/// (check_figure does). Throws ManifestError.
+Manifest read_manifest(const std::string& path);
+
+}  // namespace rotviz

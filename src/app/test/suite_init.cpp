@@ -1,0 +1,64 @@
+#include "app/test/suite_init.hpp"
+
+#include "app/commands/output_directory.hpp"
+#include "app/test/manifest.hpp"
+#include "app/test/suite_runner.hpp"
+#include "output/atomic_file.hpp"
+#include "scene/preset.hpp"
+#include "scene/scene_error.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <set>
+
+namespace rotviz {
+
+int init_suite(const std::string& dir, const std::vector<std::string>& scene_files, int jobs) {
+  namespace fs = std::filesystem;
+  using nlohmann::json;
+  const fs::path manifest = fs::path(dir) / kInitManifest;
+  std::error_code ec;
+  if (fs::exists(manifest, ec)) {
+    throw ManifestError("--init " + dir + ": " + manifest.string() +
+                        " already exists; run it with `rotviz test " + manifest.string() +
+                        "`, or choose another directory");
+  }
+  json figures = json::array();
+  std::set<std::string> names;
+  auto add = [&](const std::string& name, const std::string& scene, const std::string& origin) {
+    if (!names.insert(name).second) {
+      throw ManifestError("--init: " + origin + " is a second scene named '" + name +
+                          "'; figure names must be unique");
+    }
+    figures.push_back({{"name", name}, {"scene", scene}, {"golden", "goldens/" + name + ".png"}});
+  };
+  if (scene_files.empty()) {
+    for (const std::string& preset : scene::preset_names()) add(preset, preset, "preset " + preset);
+  }
+  const fs::path base = fs::absolute(dir);
+  for (const std::string& file : scene_files) {
+    if (fs::path(file).extension() != ".json") {
+      throw ManifestError("--init: '" + file + "' is not a scene file (.json)");
+    }
+    try {
+      const std::string name = scene::load_scene(file).name;
+      add(name, fs::absolute(file).lexically_normal().lexically_relative(base).string(), file);
+    } catch (const scene::SceneError& e) {
+      throw ManifestError(std::string("--init: ") + e.what());
+    }
+  }
+  const json j = {{"defaults", {{"size", "640x360"}}}, {"figures", figures}};
+  const std::string text = j.dump(2) + "\n";
+  prepare_directory(dir);
+  write_atomically(manifest.string(),
+                   [&](std::FILE* f) { std::fwrite(text.data(), 1, text.size(), f); });
+  std::printf("wrote %s (%zu figures); making their goldens\n", manifest.c_str(), figures.size());
+  SuiteOptions options;
+  options.manifest = manifest.string();
+  options.jobs = jobs;
+  options.update = true;
+  return run_suite(options);
+}
+
+}  // namespace rotviz

@@ -1,0 +1,14 @@
+#include "app/test/suite_run.hpp"
+
+#include <algorithm>
+#include <cstring>
+
+namespace rotviz {
+
+int SuiteRun::count(const char* status) const {
+  return static_cast<int>(std::count_if(results.begin(), results.end(), [&](const FigureResult& r) {
+    return std::strcmp(status_word(r), status) == 0;
+  }));
+}
+
+}  // namespace rotviz

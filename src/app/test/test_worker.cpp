@@ -1,0 +1,42 @@
+#include "app/test/test_worker.hpp"
+
+#include "app/test/figure_check.hpp"
+#include "render/context.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <iostream>
+#include <string>
+
+namespace rotviz {
+
+int run_test_worker(const std::string& manifest_path, const std::filesystem::path& report,
+                    bool update) {
+  const Manifest manifest = read_manifest(manifest_path);
+  Context context;
+  Renderer renderer(context);
+  const nlohmann::json hello = {{"renderer", context.renderer()}, {"version", context.version()}};
+  std::printf("%s\n", hello.dump().c_str());
+  std::fflush(stdout);
+  std::string line;
+  while (std::getline(std::cin, line)) {
+    std::size_t index = 0;
+    try {
+      index = std::stoul(line);
+    } catch (const std::exception&) {
+      index = manifest.figures.size();
+    }
+    if (index >= manifest.figures.size()) {
+      std::fprintf(stderr, "rotviz: test worker: '%s' is not a figure's index\n", line.c_str());
+      return 2;
+    }
+    const FigureResult r =
+        check_figure(manifest, manifest.figures[index], renderer, report, update);
+    std::printf("%s\n", to_json_line(r).c_str());
+    std::fflush(stdout);
+  }
+  return 0;
+}
+
+}  // namespace rotviz

@@ -1,0 +1,400 @@
+#!/usr/bin/python3
+"""CLI tests of `rotviz test` (issue 15): a manifest of figures checked against goldens, the
+report (index.html, junit.xml, summary.json), --update, --init, -j, bad manifests, the report
+in a real browser, the checked-in JSON Schema, and the project's own goldens (tests/figures.json).
+
+Usage: test_command_test.py ROTVIZ SOURCE_DIR CASE   (cli_test.py's runner, with these cases)
+Figures are 160x90 or smaller to keep the suite fast.
+"""
+import hashlib
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+import xml.etree.ElementTree as ET
+
+import cli_test
+from cli_test import case, check, describe, expect_one_line_error, run
+
+CASES = cli_test.CASES
+CASES.clear()  # only this file's cases
+
+SIZE = "160x90"
+
+# Five figures: a still with text, frames of two presets, a transparent one, a strip.
+FIVE = {
+    "defaults": {"size": SIZE},
+    "figures": [
+        {"name": "frame-still", "scene": "rotating-frame"},
+        {"name": "frame-36", "scene": "rotating-frame", "frame": 36,
+         "set": {"labels": False, "title": False}},
+        {"name": "gimbal-singular", "scene": "euler-gimbal", "frame": 120,
+         "set": {"sequence": "XYZ", "labels": False}},
+        {"name": "sphere-transparent", "scene": "exp-map-sphere", "frame": 40, "transparent": True,
+         "tolerance": {"max_channel": 4}},
+        {"name": "gimbal-strip", "scene": "euler-gimbal", "frames": [0, 60, 120],
+         "size": "64x36"},
+    ],
+}
+
+
+def write_manifest(directory, manifest, name="figures.json"):
+    path = os.path.join(directory, name)
+    with open(path, "w") as f:
+        json.dump(manifest, f, indent=2)
+    return path
+
+
+def test(*args, cwd=None, timeout=300):
+    return run("test", *args, cwd=cwd, timeout=timeout)
+
+
+def expect_exit(expected, *args, cwd=None):
+    code, out, err = test(*args, cwd=cwd)
+    check(code == expected, f"expected exit {expected}: " + describe(("test",) + args, code, out, err))
+    return out, err
+
+
+def hashes(directory):
+    """{relative path: sha256} of every file under `directory`."""
+    result = {}
+    for root, _, files in os.walk(directory):
+        for name in files:
+            path = os.path.join(root, name)
+            with open(path, "rb") as f:
+                result[os.path.relpath(path, directory)] = hashlib.sha256(f.read()).hexdigest()
+    return result
+
+
+def figure_lines(out):
+    """{name: (STATUS, text)} of the per-figure lines."""
+    lines = {}
+    for line in out.splitlines():
+        m = re.match(r"^(PASS|FAIL|ERROR|UPDATED) +([^:]+): (.*)$", line)
+        if m:
+            lines[m.group(2)] = (m.group(1), m.group(3))
+    return lines
+
+
+def junit(report):
+    """(testsuite element, {name: testcase element}) parsed with a real XML parser."""
+    root = ET.parse(os.path.join(report, "junit.xml")).getroot()
+    check(root.tag == "testsuites", f"junit root is {root.tag}")
+    suites = root.findall("testsuite")
+    check(len(suites) == 1, f"{len(suites)} testsuites")
+    return suites[0], {tc.get("name"): tc for tc in suites[0].findall("testcase")}
+
+
+def make_suite(directory, manifest=FIVE):
+    """The manifest with its goldens made by --update (all missing at first)."""
+    path = write_manifest(directory, manifest)
+    out, _ = expect_exit(1, path, "-j", "2")  # no goldens yet: every figure fails, saying how to fix it
+    lines = figure_lines(out)
+    for name, (status, text) in lines.items():
+        check(status == "FAIL" and f"--update --only {name}" in text, f"missing golden line: {text}")
+    out, _ = expect_exit(0, path, "--update", "-j", "2")
+    check(all(s == "UPDATED" for s, _ in figure_lines(out).values()), "not every golden written:\n" + out)
+    return path
+
+
+# --- The mutation test ----------------------------------------------------------------------
+
+@case
+def mutation_fails_exactly_one_figure_and_update_fixes_it():
+    with tempfile.TemporaryDirectory() as d:
+        path = make_suite(d)
+        report = os.path.join(d, "rotviz-report")
+        out, _ = expect_exit(0, path, "-j", "2")
+        lines = figure_lines(out)
+        check(len(lines) == 5 and all(s == "PASS" for s, _ in lines.values()), "not all pass:\n" + out)
+        check("5 figures, 5 passed, 0 failed, 0 errors" in out, "summary line:\n" + out)
+        goldens_before = hashes(os.path.join(d, "goldens"))
+        check(len(goldens_before) == 5, f"goldens: {sorted(goldens_before)}")
+
+        # One scene parameter of one figure changes: that figure alone fails.
+        mutated = json.loads(json.dumps(FIVE))
+        mutated["figures"][2]["set"]["camera.azimuth"] = "50*deg"
+        write_manifest(d, mutated)
+        out, _ = expect_exit(1, path, "-j", "2")
+        lines = figure_lines(out)
+        failed = [n for n, (s, _) in lines.items() if s != "PASS"]
+        check(failed == ["gimbal-singular"], f"failed figures {failed}:\n" + out)
+        check(re.search(r"largest difference \d+, \d+ pixels \([0-9.]+%\) beyond 3 levels .*RMS",
+                        lines["gimbal-singular"][1]), "no statistics: " + lines["gimbal-singular"][1])
+        figures = os.listdir(os.path.join(report, "figures"))
+        check("gimbal-singular.diff.png" in figures, f"no difference image: {figures}")
+        diffs = [f for f in figures if f.endswith(".diff.png")]
+        check(diffs == ["gimbal-singular.diff.png"], f"difference images {diffs}")
+        check(cli_test.png_header(os.path.join(report, "figures", "gimbal-singular.diff.png"))[:2]
+              == (160, 90), "difference image size")
+        suite, cases = junit(report)
+        check(suite.get("tests") == "5" and suite.get("failures") == "1" and suite.get("errors") == "0",
+              f"testsuite counts {suite.attrib}")
+        check(sorted(cases) == sorted(f["name"] for f in FIVE["figures"]), f"testcases {sorted(cases)}")
+        for name, tc in cases.items():
+            failure = tc.find("failure")
+            check((failure is not None) == (name == "gimbal-singular"), f"{name}: failure {failure}")
+        failure = cases["gimbal-singular"].find("failure")
+        check("RMS" in failure.get("message") and "rms:" in failure.text
+              and "figures/gimbal-singular.diff.png" in failure.text, f"failure: {failure.attrib} {failure.text}")
+        with open(os.path.join(report, "summary.json")) as f:
+            summary = json.load(f)
+        check((summary["passed"], summary["failed"]) == (4, 1), f"summary counts {summary}")
+        html = open(os.path.join(report, "index.html")).read()
+        rows = re.findall(r'<tr class="(\w+)" id="figure-([^"]+)"', html)
+        check(rows[0] == ("fail", "gimbal-singular") and len(rows) == 5, f"rows {rows}")
+
+        # --update writes that golden alone, says why, and the suite passes again.
+        out, _ = expect_exit(0, path, "--update", "-j", "2")
+        lines = figure_lines(out)
+        check([n for n, (s, _) in lines.items() if s == "UPDATED"] == ["gimbal-singular"],
+              "updated:\n" + out)
+        check("wrote goldens/gimbal-singular.png (beyond tolerance: largest difference" in out,
+              "update reason:\n" + out)
+        goldens_after = hashes(os.path.join(d, "goldens"))
+        changed = sorted(k for k in goldens_after if goldens_after[k] != goldens_before.get(k))
+        check(changed == ["gimbal-singular.png"] and len(goldens_after) == 5, f"changed goldens {changed}")
+        out, _ = expect_exit(0, path, "-j", "2")
+        check(all(s == "PASS" for s, _ in figure_lines(out).values()), "after update:\n" + out)
+
+
+# --- Parallel runs --------------------------------------------------------------------------
+
+def without_timings(text):
+    text = re.sub(r'time="[0-9.]+"', 'time="T"', text)
+    text = re.sub(r'"seconds": [0-9.e+-]+', '"seconds": T', text)
+    return re.sub(r"\([0-9.]+ s\)", "(T s)", text)
+
+
+@case
+def jobs_1_and_4_give_identical_reports():
+    with tempfile.TemporaryDirectory() as d:
+        path = make_suite(d)
+        mutated = json.loads(json.dumps(FIVE))
+        mutated["figures"][0]["set"] = {"camera.elevation": "40*deg"}  # one failure in the reports
+        write_manifest(d, mutated)
+        reports, outputs = [], []
+        for jobs in ("1", "4"):
+            report = os.path.join(d, "report-j" + jobs)
+            out, _ = expect_exit(1, path, "-j", jobs, "--report", report)
+            reports.append(report)
+            outputs.append(without_timings(out).replace(report, "REPORT"))
+        check(outputs[0] == outputs[1], f"stdout differs:\n{outputs[0]}\n---\n{outputs[1]}")
+        a, b = hashes(reports[0]), hashes(reports[1])
+        check(sorted(a) == sorted(b), f"files differ: {sorted(a)} vs {sorted(b)}")
+        for name in a:
+            if name in ("junit.xml", "summary.json"):
+                ta = without_timings(open(os.path.join(reports[0], name)).read())
+                tb = without_timings(open(os.path.join(reports[1], name)).read())
+                check(ta == tb, f"{name} differs beyond timings")
+            else:
+                check(a[name] == b[name], f"{name} differs between -j 1 and -j 4")
+        # The order does not matter either: two figures alone, asked in the other order.
+        report = os.path.join(d, "report-only")
+        expect_exit(0, path, "--only", "gimbal-strip", "frame-36", "--report", report)
+        for name in ("gimbal-strip.result.png", "frame-36.result.png"):
+            check(hashes(report)["figures/" + name] == a["figures/" + name], f"{name} differs with --only")
+
+
+# --- Bad input ------------------------------------------------------------------------------
+
+@case
+def bad_manifests_are_one_line_and_write_nothing():
+    with tempfile.TemporaryDirectory() as d:
+        def bad(manifest, *contains, text=None, extra=()):
+            path = os.path.join(d, "bad.json")
+            with open(path, "w") as f:
+                f.write(text if text is not None else json.dumps(manifest, indent=1))
+            before = sorted(os.listdir(d))
+            expect_one_line_error("test", path, *extra, code=2, contains=contains)
+            check(sorted(os.listdir(d)) == before, f"files written: {sorted(os.listdir(d))}")
+
+        def figure(**fields):
+            return {"figures": [dict({"name": "a", "scene": "rotating-frame", "size": "32x18"}, **fields)]}
+
+        bad(None, "line 3, column 1", text='{"figures": [\n  {"name": "a"\n}')
+        bad({"figures": [], "extra": 1}, "unknown key 'extra'")
+        bad(figure(colour="red"), "figures[0]: unknown key 'colour'")
+        bad(figure(scene="no-such.json"), "no-such.json", "does not exist")
+        bad(figure(scene="rotating-fram"), "unknown preset 'rotating-fram'", "did you mean rotating-frame")
+        bad(figure(golden="../outside.png"), "outside the manifest's directory", "allow_golden_outside")
+        bad(figure(golden="/tmp/abs.png"), "outside the manifest's directory")
+        bad(figure(size="20000x10"), "figures[0].size")
+        bad(figure(size="big"), "expected WIDTHxHEIGHT")
+        bad({"figures": [figure()["figures"][0], figure()["figures"][0]]}, "'a' is also the name of figures[0]")
+        bad({"figures": [figure()["figures"][0], dict(figure()["figures"][0], name="b", golden="goldens/a.png")]},
+            "is also the golden of figures[0]")
+        bad(figure(frame=100000), "figures[0].frame")
+        bad(figure(frame=5000), "frame 5000: the scene has frames 0..")
+        bad(figure(frames=[0, 9999]), "frames")
+        bad(figure(set={"axis": [1, 0]}), "figures[0].set.axis")
+        bad(figure(set={"no_such": 1}), "unknown parameter")
+        bad(figure(tolerance={"max_fraction": 2}), "max_fraction")
+        bad(figure(), "--only b", "has no figure of that name", extra=("--only", "b"))
+        bad({"figures": []}, '"figures" must be a list')
+        # Allowed explicitly, a golden outside the tree is fine (it fails as missing, exit 1).
+        path = write_manifest(d, dict(figure(golden="../outside-allowed.png"), allow_golden_outside=True),
+                              "allowed.json")
+        out, _ = expect_exit(1, path, "--report", os.path.join(d, "r"))
+        check("no golden ../outside-allowed.png" in out, out)
+
+
+# --- Figures are what `rotviz render` makes -------------------------------------------------
+
+@case
+def figures_equal_render_and_strip():
+    with tempfile.TemporaryDirectory() as d:
+        path = write_manifest(d, {"figures": [
+            {"name": "one", "scene": "euler-gimbal", "frame": 100, "size": "96x54",
+             "set": {"sequence": "XYZ"}, "transparent": True},
+            {"name": "strip", "scene": "euler-gimbal", "frames": "0:121:60", "size": "48x27",
+             "supersample": 2}]})
+        report = os.path.join(d, "r")
+        expect_exit(1, path, "--report", report)
+        one, strip = os.path.join(d, "one.png"), os.path.join(d, "strip.png")
+        cli_test.expect_ok("render", "euler-gimbal", "--frame", "100", "--size", "96x54", "--set",
+                           "sequence=XYZ", "--transparent", "-q", "-o", one)
+        cli_test.expect_ok("render", "euler-gimbal", "--strip", "0,60,120", "--size", "48x27",
+                           "--supersample", "2", "-q", "-o", strip)
+        for name, rendered in (("one", one), ("strip", strip)):
+            out, _ = cli_test.expect_ok("diff", os.path.join(report, "figures", name + ".result.png"), rendered)
+            check("identical pixels: yes" in out, f"{name} differs from rotviz render:\n{out}")
+
+
+# --- --init ---------------------------------------------------------------------------------
+
+@case
+def init_starts_a_working_suite():
+    with tempfile.TemporaryDirectory() as d:
+        scenes = os.path.join(d, "scenes")
+        os.makedirs(scenes)
+        for name in ("axis-angle", "composition"):
+            shutil.copy(os.path.join(SOURCE(), "assets", "scenes", name + ".json"), scenes)
+        suite = os.path.join(d, "suite")
+        code, out, err = run("test", "--init", suite, os.path.join(scenes, "axis-angle.json"),
+                             os.path.join(scenes, "composition.json"), timeout=300)
+        check(code == 0, describe(("test", "--init"), code, out, err))
+        manifest = os.path.join(suite, "rotviz-test.json")
+        with open(manifest) as f:
+            m = json.load(f)
+        check([f["scene"] for f in m["figures"]] == ["../scenes/axis-angle.json", "../scenes/composition.json"],
+              f"scenes {m['figures']}")
+        for f in m["figures"]:
+            check(cli_test.png_header(os.path.join(suite, f["golden"]))[:2] == (640, 360), f["golden"])
+        out, _ = expect_exit(0, manifest)
+        check("2 figures, 2 passed" in out, out)
+        expect_one_line_error("test", "--init", suite, code=2, contains=("already exists",))
+        expect_one_line_error("test", "--init", os.path.join(d, "other"), os.path.join(scenes, "axis-angle.json"),
+                              os.path.join(scenes, "axis-angle.json"), code=2, contains=("second scene named",))
+        check(not os.path.exists(os.path.join(d, "other", "rotviz-test.json")), "wrote a manifest")
+
+
+# --- The report in a browser ----------------------------------------------------------------
+
+def find_image(screen, image):
+    """Top-left (x, y) of `image` (an RGB numpy array) shown 1:1 in `screen`, or None."""
+    import numpy as np
+    h, w, _ = image.shape
+    # The row with the most distinct colours, searched as bytes in each screen row.
+    row = max(range(h), key=lambda y: len({tuple(p) for p in image[y]}))
+    needle = image[row].tobytes()
+    for y in range(row, screen.shape[0] - (h - row) + 1):
+        at = screen[y].tobytes().find(needle)
+        while at >= 0:
+            if at % 3 == 0:
+                x = at // 3
+                if np.array_equal(screen[y - row:y - row + h, x:x + w], image):
+                    return x, y - row
+            at = screen[y].tobytes().find(needle, at + 1)
+    return None
+
+
+@case
+def report_opens_in_chromium():
+    import numpy as np
+    from PIL import Image
+    with tempfile.TemporaryDirectory() as d:
+        manifest = {"defaults": {"size": SIZE}, "figures": FIVE["figures"][:3]}
+        path = make_suite(d, manifest)
+        manifest["figures"][2] = dict(manifest["figures"][2], set={"sequence": "ZYZ", "labels": False})
+        write_manifest(d, manifest)
+        report = os.path.join(d, "rotviz-report")
+        expect_exit(1, path)
+        profile = os.path.join(d, "profile")
+        shot = os.path.join(d, "shot.png")
+        p = subprocess.run(
+            ["/usr/bin/chromium", "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic",
+             "--no-first-run", "--disable-background-networking", "--disable-component-update",
+             "--disable-sync", "--force-device-scale-factor=1", "--hide-scrollbars",
+             "--user-data-dir=" + profile, "--screenshot=" + shot, "--window-size=1400,1000",
+             "file://" + os.path.join(report, "index.html")],
+            capture_output=True, text=True, timeout=120)
+        check(p.returncode == 0 and os.path.exists(shot), f"chromium: {p.returncode} {p.stderr[-2000:]}")
+        screen = np.asarray(Image.open(shot).convert("RGB"))
+        found = {}
+        for name in ("gimbal-singular.golden", "gimbal-singular.result", "gimbal-singular.diff",
+                     "frame-still.result"):
+            image = np.asarray(Image.open(os.path.join(report, "figures", name + ".png")).convert("RGB"))
+            found[name] = find_image(screen, image)
+            check(found[name] is not None, f"{name}.png is not shown in the screenshot (broken image?)")
+        ys = {n: xy[1] for n, xy in found.items()}
+        check(ys["gimbal-singular.golden"] == ys["gimbal-singular.result"] == ys["gimbal-singular.diff"],
+              f"the failure's images are not in one row: {found}")
+        check(ys["gimbal-singular.golden"] < ys["frame-still.result"], f"the failure is not first: {found}")
+        xs = [found["gimbal-singular." + k][0] for k in ("golden", "result", "diff")]
+        check(xs == sorted(xs), f"not golden | result | difference: {found}")
+
+
+# --- The JSON Schema ------------------------------------------------------------------------
+
+@case
+def schema_accepts_the_manifests_and_rejects_bad_ones():
+    import jsonschema
+    with open(os.path.join(SOURCE(), "docs", "test-manifest.schema.json")) as f:
+        schema = json.load(f)
+    jsonschema.Draft7Validator.check_schema(schema)
+    validator = jsonschema.Draft7Validator(schema)
+    with open(os.path.join(SOURCE(), "tests", "figures.json")) as f:
+        good = [json.load(f), FIVE, {"figures": [{"name": "x", "scene": "a.json", "frames": "0:10:2"}]}]
+    for m in good:
+        errors = list(validator.iter_errors(m))
+        check(not errors, f"valid manifest rejected: {[e.message for e in errors]}")
+    bad = [{"figures": []}, {"figures": [{"name": "x"}]}, {"figures": [{"name": "x", "scene": "s", "colour": 1}]},
+           {"figures": [{"name": ".x", "scene": "s"}]}, {"figures": [{"name": "x", "scene": "s", "size": "big"}]},
+           {"figures": [{"name": "x", "scene": "s", "golden": "a.jpg"}]}, {"defaults": {"golden": "a.png"}, "figures": []}]
+    for m in bad:
+        check(list(validator.iter_errors(m)), f"bad manifest accepted: {m}")
+
+
+# --- Dogfooding: the project's goldens ------------------------------------------------------
+
+@case
+def project_goldens():
+    manifest = os.path.join(SOURCE(), "tests", "figures.json")
+    with open(manifest) as f:
+        m = json.load(f)
+    names = {f["name"] for f in m["figures"]}
+    out, _ = cli_test.expect_ok("list")
+    for preset in (line.split()[0] for line in out.splitlines() if line.strip()):
+        check("still_" + preset in names, f"no still figure of preset {preset} in tests/figures.json")
+    goldens = {os.path.normpath(f.get("golden", "goldens/" + f["name"] + ".png")) for f in m["figures"]}
+    on_disk = {os.path.join("goldens", n) for n in os.listdir(os.path.join(SOURCE(), "tests", "goldens"))
+               if n.endswith(".png")}
+    check(on_disk == goldens, f"goldens without figures: {sorted(on_disk - goldens)}; "
+          f"figures without goldens: {sorted(goldens - on_disk)}")
+    report = os.path.join(os.getcwd(), "test-output", "figures-report")
+    code, out, err = test(manifest, "-j", "2", "--report", report, timeout=600)
+    check(code == 0, describe(("test", manifest), code, out, err) +
+          f"\nlook at {report}/index.html; regenerate on purpose with "
+          f"`build/rotviz test tests/figures.json --update` and look at every golden")
+
+
+def SOURCE():
+    return cli_test.SOURCE
+
+
+if __name__ == "__main__":
+    sys.exit(cli_test.main(CASES, __doc__))
