@@ -215,7 +215,7 @@ def bad_manifests_are_one_line_and_write_nothing():
         def figure(**fields):
             return {"figures": [dict({"name": "a", "scene": "rotating-frame", "size": "32x18"}, **fields)]}
 
-        bad(None, "line 3, column 1", text='{"figures": [\n  {"name": "a"\n}')
+        bad(None, "malformed JSON at line 3, column 4", text='{\n "figures":\n  [x]\n}')
         bad({"figures": [], "extra": 1}, "unknown key 'extra'")
         bad(figure(colour="red"), "figures[0]: unknown key 'colour'")
         bad(figure(scene="no-such.json"), "no-such.json", "does not exist")
