@@ -44,8 +44,8 @@ class ChildProcess {
   pid_t pid_ = -1;
   int stdin_fd_ = -1;
   int stderr_fd_ = -1;
-  int stdout_fd_ = -1;     // ChildOutput::lines only
-  std::string received_;   // read from stdout, not yet returned by read_line
+  int stdout_fd_ = -1;    // ChildOutput::lines only
+  std::string received_;  // read from stdout, not yet returned by read_line
 };
 
 /// The program is not installed (not found on PATH).

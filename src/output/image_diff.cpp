@@ -65,8 +65,8 @@ Image difference_x10(const Image& actual, const Image& expected) {
   Image out(actual.width, actual.height);
   for (std::size_t i = 0; i < out.rgba.size(); i += 4) {
     for (int c = 0; c < 3; ++c) {
-      const int d = std::abs(over_background(&actual.rgba[i], c) -
-                             over_background(&expected.rgba[i], c));
+      const int d =
+          std::abs(over_background(&actual.rgba[i], c) - over_background(&expected.rgba[i], c));
       out.rgba[i + c] = static_cast<std::uint8_t>(std::min(255, 10 * d));
     }
     out.rgba[i + 3] = 255;

@@ -10,17 +10,17 @@
 namespace rotviz {
 
 struct DiffTolerance {
-  int max_channel = 3;          // levels (0–255) a channel may differ by
-  double max_fraction = 1e-4;   // of all pixels, allowed to exceed max_channel
+  int max_channel = 3;         // levels (0–255) a channel may differ by
+  double max_fraction = 1e-4;  // of all pixels, allowed to exceed max_channel
 };
 
 struct DiffResult {
   bool same_size = false;
-  bool identical = false;        // tier 1: equal pixel hashes
-  int largest = 0;               // largest channel difference after compositing
-  std::size_t beyond = 0;        // pixels with a channel difference > max_channel
-  double fraction = 0.0;         // beyond / pixel count
-  double rms = 0.0;              // matplotlib's RMS: RGB channels, 0–255 scale
+  bool identical = false;  // tier 1: equal pixel hashes
+  int largest = 0;         // largest channel difference after compositing
+  std::size_t beyond = 0;  // pixels with a channel difference > max_channel
+  double fraction = 0.0;   // beyond / pixel count
+  double rms = 0.0;        // matplotlib's RMS: RGB channels, 0–255 scale
   bool pass = false;
 };
 

@@ -52,13 +52,12 @@ nlohmann::json parse_json_text(const std::string& text, const std::string& origi
   }
 }
 
-
 void check_keys(const nlohmann::json& j, const std::string& where,
                 std::initializer_list<const char*> allowed) {
   if (!j.is_object()) throw SceneError(where + ": expected an object");
   for (const auto& item : j.items()) {
-    const bool known = std::any_of(allowed.begin(), allowed.end(),
-                                   [&](const char* a) { return item.key() == a; });
+    const bool known =
+        std::any_of(allowed.begin(), allowed.end(), [&](const char* a) { return item.key() == a; });
     if (!known) {
       std::string list;
       for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;

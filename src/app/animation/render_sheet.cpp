@@ -47,9 +47,9 @@ int render_sheet(const LoadedScene& scene, const std::vector<int>& frames,
       RenderOptions band_options = options;
       band_options.width = layout.tile_width;
       band_options.height = layout.caption_height;
-      const std::string caption = "frame " + std::to_string(frames[i]) + " · " +
-                                  scene::format_number(frames[i] / scene.description.timeline.fps, 2) +
-                                  " s";
+      const std::string caption =
+          "frame " + std::to_string(frames[i]) + " · " +
+          scene::format_number(frames[i] / scene.description.timeline.fps, 2) + " s";
       // The caption font is 2.7% of the figure height it is sized for: 20 band heights make
       // it about half the band.
       gl_renderer.render_band(caption, band_options, 20 * layout.caption_height, band);

@@ -2,8 +2,8 @@
 // `rotviz render --sheet LIST` (a contact sheet) and `--strip LIST` (a handout strip): chosen
 // frames tiled into one PNG.
 #include "app/animation/contact_sheet.hpp"
-#include "app/process/interrupt_signals.hpp"
 #include "app/commands/scene_arguments.hpp"
+#include "app/process/interrupt_signals.hpp"
 #include "output/png.hpp"
 #include "render/renderer.hpp"
 

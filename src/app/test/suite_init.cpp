@@ -16,7 +16,7 @@ namespace rotviz {
 
 int init_suite(const std::string& dir, const std::vector<std::string>& scene_files, int jobs) {
   namespace fs = std::filesystem;
-  using nlohmann::json;
+  using json = nlohmann::ordered_json;  // keys in the order written
   const fs::path manifest = fs::path(dir) / kInitManifest;
   std::error_code ec;
   if (fs::exists(manifest, ec)) {

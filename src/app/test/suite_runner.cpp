@@ -106,7 +106,7 @@ int run_suite(const SuiteOptions& options) {
   const int failed = run.count("fail"), errors = run.count("error"), updated = run.count("updated");
   std::printf("rotviz test: %zu figures, %d passed, %d failed, %d errors", run.results.size(),
               run.count("pass"), failed, errors);
-  if (updated > 0) std::printf(", %d goldens written", updated);
+  if (updated > 0) std::printf(", %d golden%s written", updated, updated == 1 ? "" : "s");
   std::printf(" (%.2f s); report: %s\n", run.seconds, (report / "index.html").c_str());
   if (updated > 0) {
     std::printf("look at every golden written (the report shows them) before committing it\n");
