@@ -323,17 +323,26 @@ def report_opens_in_chromium():
         write_manifest(d, manifest)
         report = os.path.join(d, "rotviz-report")
         expect_exit(1, path)
-        profile = os.path.join(d, "profile")
-        shot = os.path.join(d, "shot.png")
-        p = subprocess.run(
-            ["/usr/bin/chromium", "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic",
-             "--no-first-run", "--disable-background-networking", "--disable-component-update",
-             "--disable-sync", "--force-device-scale-factor=1", "--hide-scrollbars",
-             "--user-data-dir=" + profile, "--screenshot=" + shot, "--window-size=1400,1000",
-             "file://" + os.path.join(report, "index.html")],
-            capture_output=True, text=True, timeout=120)
-        check(p.returncode == 0 and os.path.exists(shot), f"chromium: {p.returncode} {p.stderr[-2000:]}")
-        screen = np.asarray(Image.open(shot).convert("RGB"))
+        def screenshot(fragment, name):
+            shot = os.path.join(d, name)
+            p = subprocess.run(
+                ["/usr/bin/chromium", "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic",
+                 "--no-first-run", "--disable-background-networking", "--disable-component-update",
+                 "--disable-sync", "--force-device-scale-factor=1", "--hide-scrollbars",
+                 "--user-data-dir=" + os.path.join(d, "profile-" + name), "--screenshot=" + shot,
+                 "--window-size=1400,1000", "file://" + os.path.join(report, "index.html") + fragment],
+                capture_output=True, text=True, timeout=120)
+            check(p.returncode == 0 and os.path.exists(shot), f"chromium: {p.returncode} {p.stderr[-2000:]}")
+            return np.asarray(Image.open(shot).convert("RGB"))
+
+        def figure(name):
+            return np.asarray(Image.open(os.path.join(report, "figures", name + ".png")).convert("RGB"))
+
+        # "Failures only" (CSS :target, no JavaScript): the failure stays, the passes go.
+        filtered = screenshot("#failures", "failures.png")
+        check(find_image(filtered, figure("gimbal-singular.diff")) is not None, "#failures hides the failure")
+        check(find_image(filtered, figure("frame-still.result")) is None, "#failures shows a passing figure")
+        screen = screenshot("", "shot.png")
         found = {}
         for name in ("gimbal-singular.golden", "gimbal-singular.result", "gimbal-singular.diff",
                      "frame-still.result"):
