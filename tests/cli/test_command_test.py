@@ -292,6 +292,26 @@ def init_starts_a_working_suite():
         check(not os.path.exists(os.path.join(d, "other", "rotviz-test.json")), "wrote a manifest")
 
 
+@case
+def reports_stay_valid_whatever_the_text():
+    with tempfile.TemporaryDirectory() as d:
+        odd = os.path.join(d, 'a&b<c>"d\'')
+        os.makedirs(odd)
+        path = write_manifest(odd, {"figures": [
+            {"name": "x", "scene": "rotating-frame", "size": "32x18",
+             "description": "ctrl \u0001 <script>alert(1)</script> & \u00e9"}]})
+        expect_exit(1, path)  # missing golden
+        report = os.path.join(odd, "rotviz-report")
+        suite, cases = junit(report)  # parses: the path is escaped
+        check(suite.find("properties/property[@name='manifest']").get("value") == path, "manifest property")
+        check(cases["x"].find("failure").get("type") == "missing golden", "failure type")
+        html = open(os.path.join(report, "index.html"), encoding="utf-8").read()
+        check("<script>" not in html and "&lt;script&gt;alert(1)&lt;/script&gt; &amp; \u00e9" in html
+              and "\u0001" not in html, "description not escaped")
+        with open(os.path.join(report, "summary.json")) as f:
+            check(json.load(f)["figures"][0]["status"] == "fail", "summary status")
+
+
 # --- The report in a browser ----------------------------------------------------------------
 
 def find_image(screen, image):
