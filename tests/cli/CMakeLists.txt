@@ -83,7 +83,8 @@ target_include_directories(huge_pages_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 set(ROTVIZ_TEST_COMMAND_CASES
   mutation_fails_exactly_one_figure_and_update_fixes_it jobs_1_and_4_give_identical_reports
   bad_manifests_are_one_line_and_write_nothing figures_equal_render_and_strip
-  init_starts_a_working_suite reports_stay_valid_whatever_the_text report_opens_in_chromium
+  init_starts_a_working_suite reports_stay_valid_whatever_the_text
+  a_dead_worker_is_one_error_and_is_replaced report_opens_in_chromium
   schema_accepts_the_manifests_and_rejects_bad_ones project_goldens)
 foreach(_case ${ROTVIZ_TEST_COMMAND_CASES})
   add_test(NAME test_command.${_case}

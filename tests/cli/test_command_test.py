@@ -312,6 +312,30 @@ def reports_stay_valid_whatever_the_text():
             check(json.load(f)["figures"][0]["status"] == "fail", "summary status")
 
 
+@case
+def a_dead_worker_is_one_error_and_is_replaced():
+    with tempfile.TemporaryDirectory() as d:
+        figures = [{"name": f"f{i}", "scene": "rotating-frame", "frame": 10 * i} for i in range(5)]
+        # f1 is large enough that the worker is still drawing it when it is killed.
+        figures[1].update(size="1920x1080", supersample=2)
+        path = write_manifest(d, {"defaults": {"size": SIZE}, "figures": figures})
+        p = subprocess.Popen([cli_test.ROTVIZ, "test", path, "-j", "1"], stdout=subprocess.PIPE,
+                             stderr=subprocess.PIPE, text=True)
+        first = p.stdout.readline()  # the worker has answered f0 and has been handed f1
+        check(first.startswith("FAIL    f0:"), f"first line {first!r}")
+        workers = subprocess.run(["pgrep", "-P", str(p.pid)], capture_output=True, text=True).stdout.split()
+        check(len(workers) == 1, f"workers of -j 1: {workers}")
+        os.kill(int(workers[0]), 9)
+        out, err = p.communicate(timeout=300)
+        lines = figure_lines(first + out)
+        errors = [n for n, (s, _) in lines.items() if s == "ERROR"]
+        check(p.returncode == 1 and len(errors) == 1 and len(lines) == 5, f"exit {p.returncode}:\n{first}{out}{err}")
+        check("the test worker rendering it stopped (exit status 137" in lines[errors[0]][1], lines[errors[0]][1])
+        check(all(lines[n][0] == "FAIL" for n in lines if n != errors[0]), "the next worker did not go on")
+        suite, cases = junit(os.path.join(d, "rotviz-report"))
+        check(suite.get("errors") == "1" and cases[errors[0]].find("error") is not None, f"junit {suite.attrib}")
+
+
 # --- The report in a browser ----------------------------------------------------------------
 
 def find_image(screen, image):
