@@ -312,6 +312,20 @@ def reports_stay_valid_whatever_the_text():
             check(json.load(f)["figures"][0]["status"] == "fail", "summary status")
 
 
+def children(pid):
+    """The processes whose parent is `pid` (from /proc/*/stat)."""
+    found = []
+    for entry in os.listdir("/proc"):
+        try:
+            with open(f"/proc/{entry}/stat") as f:
+                fields = f.read().rsplit(")", 1)[1].split()
+        except (OSError, IndexError):
+            continue
+        if entry.isdigit() and fields[1] == str(pid):
+            found.append(entry)
+    return found
+
+
 @case
 def a_dead_worker_is_one_error_and_is_replaced():
     with tempfile.TemporaryDirectory() as d:
@@ -323,7 +337,7 @@ def a_dead_worker_is_one_error_and_is_replaced():
                              stderr=subprocess.PIPE, text=True)
         first = p.stdout.readline()  # the worker has answered f0 and has been handed f1
         check(first.startswith("FAIL    f0:"), f"first line {first!r}")
-        workers = subprocess.run(["pgrep", "-P", str(p.pid)], capture_output=True, text=True).stdout.split()
+        workers = children(p.pid)
         check(len(workers) == 1, f"workers of -j 1: {workers}")
         os.kill(int(workers[0]), 9)
         out, err = p.communicate(timeout=300)
