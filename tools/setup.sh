@@ -26,7 +26,7 @@ packages=(
 # Everything else: GoogleTest and Google Benchmark, Xvfb for the viewer's window test, the
 # comparison benchmarks' and reference data's Python, clang and valgrind for the fuzz targets
 # and memcheck, help2man for the man page, dpkg-dev (dpkg-shlibdeps) and man-db for the package
-# and its test.
+# and its test, python3-pil, python3-jsonschema and chromium for rotviz test's report tests.
 if ((tests)); then
   packages+=(
     xvfb xauth
@@ -34,6 +34,7 @@ if ((tests)); then
     python3-matplotlib python3-scipy python3-numpy
     clang-14 libclang-rt-14-dev valgrind
     help2man dpkg-dev man-db
+    python3-pil python3-jsonschema chromium
   )
 fi
 

@@ -13,18 +13,20 @@
 
 namespace rotviz {
 
+scene::Scene sheet_tile_scene(const LoadedScene& scene, int frame) {
+  scene::Scene tile = scene::evaluate(scene.description, scene.params, frame);
+  tile.title.clear();
+  tile.caption.clear();
+  return tile;
+}
+
 int render_sheet(const LoadedScene& scene, const std::vector<int>& frames,
                  const SheetLayout& layout, const RenderOptions& options, int supersample,
                  const std::string& out, const PngWriteOptions& png, bool quiet,
                  InterruptSignals& signals) {
-  // The tiles show the figure without its title and caption, which would repeat in every
-  // cell; the band under each tile says its frame and time.
+  // The band under each tile says its frame and time.
   std::vector<scene::Scene> scenes;
-  for (int f : frames) {
-    scenes.push_back(scene::evaluate(scene.description, scene.params, f));
-    scenes.back().title.clear();
-    scenes.back().caption.clear();
-  }
+  for (int f : frames) scenes.push_back(sheet_tile_scene(scene, f));
 
   Progress progress(static_cast<int>(frames.size()), quiet);
   Context context;
@@ -45,9 +47,9 @@ int render_sheet(const LoadedScene& scene, const std::vector<int>& frames,
       RenderOptions band_options = options;
       band_options.width = layout.tile_width;
       band_options.height = layout.caption_height;
-      const std::string caption = "frame " + std::to_string(frames[i]) + " · " +
-                                  scene::format_number(frames[i] / scene.description.timeline.fps, 2) +
-                                  " s";
+      const std::string caption =
+          "frame " + std::to_string(frames[i]) + " · " +
+          scene::format_number(frames[i] / scene.description.timeline.fps, 2) + " s";
       // The caption font is 2.7% of the figure height it is sized for: 20 band heights make
       // it about half the band.
       gl_renderer.render_band(caption, band_options, 20 * layout.caption_height, band);
