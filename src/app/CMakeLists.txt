@@ -7,9 +7,11 @@ add_executable(rotviz
   commands/frame_range.cpp
   commands/gallery.cpp
   commands/list.cpp
+  commands/new_command.cpp
   commands/output_directory.cpp
   commands/render_command.cpp
   commands/scene_arguments.cpp
+  commands/schema_command.cpp
   commands/view_command.cpp
   # convert
   convert/convert.cpp

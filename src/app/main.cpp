@@ -6,7 +6,9 @@
 #include "app/commands/gallery.hpp"
 #include "app/process/huge_pages.hpp"
 #include "app/commands/list.hpp"
+#include "app/commands/new_command.hpp"
 #include "app/commands/render_command.hpp"
+#include "app/commands/schema_command.hpp"
 #include "app/commands/view_command.hpp"
 #include "output/output_error.hpp"
 #include "render/render_error.hpp"
@@ -28,7 +30,8 @@ int main(int argc, char** argv) {
       rotviz::add_list_command(root),   rotviz::add_describe_command(root),
       rotviz::add_render_command(root), rotviz::add_diff_command(root),
       rotviz::add_convert_command(root), rotviz::add_gallery_command(root),
-      rotviz::add_view_command(root),
+      rotviz::add_view_command(root),   rotviz::add_schema_command(root),
+      rotviz::add_new_command(root),
   };
   try {
     root.parse(argc, argv);

@@ -2,8 +2,10 @@
 add_library(rotviz_scene STATIC
   camera.cpp
   color.cpp
+  definitions.cpp
   evaluate.cpp
   expression.cpp
+  field_table.cpp
   gimbal.cpp
   json_field.cpp
   orbit.cpp
@@ -14,6 +16,7 @@ add_library(rotviz_scene STATIC
   rotation_spec.cpp
   saved_scene.cpp
   scene_description.cpp
+  scene_schema.cpp
   sphere_grid.cpp
   text_template.cpp
   timeline.cpp

@@ -22,18 +22,19 @@ bool is_hex(const std::string& s) {
   return true;
 }
 
+// Saturated body axes, muted world axes (same hues, lighter and greyer), trails between.
+constexpr std::array<std::pair<const char*, long>, 13> kPalette = {{
+    {"x", 0xd62728},        {"y", 0x2ca02c},       {"z", 0x1f5fd6},
+    {"x-muted", 0xe3a3a3},  {"y-muted", 0xa6cfa6}, {"z-muted", 0xa3b7e0},
+    {"trail-x", 0xef8a8a},  {"trail-y", 0x8cca8c}, {"trail-z", 0x8aa8ef},
+    {"axis", 0x3a3a3a},     {"warning", 0xff8c00}, {"neutral", 0x9a9a9a},
+    {"point", 0x6a3d9a},
+}};
+
 }  // namespace
 
 Color parse_color(const std::string& text) {
-  // Saturated body axes, muted world axes (same hues, lighter and greyer), trails between.
-  static const std::array<std::pair<const char*, long>, 13> palette = {{
-      {"x", 0xd62728},        {"y", 0x2ca02c},       {"z", 0x1f5fd6},
-      {"x-muted", 0xe3a3a3},  {"y-muted", 0xa6cfa6}, {"z-muted", 0xa3b7e0},
-      {"trail-x", 0xef8a8a},  {"trail-y", 0x8cca8c}, {"trail-z", 0x8aa8ef},
-      {"axis", 0x3a3a3a},     {"warning", 0xff8c00}, {"neutral", 0x9a9a9a},
-      {"point", 0x6a3d9a},
-  }};
-  for (const auto& [name, hex] : palette) {
+  for (const auto& [name, hex] : kPalette) {
     if (text == name) return rgb(hex);
   }
   if ((text.size() == 7 || text.size() == 9) && text[0] == '#' && is_hex(text)) {
@@ -43,8 +44,14 @@ Color parse_color(const std::string& text) {
     return rgb(value, alpha);
   }
   std::string names;
-  for (const auto& entry : palette) names += std::string(names.empty() ? "" : ", ") + entry.first;
+  for (const auto& entry : kPalette) names += std::string(names.empty() ? "" : ", ") + entry.first;
   throw SceneError("unknown colour '" + text + "': use #rrggbb, #rrggbbaa or one of " + names);
+}
+
+std::vector<std::string> color_names() {
+  std::vector<std::string> names;
+  for (const auto& entry : kPalette) names.push_back(entry.first);
+  return names;
 }
 
 Color ink(const Color& c) {

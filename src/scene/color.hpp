@@ -1,6 +1,7 @@
 #pragma once
 // Colours are sRGB with straight alpha, each channel in [0, 1].
 #include <string>
+#include <vector>
 
 namespace rotviz::scene {
 
@@ -13,6 +14,8 @@ struct Color {
 /// "axis", "trail-x", "trail-y", "trail-z", "warning", "neutral", "point".
 /// Also accepts "#rrggbb" and "#rrggbbaa". Throws SceneError for anything else.
 Color parse_color(const std::string& text);
+/// The palette's names, in that order.
+std::vector<std::string> color_names();
 
 /// The colour for text naming something of colour `c`: opaque and 30% darker, so thin strokes
 /// keep their contrast against a white page.

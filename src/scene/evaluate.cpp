@@ -15,6 +15,7 @@ namespace {
 struct Context {
   const ParameterSet& params;
   const TrackValues& tracks;
+  const Definitions& definitions;
   double t, frame, frames, seconds;
   double span;  // seconds from t = 0 to t = 1: tracks are read at t · span (a trail's τ too)
 
@@ -25,7 +26,9 @@ struct Context {
       if (name == "frames") return Value::of(frames);
       if (name == "time") return Value::of(seconds);
       if (std::optional<Value> v = tracks.variable(name, t * span)) return v;
-      return params.variable(name);
+      if (std::optional<Value> v = params.variable(name)) return v;
+      // A definition is evaluated with these variables, so inside a trail it sees the trail's t.
+      return definitions.value(name, variables());
     };
   }
 };
@@ -268,7 +271,7 @@ Scene evaluate(const SceneDescription& d, const ParameterSet& params, int frame)
   }
   const TrackValues tracks(d.timeline, params);
   const int last = d.timeline.loop ? frames : frames - 1;
-  const Context ctx{params, tracks, time_of(d, frame, frames), static_cast<double>(frame),
+  const Context ctx{params, tracks, d.definitions, time_of(d, frame, frames), static_cast<double>(frame),
                     static_cast<double>(frames), frame / d.timeline.fps, last / d.timeline.fps};
   Scene s;
   Builder build(ctx, switched_on(params, "labels", true), s);

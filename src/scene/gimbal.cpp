@@ -126,10 +126,53 @@ void add_aircraft(const Eigen::Matrix3d& r, const Eigen::Vector3d& origin, doubl
 
 }  // namespace
 
-GimbalElement parse_gimbal(const nlohmann::json& j, const std::string& where) {
-  check_keys(j, where,
-             {"type", "visible", "sequence", "angles", "rotation", "branch", "origin", "scale",
-              "frame", "aircraft", "highlight", "opacity", "family", "spread", "slide", "labels"});
+const FieldTable& gimbal_fields() {
+  static const FieldTable t = [] {
+    FieldTable g{
+        "gimbal",
+        "three rings realising an Euler sequence, with a body frame and an aircraft in the inner "
+        "ring; its singular configurations are highlighted",
+        {element_type_field("gimbal"), element_visible_field(),
+         Field("sequence", FieldKind::sequence, "the Euler sequence the rings realise").needed(),
+         Field("angles", FieldKind::scalars,
+               "the three angles in letter order (may use `singular` and `away`)")
+             .sized(3),
+         Field("rotation", FieldKind::rotation, "the body orientation, instead of angles"),
+         Field("branch", FieldKind::word, "with rotation: the σ = +1 or σ = −1 angles")
+             .one_of({"canonical", "alternate"})
+             .defaults("canonical"),
+         Field("origin", FieldKind::vector, "the mechanism's centre").defaults("[0, 0, 0]"),
+         Field("scale", FieldKind::scalar, "its size").defaults("1"),
+         Field("frame", FieldKind::scalar, "draw the body frame triad (0/1)").defaults("1"),
+         Field("aircraft", FieldKind::scalar, "draw the body aircraft (0/1)").defaults("1"),
+         Field("highlight", FieldKind::scalar, "blend rings towards the warning colour near the "
+                                                "singularity (0/1)")
+             .defaults("1"),
+         Field("opacity", FieldKind::scalar, "the mechanism's opacity").defaults("1"),
+         Field("family", FieldKind::scalar,
+               "faint copies per side at a singular configuration")
+             .defaults("0")
+             .between(0, kMaxGimbalFamily),
+         Field("spread", FieldKind::scalar, "the family's first angles reach ± this")
+             .defaults("120 * deg"),
+         Field("slide", FieldKind::scalar,
+               "at a singular configuration: move along the family by this change of the first "
+               "angle")
+             .defaults("0"),
+         Field("labels", FieldKind::scalar, "name the rings' angles and the body triad (0/1)")
+             .defaults("1")}};
+    g.exclusive = {"angles", "rotation"};
+    g.exclusive_required = true;
+    g.dependent = {{"branch", "rotation"}};
+    return g;
+  }();
+  return t;
+}
+
+GimbalElement parse_gimbal(const nlohmann::json& j, const std::string& where,
+                           const RotationLookup& rotations) {
+  const FieldTable& t = gimbal_fields();
+  t.check_keys(j, where);
   GimbalElement g;
   const nlohmann::json& seq = require(j, "sequence", where);
   if (!seq.is_string()) {
@@ -148,7 +191,7 @@ GimbalElement parse_gimbal(const nlohmann::json& j, const std::string& where) {
     throw SceneError(where + ": a gimbal needs exactly one of \"angles\" and \"rotation\"");
   }
   if (has_angles) g.angles = parse_expressions(j["angles"], 3, where + ".angles");
-  if (has_rotation) g.rotation = RotationSpec::parse(j["rotation"], where + ".rotation");
+  if (has_rotation) g.rotation = RotationSpec::parse(j["rotation"], where + ".rotation", rotations);
   if (j.contains("branch")) {
     if (!has_rotation) throw SceneError(where + ".branch: only with \"rotation\"");
     const nlohmann::json& b = j["branch"];
@@ -158,16 +201,16 @@ GimbalElement parse_gimbal(const nlohmann::json& j, const std::string& where) {
     }
     g.alternate = branch == "alternate";
   }
-  g.origin = expression_or(j, "origin", "[0, 0, 0]", where);
-  g.scale = expression_or(j, "scale", "1", where);
-  g.frame = expression_or(j, "frame", "1", where);
-  g.aircraft = expression_or(j, "aircraft", "1", where);
-  g.highlight = expression_or(j, "highlight", "1", where);
-  g.opacity = expression_or(j, "opacity", "1", where);
-  g.family = expression_or(j, "family", "0", where);
-  g.spread = expression_or(j, "spread", "120 * deg", where);
-  g.slide = expression_or(j, "slide", "0", where);
-  g.labels = expression_or(j, "labels", "1", where);
+  g.origin = t.expression(j, "origin", where);
+  g.scale = t.expression(j, "scale", where);
+  g.frame = t.expression(j, "frame", where);
+  g.aircraft = t.expression(j, "aircraft", where);
+  g.highlight = t.expression(j, "highlight", where);
+  g.opacity = t.expression(j, "opacity", where);
+  g.family = t.expression(j, "family", where);
+  g.spread = t.expression(j, "spread", where);
+  g.slide = t.expression(j, "slide", where);
+  g.labels = t.expression(j, "labels", where);
   return g;
 }
 

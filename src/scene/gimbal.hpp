@@ -18,6 +18,7 @@
 // angle at distance d from the singularity for every sequence.
 #include "scene/color.hpp"
 #include "scene/expression.hpp"
+#include "scene/field_table.hpp"
 #include "scene/parameter.hpp"
 #include "scene/rotation_spec.hpp"
 #include "scene/scene.hpp"
@@ -57,7 +58,10 @@ struct GimbalElement {
 
 /// Reads the JSON form above. Unknown keys, a bad sequence string, both or neither of "angles"
 /// and "rotation", and "branch" without "rotation" are SceneErrors naming `where`.
-GimbalElement parse_gimbal(const nlohmann::json& j, const std::string& where);
+GimbalElement parse_gimbal(const nlohmann::json& j, const std::string& where,
+                           const RotationLookup& rotations = {});
+/// The gimbal element's fields (table "gimbal").
+const FieldTable& gimbal_fields();
 
 /// The labels of the main mechanism (see `labels`); none when `labels` is 0.
 std::vector<Label> gimbal_labels(const GimbalElement& g, const Variables& vars,

@@ -9,6 +9,11 @@ namespace rotviz::scene {
 
 void check_keys(const nlohmann::json& j, const std::string& where,
                 std::initializer_list<const char*> allowed) {
+  check_keys(j, where, std::vector<const char*>(allowed));
+}
+
+void check_keys(const nlohmann::json& j, const std::string& where,
+                const std::vector<const char*>& allowed) {
   if (!j.is_object()) throw SceneError(where + ": expected an object");
   for (const auto& item : j.items()) {
     const bool known = std::any_of(allowed.begin(), allowed.end(),

@@ -15,6 +15,8 @@ namespace rotviz::scene {
 /// Throws SceneError if `j` is not an object or has a key outside `allowed`.
 void check_keys(const nlohmann::json& j, const std::string& where,
                 std::initializer_list<const char*> allowed);
+void check_keys(const nlohmann::json& j, const std::string& where,
+                const std::vector<const char*>& allowed);
 /// The member `key`; throws SceneError if it is missing.
 const nlohmann::json& require(const nlohmann::json& j, const char* key, const std::string& where);
 /// A number, an expression string, or [x, y, z] of numbers or expression strings.

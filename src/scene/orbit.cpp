@@ -29,22 +29,47 @@ Path path_of(const OrbitElement& o, const Variables& vars) {
 
 }  // namespace
 
+const FieldTable& orbit_fields() {
+  static const FieldTable t{
+      "orbit",
+      "the orbit p(τ) = exp(ω̂ · angle · τ) p of a point under a constant angular velocity",
+      {element_type_field("orbit"), element_visible_field(),
+       Field("axis", FieldKind::vector, "ω's direction (non-zero)").needed(),
+       Field("angle", FieldKind::scalar, "the angle turned at τ = 1").defaults("2 * pi"),
+       Field("point", FieldKind::vector, "p = p(0)").needed(),
+       Field("from", FieldKind::scalar, "the first τ drawn").defaults("0"),
+       Field("to", FieldKind::scalar, "the last τ drawn").defaults("t"),
+       Field("samples", FieldKind::scalar, "points along the curve")
+           .defaults("128")
+           .between(2, kMaxOrbitSamples),
+       Field("ticks", FieldKind::scalar, "marks at τ = k / ticks")
+           .defaults("12")
+           .between(0, kMaxOrbitMarks),
+       Field("arrows", FieldKind::scalar, "arrowheads along the drawn part")
+           .defaults("2")
+           .between(0, kMaxOrbitMarks),
+       Field("radius", FieldKind::scalar, "the curve's tube radius").defaults("0.012"),
+       Field("color", FieldKind::color, "the curve, its marks and R p").defaults("warning"),
+       Field("marker_color", FieldKind::color, "the marker of p").defaults("point"),
+       Field("labels", FieldKind::texts, "the texts beside p and R p").sized(2)}};
+  return t;
+}
+
 OrbitElement parse_orbit(const nlohmann::json& j, const std::string& where) {
-  check_keys(j, where,
-             {"type", "visible", "axis", "angle", "point", "from", "to", "samples", "ticks",
-              "arrows", "radius", "color", "marker_color", "labels"});
+  const FieldTable& t = orbit_fields();
+  t.check_keys(j, where);
   OrbitElement o;
-  o.axis = parse_expression(require(j, "axis", where), where + ".axis");
-  o.point = parse_expression(require(j, "point", where), where + ".point");
-  o.angle = expression_or(j, "angle", "2 * pi", where);
-  o.from = expression_or(j, "from", "0", where);
-  o.to = expression_or(j, "to", "t", where);
-  o.samples = expression_or(j, "samples", "128", where);
-  o.ticks = expression_or(j, "ticks", "12", where);
-  o.arrows = expression_or(j, "arrows", "2", where);
-  o.radius = expression_or(j, "radius", "0.012", where);
-  o.color = color_or(j, "color", "warning", where);
-  o.marker_color = color_or(j, "marker_color", "point", where);
+  o.axis = t.expression(j, "axis", where);
+  o.point = t.expression(j, "point", where);
+  o.angle = t.expression(j, "angle", where);
+  o.from = t.expression(j, "from", where);
+  o.to = t.expression(j, "to", where);
+  o.samples = t.expression(j, "samples", where);
+  o.ticks = t.expression(j, "ticks", where);
+  o.arrows = t.expression(j, "arrows", where);
+  o.radius = t.expression(j, "radius", where);
+  o.color = t.color(j, "color", where);
+  o.marker_color = t.color(j, "marker_color", where);
   parse_texts(j, "labels", o.labels, "p and R p", where);
   return o;
 }

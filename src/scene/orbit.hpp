@@ -5,6 +5,7 @@
 // marked. The curve follows the hidden-line convention behind an occluding sphere.
 #include "scene/color.hpp"
 #include "scene/expression.hpp"
+#include "scene/field_table.hpp"
 #include "scene/parameter.hpp"
 #include "scene/scene.hpp"
 #include "scene/text_template.hpp"
@@ -35,6 +36,8 @@ struct OrbitElement {
 /// Reads {"type": "orbit", "axis", "angle", "point", "from", "to", "samples", "ticks",
 /// "arrows", "radius", "color", "marker_color", "labels"}; throws SceneError.
 OrbitElement parse_orbit(const nlohmann::json& j, const std::string& where);
+/// The orbit element's fields (table "orbit").
+const FieldTable& orbit_fields();
 
 /// p(τ) = exp(ω̂ · angle · τ) p with ω̂ = hat(normalize(axis)) (so3::rot, Rodrigues). Emits the
 /// curve (a show_hidden Tube), the ticks and the p, R p markers (Spheres), the arrowheads

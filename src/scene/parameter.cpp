@@ -51,6 +51,13 @@ const char* to_string(ParameterType type) {
   return "?";
 }
 
+const std::vector<ParameterType>& parameter_types() {
+  static const std::vector<ParameterType> types = {
+      ParameterType::number,  ParameterType::angle, ParameterType::integer,
+      ParameterType::boolean, ParameterType::vec3,  ParameterType::choice};
+  return types;
+}
+
 std::string format_value(const ParameterSpec& spec, const ParameterValue& value) {
   if (const auto* b = std::get_if<bool>(&value)) return *b ? "true" : "false";
   if (const auto* s = std::get_if<std::string>(&value)) return *s;

@@ -16,6 +16,8 @@ enum class ParameterType { number, angle, integer, boolean, vec3, choice };
 
 /// "number", "angle", "integer", "boolean", "vec3", "choice".
 const char* to_string(ParameterType type);
+/// Every type, in that order.
+const std::vector<ParameterType>& parameter_types();
 
 /// A number (numbers, angles in radians, integers), a flag, a vector or a choice's text.
 using ParameterValue = std::variant<double, bool, Eigen::Vector3d, std::string>;

@@ -58,15 +58,17 @@ SceneDescription load_scene(const std::string& name_or_path) {
   if (ends_with(name_or_path, kSuffix) || std::filesystem::is_regular_file(name_or_path, ec)) {
     return parse_scene(read_file(name_or_path), name_or_path);
   }
+  return parse_scene(preset_source(name_or_path), "preset " + name_or_path);
+}
+
+std::string preset_source(const std::string& name) {
   for (const EmbeddedFile& f : preset_sources()) {
-    if (preset_name(f.name) == name_or_path) {
-      return parse_scene(std::string(f.bytes), "preset " + name_or_path);
-    }
+    if (preset_name(f.name) == name) return std::string(f.bytes);
   }
-  const std::vector<std::string> close = suggestions(name_or_path, preset_names());
+  const std::vector<std::string> close = suggestions(name, preset_names());
   std::string hint;
   for (const std::string& c : close) hint += (hint.empty() ? "" : ", ") + c;
-  throw SceneError("unknown preset '" + name_or_path + "'" +
+  throw SceneError("unknown preset '" + name + "'" +
                    (hint.empty() ? "" : " (did you mean " + hint + "?)") +
                    "; `rotviz list` shows the presets, and a scene file must end in .json");
 }

@@ -16,4 +16,8 @@ std::vector<std::string> preset_names();
 /// or oversized file says so.
 SceneDescription load_scene(const std::string& name_or_path);
 
+/// The JSON source of the preset `name`; throws SceneError for an unknown name (listing the
+/// closest names).
+std::string preset_source(const std::string& name);
+
 }  // namespace rotviz::scene

@@ -2,6 +2,7 @@
 
 #include "scene/json_field.hpp"
 #include "scene/scene_error.hpp"
+#include "scene/scene_limits.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -62,21 +63,45 @@ Eigen::Vector3d StereographicChart::project(const so3::Quaternion& q) const {
   return Eigen::Vector3d(q.w, v.dot(e2_), v.dot(e3_)) / distance_to_pole(q);
 }
 
-QuaternionPathElement parse_quaternion_path(const nlohmann::json& j, const std::string& where) {
-  check_keys(j, where,
-             {"type", "visible", "rotation", "pole", "center", "radius", "from", "to", "samples",
-              "thickness", "color", "antipode_color", "labels"});
+const FieldTable& quaternion_path_fields() {
+  static const FieldTable t{
+      "quaternion_path",
+      "the path of the unit quaternions ±q(τ) of a rotation, stereographically projected from "
+      "S³ into space",
+      {element_type_field("quaternion_path"), element_visible_field(),
+       Field("rotation", FieldKind::rotation,
+             "R(τ), written as rotvec, axis_angle, quat, identity or a compose of them")
+           .needed(),
+       Field("pole", FieldKind::vector, "the projection pole's vector part n").defaults("[1, 0, 0]"),
+       Field("center", FieldKind::vector, "the picture's origin").defaults("[0, 0, 0]"),
+       Field("radius", FieldKind::scalar, "the image of the great sphere q ⊥ (0, n)").defaults("1"),
+       Field("from", FieldKind::scalar, "the first τ drawn").defaults("0"),
+       Field("to", FieldKind::scalar, "the last τ drawn").defaults("t"),
+       Field("samples", FieldKind::scalar, "points along the paths")
+           .defaults("256")
+           .between(2, kMaxTrailSamples),
+       Field("thickness", FieldKind::scalar, "the curves' tube radius").defaults("0.014"),
+       Field("color", FieldKind::color, "q's path").defaults("warning"),
+       Field("antipode_color", FieldKind::color, "−q's path").defaults("point"),
+       Field("labels", FieldKind::texts, "the texts beside q and −q").sized(2)}};
+  return t;
+}
+
+QuaternionPathElement parse_quaternion_path(const nlohmann::json& j, const std::string& where,
+                                            const RotationLookup& rotations) {
+  const FieldTable& t = quaternion_path_fields();
+  t.check_keys(j, where);
   QuaternionPathElement e;
-  e.rotation = RotationSpec::parse(require(j, "rotation", where), where + ".rotation");
-  e.pole = expression_or(j, "pole", "[1, 0, 0]", where);
-  e.center = expression_or(j, "center", "[0, 0, 0]", where);
-  e.radius = expression_or(j, "radius", "1", where);
-  e.from = expression_or(j, "from", "0", where);
-  e.to = expression_or(j, "to", "t", where);
-  e.samples = expression_or(j, "samples", "256", where);
-  e.thickness = expression_or(j, "thickness", "0.014", where);
-  e.color = color_or(j, "color", "warning", where);
-  e.antipode_color = color_or(j, "antipode_color", "point", where);
+  e.rotation = RotationSpec::parse(require(j, "rotation", where), where + ".rotation", rotations);
+  e.pole = t.expression(j, "pole", where);
+  e.center = t.expression(j, "center", where);
+  e.radius = t.expression(j, "radius", where);
+  e.from = t.expression(j, "from", where);
+  e.to = t.expression(j, "to", where);
+  e.samples = t.expression(j, "samples", where);
+  e.thickness = t.expression(j, "thickness", where);
+  e.color = t.color(j, "color", where);
+  e.antipode_color = t.color(j, "antipode_color", where);
   parse_texts(j, "labels", e.labels, "q and −q", where);
   return e;
 }

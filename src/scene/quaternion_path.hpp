@@ -6,6 +6,7 @@
 // back (lecture, "Unit Quaternion": q and −q represent the same rotation).
 #include "scene/color.hpp"
 #include "scene/expression.hpp"
+#include "scene/field_table.hpp"
 #include "scene/parameter.hpp"
 #include "scene/rotation_spec.hpp"
 #include "scene/scene.hpp"
@@ -38,7 +39,10 @@ struct QuaternionPathElement {
 
 /// Reads {"type": "quaternion_path", "rotation", "pole", "center", "radius", "from", "to",
 /// "samples", "thickness", "color", "antipode_color", "labels"}; throws SceneError.
-QuaternionPathElement parse_quaternion_path(const nlohmann::json& j, const std::string& where);
+QuaternionPathElement parse_quaternion_path(const nlohmann::json& j, const std::string& where,
+                                            const RotationLookup& rotations = {});
+/// The quaternion_path element's fields (table "quaternion_path").
+const FieldTable& quaternion_path_fields();
 
 /// Stereographic projection of S³ from the pole P = (0, n), |n| = 1, onto the 3-space P⊥:
 ///   σ(q) = (q·E₁, q·E₂, q·E₃) / (1 − q·P),

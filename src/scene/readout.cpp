@@ -42,10 +42,22 @@ std::string angle_triple(const Eigen::Vector3d& a) {
 
 }  // namespace
 
-ReadoutSpec parse_readout(const nlohmann::json& j, const std::string& where) {
-  check_keys(j, where, {"rotation", "sequence", "show"});
+const FieldTable& readout_fields() {
+  static const FieldTable t{
+      "readout",
+      "a rotation drawn in all five coordinate systems (matrix, Euler angles, axis-angle, "
+      "rotation vector, quaternion)",
+      {Field("rotation", FieldKind::rotation, "the rotation shown").needed(),
+       Field("sequence", FieldKind::sequence, "the Euler sequence shown").defaults("ZYZ"),
+       Field("show", FieldKind::flag, "the default of the parameter `readout`").defaults("true")}};
+  return t;
+}
+
+ReadoutSpec parse_readout(const nlohmann::json& j, const std::string& where,
+                          const RotationLookup& rotations) {
+  readout_fields().check_keys(j, where);
   ReadoutSpec r;
-  r.rotation = RotationSpec::parse(require(j, "rotation", where), where + ".rotation");
+  r.rotation = RotationSpec::parse(require(j, "rotation", where), where + ".rotation", rotations);
   if (j.contains("sequence")) {
     if (!j["sequence"].is_string()) throw SceneError(where + ".sequence: expected a string");
     r.sequence = j["sequence"].get<std::string>();

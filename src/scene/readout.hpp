@@ -22,7 +22,10 @@ struct ReadoutSpec {
   bool show = true;
 };
 
-ReadoutSpec parse_readout(const nlohmann::json& j, const std::string& where);
+ReadoutSpec parse_readout(const nlohmann::json& j, const std::string& where,
+                          const RotationLookup& rotations = {});
+/// The readout block's fields (table "readout").
+const FieldTable& readout_fields();
 
 /// The warning appears when the middle angle is within this of its singular value (10°);
 /// "singular" is said at so3's tolerance, where the first and third angles are not unique.

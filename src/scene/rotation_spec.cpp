@@ -14,12 +14,78 @@
 
 namespace rotviz::scene {
 
-RotationSpec RotationSpec::parse(const nlohmann::json& j, const std::string& where) {
+const std::vector<Field>& rotation_forms() {
+  static const std::vector<Field> forms = {
+      Field("rotvec", FieldKind::vector,
+            "the rotation vector φu (axis times angle in radians; norm ≤ π is canonical)"),
+      Field("axis_angle", FieldKind::object, "an axis and an angle").refers("axis_angle"),
+      Field("quat", FieldKind::scalars, "a quaternion [w, x, y, z], normalized when read")
+          .sized(4),
+      Field("euler", FieldKind::object, "Euler angles in a sequence").refers("euler"),
+      Field("matrix", FieldKind::matrix, "a rotation matrix, rows first (body → world)"),
+      Field("compose", FieldKind::rotations,
+            "the product R1 · R2 · … of the listed rotations (R2 applied first, in world "
+            "coordinates)"),
+      Field("slerp", FieldKind::object, "spherical interpolation along the shorter arc")
+          .refers("slerp"),
+      Field("track", FieldKind::text,
+            "the current value of the timeline's rotation track of this name")
+          .sized(1),
+  };
+  return forms;
+}
+
+const FieldTable& axis_angle_fields() {
+  static const FieldTable t{
+      "axis_angle",
+      "the rotation by `angle` radians about `axis` (any non-zero vector, normalized)",
+      {Field("axis", FieldKind::vector, "the rotation axis u").needed(),
+       Field("angle", FieldKind::scalar, "the angle φ in radians").needed()}};
+  return t;
+}
+
+const FieldTable& euler_fields() {
+  static const FieldTable t{
+      "euler",
+      "R from three angles in a sequence (uppercase intrinsic, lowercase extrinsic); the angles "
+      "may use `singular` and `away`",
+      {Field("seq", FieldKind::sequence, "the sequence, e.g. \"ZYZ\", or \"$name\" of a choice")
+           .needed(),
+       Field("angles", FieldKind::scalars, "the three angles in radians, in letter order")
+           .sized(3)
+           .needed()}};
+  return t;
+}
+
+const FieldTable& slerp_fields() {
+  static const FieldTable t{
+      "slerp",
+      "q0 (q0⁻¹ q1)^t on the shorter arc between two rotations",
+      {Field("from", FieldKind::rotation, "the rotation at t = 0").needed(),
+       Field("to", FieldKind::rotation, "the rotation at t = 1").needed(),
+       Field("t", FieldKind::scalar, "the interpolation parameter").needed()}};
+  return t;
+}
+
+std::string rotation_form_names() {
+  std::string names;
+  for (const Field& f : rotation_forms()) names += (names.empty() ? "" : ", ") + f.key;
+  return names;
+}
+
+RotationSpec RotationSpec::parse(const nlohmann::json& j, const std::string& where,
+                                 const RotationLookup& rotations) {
   RotationSpec r;
   if (j.is_string() && j.get<std::string>() == "identity") return r;
+  if (j.is_string() && rotations) {
+    r.kind = Kind::named;
+    r.track = j.get<std::string>();
+    r.definition = rotations(r.track, where);
+    return r;
+  }
   if (!j.is_object() || j.size() != 1) {
-    throw SceneError(where + ": a rotation is \"identity\" or an object with one key of rotvec, "
-                             "axis_angle, quat, euler, matrix, compose, slerp, track");
+    throw SceneError(where + ": a rotation is \"identity\" or an object with one key of " +
+                     rotation_form_names());
   }
   const std::string key = j.begin().key();
   const nlohmann::json& value = j.begin().value();
@@ -29,15 +95,15 @@ RotationSpec RotationSpec::parse(const nlohmann::json& j, const std::string& whe
     r.numbers = {parse_expression(value, here)};
   } else if (key == "axis_angle") {
     r.kind = Kind::axis_angle;
-    check_keys(value, here, {"axis", "angle"});
-    r.numbers = {parse_expression(require(value, "axis", here), here + ".axis"),
-                 parse_expression(require(value, "angle", here), here + ".angle")};
+    const FieldTable& t = axis_angle_fields();
+    t.check_keys(value, here);
+    r.numbers = {t.expression(value, "axis", here), t.expression(value, "angle", here)};
   } else if (key == "quat") {
     r.kind = Kind::quat;
     r.numbers = parse_expressions(value, 4, here);
   } else if (key == "euler") {
     r.kind = Kind::euler;
-    check_keys(value, here, {"seq", "angles"});
+    euler_fields().check_keys(value, here);
     const nlohmann::json& seq = require(value, "seq", here);
     if (!seq.is_string()) throw SceneError(here + ".seq: expected a sequence string such as \"ZYZ\"");
     r.sequence = seq.get<std::string>();
@@ -60,14 +126,15 @@ RotationSpec RotationSpec::parse(const nlohmann::json& j, const std::string& whe
     r.kind = Kind::compose;
     if (!value.is_array() || value.empty()) throw SceneError(here + ": expected a list of rotations");
     for (std::size_t i = 0; i < value.size(); ++i) {
-      r.factors.push_back(parse(value[i], here + "[" + std::to_string(i) + "]"));
+      r.factors.push_back(parse(value[i], here + "[" + std::to_string(i) + "]", rotations));
     }
   } else if (key == "slerp") {
     r.kind = Kind::slerp;
-    check_keys(value, here, {"from", "to", "t"});
-    r.factors = {parse(require(value, "from", here), here + ".from"),
-                 parse(require(value, "to", here), here + ".to")};
-    r.numbers = {parse_expression(require(value, "t", here), here + ".t")};
+    const FieldTable& t = slerp_fields();
+    t.check_keys(value, here);
+    r.factors = {parse(require(value, "from", here), here + ".from", rotations),
+                 parse(require(value, "to", here), here + ".to", rotations)};
+    r.numbers = {t.expression(value, "t", here)};
   } else if (key == "track") {
     r.kind = Kind::track;
     if (!value.is_string() || value.get<std::string>().empty()) {
@@ -75,9 +142,8 @@ RotationSpec RotationSpec::parse(const nlohmann::json& j, const std::string& whe
     }
     r.track = value.get<std::string>();
   } else {
-    throw SceneError(where + ": unknown rotation kind '" + key +
-                     "' (allowed: rotvec, axis_angle, quat, euler, matrix, compose, slerp, "
-                     "track, \"identity\")");
+    throw SceneError(where + ": unknown rotation kind '" + key + "' (allowed: " +
+                     rotation_form_names() + ", \"identity\")");
   }
   return r;
 }
@@ -86,6 +152,7 @@ std::size_t RotationSpec::size() const {
   std::size_t n = 1;
   for (const Expression& e : numbers) n += e.size();
   for (const RotationSpec& f : factors) n += f.size();
+  if (definition) n += definition->size();
   return n;
 }
 
@@ -136,6 +203,8 @@ Eigen::Matrix3d RotationSpec::evaluate(const Variables& vars, const ParameterSet
         }
         return so3::exp(v->vector);
       }
+      case Kind::named:
+        return definition->evaluate(vars, params);
       case Kind::compose: {
         Eigen::Matrix3d r = Eigen::Matrix3d::Identity();
         for (const RotationSpec& f : factors) r = so3::compose(r, f.evaluate(vars, params));
@@ -161,6 +230,8 @@ so3::Quaternion RotationSpec::quaternion(const Variables& vars,
       case Kind::quat:
         return so3::normalize({numbers[0].scalar(vars), numbers[1].scalar(vars),
                                numbers[2].scalar(vars), numbers[3].scalar(vars)});
+      case Kind::named:
+        return definition->quaternion(vars, params);
       case Kind::compose: {
         so3::Quaternion q;
         for (const RotationSpec& f : factors) q = so3::compose(q, f.quaternion(vars, params));

@@ -6,8 +6,9 @@
 //   | {"compose": [R1, R2, ...]}  (R1 · R2 · …, i.e. R2 is applied first in world coordinates)
 //   | {"slerp": {"from": R0, "to": R1, "t": S}}  (shortest-path spherical interpolation)
 //   | {"track": NAME}  (the current value of the timeline's rotation track NAME)
-//   | "identity"
+//   | "identity" | NAME  (a rotation of the scene's "define", see definitions.hpp)
 #include "scene/expression.hpp"
+#include "scene/field_table.hpp"
 #include "scene/parameter.hpp"
 #include "so3/euler.hpp"
 #include "so3/quaternion.hpp"
@@ -15,22 +16,33 @@
 #include <Eigen/Core>
 #include <nlohmann/json_fwd.hpp>
 
+#include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
 namespace rotviz::scene {
 
+struct RotationSpec;
+/// The defined rotation `name` (definitions.hpp); throws SceneError naming `where` when there is
+/// none.
+using RotationLookup = std::function<std::shared_ptr<const RotationSpec>(
+    const std::string& name, const std::string& where)>;
+
 struct RotationSpec {
-  enum class Kind { identity, rotvec, axis_angle, quat, euler, matrix, compose, slerp, track };
+  enum class Kind { identity, rotvec, axis_angle, quat, euler, matrix, compose, slerp, track, named };
   Kind kind = Kind::identity;
   std::vector<Expression> numbers;  // rotvec: 1 vector; axis_angle: axis, angle; quat: 4; euler: 3;
                                     // matrix: 9 (row-major)
   std::string sequence;             // euler: "ZYZ", or "$name" of a choice parameter
   std::vector<RotationSpec> factors;  // compose; slerp: from, to (and numbers[0] is t)
-  std::string track;                  // track: the rotation track's name
+  std::string track;                  // track: the rotation track's name; named: the name
+  std::shared_ptr<const RotationSpec> definition;  // named: the defined rotation
 
-  /// Reads the JSON form above; `where` names the place in the file for error messages.
-  static RotationSpec parse(const nlohmann::json& j, const std::string& where);
+  /// Reads the JSON form above; `where` names the place in the file for error messages. A name
+  /// is looked up with `rotations`; without it a name is an error.
+  static RotationSpec parse(const nlohmann::json& j, const std::string& where,
+                            const RotationLookup& rotations = {});
   /// The rotation matrix R (body → world). Throws SceneError with `where` context.
   Eigen::Matrix3d evaluate(const Variables& vars, const ParameterSet& params) const;
   /// The unit quaternion written, continuous in the angle (no canonical sign): rotvec u φ and
@@ -41,6 +53,16 @@ struct RotationSpec {
   /// Expression nodes of one evaluation, plus one per rotation: the work of evaluate().
   std::size_t size() const;
 };
+
+/// The one-key object forms above (rotvec, axis_angle, …), in order, each as the field of its
+/// key; and the fields of the axis_angle, euler and slerp objects (tables "axis_angle", "euler",
+/// "slerp").
+const std::vector<Field>& rotation_forms();
+const FieldTable& axis_angle_fields();
+const FieldTable& euler_fields();
+const FieldTable& slerp_fields();
+/// "rotvec, axis_angle, …, track": the forms' keys for messages.
+std::string rotation_form_names();
 
 /// The variables of Euler-angle expressions for `seq`: `singular`, the singular value of the
 /// middle angle (0 for proper sequences, π/2 for Tait–Bryan ones), and `away`, the direction

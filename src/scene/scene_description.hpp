@@ -1,9 +1,11 @@
 #pragma once
 // A scene file (or preset) as read from JSON: its parameters, timeline, camera and elements,
 // with expressions still unevaluated. evaluate() turns it into a Scene for one frame.
-// The format is documented in README.md ("Scene format").
+// The format is documented in docs/scene-format.md; `rotviz schema` prints it as a JSON Schema.
 #include "scene/color.hpp"
+#include "scene/definitions.hpp"
 #include "scene/expression.hpp"
+#include "scene/field_table.hpp"
 #include "scene/gimbal.hpp"
 #include "scene/orbit.hpp"
 #include "scene/quaternion_path.hpp"
@@ -137,11 +139,23 @@ struct SceneDescription {
   std::vector<Light> lights;
   double ambient = 0.35;
   std::vector<Element> elements;
+  Definitions definitions;  // "define": names the elements, caption and readout use
   std::string source;  // the JSON text it was read from (recorded in rendered PNGs)
 };
 
 /// A table has at most this many columns and rows.
 inline constexpr std::size_t kMaxTableCells = 16;
+
+/// The tables of the format (field_table.hpp): the top level, a parameter, the camera block, a
+/// table, a light; every element type in the order the parser lists them; and every other
+/// object of the format (camera, timeline, tracks, readout, table, light, rotation objects).
+const FieldTable& scene_fields();
+const FieldTable& parameter_fields();
+const FieldTable& camera_fields();
+const FieldTable& table_fields();
+const FieldTable& light_fields();
+std::vector<const FieldTable*> element_tables();
+std::vector<const FieldTable*> object_tables();
 
 /// Parses scene JSON. `origin` names the file or preset in messages. Throws SceneError, for
 /// malformed JSON with line and column, and for input beyond the limits of scene_limits.hpp. The

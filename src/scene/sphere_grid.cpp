@@ -18,25 +18,48 @@ constexpr int kCircleSamples = 144;  // 2.5° a sample: smooth at 4K for a unit 
 
 }  // namespace
 
+const FieldTable& sphere_grid_fields() {
+  static const FieldTable t{
+      "sphere_grid",
+      "latitude and longitude lines of a sphere about a pole, over the polar band theta",
+      {element_type_field("sphere_grid"), element_visible_field(),
+       Field("center", FieldKind::vector, "the sphere's centre").defaults("[0, 0, 0]"),
+       Field("radius", FieldKind::scalar, "the sphere's radius").defaults("1"),
+       Field("pole", FieldKind::vector, "the chart's polar axis").defaults("[0, 0, 1]"),
+       Field("theta", FieldKind::scalars, "[θ0, θ1], the polar-angle range, 0 ≤ θ0 < θ1 ≤ π")
+           .sized(2)
+           .defaults("[0, \"pi\"]"),
+       Field("latitudes", FieldKind::scalar, "circles between the poles, equator included")
+           .defaults("5")
+           .between(0, kMaxGridLines),
+       Field("longitudes", FieldKind::scalar, "half great circles from pole to pole")
+           .defaults("12")
+           .between(0, kMaxGridLines),
+       Field("line_radius", FieldKind::scalar, "the lines' tube radius").defaults("0.006"),
+       Field("color", FieldKind::color, "the lines").defaults("neutral"),
+       Field("equator_color", FieldKind::color, "the equator, drawn thicker").defaults("axis"),
+       Field("pole_color", FieldKind::color, "the ball markers at the poles").defaults("axis")}};
+  return t;
+}
+
 SphereGridElement parse_sphere_grid(const nlohmann::json& j, const std::string& where) {
-  check_keys(j, where,
-             {"type", "visible", "center", "radius", "pole", "theta", "latitudes", "longitudes",
-              "line_radius", "color", "equator_color", "pole_color"});
+  const FieldTable& t = sphere_grid_fields();
+  t.check_keys(j, where);
   SphereGridElement g;
-  g.center = expression_or(j, "center", "[0, 0, 0]", where);
-  g.radius = expression_or(j, "radius", "1", where);
-  g.pole = expression_or(j, "pole", "[0, 0, 1]", where);
-  if (j.contains("theta")) {
-    const auto range = parse_expressions(j["theta"], 2, where + ".theta");
-    g.theta0 = range[0];
-    g.theta1 = range[1];
-  }
-  g.latitudes = expression_or(j, "latitudes", "5", where);
-  g.longitudes = expression_or(j, "longitudes", "12", where);
-  g.line_radius = expression_or(j, "line_radius", "0.006", where);
-  g.color = color_or(j, "color", "neutral", where);
-  g.equator_color = color_or(j, "equator_color", "axis", where);
-  g.pole_color = color_or(j, "pole_color", "axis", where);
+  g.center = t.expression(j, "center", where);
+  g.radius = t.expression(j, "radius", where);
+  g.pole = t.expression(j, "pole", where);
+  const nlohmann::json theta =
+      j.contains("theta") ? j["theta"] : nlohmann::json::parse(*t.field("theta").fallback);
+  const auto range = parse_expressions(theta, 2, where + ".theta");
+  g.theta0 = range[0];
+  g.theta1 = range[1];
+  g.latitudes = t.expression(j, "latitudes", where);
+  g.longitudes = t.expression(j, "longitudes", where);
+  g.line_radius = t.expression(j, "line_radius", where);
+  g.color = t.color(j, "color", where);
+  g.equator_color = t.color(j, "equator_color", where);
+  g.pole_color = t.color(j, "pole_color", where);
   return g;
 }
 

@@ -4,6 +4,7 @@
 // curves that follow the hidden-line convention behind an occluding sphere.
 #include "scene/color.hpp"
 #include "scene/expression.hpp"
+#include "scene/field_table.hpp"
 #include "scene/scene.hpp"
 
 #include <nlohmann/json_fwd.hpp>
@@ -30,6 +31,8 @@ struct SphereGridElement {
 /// Reads {"type": "sphere_grid", "center", "radius", "pole", "theta": [θ0, θ1], "latitudes",
 /// "longitudes", "line_radius", "color", "equator_color", "pole_color"}; throws SceneError.
 SphereGridElement parse_sphere_grid(const nlohmann::json& j, const std::string& where);
+/// The sphere_grid element's fields (table "sphere_grid").
+const FieldTable& sphere_grid_fields();
 
 /// Polar angles θ are measured from `pole`. Over the whole sphere (θ in [0, π]) the latitude
 /// circles are at θ = k·π/(latitudes + 1); over a chart's band [θ0, θ1] they run from the one

@@ -2,6 +2,7 @@
 
 #include "scene/json_field.hpp"
 #include "scene/scene_error.hpp"
+#include "scene/scene_limits.hpp"
 #include "so3/error.hpp"
 #include "so3/euler.hpp"
 #include "so3/exp_log.hpp"
@@ -80,7 +81,7 @@ std::vector<double> parse_key_times(const json& track, const std::string& where,
 
 ParameterTrack parse_parameter_track(const json& t, const std::string& where,
                                      const std::vector<ParameterSpec>& parameters) {
-  check_keys(t, where, {"parameter", "camera", "interpolation", "keys"});
+  parameter_track_fields().check_keys(t, where);
   ParameterTrack track;
   track.where = where;
   if (t.contains("camera")) {
@@ -146,12 +147,14 @@ ParameterTrack parse_parameter_track(const json& t, const std::string& where,
 }
 
 RotationTrack parse_rotation_track(const json& t, const std::string& where) {
-  check_keys(t, where, {"rotation", "interpolation", "ease", "turns", "keys"});
+  const FieldTable& fields = rotation_track_fields();
+  fields.check_keys(t, where);
   RotationTrack track;
   track.where = where;
   track.name = string_member(t, "rotation", where);
   const std::string interpolation =
-      t.contains("interpolation") ? string_member(t, "interpolation", where) : "slerp";
+      t.contains("interpolation") ? string_member(t, "interpolation", where)
+                                  : *fields.field("interpolation").fallback;
   track.interpolation = interpolation;
   if (interpolation == "slerp") {
     track.path = RotationPath::slerp;
@@ -236,23 +239,92 @@ Position locate(const std::vector<double>& times, double seconds, Easing easing)
 
 }  // namespace
 
+const FieldTable& timeline_fields() {
+  static const FieldTable t = [] {
+    FieldTable tl{
+        "timeline",
+        "how many frames at what rate, and keyframed tracks (docs/timeline.md)",
+        {Field("frames", FieldKind::scalar, "the frame count (an expression of parameters)")
+             .defaults("1")
+             .between(1, kMaxFrames),
+         Field("duration", FieldKind::scalar, "seconds, instead of frames"),
+         Field("fps", FieldKind::scalar, "frames per second").defaults("30").between(0, 240, true),
+         Field("loop", FieldKind::flag, "the animation ends where it began").defaults("false"),
+         Field("still", FieldKind::scalar, "the time t of the still figure, in [0, 1]")
+             .defaults("0"),
+         Field("tracks", FieldKind::objects, "parameter tracks and rotation tracks")
+             .refers("track")}};
+    tl.exclusive = {"frames", "duration"};
+    return tl;
+  }();
+  return t;
+}
+
+const FieldTable& parameter_track_fields() {
+  static const FieldTable t = [] {
+    std::vector<std::string> cameras(std::begin(kCameraTracks), std::end(kCameraTracks));
+    FieldTable p{
+        "parameter_track",
+        "keys that animate a declared parameter or a camera parameter",
+        {Field("parameter", FieldKind::text, "the parameter animated").sized(1),
+         Field("camera", FieldKind::word, "the camera parameter animated").one_of(cameras),
+         Field("interpolation", FieldKind::word,
+               "between keys (booleans step; the default for the others is linear)")
+             .one_of({"linear", "ease", "step"}),
+         Field("keys", FieldKind::keys, "[seconds, value] pairs, times strictly increasing")
+             .sized(1, kMaxTrackKeys)
+             .of(FieldKind::setting)
+             .needed()}};
+    p.exclusive = {"parameter", "camera"};
+    p.exclusive_required = true;
+    return p;
+  }();
+  return t;
+}
+
+const FieldTable& rotation_track_fields() {
+  static const FieldTable t = [] {
+    std::vector<std::string> paths = {"slerp", "angular_velocity", "step"};
+    for (std::string_view seq : so3::all_sequence_names()) paths.push_back("euler:" + std::string(seq));
+    FieldTable r{
+        "rotation_track",
+        "keys that define a named rotation, used as {\"track\": NAME}",
+        {Field("rotation", FieldKind::text, "the track's name").sized(1).needed(),
+         Field("interpolation", FieldKind::word, "the path between keys")
+             .one_of(paths)
+             .defaults("slerp"),
+         Field("ease", FieldKind::flag, "the segment's time goes through smoothstep")
+             .defaults("false"),
+         Field("turns", FieldKind::integer, "angular_velocity: extra full turns per segment")
+             .between(0, kMaxTurns)
+             .defaults("0"),
+         Field("keys", FieldKind::keys, "[seconds, rotation] pairs, times strictly increasing")
+             .sized(1, kMaxTrackKeys)
+             .of(FieldKind::rotation)
+             .needed()}};
+    return r;
+  }();
+  return t;
+}
+
 Timeline parse_timeline(const json& t, const std::string& where,
                         const std::vector<ParameterSpec>& parameters) {
-  check_keys(t, where, {"frames", "duration", "fps", "loop", "still", "tracks"});
+  const FieldTable& fields = timeline_fields();
+  fields.check_keys(t, where);
   Timeline tl;
   if (t.contains("frames") && t.contains("duration")) {
     throw SceneError(where + ": give \"frames\" or \"duration\", not both");
   }
-  tl.frames = expression_or(t, "frames", "1", where);
+  tl.frames = fields.expression(t, "frames", where);
   if (t.contains("duration")) tl.duration = parse_expression(t["duration"], where + ".duration");
-  tl.fps = constant_scalar(t, "fps", "30", where);
+  tl.fps = constant_scalar(t, "fps", fields.field("fps").fallback->c_str(), where);
   if (!(tl.fps > 0 && tl.fps <= 240))
     throw SceneError(where + ".fps: expected a number in (0, 240]");
   if (t.contains("loop") && !t["loop"].is_boolean()) {
     throw SceneError(where + ".loop: expected true or false");
   }
   tl.loop = t.value("loop", false);
-  tl.still = expression_or(t, "still", "0", where);
+  tl.still = fields.expression(t, "still", where);
   if (!t.contains("tracks")) return tl;
   const json& tracks = t["tracks"];
   if (!tracks.is_array()) throw SceneError(where + ".tracks: expected a list of tracks");

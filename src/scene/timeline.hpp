@@ -11,6 +11,7 @@
 // Key times are seconds (the variable `time`), constant and strictly increasing; before the
 // first key a track holds the first value, after the last the last.
 #include "scene/expression.hpp"
+#include "scene/field_table.hpp"
 #include "scene/parameter.hpp"
 #include "scene/rotation_spec.hpp"
 
@@ -75,6 +76,12 @@ Timeline parse_timeline(const nlohmann::json& j, const std::string& where,
 /// The largest number of keys in one track, and of extra turns in one segment.
 constexpr std::size_t kMaxTrackKeys = 10000;
 constexpr int kMaxTurns = 1000;
+
+/// The fields of the timeline block and of its two kinds of track (tables "timeline",
+/// "parameter_track", "rotation_track").
+const FieldTable& timeline_fields();
+const FieldTable& parameter_track_fields();
+const FieldTable& rotation_track_fields();
 
 /// The tracks' key values evaluated for one set of parameter values, ready to interpolate.
 class TrackValues {
