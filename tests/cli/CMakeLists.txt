@@ -76,3 +76,14 @@ endforeach()
 rotviz_add_gtest(huge_pages_tests
   SOURCES huge_pages_test.cpp ${PROJECT_SOURCE_DIR}/src/app/process/huge_pages.cpp)
 target_include_directories(huge_pages_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
+
+# Authoring scene files (issue 16): `rotviz schema` against python3-jsonschema, the broken-scene
+# corpus refused by parser and schema, named definitions, `rotviz new` (tests/cli/authoring_test.py).
+foreach(_case schema_is_valid_and_committed presets_examples_and_new_files_validate
+              broken_scenes_are_refused_by_parser_and_schema definitions_errors_name_their_place
+              definitions_render_as_written_out new_writes_starter_and_copies new_refuses_bad_input)
+  add_test(NAME authoring.${_case}
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/authoring_test.py $<TARGET_FILE:rotviz>
+            ${PROJECT_SOURCE_DIR} ${_case})
+  set_tests_properties(authoring.${_case} PROPERTIES ENVIRONMENT "${ROTVIZ_TEST_ENV}" TIMEOUT 120)
+endforeach()

@@ -3,6 +3,7 @@
 #include "output/atomic_file.hpp"
 #include "output/output_error.hpp"
 #include "scene/preset.hpp"
+#include "scene/scene_description.hpp"
 #include "scene/scene_error.hpp"
 #include "scene/scene_limits.hpp"
 
@@ -19,6 +20,9 @@ namespace rotviz {
 namespace {
 
 constexpr const char* kSuffix = ".json";
+// Where the files `rotviz new` writes expect the schema: beside them (docs/scene-format.md says
+// how to write it there with `rotviz schema`, or to map it in the editor's settings).
+constexpr const char* kSchemaAddress = "rotviz-scene.schema.json";
 
 // The scene name for a file: its stem with every character outside [A-Za-z0-9_.-] made '-',
 // no leading '.', at most kMaxNameLength characters (scene_description.cpp's rule).
@@ -52,15 +56,27 @@ void write_new_file(const std::string& path, const std::string& text) {
   }
 }
 
+// The preset's source with its name replaced by `name` (so renders/NAME.png is the copy's own)
+// and a "$schema" line for editors; everything else as the preset has it.
+std::string copy_of_preset(const std::string& preset, const std::string& name) {
+  std::string text = scene::preset_source(preset);
+  const std::string old_name = "\"name\": \"" + preset + "\"";
+  const std::size_t at = text.find(old_name);
+  if (at != std::string::npos) text.replace(at, old_name.size(), "\"name\": \"" + name + "\"");
+  const std::size_t brace = text.find('{');
+  if (brace != std::string::npos && text.find("\"$schema\"") == std::string::npos) {
+    text.insert(brace + 1, std::string("\n  \"$schema\": \"") + kSchemaAddress + "\",");
+  }
+  return text;
+}
+
 }  // namespace
 
 std::string starter_scene(const std::string& name) {
-  return R"({
-  "$schema": "rotviz-scene.schema.json",
-  "name": ")" +
-         name + R"(",
-  "title": ")" +
-         name + R"(",
+  std::string text = R"({
+  "$schema": "@SCHEMA@",
+  "name": "@NAME@",
+  "title": "@NAME@",
   "caption": "R = Rot(z, φ),  φ = {angle * t / deg:.0f}°",
   "description": "A starter scene from rotviz new: the world frame, and a body frame turned about z through the angle φ, with the trail of its x axis. Watch it while editing with rotviz view FILE.json, render it with rotviz render FILE.json.",
   "parameters": [
@@ -78,6 +94,15 @@ std::string starter_scene(const std::string& name) {
   ]
 }
 )";
+  auto fill = [&](const std::string& key, const std::string& value) {
+    for (std::size_t at = text.find(key); at != std::string::npos; at = text.find(key, at)) {
+      text.replace(at, key.size(), value);
+      at += value.size();
+    }
+  };
+  fill("@SCHEMA@", kSchemaAddress);
+  fill("@NAME@", name);
+  return text;
 }
 
 Command add_new_command(CLI::App& root) {
@@ -98,8 +123,9 @@ Command add_new_command(CLI::App& root) {
     if (std::filesystem::symlink_status(p, ec).type() != std::filesystem::file_type::not_found) {
       throw OutputError("'" + p + "' already exists; rotviz new does not overwrite files");
     }
-    const std::string text =
-        from->empty() ? starter_scene(scene_name_for(p)) : scene::preset_source(*from);
+    const std::string name = scene_name_for(p);
+    const std::string text = from->empty() ? starter_scene(name) : copy_of_preset(*from, name);
+    scene::parse_scene(text, p);  // what it writes is a valid scene
     write_new_file(p, text);
     std::fprintf(stderr, "wrote %s\n", p.c_str());
     return 0;
