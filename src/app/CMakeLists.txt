@@ -8,9 +8,11 @@ add_executable(rotviz
   commands/gallery.cpp
   commands/json_location.cpp
   commands/list.cpp
+  commands/new_command.cpp
   commands/output_directory.cpp
   commands/render_command.cpp
   commands/scene_arguments.cpp
+  commands/schema_command.cpp
   commands/test_command.cpp
   commands/version.cpp
   commands/view_command.cpp

@@ -6,7 +6,9 @@
 #include "app/commands/gallery.hpp"
 #include "app/process/huge_pages.hpp"
 #include "app/commands/list.hpp"
+#include "app/commands/new_command.hpp"
 #include "app/commands/render_command.hpp"
+#include "app/commands/schema_command.hpp"
 #include "app/commands/test_command.hpp"
 #include "app/commands/version.hpp"
 #include "app/commands/view_command.hpp"
@@ -32,6 +34,7 @@ int main(int argc, char** argv) {
       rotviz::add_render_command(root), rotviz::add_diff_command(root),
       rotviz::add_convert_command(root), rotviz::add_gallery_command(root),
       rotviz::add_view_command(root),   rotviz::add_test_command(root),
+      rotviz::add_schema_command(root), rotviz::add_new_command(root),
   };
   try {
     root.parse(argc, argv);
