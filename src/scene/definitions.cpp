@@ -33,12 +33,6 @@ std::string join(const std::vector<std::string>& items, const char* separator) {
   return out;
 }
 
-std::vector<std::string> keys_of(const json& j) {
-  std::vector<std::string> out;
-  for (const auto& item : j.items()) out.push_back(item.key());
-  return out;
-}
-
 // Reads the definitions in dependency order: a rotation is parsed when first used (by another
 // rotation, or in file order), an expression's names are checked against everything defined.
 class Reader {

@@ -77,9 +77,9 @@ struct FieldTable {
   /// Rules across fields, checked by the parser and stated in the schema: at most one of
   /// `exclusive` (exactly one with `exclusive_required`), and each `dependent` pair's first key
   /// only with its second.
-  std::vector<std::string> exclusive;
+  std::vector<std::string> exclusive{};
   bool exclusive_required = false;
-  std::vector<std::pair<std::string, std::string>> dependent;
+  std::vector<std::pair<std::string, std::string>> dependent{};
 
   /// The field `key`; asserts that the table has it (a parser asking for another is a bug).
   const Field& field(const std::string& key) const;
