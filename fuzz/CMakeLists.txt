@@ -28,7 +28,7 @@ rotviz_fuzz_target(convert_line
   SOURCES ${PROJECT_SOURCE_DIR}/src/app/convert/convert_line.cpp
           ${PROJECT_SOURCE_DIR}/src/app/convert/convert_json.cpp
           ${PROJECT_SOURCE_DIR}/src/app/convert/convert_rotation.cpp
-  LIBS rotviz_so3)
+  LIBS rotviz_scene)
 rotviz_fuzz_target(png_reader LIBS rotviz_output)
 rotviz_fuzz_target(view_script SOURCES ${PROJECT_SOURCE_DIR}/src/app/viewer/ui_script.cpp
-  LIBS nlohmann_json::nlohmann_json)
+  LIBS rotviz_scene)

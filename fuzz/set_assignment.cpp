@@ -3,12 +3,15 @@
 // integer, boolean) and euler-gimbal (choice), first in radians and then with --degrees; the
 // frame count and still frame are then computed from the values that were accepted (evaluating
 // whole scenes is the scene_json target's work, and made this one 100 times slower). A
-// SceneError is the expected answer to a bad assignment; anything else is a bug.
+// SceneError is the expected answer to a bad assignment, with a printable message (valid UTF-8,
+// no control character: issue 18; abort otherwise); anything else is a bug.
 #include "scene/evaluate.hpp"
 #include "scene/preset.hpp"
 #include "scene/scene_error.hpp"
+#include "strict_json.hpp"
 
 #include <cstdint>
+#include <cstdlib>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -25,12 +28,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       for (std::string line; std::getline(lines, line);) {
         try {
           params.set(line, degrees);
-        } catch (const SceneError&) {
+        } catch (const SceneError& e) {
+          if (!rotviz::fuzz::printable_message(e.what())) std::abort();
         }
       }
       try {
         still_frame(d, params);
-      } catch (const SceneError&) {
+      } catch (const SceneError& e) {
+        if (!rotviz::fuzz::printable_message(e.what())) std::abort();
       }
     }
   }

@@ -1,13 +1,13 @@
 // rotviz: figures and animations of 3D rotations, rendered off-screen.
 #include "app/command.hpp"
-#include "app/convert/convert.hpp"
 #include "app/commands/describe.hpp"
 #include "app/commands/diff.hpp"
 #include "app/commands/gallery.hpp"
-#include "app/process/huge_pages.hpp"
 #include "app/commands/list.hpp"
 #include "app/commands/render_command.hpp"
 #include "app/commands/view_command.hpp"
+#include "app/convert/convert.hpp"
+#include "app/process/huge_pages.hpp"
 #include "output/output_error.hpp"
 #include "render/render_error.hpp"
 #include "scene/scene_error.hpp"
@@ -25,8 +25,8 @@ int main(int argc, char** argv) {
   CLI::App root{"rotviz: figures and animations of 3D rotations, rendered off-screen"};
   root.require_subcommand(1);
   const std::vector<rotviz::Command> commands = {
-      rotviz::add_list_command(root),   rotviz::add_describe_command(root),
-      rotviz::add_render_command(root), rotviz::add_diff_command(root),
+      rotviz::add_list_command(root),    rotviz::add_describe_command(root),
+      rotviz::add_render_command(root),  rotviz::add_diff_command(root),
       rotviz::add_convert_command(root), rotviz::add_gallery_command(root),
       rotviz::add_view_command(root),
   };
@@ -37,7 +37,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForAllHelp& e) {
     return root.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "rotviz: %s (see --help)\n", e.what());
+    std::fprintf(stderr, "rotviz: %s (see --help)\n",
+                 rotviz::scene::printable_text(e.what()).c_str());
     return 2;
   }
 
@@ -47,17 +48,18 @@ int main(int argc, char** argv) {
     try {
       return cmd.run();
     } catch (const rotviz::scene::SceneError& e) {
-      std::fprintf(stderr, "rotviz: %s\n", e.what());
+      std::fprintf(stderr, "rotviz: %s\n", rotviz::scene::printable_text(e.what()).c_str());
     } catch (const rotviz::RenderError& e) {
-      std::fprintf(stderr, "rotviz: render error: %s\n", e.what());
+      std::fprintf(stderr, "rotviz: render error: %s\n",
+                   rotviz::scene::printable_text(e.what()).c_str());
     } catch (const rotviz::OutputError& e) {
-      std::fprintf(stderr, "rotviz: %s\n", e.what());
+      std::fprintf(stderr, "rotviz: %s\n", rotviz::scene::printable_text(e.what()).c_str());
     } catch (const rotviz::so3::InputError& e) {
-      std::fprintf(stderr, "rotviz: %s\n", e.what());
+      std::fprintf(stderr, "rotviz: %s\n", rotviz::scene::printable_text(e.what()).c_str());
     } catch (const std::invalid_argument& e) {
-      std::fprintf(stderr, "rotviz: %s\n", e.what());
+      std::fprintf(stderr, "rotviz: %s\n", rotviz::scene::printable_text(e.what()).c_str());
     } catch (const std::runtime_error& e) {
-      std::fprintf(stderr, "rotviz: %s\n", e.what());
+      std::fprintf(stderr, "rotviz: %s\n", rotviz::scene::printable_text(e.what()).c_str());
     } catch (const std::bad_alloc&) {
       std::fprintf(stderr, "rotviz: out of memory\n");
     }

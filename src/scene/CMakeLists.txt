@@ -17,6 +17,7 @@ add_library(rotviz_scene STATIC
   sphere_grid.cpp
   text_template.cpp
   timeline.cpp
+  user_text.cpp
 )
 file(GLOB ROTVIZ_PRESETS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/assets/scenes/*.json)
 rotviz_embed(rotviz_scene preset_sources ${ROTVIZ_PRESETS})

@@ -8,7 +8,8 @@ set(ROTVIZ_CLI_CASES
   unknown_parameter_suggests wrong_type_values bad_sizes unwritable_output bad_frame_ranges
   diff_errors render_one_frame render_transparent render_frame_range
   failed_render_keeps_existing_file diff_exit_codes
-  scene_name_cannot_steer_output hostile_scene_files hostile_png_files)
+  scene_name_cannot_steer_output hostile_scene_files hostile_png_files
+  non_utf8_in_scene_files_and_set_values)
 foreach(_case ${ROTVIZ_CLI_CASES})
   add_test(NAME cli.${_case}
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.py $<TARGET_FILE:rotviz>

@@ -489,6 +489,72 @@ def diff_exit_codes():
         check(pixel(rows_a, 0, 0)[:3] == (255, 255, 255), "actual corner not white")
 
 
+def expect_printable_error(args, contains=()):
+    """Issue 18: a bad input quoting non-ASCII or invalid bytes: exit 2, one line on stderr that
+    is strict UTF-8 with no control character, naming the place."""
+    p = subprocess.run([ROTVIZ, *args], capture_output=True, timeout=120)
+    info = f"rotviz {args!r} -> exit {p.returncode}\nstderr: {p.stderr!r}"
+    check(p.returncode == 2, "expected exit 2: " + info)
+    try:
+        err = p.stderr.decode("utf-8", errors="strict")
+    except UnicodeDecodeError as e:
+        raise Failure(f"stderr is not valid UTF-8 ({e}): " + info)
+    check(err.endswith("\n") and err.count("\n") == 1, "expected exactly one line: " + info)
+    check(all(c >= " " and c != "\x7f" for c in err[:-1]), "control character on stderr: " + info)
+    for text in contains:
+        check(text in err, f"expected {text!r} in the message: " + info)
+    return err
+
+
+@case
+def non_utf8_in_scene_files_and_set_values():
+    with tempfile.TemporaryDirectory() as d:
+        out = os.path.join(d, "o.png")
+        def scene(name, data):
+            path = os.path.join(d, name)
+            with open(path, "wb") as f:
+                f.write(data)
+            return path
+        frame = b'{"type": "frame"}'
+        cases = [
+            # Invalid bytes inside a string and outside one: nlohmann's message quotes them.
+            (b'{"name": "s\xff\xfe", "elements": []}', ("bad1.json", "line 1")),
+            (b'{"name": "s",\n "elements": [\xc3\xa9]}', ("bad2.json", "line 2")),
+            (b'{"name": "s", "elements": [' + frame + b']}\xed\xa0\x80', ("bad3.json", "line 1")),
+            (b'{"name": "s", "elements": ["\xe2\x82"]}', ("bad4.json", "line 1")),
+            # Valid non-ASCII in the wrong place: unknown keys, names, a text template.
+            ('{"name": "s", "élements": []}'.encode(), ("bad5.json", "élements")),
+            (('{"name": "' + "é" * 70 + '", "elements": []}').encode(),
+             ("bad6.json", ".name", "é" * 64 + "…")),
+            ('{"name": "s", "caption": "θ = {θ😀:.2x}", "elements": []}'.encode(),
+             ("bad7.json", "caption", "{θ😀:.2x}")),
+            ('{"name": "s", "elements": [{"type": "främe\U0001F600"}]}'.encode(),
+             ("bad8.json", "elements[0]", "främe\U0001F600")),
+            (b'{"name": "s", "elements": [{"type": "sphere", "color": "#\xf0\x9f\x98\x80"}]}',
+             ("bad9.json", "elements[0].color")),
+            (b'{"name": "s", "elements": [{"type": "frame", "rotation": {"rotvec": ["t\xc2\xa0+1", 0, 0]}}]}',
+             ("bad10.json", "elements[0].rotation")),
+        ]
+        for i, (data, words) in enumerate(cases, start=1):
+            path = scene(f"bad{i}.json", data)
+            expect_printable_error(["render", path, "-o", out, "--size", "32x32"], contains=words)
+        # A scene file whose very name is not UTF-8.
+        bad_name = os.path.join(os.fsencode(d), b"n\xff.json")
+        with open(bad_name, "wb") as f:
+            f.write(b'{"name": "s", "nmae": 1}')
+        expect_printable_error([b"render", bad_name, b"-o", out.encode()], contains=("n\\xff.json",))
+        # --set values and names with such characters.
+        for assignment, words in [
+                (b"angle=\xff", ("angle",)), ("angle=π/2é".encode(), ("angle", "π/2é")),
+                (b"axis=1,\xed\xa0\x80,0", ("axis",)), ("ängle=1".encode(), ("ängle",)),
+                (b"angle=1\x1b[31m", ("angle", "\\x1b")), (b"an\xc3gle=1", ("an\\xc3gle",)),
+                (b"trails=\xf0\x9f\x98", ("trails",)), ("sequence=ZYZ😀".encode(), ("sequence",))]:
+            preset = "euler-gimbal" if assignment.startswith(b"sequence") else "rotating-frame"
+            expect_printable_error([b"render", preset.encode(), b"-o", out.encode(), b"--size",
+                                    b"32x32", b"--set", assignment], contains=words)
+        check(not os.path.exists(out), "output written for a bad scene or --set value")
+
+
 def main(cases=CASES, doc=__doc__):
     """Runs the case named on the command line (animation_test.py shares this)."""
     global ROTVIZ, SOURCE

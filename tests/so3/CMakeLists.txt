@@ -9,6 +9,12 @@ target_compile_definitions(so3_tests PRIVATE
 # `rotviz convert` end to end (contract, bad input, exit codes), checked with Debian's scipy.
 if(TARGET rotviz)
   add_test(NAME so3_convert_cli
-    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/convert_cli_test.py $<TARGET_FILE:rotviz>)
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/convert_cli_test.py $<TARGET_FILE:rotviz>
+            Contract BadInput CommandLine)
   set_tests_properties(so3_convert_cli PROPERTIES TIMEOUT 120)
+  # Issue 18: random bytes, random UTF-8 and invalid sequences in, strict UTF-8 JSON Lines out.
+  add_test(NAME so3_convert_utf8
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/convert_cli_test.py $<TARGET_FILE:rotviz>
+            Utf8)
+  set_tests_properties(so3_convert_utf8 PROPERTIES TIMEOUT 120)
 endif()

@@ -346,5 +346,145 @@ class CommandLine(unittest.TestCase):
                          [{"quat": [1, 0, 0, 0]}, {"quat": [0, 1, 0, 0]}])
 
 
+def strict_lines(data):
+    """The output bytes as lines: strict UTF-8 (no surrogates, no overlong forms), split at '\\n'
+    only, each line parsed by Python's json (refusing NaN and Infinity, which are not JSON)."""
+    text = data.decode("utf-8", errors="strict")
+    assert text == "" or text.endswith("\n"), "the output does not end in a newline"
+    def no_constant(name):
+        raise ValueError("not JSON: " + name)
+    return [json.loads(l, parse_constant=no_constant) for l in text[:-1].split("\n")] if text else []
+
+
+class Utf8(unittest.TestCase):
+    """Issue 18: every output line is strict UTF-8 JSON whatever the input bytes."""
+
+    GOOD = [1.0, 0.1, -0.3, 0.2]
+    # Invalid UTF-8: overlong forms, surrogates, beyond U+10FFFF, stray bytes, truncated at the end.
+    INVALID = [b"\xc0\xaf", b"\xc1\xbf", b"\xe0\x80\xaf", b"\xf0\x80\x80\xaf", b"\xed\xa0\x80",
+               b"\xed\xbf\xbf", b"\xed\xa0\xbd\xed\xb8\x80", b"\xf4\x90\x80\x80", b"\xf5\x80\x80\x80",
+               b"\xff", b"\xfe", b"\x80", b"\xbf\xbf", b"\xe2\x82", b"\xf0\x9f\x98", b"\xc3"]
+
+    @staticmethod
+    def random_utf8(rng, n):
+        """n random characters of 1 to 4 UTF-8 bytes, U+FFFD and characters beyond the BMP among them."""
+        chars = []
+        for _ in range(n):
+            k = rng.randrange(6)
+            if k == 0:
+                cp = rng.randrange(0x20, 0x7F)
+            elif k == 1:
+                cp = rng.randrange(0x80, 0x800)
+            elif k == 2:
+                cp = rng.choice([rng.randrange(0x800, 0xD800), rng.randrange(0xE000, 0x10000)])
+            elif k == 3:
+                cp = rng.randrange(0x10000, 0x110000)
+            elif k == 4:
+                cp = 0xFFFD
+            else:
+                cp = rng.choice([0xE9, 0x3B8, 0x1F600, 0x10FFFF])
+            chars.append(chr(cp))
+        return "".join(chars).encode("utf-8")
+
+    def check_stream(self, lines, to="quat"):
+        """Feeds the byte lines; checks every answer is strict JSON, numbered right, and that the
+        good lines (those starting with b'{"id":') are converted. Returns the answers."""
+        data = b"".join(l + b"\n" for l in lines)
+        p = subprocess.run([ROTVIZ, "convert", "--to", to], input=data, capture_output=True,
+                           timeout=60)
+        self.assertIn(p.returncode, (0, 1), p.stderr)
+        p.stderr.decode("utf-8")  # strict
+        answers = strict_lines(p.stdout)
+        self.assertEqual(len(answers), len(lines))
+        for n, (line, a) in enumerate(zip(lines, answers), start=1):
+            if line.startswith(b'{"id":'):
+                self.assertNotIn("error", a, line)
+                self.assertEqual(a["id"], json.loads(line)["id"])
+                q = np.asarray(self.GOOD) / np.linalg.norm(self.GOOD)
+                np.testing.assert_allclose(a["quat"], q, rtol=0, atol=1e-15)
+            else:
+                self.assertIn("error", a, line)
+                self.assertEqual(a["line"], n, line)
+        return answers
+
+    def good(self, n):
+        return json.dumps({"id": n, "quat": self.GOOD}).encode()
+
+    def test_random_bytes(self):
+        import random
+        rng = random.Random(18)
+        lines = []
+        for n in range(300):
+            if n % 3 == 0:
+                lines.append(self.good(n))
+            else:
+                b = bytes(rng.randrange(256) for _ in range(rng.randrange(1, 80)))
+                b = b.replace(b"\n", b"").lstrip(b" \t") or b"\xff"
+                lines.append(b"\xff" + b if b.startswith(b'{"id":') else b)
+        self.check_stream(lines)
+
+    def test_random_valid_utf8(self):
+        import random
+        rng = random.Random(19)
+        lines = []
+        for n in range(300):
+            text = self.random_utf8(rng, rng.randrange(1, 40))
+            lines.append([self.good(n), text,
+                          b'{"quat":[1,0,0,0' + text + b']}',
+                          b'{"' + text + b'":[1,0,0,0]}'][n % 4])
+        answers = self.check_stream(lines)
+        # A bad character is quoted whole: the message holds the very character the line had.
+        a = self.check_stream([b'\xc3\xa9{"quat":[1,0,0,0]}', b'{"quat":[1,0,0,\xf0\x9f\x98\x80]}',
+                               b'\xef\xbf\xbd'])
+        self.assertIn("unexpected character '\u00e9'", a[0]["error"])
+        self.assertIn("column 1", a[0]["error"])
+        self.assertIn("'\U0001F600'", a[1]["error"])
+        self.assertIn("column 16", a[1]["error"])
+        self.assertIn("'\uFFFD'", a[2]["error"])
+        self.assertGreater(sum("error" in x for x in answers), 200)
+
+    def test_ids_with_any_character_are_echoed(self):
+        lines = [json.dumps({"id": s, "quat": self.GOOD}, ensure_ascii=a).encode()
+                 for s in ["θ", "\uFFFD", "\U0001F600", "\U0010FFFF", "tab\there", "é" * 100]
+                 for a in (True, False)]
+        lines += [b'{"id": [1, \t{"a" : "\xc3\xa9"}],"quat":[1.0,0.1,-0.3,0.2]}']
+        self.check_stream(lines)
+        # An id that is not JSON (NaN) is refused rather than echoed into the output.
+        a = self.check_stream([b'{"quat":[1,0,0,0],"id":NaN}', b'{"quat":[1,0,0,0],"id":[-Infinity]}'])
+        self.assertTrue(all("id" not in x for x in a))
+
+    def test_invalid_sequences(self):
+        lines = []
+        for n, bad in enumerate(self.INVALID):
+            lines += [self.good(n), bad, b'{"quat":[1,0,0,0]}' + bad, b'{"quat":[1,0,0,0],"id":"' + bad + b'"}',
+                      b'{"qu' + bad + b'at":[1,0,0,0]}', b'"' + bad + b'"']
+        answers = self.check_stream(lines, to=ALL_KINDS)
+        # A lone invalid byte is named as the text \xNN, with its column.
+        for n, bad in enumerate(self.INVALID):
+            a = answers[6 * n + 1]["error"]
+            self.assertIn("not valid UTF-8", a)
+            self.assertIn("byte \\x%02x at column 1" % bad[0], a)
+            self.assertIn("column 19", answers[6 * n + 2]["error"])
+        # Truncated at the very end of the input (no final newline).
+        p = subprocess.run([ROTVIZ, "convert", "--to", "quat"], input=self.good(1) + b"\n\xe2\x82",
+                           capture_output=True, timeout=60)
+        a = strict_lines(p.stdout)
+        self.assertEqual(len(a), 2)
+        self.assertEqual(a[1]["line"], 2)
+        self.assertIn("\\xe2 at column 1", a[1]["error"])
+
+    def test_usage_errors_quote_bytes_printably(self):
+        p = subprocess.run([ROTVIZ, "convert", "--to", b"quat,\xff\xc3\xa9\x1b[31m"],
+                           capture_output=True, timeout=60)
+        self.assertEqual(p.returncode, 2)
+        err = p.stderr.decode("utf-8")
+        self.assertIn('unknown kind "\\xff\u00e9\\x1b[31m"', err)
+        self.assertEqual(err.count("\n"), 2)  # the message and the --help hint
+        p = subprocess.run([ROTVIZ, "convert", "--from", "quat", "--to", "quat", "--json", "1", "0",
+                            "0", b"\xed\xa0\x80"], capture_output=True, timeout=60)
+        self.assertEqual(p.returncode, 2)
+        self.assertIn('value "\\xed\\xa0\\x80" is not a number', p.stderr.decode("utf-8"))
+
+
 if __name__ == "__main__":
     unittest.main(verbosity=1)

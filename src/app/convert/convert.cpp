@@ -5,6 +5,7 @@
 #include "app/convert/convert_json.hpp"
 #include "app/convert/convert_line.hpp"
 #include "app/convert/convert_rotation.hpp"
+#include "scene/user_text.hpp"
 
 #include <unistd.h>
 
@@ -34,7 +35,7 @@ struct ConvertArgs {
 
 int usage_error(const std::string& msg) {
   std::fprintf(stderr, "rotviz convert: error: %s\nRun 'rotviz convert --help' for usage.\n",
-               msg.c_str());
+               scene::printable_text(msg).c_str());
   return 2;
 }
 
@@ -148,7 +149,7 @@ int run_single(const ConvertArgs& args, const Request& req, const Options& opt) 
       out += "}\n";
       write_all(out);
     }
-    std::fprintf(stderr, "rotviz convert: error: %s\n", e.what());
+    std::fprintf(stderr, "rotviz convert: error: %s\n", scene::printable_text(e.what()).c_str());
     return 1;
   }
 }

@@ -1,5 +1,7 @@
 #include "app/convert/convert_json.hpp"
 
+#include "scene/user_text.hpp"
+
 #include <cassert>
 #include <charconv>
 #include <cmath>
@@ -74,7 +76,7 @@ class Parser {
       v.type = JsonValue::Type::Number;
       v.number = parse_number();
     } else {
-      fail(std::string("unexpected character '") + c + "'");
+      fail("unexpected character '" + scene::printable_char_at(s_, pos_) + "'");
     }
     v.raw = s_.substr(start, pos_ - start);
     return v;
@@ -93,7 +95,8 @@ class Parser {
       if (pos_ >= s_.size() || s_[pos_] != '"') fail("expected a string key");
       std::string key = parse_string();
       for (const auto& m : v.members)
-        if (m.first == key) fail("duplicate key \"" + key + "\"");
+        if (m.first == key)
+          fail("duplicate key \"" + scene::printable_text(key, scene::kQuotedChars) + "\"");
       skip_ws();
       if (pos_ >= s_.size() || s_[pos_] != ':') fail("expected ':' after a key");
       ++pos_;
@@ -192,7 +195,9 @@ class Parser {
       }
       ++pos_;
       if (pos_ >= s_.size()) fail("unterminated escape");
-      const char e = s_[pos_++];
+      const char e = s_[pos_];
+      const std::string escape = scene::printable_char_at(s_, pos_);
+      ++pos_;
       switch (e) {
         case '"':
           out += '"';
@@ -232,7 +237,7 @@ class Parser {
           break;
         }
         default:
-          fail(std::string("bad escape '\\") + e + "'");
+          fail("bad escape '\\" + escape + "'");
       }
     }
   }
@@ -291,44 +296,6 @@ JsonValue parse_json(std::string_view text) {
   return Parser(text).parse_document();
 }
 
-bool valid_utf8(std::string_view text) {
-  size_t i = 0;
-  const size_t n = text.size();
-  while (i < n) {
-    const auto c = static_cast<unsigned char>(text[i]);
-    if (c < 0x80) {
-      ++i;
-      continue;
-    }
-    int len;
-    unsigned cp;
-    if ((c & 0xE0) == 0xC0) {
-      len = 2;
-      cp = c & 0x1F;
-    } else if ((c & 0xF0) == 0xE0) {
-      len = 3;
-      cp = c & 0x0F;
-    } else if ((c & 0xF8) == 0xF0) {
-      len = 4;
-      cp = c & 0x07;
-    } else {
-      return false;
-    }
-    if (i + len > n) return false;
-    for (int k = 1; k < len; ++k) {
-      const auto d = static_cast<unsigned char>(text[i + k]);
-      if ((d & 0xC0) != 0x80) return false;
-      cp = (cp << 6) | (d & 0x3F);
-    }
-    // Overlong forms, surrogates and code points beyond U+10FFFF are invalid.
-    if ((len == 2 && cp < 0x80) || (len == 3 && cp < 0x800) || (len == 4 && cp < 0x10000) ||
-        (cp >= 0xD800 && cp < 0xE000) || cp > 0x10FFFF)
-      return false;
-    i += len;
-  }
-  return true;
-}
-
 std::string_view describe(JsonValue::Type t) {
   switch (t) {
     case JsonValue::Type::Null:
@@ -355,10 +322,22 @@ void append_number(std::string& out, double v) {
 }
 
 void append_string(std::string& out, std::string_view s) {
+  static const char* digits = "0123456789abcdef";
   out += '"';
-  for (const char c : s) {
+  for (size_t i = 0; i < s.size(); ++i) {
+    const char c = s[i];
     const auto u = static_cast<unsigned char>(c);
-    if (c == '"') {
+    if (u >= 0x80) {
+      const size_t len = scene::utf8_char_length(s, i);
+      if (len == 0) {  // not UTF-8: the byte as the text \xNN (issue 18), never the raw byte
+        out += "\\\\x";
+        out += digits[u >> 4];
+        out += digits[u & 15];
+      } else {
+        out.append(s, i, len);
+        i += len - 1;
+      }
+    } else if (c == '"') {
       out += "\\\"";
     } else if (c == '\\') {
       out += "\\\\";
@@ -369,11 +348,10 @@ void append_string(std::string& out, std::string_view s) {
     } else if (c == '\r') {
       out += "\\r";
     } else if (u < 0x20 || u == 0x7F) {
-      static const char* digits = "0123456789abcdef";
       out += "\\u00";
       out += digits[u >> 4];
       out += digits[u & 15];
-    } else {  // printable ASCII, and UTF-8 bytes (input lines are validated as UTF-8)
+    } else {  // printable ASCII
       out += c;
     }
   }

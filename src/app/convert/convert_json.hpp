@@ -36,15 +36,13 @@ class JsonError : public std::runtime_error {
 /// Parse one complete JSON text (leading/trailing whitespace allowed). Throws JsonError.
 JsonValue parse_json(std::string_view text);
 
-/// Whether text is valid UTF-8 (JSON text must be).
-bool valid_utf8(std::string_view text);
-
 /// "a number", "a string", "an array", ... for error messages.
 std::string_view describe(JsonValue::Type t);
 
 /// Append the shortest round-trip decimal of a finite double; -0 is written as 0.
 void append_number(std::string& out, double v);
-/// Append a JSON string literal (quotes, escapes). Precondition: s is valid UTF-8.
+/// Append a JSON string literal (quotes, escapes). The literal is valid UTF-8 JSON whatever s
+/// holds: a byte of s that starts no valid UTF-8 character is written as the text \xNN.
 void append_string(std::string& out, std::string_view s);
 
 }  // namespace rotviz::convert

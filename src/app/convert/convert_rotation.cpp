@@ -1,5 +1,6 @@
 #include "app/convert/convert_rotation.hpp"
 
+#include "scene/user_text.hpp"
 #include "so3/axis_angle.hpp"
 #include "so3/exp_log.hpp"
 #include "so3/so3.hpp"
@@ -52,7 +53,8 @@ void only_keys(const JsonValue& obj, const std::string& what,
     bool ok = false;
     for (std::string_view k : keys) ok = ok || m.first == k;
     if (!ok) {
-      std::string msg = "unknown key \"" + m.first + "\" in " + what + "; expected";
+      std::string msg = "unknown key \"" + scene::printable_text(m.first, scene::kQuotedChars) +
+                        "\" in " + what + "; expected";
       for (std::string_view k : keys) msg += " \"" + std::string(k) + "\"";
       throw InputError(msg);
     }
