@@ -1,16 +1,17 @@
 // rotviz: figures and animations of 3D rotations, rendered off-screen.
 #include "app/command.hpp"
+#include "app/convert/convert.hpp"
 #include "app/commands/describe.hpp"
 #include "app/commands/diff.hpp"
 #include "app/commands/gallery.hpp"
+#include "app/process/huge_pages.hpp"
 #include "app/commands/list.hpp"
 #include "app/commands/render_command.hpp"
 #include "app/commands/view_command.hpp"
-#include "app/convert/convert.hpp"
-#include "app/process/huge_pages.hpp"
 #include "output/output_error.hpp"
 #include "render/render_error.hpp"
 #include "scene/scene_error.hpp"
+#include "scene/user_text.hpp"
 #include "so3/error.hpp"
 
 #include <cstdio>
@@ -25,8 +26,8 @@ int main(int argc, char** argv) {
   CLI::App root{"rotviz: figures and animations of 3D rotations, rendered off-screen"};
   root.require_subcommand(1);
   const std::vector<rotviz::Command> commands = {
-      rotviz::add_list_command(root),    rotviz::add_describe_command(root),
-      rotviz::add_render_command(root),  rotviz::add_diff_command(root),
+      rotviz::add_list_command(root),   rotviz::add_describe_command(root),
+      rotviz::add_render_command(root), rotviz::add_diff_command(root),
       rotviz::add_convert_command(root), rotviz::add_gallery_command(root),
       rotviz::add_view_command(root),
   };

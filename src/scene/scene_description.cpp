@@ -168,8 +168,7 @@ Element parse_element(const json& j, const std::string& where) {
     check_keys(j, where, {"type", "visible", "rotation", "origin", "scale", "style", "labels"});
     FrameElement f;
     parse_texts(j, "labels", f.labels, "the x, y and z arrows", where);
-    if (j.contains("rotation"))
-      f.rotation = RotationSpec::parse(j["rotation"], where + ".rotation");
+    if (j.contains("rotation")) f.rotation = RotationSpec::parse(j["rotation"], where + ".rotation");
     f.origin = expr("origin", "[0, 0, 0]");
     f.scale = expr("scale", "1");
     const std::string style = string_field(j, "style", where, "body");
@@ -206,9 +205,8 @@ Element parse_element(const json& j, const std::string& where) {
     t.color = color("neutral");
     e.shape = t;
   } else if (type == "trail") {
-    check_keys(j, where,
-               {"type", "visible", "rotation", "point", "from", "to", "samples", "radius", "color",
-                "hidden", "label"});
+    check_keys(j, where, {"type", "visible", "rotation", "point", "from", "to", "samples", "radius",
+                          "color", "hidden", "label"});
     TrailElement t;
     t.label = text_field(j, "label", where);
     t.hidden = flag(j, "hidden", where);
@@ -223,12 +221,9 @@ Element parse_element(const json& j, const std::string& where) {
   } else if (type == "ring") {
     check_keys(j, where,
                {"type", "visible", "center", "normal", "radius", "thickness", "color", "label"});
-    e.shape = RingElement{expr("center", "[0, 0, 0]"),
-                          expr("normal", "[0, 0, 1]"),
-                          expr("radius", "1"),
-                          expr("thickness", "0.02"),
-                          color("neutral"),
-                          text_field(j, "label", where)};
+    e.shape = RingElement{expr("center", "[0, 0, 0]"), expr("normal", "[0, 0, 1]"),
+                          expr("radius", "1"),       expr("thickness", "0.02"),
+                          color("neutral"),          text_field(j, "label", where)};
   } else if (type == "gimbal") {
     e.shape = parse_gimbal(j, where);
   } else if (type == "sphere_grid") {
@@ -240,7 +235,7 @@ Element parse_element(const json& j, const std::string& where) {
   } else if (type == "patch") {
     check_keys(j, where, {"type", "visible", "center", "pole", "radius", "theta", "color"});
     PatchElement p{expr("center", "[0, 0, 0]"), expr("pole", "[0, 0, 1]"), expr("radius", "1"),
-                   Expression::constant(0.0),   Expression::parse("pi"),   color("neutral")};
+                   Expression::constant(0.0), Expression::parse("pi"), color("neutral")};
     if (j.contains("theta")) {
       const auto range = parse_expressions(j["theta"], 2, where + ".theta");
       p.theta0 = range[0];
@@ -250,9 +245,9 @@ Element parse_element(const json& j, const std::string& where) {
   } else if (type == "label") {
     check_keys(j, where, {"type", "visible", "at", "away", "text", "color"});
     if (!j.contains("text")) throw SceneError(where + ": a label needs \"text\"");
-    e.shape =
-        LabelElement{parse_expression(require(j, "at", where), where + ".at"),
-                     expr("away", "[0, 0, 0]"), text_field(j, "text", where), color("neutral")};
+    e.shape = LabelElement{parse_expression(require(j, "at", where), where + ".at"),
+                           expr("away", "[0, 0, 0]"), text_field(j, "text", where),
+                           color("neutral")};
   } else {
     throw SceneError(where + ".type: unknown element type '" + type +
                      "' (allowed: frame, arrow, axis, sphere, tube, trail, ring, gimbal, "
@@ -318,48 +313,20 @@ void parse_camera(const json& j, SceneDescription& d) {
   auto add = [&](ParameterSpec p) {
     add_reserved(d, std::move(p), "every scene has it; set its default in \"camera\"");
   };
-  add({"camera.projection",
-       ParameterType::choice,
-       projection,
-       "perspective, or orthographic for textbook views",
-       {},
-       {},
-       {"perspective", "orthographic"}});
-  add({"camera.azimuth",
-       ParameterType::angle,
-       constant("azimuth", "35 * deg"),
-       "camera angle about the world z axis, from +x towards +y",
-       {},
-       {},
-       {}});
-  add({"camera.elevation",
-       ParameterType::angle,
-       constant("elevation", "25 * deg"),
-       "camera angle above the xy plane",
-       -1.55,
-       1.55,
-       {}});
-  add({"camera.distance",
-       ParameterType::number,
-       constant("distance", "6"),
-       "distance from the target to the camera",
-       0.1,
-       1000.0,
-       {}});
-  add({"camera.fov",
-       ParameterType::angle,
-       constant("fov", "30 * deg"),
-       "vertical field of view (orthographic views frame the same height at the target)",
-       0.01,
-       3.0,
-       {}});
-  add({"camera.target",
-       ParameterType::vec3,
+  add({"camera.projection", ParameterType::choice, projection,
+       "perspective, or orthographic for textbook views", {}, {}, {"perspective", "orthographic"}});
+  add({"camera.azimuth", ParameterType::angle, constant("azimuth", "35 * deg"),
+       "camera angle about the world z axis, from +x towards +y", {}, {}, {}});
+  add({"camera.elevation", ParameterType::angle, constant("elevation", "25 * deg"),
+       "camera angle above the xy plane", -1.55, 1.55, {}});
+  add({"camera.distance", ParameterType::number, constant("distance", "6"),
+       "distance from the target to the camera", 0.1, 1000.0, {}});
+  add({"camera.fov", ParameterType::angle, constant("fov", "30 * deg"),
+       "vertical field of view (orthographic views frame the same height at the target)", 0.01,
+       3.0, {}});
+  add({"camera.target", ParameterType::vec3,
        constant_vector(expression_or(c, "target", "[0, 0, 0]", where), where + ".target"),
-       "the point the camera looks at",
-       {},
-       {},
-       {}});
+       "the point the camera looks at", {}, {}, {}});
 }
 
 }  // namespace
@@ -388,8 +355,8 @@ SceneDescription parse_scene(const std::string& json_text, const std::string& or
     const std::size_t column = what.find(", column ");
     const std::size_t colon = what.find(": ", column == std::string::npos ? 0 : column);
     if (colon != std::string::npos) what = what.substr(colon + 2);
-    throw SceneError(origin + ": malformed JSON at " +
-                     line_column(json_text, e.byte - (e.byte > 0)) + ": " + what);
+    throw SceneError(origin + ": malformed JSON at " + line_column(json_text, e.byte - (e.byte > 0)) +
+                     ": " + what);
   } catch (const json::out_of_range& e) {
     // A number beyond the range of a double (1e999): found by fuzzing; it used to escape as an
     // uncaught exception and abort.
@@ -397,9 +364,9 @@ SceneDescription parse_scene(const std::string& json_text, const std::string& or
     throw SceneError(origin + ": malformed JSON: " + what.substr(what.find(']') + 2) +
                      " (numbers must lie within ±1.8e308)");
   }
-  check_keys(j, origin,
-             {"name", "title", "caption", "description", "parameters", "readout", "table", "labels",
-              "show_title", "timeline", "camera", "lights", "ambient", "elements"});
+  check_keys(j, origin, {"name", "title", "caption", "description", "parameters", "readout",
+                         "table", "labels", "show_title", "timeline", "camera", "lights", "ambient",
+                         "elements"});
   SceneDescription d;
   d.source = json_text;
   d.name = scene_name(j, origin);
@@ -419,35 +386,17 @@ SceneDescription parse_scene(const std::string& json_text, const std::string& or
     d.parameters.push_back(std::move(p));
   }
   parse_camera(j.value("camera", json()), d);
-  add_reserved(d,
-               {"labels",
-                ParameterType::boolean,
-                !j.contains("labels") || flag(j, "labels", origin),
-                "draw the text labels of axes, vectors, points and angles",
-                {},
-                {},
-                {}},
+  add_reserved(d, {"labels", ParameterType::boolean, !j.contains("labels") || flag(j, "labels", origin),
+                   "draw the text labels of axes, vectors, points and angles", {}, {}, {}},
                "every scene has it");
-  add_reserved(d,
-               {"title",
-                ParameterType::boolean,
-                !j.contains("show_title") || flag(j, "show_title", origin),
-                "draw the scene's title at the top and its caption at the bottom",
-                {},
-                {},
-                {}},
+  add_reserved(d, {"title", ParameterType::boolean, !j.contains("show_title") || flag(j, "show_title", origin),
+                   "draw the scene's title at the top and its caption at the bottom", {}, {}, {}},
                "every scene has it");
   if (j.contains("readout")) {
     d.readout = parse_readout(j["readout"], origin + ".readout");
-    add_reserved(d,
-                 {"readout",
-                  ParameterType::boolean,
-                  d.readout->show,
-                  "draw the rotation in all five coordinate systems (matrix, Euler angles, "
-                  "axis-angle, rotation vector, quaternion)",
-                  {},
-                  {},
-                  {}},
+    add_reserved(d, {"readout", ParameterType::boolean, d.readout->show,
+                     "draw the rotation in all five coordinate systems (matrix, Euler angles, "
+                     "axis-angle, rotation vector, quaternion)", {}, {}, {}},
                  "a scene with a \"readout\" block has it");
   }
 

@@ -11,6 +11,8 @@ namespace rotviz {
 namespace {
 
 using nlohmann::json;
+using scene::kQuotedChars;
+using scene::printable_text;
 
 constexpr std::size_t kMaxText = 256;
 constexpr double kMaxPixels = 1e6;  // |dx|, |dy|, |x|, |y|, |scroll|
@@ -21,7 +23,7 @@ struct StepReader {
 
   // The message quotes the script's own text (keys, names): kept printable (issue 18).
   [[noreturn]] void fail(const std::string& what) const {
-    throw std::invalid_argument(scene::printable_text(where + ": " + what));
+    throw std::invalid_argument(printable_text(where + ": " + what));
   }
   std::string text(const char* key) const {
     const auto it = j.find(key);
@@ -33,8 +35,7 @@ struct StepReader {
   double number(const json& v, const char* what) const {
     if (!v.is_number()) fail(std::string(what) + " must be a number");
     const double x = v.get<double>();
-    if (!std::isfinite(x) || std::abs(x) > kMaxPixels)
-      fail(std::string(what) + " must be a finite number within ±1e6");
+    if (!std::isfinite(x) || std::abs(x) > kMaxPixels) fail(std::string(what) + " must be a finite number within ±1e6");
     return x;
   }
   double number(const char* key) const {
@@ -46,8 +47,7 @@ struct StepReader {
     for (const auto& [k, v] : j.items()) {
       bool known = false;
       for (const char* key : keys) known |= k == key;
-      if (!known)
-        fail("unknown key \"" + scene::printable_text(k, scene::kQuotedChars) + "\" here");
+      if (!known) fail("unknown key \"" + printable_text(k, kQuotedChars) + "\" here");
     }
   }
   int button(const char* key) const {
@@ -55,8 +55,7 @@ struct StepReader {
     if (b == "left") return 0;
     if (b == "right") return 1;
     if (b == "middle") return 2;
-    fail("button '" + scene::printable_text(b, scene::kQuotedChars) +
-         "' (allowed: left, right, middle)");
+    fail("button '" + printable_text(b, kQuotedChars) + "' (allowed: left, right, middle)");
   }
 };
 
@@ -64,7 +63,7 @@ struct StepReader {
 
 const std::vector<std::string>& script_keys() {
   static const std::vector<std::string> keys = {"Space", "Enter", "Escape", "Tab", "Backspace",
-                                                "Left",  "Right", "Up",     "Down"};
+                                                "Left", "Right", "Up", "Down"};
   return keys;
 }
 
@@ -73,17 +72,13 @@ std::vector<ScriptStep> parse_script(const std::string& json_text, const std::st
   try {
     j = json::parse(json_text);
   } catch (const json::parse_error& e) {
-    throw std::invalid_argument(scene::printable_text(origin) + ": malformed JSON at byte " +
-                                std::to_string(e.byte));
+    throw std::invalid_argument(printable_text(origin) + ": malformed JSON at byte " + std::to_string(e.byte));
   } catch (const json::exception& e) {  // e.g. out_of_range: a number beyond a double (1e999)
-    throw std::invalid_argument(scene::printable_text(origin + ": " + e.what()));
+    throw std::invalid_argument(printable_text(origin + ": " + e.what()));
   }
-  if (!j.is_array())
-    throw std::invalid_argument(scene::printable_text(origin) +
-                                ": a script is a JSON array of steps");
+  if (!j.is_array()) throw std::invalid_argument(printable_text(origin) + ": a script is a JSON array of steps");
   if (j.size() > kMaxScriptSteps) {
-    throw std::invalid_argument(scene::printable_text(origin) + ": more than " +
-                                std::to_string(kMaxScriptSteps) + " steps");
+    throw std::invalid_argument(printable_text(origin) + ": more than " + std::to_string(kMaxScriptSteps) + " steps");
   }
   std::vector<ScriptStep> steps;
   for (std::size_t i = 0; i < j.size(); ++i) {
@@ -114,8 +109,7 @@ std::vector<ScriptStep> parse_script(const std::string& json_text, const std::st
       if (!known) {
         std::string allowed;
         for (const std::string& k : script_keys()) allowed += (allowed.empty() ? "" : ", ") + k;
-        r.fail("key '" + scene::printable_text(key, scene::kQuotedChars) +
-               "' (allowed: " + allowed + ")");
+        r.fail("key '" + printable_text(key, kQuotedChars) + "' (allowed: " + allowed + ")");
       }
       steps.push_back(KeyStep{key});
     } else if (j[i].contains("move")) {
@@ -140,7 +134,7 @@ std::vector<ScriptStep> parse_script(const std::string& json_text, const std::st
       }
       steps.push_back(ScreenshotStep{path});
     } else {
-      r.fail("unknown step \"" + scene::printable_text(kind, scene::kQuotedChars) +
+      r.fail("unknown step \"" + printable_text(kind, kQuotedChars) +
              "\" (allowed: frames, click, drag, type, key, move, press, release, scroll, "
              "screenshot)");
     }
