@@ -124,6 +124,7 @@ class Parser {
       ++pos_;
       return;
     }
+    v.items.reserve(4);  // a rotation's arrays hold 3 or 4 values: one allocation
     for (;;) {
       skip_ws();
       v.items.push_back(parse_value(depth + 1));
@@ -294,6 +295,55 @@ const JsonValue* JsonValue::find(std::string_view key) const {
 
 JsonValue parse_json(std::string_view text) {
   return Parser(text).parse_document();
+}
+
+bool parse_quat_line(std::string_view line, double (&q)[4]) {
+  const char* p = line.data();
+  const char* const end = p + line.size();
+  auto ws = [&] {
+    while (p < end && (*p == ' ' || *p == '\t' || *p == '\n' || *p == '\r')) ++p;
+  };
+  auto token = [&](char c) {
+    ws();
+    if (p == end || *p != c) return false;
+    ++p;
+    return true;
+  };
+  auto digit = [&] { return p < end && *p >= '0' && *p <= '9'; };
+  ws();
+  if (end - p < 7 || std::string_view(p, 7) != "{\"quat\"") return false;
+  p += 7;
+  if (!token(':') || !token('[')) return false;
+  for (int k = 0; k < 4; ++k) {
+    if (k > 0 && !token(',')) return false;
+    ws();
+    // RFC 8259: -?(0|[1-9][0-9]*)(\.[0-9]+)?([eE][+-]?[0-9]+)?, as Parser::parse_number.
+    const char* first = p;
+    if (p < end && *p == '-') ++p;
+    if (!digit()) return false;
+    if (*p == '0') {
+      ++p;
+      if (digit()) return false;
+    } else {
+      while (digit()) ++p;
+    }
+    if (p < end && *p == '.') {
+      ++p;
+      if (!digit()) return false;
+      while (digit()) ++p;
+    }
+    if (p < end && (*p == 'e' || *p == 'E')) {
+      ++p;
+      if (p < end && (*p == '+' || *p == '-')) ++p;
+      if (!digit()) return false;
+      while (digit()) ++p;
+    }
+    const auto res = std::from_chars(first, p, q[k]);
+    if (res.ec != std::errc() || res.ptr != p) return false;  // e.g. out of range: general path
+  }
+  if (!token(']') || !token('}')) return false;
+  ws();
+  return p == end;
 }
 
 std::string_view describe(JsonValue::Type t) {

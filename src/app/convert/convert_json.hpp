@@ -36,6 +36,13 @@ class JsonError : public std::runtime_error {
 /// Parse one complete JSON text (leading/trailing whitespace allowed). Throws JsonError.
 JsonValue parse_json(std::string_view text);
 
+/// The reader's fast path for the commonest line, exactly {"quat": [w, x, y, z]} (whitespace
+/// between tokens allowed, nothing else): the four numbers, read as parse_json reads them.
+/// Returns false for anything else, and for whatever parse_json would answer otherwise than with
+/// four finite numbers (NaN, 1e999, a bad number): the caller then takes the general path, so
+/// values and errors are the same on both paths. Allocates nothing.
+bool parse_quat_line(std::string_view line, double (&q)[4]);
+
 /// "a number", "a string", "an array", ... for error messages.
 std::string_view describe(JsonValue::Type t);
 

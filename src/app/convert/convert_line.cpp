@@ -56,6 +56,13 @@ bool convert_line(std::string_view line, long number, const Request& req, const 
   std::string_view id;
   try {
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    double c[4];
+    if (parse_quat_line(line, c)) {  // ASCII only, so valid UTF-8; four finite numbers
+      out += '{';
+      append_json_members(out, rotation_from_quat(c), req, opt);
+      out += "}\n";
+      return true;
+    }
     if (line.find_first_not_of(" \t") == std::string_view::npos)
       throw so3::InputError("empty line; every line must hold one JSON object");
     if (const size_t bad = scene::first_invalid_utf8(line); bad != std::string_view::npos)

@@ -44,7 +44,13 @@ void numbers(const JsonValue& v, size_t n, const std::string& what, double* out)
                           : std::string(describe(v.type));
     throw InputError(what + " must be an array of " + std::to_string(n) + " numbers, got " + got);
   }
-  for (size_t k = 0; k < n; ++k) out[k] = finite(v.items[k], what + "[" + std::to_string(k) + "]");
+  for (size_t k = 0; k < n; ++k) {
+    const JsonValue& item = v.items[k];
+    // The name ("quat[2]") is built only for a message.
+    out[k] = item.type == JsonValue::Type::Number && std::isfinite(item.number)
+                 ? item.number
+                 : finite(item, what + "[" + std::to_string(k) + "]");
+  }
 }
 
 void only_keys(const JsonValue& obj, const std::string& what,
@@ -184,7 +190,7 @@ Rotation rotation_from_line(const JsonValue& line, const Options& opt) {
   if (found_key == "quat") {
     double c[4];
     numbers(v, 4, "quat", c);
-    return from_quaternion(so3::normalize({c[0], c[1], c[2], c[3]}));
+    return rotation_from_quat(c);
   }
   if (found_key == "rotvec") {
     double c[3];
@@ -235,6 +241,10 @@ Rotation rotation_from_line(const JsonValue& line, const Options& opt) {
   numbers(*angles, 3, "euler.angles", a);
   return from_euler(Vector3(to_radians(a[0], opt), to_radians(a[1], opt), to_radians(a[2], opt)),
                     s);
+}
+
+Rotation rotation_from_quat(const double (&c)[4]) {
+  return from_quaternion(so3::normalize({c[0], c[1], c[2], c[3]}));
 }
 
 Rotation rotation_from_values(std::string_view from, const std::vector<double>& values,

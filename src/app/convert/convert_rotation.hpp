@@ -58,6 +58,10 @@ struct Rotation {
 /// one-line message for anything that is not a valid rotation.
 Rotation rotation_from_line(const JsonValue& line, const Options& opt);
 
+/// The rotation of the line {"quat": c}: c normalized, canonical sign. Throws so3::InputError as
+/// rotation_from_line does for the same line (norm 0). Precondition: c finite.
+Rotation rotation_from_quat(const double (&c)[4]);
+
 /// The rotation given on the command line: --from KIND and its values (matrix 9 row-major,
 /// quat 4, rotvec 3, axis-angle 4 = axis then angle, euler:SEQ 3). Throws UsageError for an
 /// unknown kind or a wrong count, so3::InputError for values that are no rotation.
