@@ -15,6 +15,7 @@
 #include "output/output_error.hpp"
 #include "render/render_error.hpp"
 #include "scene/scene_error.hpp"
+#include "scene/user_text.hpp"
 #include "so3/error.hpp"
 
 #include <cstdio>
@@ -45,7 +46,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return root.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "rotviz: %s (see --help)\n", e.what());
+    std::fprintf(stderr, "rotviz: %s (see --help)\n",
+                 rotviz::scene::printable_text(e.what()).c_str());
     return 2;
   }
 
@@ -55,17 +57,18 @@ int main(int argc, char** argv) {
     try {
       return cmd.run();
     } catch (const rotviz::scene::SceneError& e) {
-      std::fprintf(stderr, "rotviz: %s\n", e.what());
+      std::fprintf(stderr, "rotviz: %s\n", rotviz::scene::printable_text(e.what()).c_str());
     } catch (const rotviz::RenderError& e) {
-      std::fprintf(stderr, "rotviz: render error: %s\n", e.what());
+      std::fprintf(stderr, "rotviz: render error: %s\n",
+                   rotviz::scene::printable_text(e.what()).c_str());
     } catch (const rotviz::OutputError& e) {
-      std::fprintf(stderr, "rotviz: %s\n", e.what());
+      std::fprintf(stderr, "rotviz: %s\n", rotviz::scene::printable_text(e.what()).c_str());
     } catch (const rotviz::so3::InputError& e) {
-      std::fprintf(stderr, "rotviz: %s\n", e.what());
+      std::fprintf(stderr, "rotviz: %s\n", rotviz::scene::printable_text(e.what()).c_str());
     } catch (const std::invalid_argument& e) {
-      std::fprintf(stderr, "rotviz: %s\n", e.what());
+      std::fprintf(stderr, "rotviz: %s\n", rotviz::scene::printable_text(e.what()).c_str());
     } catch (const std::runtime_error& e) {
-      std::fprintf(stderr, "rotviz: %s\n", e.what());
+      std::fprintf(stderr, "rotviz: %s\n", rotviz::scene::printable_text(e.what()).c_str());
     } catch (const std::bad_alloc&) {
       std::fprintf(stderr, "rotviz: out of memory\n");
     }

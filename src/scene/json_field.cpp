@@ -38,8 +38,12 @@ nlohmann::json parse_json_text(const std::string& text, const std::string& origi
     };
     return json::parse(text, depth_limit);
   } catch (const json::parse_error& e) {
+    // nlohmann's "[json.exception...] parse error at line L, column C: WHAT": keep WHAT, which
+    // ends with the text last read (it may hold ": " itself, or any bytes: SceneError keeps
+    // them printable).
     std::string what = e.what();
-    const std::size_t colon = what.rfind(": ");
+    const std::size_t column = what.find(", column ");
+    const std::size_t colon = what.find(": ", column == std::string::npos ? 0 : column);
     if (colon != std::string::npos) what = what.substr(colon + 2);
     throw SceneError(origin + ": malformed JSON at " + line_column(text, e.byte - (e.byte > 0)) +
                      ": " + what);

@@ -4,6 +4,7 @@
 #include "scene/json_field.hpp"
 #include "scene/scene_error.hpp"
 #include "scene/scene_limits.hpp"
+#include "scene/user_text.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -155,9 +156,8 @@ std::string scene_name(const json& j, const std::string& origin) {
     return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.';
   });
   if (!plain || name.size() > kMaxNameLength || name[0] == '.') {
-    throw SceneError(origin + ".name: '" + name.substr(0, kMaxNameLength) +
-                     (name.size() > kMaxNameLength ? "…" : "") + "' is not allowed (1 to " +
-                     std::to_string(kMaxNameLength) +
+    throw SceneError(origin + ".name: '" + printable_text(name, kMaxNameLength) +
+                     "' is not allowed (1 to " + std::to_string(kMaxNameLength) +
                      " of the characters A-Z a-z 0-9 - _ ., not starting with '.')");
   }
   return name;
