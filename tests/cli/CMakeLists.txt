@@ -59,7 +59,8 @@ set_tests_properties(cli.render_strip PROPERTIES ENVIRONMENT "${ROTVIZ_TEST_ENV}
 # Animation output (issue 7): formats checked with ffprobe and decoded by ffmpeg, contact sheets,
 # shards, --resume, progress, signals, missing ffmpeg, full disk (tests/cli/animation_test.py).
 set(ROTVIZ_ANIMATION_CASES
-  mp4_format gif_format webm_format_has_alpha contact_sheet shards_equal_full_run
+  mp4_format gif_format gif_equals_one_pass_gif gif_memory_does_not_grow_with_frames
+  webm_format_has_alpha contact_sheet shards_equal_full_run
   resume_renders_only_missing_frames progress_plain_lines progress_on_a_terminal
   sigint_leaves_complete_frames sigterm_leaves_no_partial_video missing_ffmpeg_names_the_package
   video_option_errors full_disk)

@@ -130,6 +130,119 @@ def gif_format():
         check(255 in first[3::4], "nothing opaque in the transparent GIF")
 
 
+def one_pass_gif(d, name, frames, size):
+    """The GIF that rotviz's earlier one-pass ffmpeg command made of raw RGBA `frames` (one
+    palette from all frames, then the frames mapped to it, inside one ffmpeg: it held every
+    frame until the palette was known)."""
+    out = os.path.join(d, name)
+    p = subprocess.run([tool("ffmpeg"), "-hide_banner", "-nostdin", "-nostats", "-loglevel",
+                        "error", "-f", "rawvideo", "-pix_fmt", "rgba", "-video_size", size,
+                        "-framerate", "30", "-i", "pipe:0", "-vf",
+                        "split[a][b];[a]palettegen=stats_mode=full[p];[b][p]paletteuse", "-f",
+                        "gif", "-y", "file:" + out], input=b"".join(frames), capture_output=True,
+                       timeout=120)
+    check(p.returncode == 0, f"one-pass ffmpeg failed: {p.stderr.decode()}")
+    return read(out)
+
+
+@case
+def gif_equals_one_pass_gif():
+    # rotviz feeds a GIF's frames twice (palette, then mapping) so that ffmpeg never holds them
+    # all; the file must be the one-pass command's, byte for byte, opaque and transparent.
+    with tempfile.TemporaryDirectory() as d:
+        for extra in ([], ["--transparent"]):
+            gif = os.path.join(d, "spin.gif")
+            seq = os.path.join(d, "seq")
+            base = ["render", "rotating-frame", "--set", "frames=12", "--size", "96x54", "-q",
+                    *extra]
+            expect_ok(*base, "-o", gif)
+            expect_ok(*base, "--frames", ":", "-o", seq)
+            frames = decode(os.path.join(seq, "frame_%05d.png"), 96, 54)
+            check(len(frames) == 12, f"{len(frames)} frames decoded from {seq}")
+            expected = one_pass_gif(d, "one-pass.gif", frames, "96x54")
+            got = read(gif)
+            check(got == expected, f"{extra}: the GIF ({len(got)} bytes) differs from the "
+                  f"one-pass command's ({len(expected)} bytes)")
+            shutil.rmtree(seq)
+            check(sorted(os.listdir(d)) == ["one-pass.gif", "spin.gif"],
+                  f"files left: {os.listdir(d)}")
+            os.remove(gif)
+
+
+FFMPEG_PEAK_WRAPPER = r"""#!/usr/bin/python3
+import os, subprocess, sys
+child = subprocess.Popen([{ffmpeg!r}] + sys.argv[1:])
+_, status, usage = os.wait4(child.pid, 0)
+with open({log!r}, "a") as f:
+    f.write(f"{{usage.ru_maxrss}}\n")
+sys.exit(os.waitstatus_to_exitcode(status))
+"""
+
+
+def own_peak_kib(pid):
+    """The process's own resident high-water mark (VmHWM), or None once it has exited. (Its
+    wait4 ru_maxrss would be the largest of it and its children, ffmpeg's included.)"""
+    try:
+        with open(f"/proc/{pid}/status") as f:
+            return next(int(line.split()[1]) for line in f if line.startswith("VmHWM:"))
+    except (OSError, StopIteration):
+        return None
+
+
+def gif_peaks(d, turns):
+    """(rotviz's own peak resident KiB, [each ffmpeg run's]) for a 320x180 GIF of `turns` turns
+    of the same 10 views (rotating-frame without trails, its angle's limit raised): the frames,
+    and so the colours that ffmpeg's palette statistics and mapping cache hold, repeat. ffmpeg runs through a wrapper first on PATH that logs its peak; rotviz's VmHWM is
+    read until it exits. The passes run one after another, so rotviz's peak plus the largest
+    ffmpeg peak bounds the pair's peak."""
+    bin_dir, log = os.path.join(d, "bin"), os.path.join(d, "ffmpeg-peaks")
+    if not os.path.isdir(bin_dir):
+        os.mkdir(bin_dir)
+        wrapper = os.path.join(bin_dir, "ffmpeg")
+        with open(wrapper, "w") as f:
+            f.write(FFMPEG_PEAK_WRAPPER.format(ffmpeg=tool("ffmpeg"), log=log))
+        os.chmod(wrapper, 0o755)
+    if os.path.exists(log):
+        os.remove(log)
+    scene = os.path.join(d, "turns.json")
+    with open(os.path.join(cli_test.SOURCE, "assets", "scenes", "rotating-frame.json")) as f:
+        doc = json.load(f)
+    next(p for p in doc["parameters"] if p["name"] == "angle")["max"] = "100 * pi"
+    with open(scene, "w") as f:
+        json.dump(doc, f)
+    out = os.path.join(d, "long.gif")
+    frames = 10 * turns
+    p = subprocess.Popen([cli_test.ROTVIZ, "render", scene, "--set", f"frames={frames}", "--set",
+                          f"angle={2 * turns}*pi", "--set", "trails=false", "--size", "320x180",
+                          "-q", "-o", out], stderr=subprocess.DEVNULL,
+                         env=dict(os.environ, PATH=bin_dir + os.pathsep + os.environ["PATH"]))
+    rotviz = 0
+    while p.poll() is None:
+        rotviz = max(rotviz, own_peak_kib(p.pid) or 0)
+        time.sleep(0.01)
+    check(p.returncode == 0, f"{frames} frames: exit {p.returncode}")
+    check(probe(out)["nb_read_frames"] == str(frames), f"{frames} frames: not all in the GIF")
+    return rotviz, [int(line) for line in read(log).decode().split()]
+
+
+@case
+def gif_memory_does_not_grow_with_frames():
+    # One pass held every frame in ffmpeg: 120 more 320x180 frames were 53 MiB more. Two passes
+    # hold a few frames each; the peaks of 40 and 160 frames (4 and 16 turns of the same views)
+    # are within 6 MiB. (From 1 turn to 4, paletteuse's peak grows 8 MiB, then stays: measured
+    # at 640x360 flat within 4 MiB from 4 to 64 turns.)
+    with tempfile.TemporaryDirectory() as d:
+        rotviz_40, ffmpeg_40 = gif_peaks(d, 4)
+        rotviz_160, ffmpeg_160 = gif_peaks(d, 16)
+        growth = (rotviz_160 + max(ffmpeg_160)) - (rotviz_40 + max(ffmpeg_40))
+        print(f"rotviz {rotviz_40} -> {rotviz_160} KiB, ffmpeg {ffmpeg_40} -> {ffmpeg_160} KiB")
+        check(growth < 6 * 1024,
+              f"peak resident memory of rotviz + ffmpeg grew by {growth} KiB from 40 to 160 "
+              f"frames (rotviz {rotviz_40} -> {rotviz_160}, ffmpeg {ffmpeg_40} -> {ffmpeg_160})")
+        check(len(ffmpeg_160) == 2, f"ffmpeg ran {len(ffmpeg_160)} times, expected 2 (palette, "
+              "then mapping)")
+
+
 @case
 def webm_format_has_alpha():
     with tempfile.TemporaryDirectory() as d:
@@ -387,6 +500,32 @@ def sigterm_leaves_no_partial_video():
         check(os.listdir(d) == ["spin.mp4"], f"files left: {os.listdir(d)}")
         check(read(out) == b"the previous video", "the previous video was changed")
         check(not ffmpeg_writing(temp_prefix), "ffmpeg is still running")
+        # A GIF stopped in its second pass (ffmpeg mapping the frames to the palette made by the
+        # first): neither the GIF nor the palette is left.
+        os.remove(out)
+        gif = os.path.join(d, "spin.gif")
+        with open(gif, "wb") as f:
+            f.write(b"the previous GIF")
+        gif_prefix = os.path.join(d, ".spin.gif.")
+
+        def mapping():
+            for pid in ffmpeg_writing(gif_prefix):
+                try:
+                    with open(f"/proc/{pid}/cmdline", "rb") as f:
+                        if b"[0:v][1:v]paletteuse" in f.read():
+                            return True
+                except OSError:  # it has just exited
+                    pass
+            return False
+
+        code, err = stop_with(signal.SIGTERM, ["render", "rotating-frame", "--set", "frames=300",
+                                               "--size", "64x36", "-q", "-o", gif], mapping)
+        check(code == 143, f"exit {code}, expected 143 (SIGTERM):\n{err}")
+        check(err.count("\n") == 1 and "of pass 2 of 2" in err and "not written" in err,
+              "message:\n" + err)
+        check(os.listdir(d) == ["spin.gif"], f"files left: {os.listdir(d)}")
+        check(read(gif) == b"the previous GIF", "the previous GIF was changed")
+        check(not ffmpeg_writing(gif_prefix), "ffmpeg is still running")
 
 
 @case

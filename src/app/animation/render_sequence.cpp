@@ -1,9 +1,9 @@
 #include "app/animation/render_sequence.hpp"
 
-#include "app/commands/output_directory.hpp"
 #include "app/animation/output_format.hpp"
 #include "app/animation/progress.hpp"
 #include "app/animation/supersample.hpp"
+#include "app/commands/output_directory.hpp"
 #include "output/frame_writer.hpp"
 #include "output/png_sequence.hpp"
 #include "render/context.hpp"
@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <memory>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace rotviz {
@@ -104,28 +105,38 @@ int render_sequence(const LoadedScene& scene, const SequenceJob& job, InterruptS
 
   // --- Render frame n+1 while a worker hands frame n to the sink ----------------------------
   // The sink first (a missing ffmpeg is reported before the renderer starts), the writer after
-  // it: the writer drains into the sink before the sink is destroyed.
+  // it: the writer drains into the sink before the sink is destroyed. A sink of several passes
+  // (a GIF) takes every frame each pass: they are rendered again, to the same pixels.
   const std::unique_ptr<FrameSink> sink = make_sink(job);
-  Progress progress(static_cast<int>(frames.size()), job.quiet);
+  const int passes = sink->passes();
+  Progress progress(static_cast<int>(frames.size()) * passes, job.quiet);
   Context context;
   Renderer gl_renderer(context);
   SupersampledRenderer renderer(gl_renderer, job.options, job.supersample);
   FrameWriter writer(*sink, 1, 4);
-  std::size_t done = 0;
-  for (; done < frames.size() && signals.received() == 0; ++done) {
-    Image image = writer.take_buffer();
-    renderer.render(scene::evaluate(scene.description, scene.params, frames[done]), image);
-    writer.submit(std::move(image), frames[done]);
-    progress.frame_done();
+  std::size_t done = 0;  // frames of the current pass
+  int pass = 0;
+  for (; pass < passes && signals.received() == 0; ++pass) {
+    if (pass > 0) sink->next_pass();
+    for (done = 0; done < frames.size() && signals.received() == 0; ++done) {
+      Image image = writer.take_buffer();
+      renderer.render(scene::evaluate(scene.description, scene.params, frames[done]), image);
+      writer.submit(std::move(image), frames[done]);
+      progress.frame_done();
+    }
+    writer.finish();  // the queued frames are complete: a PNG sequence keeps them
   }
-  writer.finish();  // the queued frames are complete: a PNG sequence keeps them
 
   // --- Stopped by a signal: complete files only ---------------------------------------------
-  if (const int signal = signals.received(); signal != 0 && done < frames.size()) {
+  if (const int signal = signals.received();
+      signal != 0 && (pass < passes || done < frames.size())) {
     progress.end();
     if (job.video) {
-      std::fprintf(stderr, "rotviz: stopped by %s after %zu of %zu frames; %s was not written\n",
-                   signal_name(signal), done, frames.size(), job.out.c_str());
+      // `pass` counts the pass that was running, from 1 (the loop stepped past it).
+      const std::string of_pass =
+          passes > 1 ? " of pass " + std::to_string(pass) + " of " + std::to_string(passes) : "";
+      std::fprintf(stderr, "rotviz: stopped by %s after %zu of %zu frames%s; %s was not written\n",
+                   signal_name(signal), done, frames.size(), of_pass.c_str(), job.out.c_str());
     } else {
       std::fprintf(stderr,
                    "rotviz: stopped by %s after %zu of %zu frames; the frames in %s are complete "
