@@ -63,7 +63,7 @@ set(ROTVIZ_ANIMATION_CASES
   webm_format_has_alpha contact_sheet shards_equal_full_run
   resume_renders_only_missing_frames progress_plain_lines progress_on_a_terminal
   sigint_leaves_complete_frames sigterm_leaves_no_partial_video missing_ffmpeg_names_the_package
-  video_option_errors full_disk)
+  video_option_errors full_disk long_sequence_stays_flat)
 foreach(_case ${ROTVIZ_ANIMATION_CASES})
   add_test(NAME animation.${_case}
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/animation_test.py $<TARGET_FILE:rotviz>

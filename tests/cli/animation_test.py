@@ -243,6 +243,73 @@ def gif_memory_does_not_grow_with_frames():
               "then mapping)")
 
 
+def sampled_sequence(d, frames, turns, size):
+    """Renders rotating-frame without trails turning `turns` times over `frames` frames into a
+    PNG sequence, sampling every 20 ms [(frames written, rotviz's VmRSS KiB, its CPU ns: every
+    thread's /proc/PID/task/*/schedstat summed)]."""
+    seq = os.path.join(d, "seq")
+    os.mkdir(seq)
+    p = subprocess.Popen([cli_test.ROTVIZ, "render", "rotating-frame", "--set", f"frames={frames}",
+                          "--set", f"angle={2 * turns}*pi", "--set", "trails=false", "--frames",
+                          ":", "--size", size, "-q", "-o", seq], stderr=subprocess.DEVNULL)
+    samples = []
+    try:
+        while p.poll() is None:
+            try:
+                with open(f"/proc/{p.pid}/status") as f:
+                    rss = next(int(line.split()[1]) for line in f if line.startswith("VmRSS:"))
+                cpu = 0
+                for task in os.listdir(f"/proc/{p.pid}/task"):
+                    with open(f"/proc/{p.pid}/task/{task}/schedstat") as f:
+                        cpu += int(f.read().split()[0])
+                samples.append((len(os.listdir(seq)), rss, cpu))
+            except (OSError, StopIteration):  # a thread or the process has just exited
+                pass
+            time.sleep(0.02)
+    finally:
+        if p.poll() is None:
+            p.kill()
+    check(p.wait() == 0, f"rotviz failed: exit {p.returncode}")
+    check(len(os.listdir(seq)) == frames, "not every frame was written")
+    shutil.rmtree(seq)
+    return samples
+
+
+@case
+def long_sequence_stays_flat():
+    # Issue 19's long-run property at a small scale (bench/long_run.py measures 20,000 frames at
+    # 640x360): 2,000 frames in 4 turns of the same views. Resident memory after frame 100 stays
+    # within 10% of its value there, and the CPU time a frame of turn 4 is within 10% of turn 2's
+    # at the same phase (a ratio within one run; CPU time, not wall time, so that other work on
+    # the machine matters less). On a loaded machine CPU time itself varies by several per cent:
+    # up to 3 runs, and the property must hold in one (a leak or a growing cost fails all).
+    frames, turns, period = 2000, 4, 500
+    first, last = (550, 950), (550 + 2 * period, 950 + 2 * period)
+    ratios = []
+    for _ in range(3):
+        with tempfile.TemporaryDirectory() as d:
+            samples = sampled_sequence(d, frames, turns, "96x54")
+
+        def at(frame):
+            return next(s for s in samples if s[0] >= frame)
+
+        base = at(frames // 20)[1]
+        peak = max(s[1] for s in samples if s[0] >= frames // 20)
+        check(peak <= 1.1 * base, f"VmRSS {base} KiB at frame {frames // 20}, {peak} KiB later")
+
+        def cpu_per_frame(window):
+            a, b = at(window[0]), at(window[1])
+            return (b[2] - a[2]) / (b[0] - a[0])
+
+        ratios.append(cpu_per_frame(last) / cpu_per_frame(first))
+        if abs(ratios[-1] - 1) <= 0.1:
+            print(f"VmRSS {base} KiB at frame {frames // 20}, at most {peak} KiB later; CPU a "
+                  f"frame of frames {last} / frames {first}: {ratios}")
+            return
+    raise Failure(f"CPU time a frame of frames {last} against {first} (the same views): "
+                  f"{', '.join(f'{r:.3f}' for r in ratios)}, none within 10%")
+
+
 @case
 def webm_format_has_alpha():
     with tempfile.TemporaryDirectory() as d:
