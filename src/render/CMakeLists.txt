@@ -8,6 +8,7 @@ add_library(rotviz_render STATIC
   mesh.cpp
   mesh_cache.cpp
   multisample_target.cpp
+  static_layer.cpp
   renderer.cpp
   shader.cpp
   text_markup.cpp

@@ -2,6 +2,7 @@
 
 #include "render/render_error.hpp"
 
+#include <cassert>
 #include <string>
 
 namespace rotviz {
@@ -42,6 +43,19 @@ void MultisampleTarget::resolve_to_default(const PixelRect& r) const {
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
   glBlitFramebuffer(r.x, r.y, r.x + r.width, r.y + r.height, r.x, r.y, r.x + r.width,
                     r.y + r.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+}
+
+void MultisampleTarget::copy_to(const MultisampleTarget& other, const PixelRect& r) const {
+  assert(width_ == other.width_ && height_ == other.height_ && samples_ == other.samples_ &&
+         "a multisample copy needs the same size and sample count");
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_.id());
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, other.fbo_.id());
+  if (r.width > 0 && r.height > 0) {
+    // Multisample to multisample, same rectangle: samples are copied, not resolved.
+    glBlitFramebuffer(r.x, r.y, r.x + r.width, r.y + r.height, r.x, r.y, r.x + r.width,
+                      r.y + r.height, GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+  }
+  other.bind();
 }
 
 }  // namespace rotviz

@@ -13,6 +13,9 @@ class MultisampleTarget {
   void bind() const;
   /// Averages the samples of `rect` into the same rectangle of framebuffer 0.
   void resolve_to_default(const PixelRect& rect) const;
+  /// Copies the colour and depth samples of `rect` into the same rectangle of `other`, sample
+  /// for sample. Precondition: the same size and sample count. Leaves `other` bound.
+  void copy_to(const MultisampleTarget& other, const PixelRect& rect) const;
 
  private:
   GlFramebuffer fbo_;

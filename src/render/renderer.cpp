@@ -11,7 +11,6 @@
 namespace rotviz {
 namespace {
 
-
 // Model matrix placing the unit z-axis along `dir` from `origin`: columns are an orthonormal
 // basis (x, y, dir/|dir|) scaled by (sx, sy, sz).
 Eigen::Matrix4d along(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir, double sx,
@@ -83,15 +82,17 @@ const scene::Color& color_of(const scene::Primitive& p) {
 
 }  // namespace
 
-PixelRect content_rect(const scene::Scene& scene, const Eigen::Matrix4d& view_projection,
-                       int width, int height) {
+PixelRect content_rect(const scene::Scene& scene, const Eigen::Matrix4d& view_projection, int width,
+                       int height) {
   const PixelRect full{0, 0, width, height};
   double x0 = width, y0 = height, x1 = 0, y1 = 0;
   for (const scene::Primitive& p : scene.primitives) {
     const Eigen::AlignedBox3d box = bounds_of(p);
     if (box.isEmpty()) continue;
     for (int corner = 0; corner < 8; ++corner) {
-      const Eigen::Vector4d c = view_projection * box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(corner)).homogeneous();
+      const Eigen::Vector4d c =
+          view_projection *
+          box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(corner)).homogeneous();
       if (c.w() <= 1e-9) return full;  // behind the eye: no finite bound, so draw everything
       const double x = (c.x() / c.w() * 0.5 + 0.5) * width;
       const double y = (c.y() / c.w() * 0.5 + 0.5) * height;
@@ -110,9 +111,7 @@ PixelRect content_rect(const scene::Scene& scene, const Eigen::Matrix4d& view_pr
   return {left, bottom, right - left, top - bottom};
 }
 
-Renderer::Renderer(Context& context)
-    : context_(context),
-      shader_("mesh.vert", "mesh.frag") {}
+Renderer::Renderer(Context& context) : context_(context), shader_("mesh.vert", "mesh.frag") {}
 
 double Renderer::pixel_radius(const Eigen::Vector3d& center, double radius) const {
   // Screen-space radius of a ball: r · (h / 2) · P₁₁ / depth in perspective, r · (h / 2) · P₁₁
@@ -142,8 +141,8 @@ void Renderer::draw(const scene::Arrow& a) {
   const double head_radius = a.head_radius * head / a.head_length;
   const double shaft = length - head;
   const Eigen::Vector3d base = a.origin + shaft * dir;
-  const int shaft_segments = segments_for(std::max(pixel_radius(a.origin, a.radius),
-                                                   pixel_radius(base, a.radius)));
+  const int shaft_segments =
+      segments_for(std::max(pixel_radius(a.origin, a.radius), pixel_radius(base, a.radius)));
   // The shaft ends a little inside the cone so no gap shows at the cone's base.
   draw_mesh(meshes_.cylinder(shaft_segments),
             along(a.origin, dir, a.radius, a.radius, shaft + 0.1 * head), a.color);
@@ -215,15 +214,14 @@ void Renderer::render(const scene::Scene& scene, const RenderOptions& options, I
   const Eigen::Matrix4d& projection_d = projection_;
   // Clearing and resolving the multisample buffer dominate a light frame on llvmpipe; both are
   // confined to the screen rectangle that can hold geometry (outside it is background).
-  const PixelRect content = content_rect(scene, projection_d * view_, options.width, options.height);
-  if (options.transparent) {
-    glClearColor(0, 0, 0, 0);  // premultiplied transparent black; made straight after readback
-  } else {
-    glClearColor(1, 1, 1, 1);
-  }
+  const PixelRect content =
+      content_rect(scene, projection_d * view_, options.width, options.height);
+  // Premultiplied transparent black (made straight after readback), or white.
+  const float clear[4] = {options.transparent ? 0.0f : 1.0f, options.transparent ? 0.0f : 1.0f,
+                          options.transparent ? 0.0f : 1.0f, options.transparent ? 0.0f : 1.0f};
+  glClearColor(clear[0], clear[1], clear[2], clear[3]);
   glEnable(GL_SCISSOR_TEST);
   glScissor(content.x, content.y, content.width, content.height);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glEnable(GL_DEPTH_TEST);
   glEnable(GL_CULL_FACE);  // every mesh is closed and wound counter-clockwise outside
   glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);  // the shader outputs premultiplied colour
@@ -247,7 +245,7 @@ void Renderer::render(const scene::Scene& scene, const RenderOptions& options, I
   // --- Tubes: one streamed buffer for the whole frame ---------------------------------------
   // Each tube is a range of indices; a show_hidden tube also has the ranges of its dashes.
   struct TubeRanges {
-    std::pair<GLsizei, GLsizei> solid;                  // first index, count
+    std::pair<GLsizei, GLsizei> solid;  // first index, count
     std::vector<std::pair<GLsizei, GLsizei>> dashes;
   };
   Mesh tube_mesh;
@@ -324,6 +322,26 @@ void Renderer::render(const scene::Scene& scene, const RenderOptions& options, I
   };
   const bool hidden_lines = !occluders.empty() && !hidden_curves.empty();
   glDisable(GL_BLEND);  // opaque: no read-modify-write of every sample
+  // The opaque primitives that the static layer holds are copied with it in place of the clear
+  // (not with the hidden-line passes, which clear the depth between them).
+  std::size_t first_opaque = 0;
+  if (options.static_layer && !hidden_lines) {
+    std::vector<const scene::Primitive*> leading;
+    for (std::size_t i : opaque) leading.push_back(&scene.primitives[i]);
+    const StaticLayerKey key{view_,           projection_,         options.width, options.height,
+                             options.samples, options.transparent, scene.lights,  scene.ambient};
+    first_opaque = static_layer_.prepare(key, leading, clear,
+                                         [&](std::size_t k) { draw_primitive(opaque[k]); });
+    glEnable(GL_SCISSOR_TEST);
+  }
+  static_primitives_ = first_opaque;
+  if (first_opaque > 0) {
+    static_layer_.copy_to(target_, content);
+  } else {
+    target_.bind();
+    glClearColor(clear[0], clear[1], clear[2], clear[3]);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  }
   if (hidden_lines) {
     draw_occluder_depth();
     glEnable(GL_BLEND);
@@ -342,7 +360,7 @@ void Renderer::render(const scene::Scene& scene, const RenderOptions& options, I
     glDisable(GL_BLEND);
     glClear(GL_DEPTH_BUFFER_BIT);
   }
-  for (std::size_t i : opaque) draw_primitive(i);
+  for (std::size_t k = first_opaque; k < opaque.size(); ++k) draw_primitive(opaque[k]);
   if (hidden_lines) draw_occluder_depth();
   for (std::size_t i : hidden_curves) draw_primitive(i);
   glEnable(GL_BLEND);
@@ -375,8 +393,8 @@ void Renderer::unpremultiply(Image& image) {
   }
 }
 
-void Renderer::render_band(const std::string& text, const RenderOptions& options,
-                           int type_height, Image& out) {
+void Renderer::render_band(const std::string& text, const RenderOptions& options, int type_height,
+                           Image& out) {
   if (out.width != options.width || out.height != options.height) {
     out = Image(options.width, options.height);
   }

@@ -8,9 +8,9 @@
 #include "render/multisample_target.hpp"
 #include "render/pixel_rect.hpp"
 #include "render/shader.hpp"
+#include "render/static_layer.hpp"
 #include "render/text_overlay.hpp"
 #include "scene/scene.hpp"
-
 
 namespace rotviz {
 
@@ -24,13 +24,16 @@ struct RenderOptions {
   int height = 720;
   bool transparent = false;  // background alpha 0 instead of white
   int samples = 4;           // MSAA samples per pixel
+  /// Keep the leading opaque primitives that equal the previous frame's in a StaticLayer and
+  /// copy them instead of drawing them again (the same pixels; false draws everything).
+  bool static_layer = true;
 };
 
 /// The pixels that can be touched by the scene's primitives: the projection of each
 /// primitive's world-space bounding box, with a 2-pixel margin for antialiasing. The whole
 /// image when any box reaches behind the eye. Conservative: it never clips a primitive.
-PixelRect content_rect(const scene::Scene& scene, const Eigen::Matrix4d& view_projection,
-                       int width, int height);
+PixelRect content_rect(const scene::Scene& scene, const Eigen::Matrix4d& view_projection, int width,
+                       int height);
 
 class Renderer {
  public:
@@ -40,6 +43,9 @@ class Renderer {
   /// Renders `scene` into `out` (resized as needed). Throws RenderError for a size beyond the
   /// driver's limits.
   void render(const scene::Scene& scene, const RenderOptions& options, Image& out);
+
+  /// How many primitives the last render() copied from its static layer instead of drawing.
+  std::size_t static_primitives() const { return static_primitives_; }
 
   /// A band of text alone: `text` centred on the background of `options`, in the caption font
   /// of a figure `type_height` pixels high (a contact sheet's label under a tile).
@@ -65,7 +71,9 @@ class Renderer {
 
   MeshCache meshes_;
   TextOverlay text_;
-  GpuMesh tubes_;                // every tube of the frame, streamed in one buffer
+  GpuMesh tubes_;             // every tube of the frame, streamed in one buffer
+  StaticLayer static_layer_;  // the parts that have not changed since the previous frame
+  std::size_t static_primitives_ = 0;
   Eigen::Matrix4d view_ = Eigen::Matrix4d::Identity();  // of the frame being drawn
   Eigen::Matrix4d projection_ = Eigen::Matrix4d::Identity();
   int height_ = 1;

@@ -25,3 +25,8 @@ rotviz_add_gtest(rotviz_text_render_test
   LIBS rotviz_scene rotviz_render rotviz_output)
 target_compile_definitions(rotviz_text_render_test PRIVATE
   ROTVIZ_TEST_OUTPUT_DIR="${PROJECT_BINARY_DIR}/test-output")
+
+# The static layer: every preset's animation with it equals drawing everything (one context).
+rotviz_add_gtest(static_layer_tests
+  SOURCES static_layer_test.cpp
+  LIBS rotviz_scene rotviz_render)
