@@ -40,6 +40,7 @@ include(cmake/embed.cmake)
 add_subdirectory(src/so3)
 add_subdirectory(src/scene)
 add_subdirectory(src/render)
+add_subdirectory(src/vector)
 add_subdirectory(src/output)
 add_subdirectory(src/app)
 

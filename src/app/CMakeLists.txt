@@ -32,7 +32,7 @@ add_executable(rotviz
   process/interrupt_signals.cpp
 )
 target_include_directories(rotviz PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(rotviz PRIVATE rotviz_so3 rotviz_scene rotviz_render rotviz_output
+target_link_libraries(rotviz PRIVATE rotviz_so3 rotviz_scene rotviz_render rotviz_vector rotviz_output
   CLI11::CLI11 nlohmann_json::nlohmann_json)
 # The viewer's window needs SDL2; without it `rotviz view` runs headless only.
 pkg_check_modules(SDL2 IMPORTED_TARGET sdl2)

@@ -44,6 +44,10 @@ void add_code_points(const std::string& text, std::set<ImWchar>& out) {
 
 }  // namespace
 
+std::string font_file(FontRole role) {
+  return std::string(kFontDir) + kFontFiles[static_cast<int>(role)].file;
+}
+
 float font_pixels(FontRole role, int height) {
   return std::max(9.0f, std::round(kFontFraction[static_cast<int>(role)] * static_cast<float>(height)));
 }

@@ -24,6 +24,9 @@ inline constexpr int kFontRoles = 7;
 /// controls 2.4%), at least 9 px.
 float font_pixels(FontRole role, int height);
 
+/// The font file of `role` (a fixed system path: the one the atlas reads).
+std::string font_file(FontRole role);
+
 class FontAtlas {
  public:
   FontAtlas();

@@ -182,21 +182,7 @@ void Renderer::draw(const scene::Patch& p) {
             along(p.center, p.pole, p.radius, p.radius, p.radius), p.color);
 }
 
-void Renderer::render(const scene::Scene& scene, const RenderOptions& options, Image& out) {
-  const int limit = std::min(context_.max_size(), kMaxRenderSide);
-  if (options.width < 1 || options.height < 1 || options.width > limit || options.height > limit ||
-      static_cast<long>(options.width) * options.height > kMaxRenderPixels) {
-    throw RenderError("image size " + std::to_string(options.width) + "x" +
-                      std::to_string(options.height) + " is outside 1.." + std::to_string(limit) +
-                      " per side or above " + std::to_string(kMaxRenderPixels) + " pixels");
-  }
-  if (out.width != options.width || out.height != options.height) {
-    out = Image(options.width, options.height);
-  }
-  target_.ensure(options.width, options.height, options.samples);
-  target_.bind();
-
-  // --- Frame state --------------------------------------------------------------------------
+Eigen::Matrix4d Renderer::begin_frame(const scene::Scene& scene, const RenderOptions& options) {
   view_ = scene.camera.view();
   projection_ = scene.camera.projection_matrix(static_cast<double>(options.width) / options.height);
   // With a readout panel at the left or a table at the bottom, the figure is centred in the
@@ -212,24 +198,9 @@ void Renderer::render(const scene::Scene& scene, const RenderOptions& options, I
     projection_(1, 2) -= shift_y;
   }
   height_ = options.height;
-  const Eigen::Matrix4d& projection_d = projection_;
-  // Clearing and resolving the multisample buffer dominate a light frame on llvmpipe; both are
-  // confined to the screen rectangle that can hold geometry (outside it is background).
-  const PixelRect content = content_rect(scene, projection_d * view_, options.width, options.height);
-  if (options.transparent) {
-    glClearColor(0, 0, 0, 0);  // premultiplied transparent black; made straight after readback
-  } else {
-    glClearColor(1, 1, 1, 1);
-  }
-  glEnable(GL_SCISSOR_TEST);
-  glScissor(content.x, content.y, content.width, content.height);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  glEnable(GL_DEPTH_TEST);
-  glEnable(GL_CULL_FACE);  // every mesh is closed and wound counter-clockwise outside
-  glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);  // the shader outputs premultiplied colour
 
   const Eigen::Matrix4f view = view_.cast<float>();
-  const Eigen::Matrix4f projection = projection_d.cast<float>();
+  const Eigen::Matrix4f projection = projection_.cast<float>();
   glUseProgram(shader_.id());
   glUniformMatrix4fv(shader_.uniform("u_view"), 1, GL_FALSE, view.data());
   glUniformMatrix4fv(shader_.uniform("u_projection"), 1, GL_FALSE, projection.data());
@@ -243,13 +214,11 @@ void Renderer::render(const scene::Scene& scene, const RenderOptions& options, I
   }
   glUniform1i(shader_.uniform("u_light_count"), light_count);
   glUniform1f(shader_.uniform("u_ambient"), static_cast<float>(scene.ambient));
+  return projection_ * view_;
+}
 
-  // --- Tubes: one streamed buffer for the whole frame ---------------------------------------
+std::vector<Renderer::TubeRanges> Renderer::stream_tubes(const scene::Scene& scene) {
   // Each tube is a range of indices; a show_hidden tube also has the ranges of its dashes.
-  struct TubeRanges {
-    std::pair<GLsizei, GLsizei> solid;                  // first index, count
-    std::vector<std::pair<GLsizei, GLsizei>> dashes;
-  };
   Mesh tube_mesh;
   auto append = [&tube_mesh](const Mesh& m) {
     const auto base = static_cast<std::uint32_t>(tube_mesh.vertices.size());
@@ -278,6 +247,95 @@ void Renderer::render(const scene::Scene& scene, const RenderOptions& options, I
     tube_ranges.push_back(std::move(ranges));
   }
   tubes_.upload(tube_mesh);
+  return tube_ranges;
+}
+
+DepthImage Renderer::render_depth(const scene::Scene& scene, const RenderOptions& options,
+                                  DepthLayer layer) {
+  check_size(options);
+  depth_target_.ensure(options.width, options.height, 0);  // one sample: the exact depth
+  depth_target_.bind();
+  DepthImage out;
+  out.width = options.width;
+  out.height = options.height;
+  out.view_projection = begin_frame(scene, options);
+  glDisable(GL_SCISSOR_TEST);
+  glClear(GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  glEnable(GL_CULL_FACE);
+  glDisable(GL_BLEND);
+  glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+  const std::vector<TubeRanges> tube_ranges = stream_tubes(scene);
+  for (std::size_t i = 0, t = 0; i < scene.primitives.size(); ++i) {
+    const scene::Primitive& p = scene.primitives[i];
+    const auto* tube = std::get_if<scene::Tube>(&p);
+    const auto* sphere = std::get_if<scene::Sphere>(&p);
+    const bool wanted = layer == DepthLayer::occluders ? sphere && sphere->occluder
+                                                       : color_of(p).a >= 1.0f;
+    if (tube) {
+      const auto [first, count] = tube_ranges[t++].solid;
+      if (wanted) draw_mesh(tubes_, Eigen::Matrix4d::Identity(), tube->color, first, count);
+    } else if (wanted) {
+      std::visit(
+          [&](const auto& x) {
+            if constexpr (!std::is_same_v<std::decay_t<decltype(x)>, scene::Tube>) draw(x);
+          },
+          p);
+    }
+  }
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  out.depth.resize(static_cast<std::size_t>(out.width) * out.height);
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  glReadPixels(0, 0, out.width, out.height, GL_DEPTH_COMPONENT, GL_FLOAT, out.depth.data());
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  // GL's row 0 is the bottom: flip so that row 0 is the top, as in Image.
+  for (int y = 0; y < out.height / 2; ++y) {
+    std::swap_ranges(out.depth.begin() + static_cast<std::ptrdiff_t>(y) * out.width,
+                     out.depth.begin() + static_cast<std::ptrdiff_t>(y + 1) * out.width,
+                     out.depth.begin() + static_cast<std::ptrdiff_t>(out.height - 1 - y) * out.width);
+  }
+  return out;
+}
+
+FigureText Renderer::text_layout(const scene::Scene& scene, const RenderOptions& options) {
+  check_size(options);
+  const Eigen::Matrix4d view_projection = begin_frame(scene, options);
+  return text_.layout(scene, view_projection, options.width, options.height);
+}
+
+void Renderer::check_size(const RenderOptions& options) const {
+  const int limit = std::min(context_.max_size(), kMaxRenderSide);
+  if (options.width < 1 || options.height < 1 || options.width > limit || options.height > limit ||
+      static_cast<long>(options.width) * options.height > kMaxRenderPixels) {
+    throw RenderError("image size " + std::to_string(options.width) + "x" +
+                      std::to_string(options.height) + " is outside 1.." + std::to_string(limit) +
+                      " per side or above " + std::to_string(kMaxRenderPixels) + " pixels");
+  }
+}
+
+void Renderer::render(const scene::Scene& scene, const RenderOptions& options, Image& out) {
+  check_size(options);
+  if (out.width != options.width || out.height != options.height) {
+    out = Image(options.width, options.height);
+  }
+  target_.ensure(options.width, options.height, options.samples);
+  target_.bind();
+  const Eigen::Matrix4d view_projection = begin_frame(scene, options);
+  // Clearing and resolving the multisample buffer dominate a light frame on llvmpipe; both are
+  // confined to the screen rectangle that can hold geometry (outside it is background).
+  const PixelRect content = content_rect(scene, view_projection, options.width, options.height);
+  if (options.transparent) {
+    glClearColor(0, 0, 0, 0);  // premultiplied transparent black; made straight after readback
+  } else {
+    glClearColor(1, 1, 1, 1);
+  }
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(content.x, content.y, content.width, content.height);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  glEnable(GL_CULL_FACE);  // every mesh is closed and wound counter-clockwise outside
+  glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);  // the shader outputs premultiplied colour
+  const std::vector<TubeRanges> tube_ranges = stream_tubes(scene);
 
   // --- Draw ---------------------------------------------------------------------------------
   // Opaque first, then translucent back to front without depth writes. With occluders (a
@@ -359,7 +417,7 @@ void Renderer::render(const scene::Scene& scene, const RenderOptions& options, I
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glClear(GL_COLOR_BUFFER_BIT);  // background outside the content rectangle
   target_.resolve_to_default(content);
-  text_.draw(scene, projection_d * view_, options.width, options.height);
+  text_.draw(scene, view_projection, options.width, options.height);
   glFinish();
   if (options.transparent) unpremultiply(out);
 }

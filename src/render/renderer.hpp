@@ -11,6 +11,8 @@
 #include "render/text_overlay.hpp"
 #include "scene/scene.hpp"
 
+#include <vector>
+
 
 namespace rotviz {
 
@@ -32,6 +34,21 @@ struct RenderOptions {
 PixelRect content_rect(const scene::Scene& scene, const Eigen::Matrix4d& view_projection,
                        int width, int height);
 
+/// Which primitives a depth image holds: the opaque ones (alpha 1, as the figure's opaque pass
+/// writes them, `show_hidden` curves whole) or the occluder spheres alone.
+enum class DepthLayer { opaque, occluders };
+
+/// A depth buffer of the figure and the transform that made it: window depth in [0, 1] (1 where
+/// nothing was drawn), row 0 at the top; a world point p lands at pixel ((x_ndc + 1) / 2 · width,
+/// (1 − y_ndc) / 2 · height) with depth (z_ndc + 1) / 2, ndc = (VP p)_xyz / (VP p)_w.
+struct DepthImage {
+  int width = 0;
+  int height = 0;
+  std::vector<float> depth;
+  Eigen::Matrix4d view_projection = Eigen::Matrix4d::Identity();
+  float at(int x, int y) const { return depth[static_cast<std::size_t>(y) * width + x]; }
+};
+
 class Renderer {
  public:
   /// Precondition: `context` is current and outlives the renderer.
@@ -41,12 +58,30 @@ class Renderer {
   /// driver's limits.
   void render(const scene::Scene& scene, const RenderOptions& options, Image& out);
 
+  /// The depth of `layer` of `scene` at options' size, drawn with the meshes render() uses (so
+  /// equal to the figure's depth there), one sample a pixel. Throws RenderError as render().
+  DepthImage render_depth(const scene::Scene& scene, const RenderOptions& options,
+                          DepthLayer layer);
+
+  /// The figure's text as placed over the image of `options` (see TextOverlay::layout).
+  FigureText text_layout(const scene::Scene& scene, const RenderOptions& options);
+
   /// A band of text alone: `text` centred on the background of `options`, in the caption font
   /// of a figure `type_height` pixels high (a contact sheet's label under a tile).
   void render_band(const std::string& text, const RenderOptions& options, int type_height,
                    Image& out);
 
  private:
+  struct TubeRanges {
+    std::pair<GLsizei, GLsizei> solid;  // first index, count
+    std::vector<std::pair<GLsizei, GLsizei>> dashes;
+  };
+  void check_size(const RenderOptions& options) const;
+  /// Sets the frame's view and projection (lens-shifted beside the readout and table) and the
+  /// shader's uniforms; returns projection · view.
+  Eigen::Matrix4d begin_frame(const scene::Scene& scene, const RenderOptions& options);
+  /// Every tube of the frame (and the dashes of show_hidden ones) into tubes_, one range each.
+  std::vector<TubeRanges> stream_tubes(const scene::Scene& scene);
   void draw_mesh(const GpuMesh& mesh, const Eigen::Matrix4d& model, const scene::Color& color,
                  GLsizei first = 0, GLsizei count = -1);
   void draw(const scene::Arrow& arrow);
@@ -60,6 +95,7 @@ class Renderer {
   Context& context_;
   Shader shader_;
   MultisampleTarget target_;
+  MultisampleTarget depth_target_;  // render_depth's, single-sampled
   /// The radius in pixels of a ball of `radius` at `center`, as drawn in the current frame.
   double pixel_radius(const Eigen::Vector3d& center, double radius) const;
 

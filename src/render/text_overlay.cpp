@@ -147,22 +147,24 @@ double TextOverlay::reserved_left(const scene::Scene& scene, int height) {
   return panel_size(scene.readout).x() + 0.03 * height;
 }
 
-void TextOverlay::draw(const scene::Scene& scene, const Eigen::Matrix4d& view_projection,
-                       int width, int height) {
+FigureText TextOverlay::layout(const scene::Scene& scene, const Eigen::Matrix4d& view_projection,
+                               int width, int height) {
+  FigureText out;
   const scene::Readout& readout = scene.readout;
   if (scene.labels.empty() && scene.title.empty() && scene.caption.empty() &&
       readout.lines.empty() && scene.table.header.empty()) {
-    return;
+    return out;
   }
   prepare(scene, height);
-
-  ImGuiContext* const caller = ImGui::GetCurrentContext();  // the viewer's UI, if any
-  ImGui::SetCurrentContext(context_);
-  ImGuiIO& io = ImGui::GetIO();
-  io.DisplaySize = ImVec2(static_cast<float>(width), static_cast<float>(height));
-  io.DeltaTime = 1.0f / 60.0f;
-  ImGui::NewFrame();
-  ImDrawList* list = ImGui::GetForegroundDrawList();
+  auto piece = [&out](TextKind kind, FontRole role, ImFont* f, const Eigen::Vector2d& at,
+                      const std::string& text, const scene::Color& color) -> TextPiece& {
+    out.pieces.push_back({kind, role, f->FontSize, f->Ascent, at, text, color});
+    return out.pieces.back();
+  };
+  auto faded = [](scene::Color c, float alpha) {
+    c.a *= alpha;
+    return c;
+  };
 
   const double h = height;
   const double margin = 0.03 * h;
@@ -174,18 +176,19 @@ void TextOverlay::draw(const scene::Scene& scene, const Eigen::Matrix4d& view_pr
     ImFont* f = fonts_.font(FontRole::title);
     const Eigen::Vector2d s = text_size(f, scene.title);
     const Eigen::Vector2d at(std::round(0.5 * (width - s.x())), std::round(margin));
-    list->AddText(f, f->FontSize, ImVec2(static_cast<float>(at.x()), static_cast<float>(at.y())),
-                  rgba(kInk), scene.title.c_str());
+    piece(TextKind::title, FontRole::title, f, at, scene.title, kInk);
     taken.push_back({at, s});
   }
   if (!scene.caption.empty()) {
     ImFont* f = fonts_.font(FontRole::caption);
     const Eigen::Vector2d s = text_size(f, scene.caption);
     const Eigen::Vector2d at(std::round(0.5 * (width - s.x())), std::round(h - margin - s.y()));
-    list->AddText(f, f->FontSize, ImVec2(static_cast<float>(at.x()), static_cast<float>(at.y())),
-                  rgba(kInk, 0.85f), scene.caption.c_str());
+    piece(TextKind::caption, FontRole::caption, f, at, scene.caption, faded(kInk, 0.85f));
     taken.push_back({at, s});
   }
+  const scene::Color panel_fill{0.97f, 0.97f, 0.98f, 0.92f};
+  const scene::Color panel_edge{0.75f, 0.76f, 0.8f, 1.0f};
+  const double panel_line = std::max(1.0, std::round(h / 720.0));
 
   // --- Readout panel, top left (below the title when they would meet) ----------------------
   if (!readout.lines.empty()) {
@@ -197,24 +200,15 @@ void TextOverlay::draw(const scene::Scene& scene, const Eigen::Matrix4d& view_pr
     for (const Box& t : taken) {
       if (panel.overlaps(t)) panel.min.y() = std::round(t.max().y() + 0.5 * margin);
     }
-    list->AddRectFilled(ImVec2(static_cast<float>(panel.min.x()), static_cast<float>(panel.min.y())),
-                        ImVec2(static_cast<float>(panel.max().x()), static_cast<float>(panel.max().y())),
-                        rgba({0.97f, 0.97f, 0.98f, 0.92f}), static_cast<float>(0.5 * pad));
-    list->AddRect(ImVec2(static_cast<float>(panel.min.x()), static_cast<float>(panel.min.y())),
-                  ImVec2(static_cast<float>(panel.max().x()), static_cast<float>(panel.max().y())),
-                  rgba({0.75f, 0.76f, 0.8f, 1.0f}), static_cast<float>(0.5 * pad), 0,
-                  std::max(1.0f, std::round(static_cast<float>(h) / 720.0f)));
+    out.panels.push_back({panel, 0.5 * pad, panel_line, panel_fill, panel_edge});
     double y = panel.min.y() + pad;
     for (const std::string& l : readout.lines) {
-      list->AddText(mono, mono->FontSize,
-                    ImVec2(static_cast<float>(panel.min.x() + pad), static_cast<float>(y)),
-                    rgba(kInk), l.c_str());
+      piece(TextKind::readout, FontRole::mono, mono, {panel.min.x() + pad, y}, l, kInk);
       y += line;
     }
     if (!readout.warning.empty()) {
-      list->AddText(bold, bold->FontSize,
-                    ImVec2(static_cast<float>(panel.min.x() + pad), static_cast<float>(y)),
-                    rgba({0.78f, 0.24f, 0.0f, 1.0f}), readout.warning.c_str());
+      piece(TextKind::warning, FontRole::mono_bold, bold, {panel.min.x() + pad, y},
+            readout.warning, {0.78f, 0.24f, 0.0f, 1.0f});
     }
     taken.push_back(panel);
   }
@@ -229,24 +223,23 @@ void TextOverlay::draw(const scene::Scene& scene, const Eigen::Matrix4d& view_pr
     for (const Box& t : taken) {
       if (box.overlaps(t)) box.min.y() = std::round(t.min.y() - 0.5 * margin - l.size.y());
     }
-    const ImVec2 a(static_cast<float>(box.min.x()), static_cast<float>(box.min.y()));
-    const ImVec2 b(static_cast<float>(box.max().x()), static_cast<float>(box.max().y()));
-    list->AddRectFilled(a, b, rgba({0.97f, 0.97f, 0.98f, 0.92f}), static_cast<float>(0.5 * l.pad));
-    list->AddRect(a, b, rgba({0.75f, 0.76f, 0.8f, 1.0f}), static_cast<float>(0.5 * l.pad), 0,
-                  std::max(1.0f, std::round(static_cast<float>(h) / 720.0f)));
+    out.panels.push_back({box, 0.5 * l.pad, panel_line, panel_fill, panel_edge});
     const double gap = std::round(1.5 * f->FontSize);
-    auto row_of = [&](const std::vector<std::string>& cells, double y, ImFont* font, float size) {
+    auto row_of = [&](const std::vector<std::string>& cells, double y, TextKind kind) {
       double x = box.min.x() + l.pad;
       for (std::size_t c = 0; c < cells.size(); ++c) {
-        list->AddText(font, size, ImVec2(static_cast<float>(x), static_cast<float>(y)), rgba(kInk),
-                      cells[c].c_str());
+        // The header is bold at the caption's size.
+        TextPiece& p = piece(kind, kind == TextKind::table_header ? FontRole::title : FontRole::caption,
+                             kind == TextKind::table_header ? bold : f, {x, y}, cells[c], kInk);
+        p.ascent *= f->FontSize / p.font_pixels;
+        p.font_pixels = f->FontSize;
         x += l.columns[c] + gap;
       }
     };
-    row_of(scene.table.header, box.min.y() + l.pad, bold, f->FontSize);
+    row_of(scene.table.header, box.min.y() + l.pad, TextKind::table_header);
     for (std::size_t r = 0; r < scene.table.rows.size(); ++r) {
-      row_of(scene.table.rows[r], box.min.y() + l.pad + l.row * static_cast<double>(r + 1), f,
-             f->FontSize);
+      row_of(scene.table.rows[r], box.min.y() + l.pad + l.row * static_cast<double>(r + 1),
+             TextKind::table_cell);
     }
     taken.push_back(box);
   }
@@ -255,10 +248,10 @@ void TextOverlay::draw(const scene::Scene& scene, const Eigen::Matrix4d& view_pr
   std::vector<LabelText> texts_of;
   std::vector<LabelRequest> requests;
   std::vector<float> alphas;
-  auto project = [&](const Eigen::Vector3d& p, Eigen::Vector2d& out) {
+  auto project = [&](const Eigen::Vector3d& p, Eigen::Vector2d& at) {
     const Eigen::Vector4d c = view_projection * p.homogeneous();
     if (c.w() <= 1e-9) return false;  // behind the eye
-    out = Eigen::Vector2d((c.x() / c.w() * 0.5 + 0.5) * width, (0.5 - c.y() / c.w() * 0.5) * h);
+    at = Eigen::Vector2d((c.x() / c.w() * 0.5 + 0.5) * width, (0.5 - c.y() / c.w() * 0.5) * h);
     return true;
   };
   std::vector<const scene::Label*> shown;
@@ -272,7 +265,8 @@ void TextOverlay::draw(const scene::Scene& scene, const Eigen::Matrix4d& view_pr
     alphas.push_back(hidden_from_viewer(l.anchor, scene) ? 0.35f : 1.0f);
     shown.push_back(&l);
   }
-  const double label_size = fonts_.font(FontRole::label)->FontSize;
+  ImFont* label_font = fonts_.font(FontRole::label);
+  const double label_size = label_font->FontSize;
   const std::vector<Box> boxes = place_labels(
       requests, 0.25 * label_size, inner, taken,
       requests.empty() ? std::vector<Capsule>()
@@ -280,12 +274,51 @@ void TextOverlay::draw(const scene::Scene& scene, const Eigen::Matrix4d& view_pr
                                          0.08 * label_size));
   for (std::size_t i = 0; i < boxes.size(); ++i) {
     const Eigen::Vector2d origin = boxes[i].min.array().round();
+    const scene::Color color = faded(shown[i]->color, alphas[i]);
+    double baseline = origin.y() + label_font->Ascent;
     for (const LabelText::Piece& p : texts_of[i].pieces) {
-      halo_text(list, p.font, (origin + p.offset).array().round(), p.text,
-                rgba(shown[i]->color, alphas[i]), alphas[i]);
+      const FontRole role = p.font == label_font ? FontRole::label : FontRole::label_script;
+      const Eigen::Vector2d at = (origin + p.offset).array().round();
+      if (role == FontRole::label) baseline = at.y() + label_font->Ascent;
+      TextPiece& t = piece(TextKind::label, role, p.font, at, p.text, color);
+      t.halo = true;
+      t.halo_radius = std::max(1.0f, std::round(p.font->FontSize / 16.0f));
+      t.label = static_cast<int>(out.labels.size());
+    }
+    out.labels.push_back({shown[i]->text, {origin, boxes[i].size}, baseline, label_size, color});
+  }
+  return out;
+}
+
+void TextOverlay::draw(const scene::Scene& scene, const Eigen::Matrix4d& view_projection,
+                       int width, int height) {
+  const FigureText text = layout(scene, view_projection, width, height);
+  if (text.pieces.empty() && text.panels.empty()) return;
+
+  ImGuiContext* const caller = ImGui::GetCurrentContext();  // the viewer's UI, if any
+  ImGui::SetCurrentContext(context_);
+  ImGuiIO& io = ImGui::GetIO();
+  io.DisplaySize = ImVec2(static_cast<float>(width), static_cast<float>(height));
+  io.DeltaTime = 1.0f / 60.0f;
+  ImGui::NewFrame();
+  ImDrawList* list = ImGui::GetForegroundDrawList();
+  for (const TextPanel& p : text.panels) {
+    const ImVec2 a(static_cast<float>(p.box.min.x()), static_cast<float>(p.box.min.y()));
+    const ImVec2 b(static_cast<float>(p.box.max().x()), static_cast<float>(p.box.max().y()));
+    list->AddRectFilled(a, b, rgba(p.fill), static_cast<float>(p.corner));
+    list->AddRect(a, b, rgba(p.edge), static_cast<float>(p.corner), 0,
+                  static_cast<float>(p.line_width));
+  }
+  for (const TextPiece& p : text.pieces) {
+    ImFont* f = fonts_.font(p.role);
+    if (p.halo) {
+      halo_text(list, f, p.top_left, p.text, rgba(p.color), p.color.a);
+    } else {
+      list->AddText(f, static_cast<float>(p.font_pixels),
+                    ImVec2(static_cast<float>(p.top_left.x()), static_cast<float>(p.top_left.y())),
+                    rgba(p.color), p.text.c_str());
     }
   }
-
   ImGui::Render();
   draw_.render(*ImGui::GetDrawData(), width, height);
   ImGui::SetCurrentContext(caller);

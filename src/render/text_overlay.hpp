@@ -3,6 +3,7 @@
 // lists: labels beside their 3D anchors (screen-aligned, faded behind spheres, never
 // overlapping), the title at the top, the caption at the bottom and the readout panel at the top
 // left. Every size is a fraction of the image height, so 3840×2160 has the layout of 1280×720.
+#include "render/figure_text.hpp"
 #include "render/font_atlas.hpp"
 #include "render/imgui_draw.hpp"
 #include "render/label_layout.hpp"
@@ -22,6 +23,11 @@ class TextOverlay {
   ~TextOverlay();
   TextOverlay(const TextOverlay&) = delete;
   TextOverlay& operator=(const TextOverlay&) = delete;
+
+  /// Where `scene`'s text goes on a `width` × `height` image, the labels at their anchors under
+  /// `view_projection`: what draw() draws (empty for a scene without text).
+  FigureText layout(const scene::Scene& scene, const Eigen::Matrix4d& view_projection, int width,
+                    int height);
 
   /// Draws `scene`'s text over the bound framebuffer (`width` × `height`, premultiplied), the
   /// labels at their anchors under `view_projection`. Does nothing for a scene without text.

@@ -12,10 +12,14 @@
 #include "app/commands/scene_arguments.hpp"
 #include "app/animation/supersample.hpp"
 #include "output/downsample.hpp"
+#include "output/latex_overlay.hpp"
+#include "output/pdf_writer.hpp"
 #include "output/png.hpp"
+#include "output/svg_writer.hpp"
 #include "render/context.hpp"
 #include "render/renderer.hpp"
 #include "scene/evaluate.hpp"
+#include "vector/build_display_list.hpp"
 
 #include <cstdio>
 #include <filesystem>
@@ -41,6 +45,7 @@ struct RenderArguments {
   std::optional<double> fps;
   bool resume = false;
   bool transparent = false;
+  bool latex = false;
   bool quiet = false;
   int supersample = 1;
   double dpi = 96;
@@ -146,6 +151,74 @@ int run_sequence(const RenderArguments& args, const LoadedScene& s, const Render
   return render_sequence(s, job, signals);
 }
 
+// "svg" or "pdf" when --format or -o's extension asks for a vector figure, else empty.
+std::string vector_format(const RenderArguments& args) {
+  if (args.format == "svg" || args.format == "pdf") {
+    const std::string extension = fs::path(args.out).extension().string();
+    if (!args.out.empty() && extension != "." + args.format) {
+      throw std::invalid_argument("--format " + args.format + " contradicts -o " + args.out +
+                                  "; give one of them, or make them agree");
+    }
+    return args.format;
+  }
+  if (!args.format.empty()) return "";
+  const std::string extension = fs::path(args.out).extension().string();
+  return extension == ".svg" || extension == ".pdf" ? extension.substr(1) : "";
+}
+
+// One frame as an SVG or PDF (and with --latex, its .pdf_tex overlay): the display list of the
+// frame, its visibility from the renderer's depth at the figure's size.
+int run_vector(const RenderArguments& args, const LoadedScene& s, const RenderOptions& options,
+               const std::string& format, int frames) {
+  if (!args.frames.empty() || !args.strip.empty() || !args.sheet.empty()) {
+    throw std::invalid_argument("-o " + args.out + ": a ." + format +
+                                " figure holds one frame; --frames, --strip and --sheet write PNGs");
+  }
+  if (args.transparent) {
+    throw std::invalid_argument("--transparent: a ." + format +
+                                " figure has no background (the page shows through); it applies "
+                                "to PNG and video");
+  }
+  if (args.supersample != 1) {
+    throw std::invalid_argument("--supersample: a ." + format +
+                                " figure is resolution-free; it applies to PNG and video");
+  }
+  if (args.latex && format != "pdf") {
+    throw std::invalid_argument("--latex: the LaTeX overlay goes with a PDF (-o FIG.pdf --latex); "
+                                "an SVG keeps its text as <text>");
+  }
+  const int f = args.frame ? *args.frame : scene::still_frame(s.description, s.params);
+  if (f < 0 || f >= frames) {
+    throw std::invalid_argument("--frame " + std::to_string(f) + ": the scene has frames 0.." +
+                                std::to_string(frames - 1));
+  }
+  const fs::path out =
+      args.out.empty() ? fs::path("renders") / (s.description.name + "." + format) : fs::path(args.out);
+  prepare_directory(out.has_parent_path() ? out.parent_path() : fs::path("."));
+  const scene::Scene scene = scene::evaluate(s.description, s.params, f);
+  Progress progress(1, args.quiet);
+  Context context;
+  Renderer renderer(context);
+  const DisplayList list = build_display_list(renderer, scene, options);
+  if (format == "svg") {
+    write_svg(out.string(), list, args.dpi);
+  } else if (!args.latex) {
+    write_pdf(out.string(), list, args.dpi, true);
+  } else {
+    // The overlay first: should the PDF fail, no .pdf_tex points at an old figure.
+    const std::string tex = out.string() + "_tex";
+    write_latex_overlay(tex, list, out.filename().string(), args.dpi);
+    try {
+      write_pdf(out.string(), list, args.dpi, false);
+    } catch (...) {
+      fs::remove(tex);
+      throw;
+    }
+  }
+  progress.summary(1, out.string());
+  return 0;
+}
+
 int run(const RenderArguments& given) {
   // --- Signals first: every thread started later (llvmpipe's, the encoder) inherits the mask
   InterruptSignals signals;
@@ -163,6 +236,12 @@ int run(const RenderArguments& given) {
   options.width = size.width;
   options.height = size.height;
   options.transparent = args.transparent;
+  if (const std::string vector = vector_format(args); !vector.empty()) {
+    return run_vector(args, s, options, vector, frames);
+  }
+  if (args.latex) {
+    throw std::invalid_argument("--latex: the LaTeX overlay goes with a PDF (-o FIG.pdf --latex)");
+  }
   const std::optional<VideoFormat> video = choose_video_format(args.format, args.out);
   const bool several = !args.strip.empty() || !args.sheet.empty();
   if (video && several) {
@@ -219,7 +298,7 @@ Command add_render_command(CLI::App& root) {
   CLI::App& app = *cmd.app;
   args->scene.add_to(app, true);
   app.add_option("-o,--output", args->out,
-                 "a .png file for one frame, a directory for --frames, or a .mp4, .gif or .webm "
+                 "a .png, .svg or .pdf file for one frame, a directory for --frames, or a .mp4, .gif or .webm "
                  "video (default: renders/NAME.png, renders/NAME/ or renders/NAME.EXT)");
   app.add_option("--size", args->size, "image size WIDTHxHEIGHT (of each tile of a sheet)")
       ->capture_default_str();
@@ -234,7 +313,11 @@ Command add_render_command(CLI::App& root) {
       ->excludes(frame)
       ->check(non_empty);
   app.add_option("--format", args->format,
-                 "png, mp4 (H.264), gif or webm (VP9 with alpha); default: from -o's extension");
+                 "png, svg, pdf, mp4 (H.264), gif or webm (VP9 with alpha); default: from -o's "
+                 "extension");
+  app.add_flag("--latex", args->latex,
+               "with -o FIG.pdf: the text as a LaTeX overlay FIG.pdf_tex (\\input it; the PDF "
+               "has no text)");
   app.add_option("--fps", args->fps, "frames per second of a video (default: the scene's)");
   auto* strip = app.add_option("--strip", args->strip,
                                "render frames F1,F2,... or A:B:STEP side by side into one .png (a "
@@ -257,7 +340,7 @@ Command add_render_command(CLI::App& root) {
                  "render K times wider and taller with MSAA, then filter down (1..4)")
       ->check(CLI::Range(1, kMaxSupersample))
       ->capture_default_str();
-  app.add_option("--dpi", args->dpi, "resolution written to the PNG's pHYs chunk")
+  app.add_option("--dpi", args->dpi, "resolution: the PNG's pHYs chunk; the page size of an SVG or PDF (--size in pixels at DPI)")
       ->check(CLI::Range(kMinDpi, kMaxDpi))
       ->capture_default_str();
   app.get_option("scene")->required(false);

@@ -1,0 +1,534 @@
+#include "vector/build_display_list.hpp"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace rotviz {
+namespace {
+
+constexpr double kTwoPi = 6.283185307179586476925286766559;
+constexpr double kFar = std::numeric_limits<double>::infinity();
+
+// The camera's projection of world points onto the page, and back from depth to distance.
+class View {
+ public:
+  View(const scene::Scene& scene, const DepthImage& depth)
+      : vp_(depth.view_projection),
+        view_(scene.camera.view()),
+        // Rows 2 and 3 (depth and w) do not depend on the lens shift of a readout or table.
+        projection_(
+            scene.camera.projection_matrix(static_cast<double>(depth.width) / depth.height)),
+        perspective_(scene.camera.projection == scene::Projection::perspective),
+        eye_(scene.camera.eye()),
+        back_(view_.block<1, 3>(2, 0).transpose()),
+        width_(depth.width),
+        height_(depth.height) {}
+
+  /// The pixel position of `p`; false behind the eye (w ≤ 1e-9).
+  bool project(const Eigen::Vector3d& p, Eigen::Vector2d& at) const {
+    const Eigen::Vector4d c = vp_ * p.homogeneous();
+    if (c.w() <= 1e-9) return false;
+    at = Eigen::Vector2d((c.x() / c.w() * 0.5 + 0.5) * width_,
+                         (0.5 - c.y() / c.w() * 0.5) * height_);
+    return true;
+  }
+  /// Distance of `p` in front of the eye along the view axis: −z_eye.
+  double distance(const Eigen::Vector3d& p) const { return -(view_ * p.homogeneous()).z(); }
+  /// Unit vector from `p` towards the viewer: to the eye, or the camera's back axis.
+  Eigen::Vector3d towards_viewer(const Eigen::Vector3d& p) const {
+    return perspective_ ? Eigen::Vector3d((eye_ - p).normalized()) : back_;
+  }
+  /// The distance −z_eye of window depth `d` (kFar for the cleared 1): z_ndc = 2d − 1;
+  /// perspective z_ndc = (P₂₂ z_e + P₂₃) / (−z_e), so z_e = −P₂₃ / (z_ndc + P₂₂);
+  /// orthographic z_ndc = P₂₂ z_e + P₂₃.
+  double depth_distance(float d) const {
+    if (d >= 1.0f) return kFar;
+    const double z = 2.0 * d - 1.0;
+    return perspective_ ? projection_(2, 3) / (z + projection_(2, 2))
+                        : -(z - projection_(2, 3)) / projection_(2, 2);
+  }
+  /// Pixels per world unit at distance `dist` (half height · P₁₁ / w).
+  double pixels_per_unit(double dist) const {
+    return 0.5 * height_ * projection_(1, 1) / (perspective_ ? std::max(dist, 1e-9) : 1.0);
+  }
+  bool perspective() const { return perspective_; }
+  const Eigen::Vector3d& eye() const { return eye_; }
+  int width() const { return width_; }
+  int height() const { return height_; }
+
+ private:
+  Eigen::Matrix4d vp_, view_, projection_;
+  bool perspective_;
+  Eigen::Vector3d eye_, back_;
+  int width_, height_;
+};
+
+// The distance of a depth image's surface at the pixel under `at`; kFar off the page.
+double surface_distance(const View& view, const DepthImage& depth, const Eigen::Vector2d& at) {
+  const int x = static_cast<int>(std::floor(at.x())), y = static_cast<int>(std::floor(at.y()));
+  if (x < 0 || y < 0 || x >= depth.width || y >= depth.height) return kFar;
+  return view.depth_distance(depth.at(x, y));
+}
+
+struct SphereInfo {
+  Eigen::Vector3d center;
+  double radius;
+  double key;  // distance of the centre
+};
+
+// Whether the sphere's front surface lies between `p` and the viewer (p behind it or inside
+// it): the ray p + τ d meets |x − c| = r at a τ > 1e-6 r (label_layout's hidden_from_viewer).
+bool behind(const View& view, const Eigen::Vector3d& p, const SphereInfo& s) {
+  const Eigen::Vector3d d = view.towards_viewer(p);
+  const Eigen::Vector3d m = p - s.center;
+  const double b = d.dot(m);
+  const double c0 = m.squaredNorm() - s.radius * s.radius;
+  const double disc = b * b - c0;
+  if (disc <= 0) return false;
+  const double reach = view.perspective() ? (view.eye() - p).norm() : kFar;
+  return -b + std::sqrt(disc) > 1e-6 * s.radius && -b - std::sqrt(disc) < reach;
+}
+
+scene::Color darker(scene::Color c, double alpha_floor) {
+  c.r *= 0.55f;
+  c.g *= 0.55f;
+  c.b *= 0.55f;
+  c.a = std::max(c.a, static_cast<float>(alpha_floor));
+  return c;
+}
+
+// Douglas–Peucker: the points of `p` needed to stay within `tolerance` pixels of it.
+Polyline2 simplify(const Polyline2& p, double tolerance) {
+  if (p.size() < 3) return p;
+  std::vector<char> keep(p.size(), 0);
+  keep.front() = keep.back() = 1;
+  std::vector<std::pair<std::size_t, std::size_t>> stack{{0, p.size() - 1}};
+  while (!stack.empty()) {
+    const auto [a, b] = stack.back();
+    stack.pop_back();
+    const Eigen::Vector2d d = p[b] - p[a];
+    const double len = d.norm();
+    double worst = -1;
+    std::size_t at = a;
+    for (std::size_t i = a + 1; i < b; ++i) {
+      const Eigen::Vector2d q = p[i] - p[a];
+      const double e = len < 1e-12 ? q.norm() : std::abs(d.x() * q.y() - d.y() * q.x()) / len;
+      if (e > worst) {
+        worst = e;
+        at = i;
+      }
+    }
+    if (worst > tolerance) {
+      keep[at] = 1;
+      stack.push_back({a, at});
+      stack.push_back({at, b});
+    }
+  }
+  Polyline2 out;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (keep[i]) out.push_back(p[i]);
+  }
+  return out;
+}
+
+enum class Seen { solid, dashed, hidden };
+
+struct Sample {
+  Eigen::Vector2d at;
+  double dist;       // of the centre point
+  double radius_px;  // the curve's radius on screen
+  Seen seen;
+  int cover;        // the nearest sphere whose front surface hides this sample, or −1
+  double front_of;  // the smallest key of a sphere this sample is drawn over in front of
+};
+
+class Builder {
+ public:
+  Builder(const scene::Scene& scene, const DepthImage& opaque, const DepthImage& occluders)
+      : scene_(scene), opaque_(opaque), occluders_(occluders), view_(scene, opaque) {
+    line_ = std::max(0.75, opaque.height / 720.0);
+    for (const scene::Primitive& p : scene.primitives) {
+      if (const auto* s = std::get_if<scene::Sphere>(&p)) {
+        spheres_.push_back({s->center, s->radius, view_.distance(s->center)});
+        if (s->occluder) has_occluder_ = true;
+      }
+    }
+  }
+
+  std::vector<DisplayItem> build() {
+    for (std::size_t i = 0; i < scene_.primitives.size(); ++i) {
+      index_ = static_cast<int>(i);
+      std::visit([this](const auto& x) { add(x); }, scene_.primitives[i]);
+    }
+    std::stable_sort(keyed_.begin(), keyed_.end(),
+                     [](const Keyed& a, const Keyed& b) { return a.key > b.key; });
+    std::vector<DisplayItem> items;
+    items.reserve(keyed_.size());
+    for (Keyed& k : keyed_) items.push_back(std::move(k.item));
+    return items;
+  }
+
+ private:
+  struct Keyed {
+    double key;  // distance from the eye: larger is painted first
+    DisplayItem item;
+  };
+
+  void emit(Shape shape, double key, bool hidden = false) {
+    keyed_.push_back({key, {std::move(shape), index_, hidden}});
+  }
+
+  // Whether a point whose nearest surface is `front` (moved towards the viewer by `bias`) shows.
+  bool visible(const Eigen::Vector3d& front, double bias) const {
+    Eigen::Vector2d at;
+    if (!view_.project(front, at)) return false;
+    return view_.distance(front) <= surface_distance(view_, opaque_, at) + bias;
+  }
+
+  // --- Curves ---------------------------------------------------------------------------------
+  void add_curve(const std::vector<Eigen::Vector3d>& points, double radius,
+                 const scene::Color& color, bool show_hidden) {
+    const bool dashes = show_hidden && has_occluder_ && color.a >= 1.0f;
+    std::vector<Sample> samples;
+    auto sample = [&](const Eigen::Vector3d& c, const Eigen::Vector3d& tangent) {
+      Sample s;
+      // The tube's surface on the ray from the centre to the viewer: a cylinder whose axis makes
+      // the angle α with the ray is met r / sin α before its axis (capped at 4 r, near end-on).
+      const Eigen::Vector3d to_viewer = view_.towards_viewer(c);
+      const double sin_alpha = tangent.cross(to_viewer).norm();
+      const Eigen::Vector3d front = c + radius / std::max(sin_alpha, 0.25) * to_viewer;
+      s.dist = view_.distance(c);
+      s.radius_px = radius * view_.pixels_per_unit(s.dist);
+      s.cover = -1;
+      s.front_of = kFar;
+      Eigen::Vector2d front_at;
+      if (!view_.project(c, s.at) || !view_.project(front, front_at)) {
+        s.seen = Seen::hidden;
+        samples.push_back(s);
+        return;
+      }
+      const double front_dist = view_.distance(front);
+      const double bias = 0.5 * radius + 1e-5 * front_dist;
+      if (front_dist > surface_distance(view_, opaque_, front_at) + bias) {
+        s.seen = Seen::hidden;
+      } else if (dashes && front_dist > surface_distance(view_, occluders_, front_at) + bias) {
+        s.seen = Seen::dashed;
+      } else {
+        s.seen = Seen::solid;
+      }
+      double nearest = kFar;
+      for (std::size_t k = 0; k < spheres_.size(); ++k) {
+        const SphereInfo& sp = spheres_[k];
+        if (behind(view_, front, sp)) {
+          if (sp.key < nearest) {
+            nearest = sp.key;
+            s.cover = static_cast<int>(k);
+          }
+        } else if (front_dist < sp.key) {
+          s.front_of = std::min(s.front_of, sp.key);
+        }
+      }
+      samples.push_back(s);
+    };
+    // Every segment cut so that its screen image has pieces of at most kCurveSamplePixels.
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      if (i == 0) continue;
+      const Eigen::Vector3d& a = points[i - 1];
+      const Eigen::Vector3d& b = points[i];
+      if ((b - a).norm() < 1e-12 * (1 + b.norm())) continue;  // a repeated point
+      const Eigen::Vector3d tangent = (b - a).normalized();
+      if (i == 1) sample(a, tangent);
+      Eigen::Vector2d pa, pb;
+      int n = 1;
+      if (view_.project(a, pa) && view_.project(b, pb)) {
+        n = static_cast<int>(std::ceil((pb - pa).norm() / kCurveSamplePixels));
+        n = std::clamp(n, 1, 1 << 14);
+      }
+      for (int k = 1; k <= n; ++k) sample(a + (b - a) * (static_cast<double>(k) / n), tangent);
+    }
+    emit_runs(samples, color);
+  }
+
+  // Runs of samples seen alike and behind the same sphere; each run ends half-way to the next
+  // sample, so that runs meet without a gap.
+  void emit_runs(const std::vector<Sample>& s, const scene::Color& color) {
+    std::size_t start = 0;
+    for (std::size_t i = 1; i <= s.size(); ++i) {
+      if (i < s.size() && s[i].seen == s[start].seen && s[i].cover == s[start].cover) continue;
+      if (s[start].seen != Seen::hidden) {
+        Polyline2 line;
+        if (start > 0) line.push_back(0.5 * (s[start - 1].at + s[start].at));
+        for (std::size_t k = start; k < i; ++k) line.push_back(s[k].at);
+        if (i < s.size()) line.push_back(0.5 * (s[i - 1].at + s[i].at));
+        emit_run(s, start, i, line, color);
+      }
+      start = i;
+    }
+  }
+
+  // One run: the dashed line whole; a solid one in pieces of about 40 pixels (overlapping by 3
+  // pixels when opaque, so their butt ends leave no seam), each painted at its own depth.
+  void emit_run(const std::vector<Sample>& s, std::size_t first, std::size_t end,
+                const Polyline2& line, const scene::Color& color) {
+    const int cover = s[first].cover;
+    auto key_of = [&](std::size_t a, std::size_t b) {
+      double sum = 0, front_of = kFar;
+      for (std::size_t k = a; k < b; ++k) {
+        sum += s[k].dist;
+        front_of = std::min(front_of, s[k].front_of);
+      }
+      double key = sum / static_cast<double>(b - a);
+      if (cover >= 0) return std::max(key, spheres_[cover].key * (1 + 1e-9) + 1e-9);
+      return std::min(key, front_of * (1 - 1e-9) - 1e-9);
+    };
+    double radius = 0;
+    for (std::size_t k = first; k < end; ++k) radius += s[k].radius_px;
+    radius /= static_cast<double>(end - first);
+    if (s[first].seen == Seen::dashed) {
+      // As the PNG's dashes: 8 radii on, 6 off, 0.8 of the width, alpha 0.45.
+      scene::Color faint = color;
+      faint.a = 0.45f;
+      emit(Stroke{simplify(line, 0.1), 1.6 * radius, faint, 8 * radius, 6 * radius},
+           key_of(first, end), true);
+      return;
+    }
+    // line[j] is sample first + j − offset (the leading midpoint, when any, is offset 1).
+    const std::size_t offset = first > 0 ? 1 : 0;
+    const bool opaque = color.a >= 1.0f;
+    // Overlap of 3 pixels: both antialiased butt ends then lie on solid colour (less than a pixel
+    // of overlap leaves a faint seam where the two partial coverages meet).
+    const std::size_t kOverlap = static_cast<std::size_t>(3.0 / kCurveSamplePixels) + 1;
+    const std::size_t piece =
+        opaque ? static_cast<std::size_t>(40.0 / kCurveSamplePixels) : line.size();
+    for (std::size_t j = 0; j + 1 < line.size(); j += piece) {
+      const std::size_t stop = std::min(line.size(), j + piece + (opaque ? kOverlap : 1));
+      Polyline2 part(line.begin() + static_cast<std::ptrdiff_t>(j),
+                     line.begin() + static_cast<std::ptrdiff_t>(stop));
+      const std::size_t a = std::clamp(first + j - offset, first, end - 1);
+      const std::size_t b = std::clamp(first + stop - offset, a + 1, end);
+      emit(Stroke{simplify(part, 0.1), 2 * radius, color}, key_of(a, b));
+    }
+  }
+
+  void add(const scene::Tube& t) { add_curve(t.points, t.radius, t.color, t.show_hidden); }
+
+  void add(const scene::Segment& s) {
+    if ((s.b - s.a).norm() < 1e-9) return;
+    add_curve({s.a, s.b}, s.radius, s.color, false);
+  }
+
+  void add(const scene::Ring& r) {
+    const Eigen::Vector3d n = r.normal.normalized();
+    const Eigen::Vector3d u = n.unitOrthogonal(), v = n.cross(u);
+    std::vector<Eigen::Vector3d> circle;
+    const int segments = 256;  // further cut on screen by add_curve
+    for (int i = 0; i <= segments; ++i) {
+      const double phi = kTwoPi * i / segments;
+      circle.push_back(r.center + r.radius * (std::cos(phi) * u + std::sin(phi) * v));
+    }
+    add_curve(circle, r.thickness, r.color, false);
+  }
+
+  // --- Filled shapes -----------------------------------------------------------------------------
+  void add(const scene::Arrow& a) {
+    // The geometry of Renderer::draw(Arrow): the head scaled down for arrows under 1.5 heads.
+    const double length = a.vector.norm();
+    if (length < 1e-9) return;
+    const Eigen::Vector3d dir = a.vector / length;
+    const double head = std::min(a.head_length, length / 1.5);
+    const double head_radius = a.head_radius * head / a.head_length;
+    const Eigen::Vector3d base = a.origin + (length - head) * dir;
+    add_curve({a.origin, base}, a.radius, a.color, false);
+    // The cone's silhouette: the convex hull of its base circle and apex on screen.
+    const Eigen::Vector3d apex = a.origin + a.vector;
+    const Eigen::Vector3d u = dir.unitOrthogonal(), v = dir.cross(u);
+    std::vector<Eigen::Vector2d> pts;
+    bool shows = false;
+    const double bias = 0.3 * head_radius;
+    Eigen::Vector2d at;
+    if (!view_.project(apex, at)) return;
+    pts.push_back(at);
+    shows = visible(apex + bias * view_.towards_viewer(apex), bias);
+    const int n = 48;
+    for (int i = 0; i < n; ++i) {
+      const double phi = kTwoPi * i / n;
+      const Eigen::Vector3d q = base + head_radius * (std::cos(phi) * u + std::sin(phi) * v);
+      if (!view_.project(q, at)) return;
+      pts.push_back(at);
+      // A point a little inside the rim, nearer the axis and the viewer.
+      const Eigen::Vector3d inner = 0.8 * q + 0.2 * (0.5 * (base + apex));
+      shows = shows || visible(inner + bias * view_.towards_viewer(inner), bias);
+    }
+    if (!shows) return;
+    Fill f;
+    f.contours.push_back(convex_hull(pts));
+    f.color = a.color;
+    f.outline = f.contours;
+    f.outline_color = darker(a.color, 1.0);
+    f.outline_width = line_;
+    emit(f, view_.distance(0.5 * (base + apex)));
+  }
+
+  void add(const scene::Sphere& s) {
+    // The silhouette from the eye E at distance d from the centre: the circle of radius
+    // r √(1 − r²/d²) about c + (r²/d) n, n towards E, in the plane normal to n (the tangent
+    // cone's circle); orthographic: the great circle normal to the view axis.
+    Eigen::Vector3d n = view_.towards_viewer(s.center);
+    double rho = s.radius;
+    Eigen::Vector3d c = s.center;
+    if (view_.perspective()) {
+      const double d = (view_.eye() - s.center).norm();
+      if (d <= s.radius * (1 + 1e-9)) return;  // the eye is inside: the PNG shows nothing either
+      rho = s.radius * std::sqrt(1 - s.radius * s.radius / (d * d));
+      c = s.center + (s.radius * s.radius / d) * n;
+    }
+    const Eigen::Vector3d u = n.unitOrthogonal(), v = n.cross(u);
+    Eigen::Vector2d center_at;
+    if (!view_.project(c, center_at)) return;
+    const double px = rho * view_.pixels_per_unit(view_.distance(c));
+    const int count = std::clamp(static_cast<int>(std::ceil(kTwoPi * px / 2.0)), 24, 360);
+    Polyline2 ring;
+    const double bias = 0.05 * s.radius;
+    bool shows = visible(s.center + s.radius * n, bias);
+    for (int i = 0; i < count; ++i) {
+      const double phi = kTwoPi * i / count;
+      const Eigen::Vector3d dir = std::cos(phi) * u + std::sin(phi) * v;
+      Eigen::Vector2d at;
+      if (!view_.project(c + rho * dir, at)) return;
+      ring.push_back(at);
+      if (!shows && i % 4 == 0) {
+        const Eigen::Vector3d inside = s.center + s.radius * (0.9 * dir + 0.44 * n).normalized();
+        shows = visible(inside, bias);
+      }
+    }
+    if (!shows) return;
+    Fill f;
+    f.contours.push_back(ring);
+    f.color = s.color;
+    f.outline = f.contours;
+    f.outline_color = darker(s.color, 0.6);
+    f.outline_width = line_;
+    emit(f, view_.distance(s.center));
+  }
+
+  void add(const scene::Patch& p) {
+    // The front-facing part of the band, as the union of its front-facing quads (GL culls the
+    // rest), outlined along the edges where front meets back or the band ends.
+    const Eigen::Vector3d pole = p.pole.normalized();
+    const Eigen::Vector3d u = pole.unitOrthogonal(), v = pole.cross(u);
+    const int rings = std::max(2, static_cast<int>(std::ceil((p.theta1 - p.theta0) / (M_PI / 36))));
+    const int around = 96;
+    auto point = [&](int k, int j) {
+      const double theta = p.theta0 + (p.theta1 - p.theta0) * k / rings;
+      const double phi = kTwoPi * j / around;
+      return Eigen::Vector3d(p.center +
+                             p.radius * (std::sin(theta) * (std::cos(phi) * u + std::sin(phi) * v) +
+                                         std::cos(theta) * pole));
+    };
+    std::vector<char> front(static_cast<std::size_t>(rings * around), 0);
+    auto is_front = [&](int k, int j) {
+      if (k < 0 || k >= rings) return false;
+      return front[static_cast<std::size_t>(k * around + (j + around) % around)] != 0;
+    };
+    Fill f;
+    for (int k = 0; k < rings; ++k) {
+      for (int j = 0; j < around; ++j) {
+        const Eigen::Vector3d mid =
+            0.25 * (point(k, j) + point(k + 1, j) + point(k, j + 1) + point(k + 1, j + 1));
+        const Eigen::Vector3d normal = (mid - p.center).normalized();
+        if (normal.dot(view_.towards_viewer(mid)) <= 0) continue;
+        Polyline2 quad(4);
+        if (!view_.project(point(k, j), quad[0]) || !view_.project(point(k + 1, j), quad[1]) ||
+            !view_.project(point(k + 1, j + 1), quad[2]) ||
+            !view_.project(point(k, j + 1), quad[3])) {
+          continue;
+        }
+        // One winding for all (the union fills non-zero): make the signed area positive.
+        double area = 0;
+        for (int e = 0; e < 4; ++e) {
+          area += quad[e].x() * quad[(e + 1) % 4].y() - quad[(e + 1) % 4].x() * quad[e].y();
+        }
+        if (area < 0) std::reverse(quad.begin(), quad.end());
+        front[static_cast<std::size_t>(k * around + j)] = 1;
+        f.contours.push_back(quad);
+      }
+    }
+    if (f.contours.empty()) return;
+    auto edge = [&](int k0, int j0, int k1, int j1) {
+      Polyline2 e(2);
+      if (view_.project(point(k0, j0), e[0]) && view_.project(point(k1, j1), e[1])) {
+        f.outline.push_back(e);
+      }
+    };
+    for (int k = 0; k < rings; ++k) {
+      for (int j = 0; j < around; ++j) {
+        if (!is_front(k, j)) continue;
+        if (!is_front(k - 1, j)) edge(k, j, k, j + 1);
+        if (!is_front(k + 1, j)) edge(k + 1, j, k + 1, j + 1);
+        if (!is_front(k, j - 1)) edge(k, j, k + 1, j);
+        if (!is_front(k, j + 1)) edge(k, j + 1, k + 1, j + 1);
+      }
+    }
+    f.outline_closed = false;
+    f.color = p.color;
+    f.outline_color = darker(p.color, 0.6);
+    f.outline_width = line_;
+    emit(f, view_.distance(p.center));
+  }
+
+  static Polyline2 convex_hull(std::vector<Eigen::Vector2d> p) {
+    // Andrew's monotone chain.
+    std::sort(p.begin(), p.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+      return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+    });
+    auto cross = [](const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+      return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+    };
+    Polyline2 h(2 * p.size());
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      while (k >= 2 && cross(h[k - 2], h[k - 1], p[i]) <= 0) --k;
+      h[k++] = p[i];
+    }
+    for (std::size_t i = p.size() - 1, t = k + 1; i > 0; --i) {
+      while (k >= t && cross(h[k - 2], h[k - 1], p[i - 1]) <= 0) --k;
+      h[k++] = p[i - 1];
+    }
+    h.resize(k > 1 ? k - 1 : k);
+    return h;
+  }
+
+  const scene::Scene& scene_;
+  const DepthImage& opaque_;
+  const DepthImage& occluders_;
+  View view_;
+  std::vector<SphereInfo> spheres_;
+  bool has_occluder_ = false;
+  double line_ = 1;  // outline width in pixels: 1 at 720 lines
+  int index_ = -1;
+  std::vector<Keyed> keyed_;
+};
+
+}  // namespace
+
+DisplayList build_display_list(const scene::Scene& scene, const DepthImage& opaque,
+                               const DepthImage& occluders, FigureText text) {
+  DisplayList list;
+  list.width = opaque.width;
+  list.height = opaque.height;
+  list.items = Builder(scene, opaque, occluders).build();
+  list.text = std::move(text);
+  return list;
+}
+
+DisplayList build_display_list(Renderer& renderer, const scene::Scene& scene,
+                               const RenderOptions& options) {
+  const DepthImage opaque = renderer.render_depth(scene, options, DepthLayer::opaque);
+  const DepthImage occluders = renderer.render_depth(scene, options, DepthLayer::occluders);
+  return build_display_list(scene, opaque, occluders, renderer.text_layout(scene, options));
+}
+
+}  // namespace rotviz
