@@ -30,6 +30,8 @@ const std::map<std::string, std::string>& math_symbols() {
       {"Π", "\\Pi"},         {"Σ", "\\Sigma"}, {"Φ", "\\Phi"},     {"Ψ", "\\Psi"},
       {"Ω", "\\Omega"},      {"°", "^\\circ"}, {"±", "\\pm"},      {"×", "\\times"},
       {"·", "\\cdot"},       {"−", "-"},       {"′", "'"},         {"→", "\\to"},
+      {"″", "''"},           {"‴", "'''"},     {"²", "^2"},        {"³", "^3"},
+      {"¹", "^1"},           {"û", "\\hat u"}, {"\u0302", ""},     {"∞", "\\infty"},
       {"∈", "\\in"},         {"≤", "\\le"},    {"≥", "\\ge"},      {"≈", "\\approx"},
   };
   return symbols;
@@ -59,6 +61,8 @@ std::string math_of(const std::string& text) {
       out += "\\backslash ";
     } else if (c == " ") {
       out += "\\ ";
+    } else if (n > 1) {
+      out += "?";  // a character pdflatex cannot set without the document's own packages
     } else {
       out += c;
     }
@@ -93,7 +97,16 @@ std::string latex_math(const std::string& markup) {
 
 std::string latex_text(const std::string& text) {
   std::string out;
-  for (char c : text) {
+  for (std::size_t i = 0; i < text.size();) {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    const std::size_t n = std::min(utf8_length(c), text.size() - i);
+    if (n > 1) {  // beyond ASCII: a math symbol, or a character pdflatex cannot set
+      const auto it = math_symbols().find(text.substr(i, n));
+      out += it != math_symbols().end() ? "\\ensuremath{" + it->second + "}" : "?";
+      i += n;
+      continue;
+    }
+    ++i;
     switch (c) {
       case '\\':
         out += "\\textbackslash{}";
@@ -106,7 +119,7 @@ std::string latex_text(const std::string& text) {
       case '&':
       case '$':
         out += '\\';
-        out += c;
+        out += static_cast<char>(c);
         break;
       case '^':
         out += "\\^{}";
@@ -115,7 +128,7 @@ std::string latex_text(const std::string& text) {
         out += "\\~{}";
         break;
       default:
-        out += c;
+        out += static_cast<char>(c);
     }
   }
   return out;

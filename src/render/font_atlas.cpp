@@ -21,9 +21,12 @@ struct FontFile {
 };
 // Indexed by FontRole.
 constexpr FontFile kFontFiles[kFontRoles] = {
-    {"DejaVuSerif-Italic.ttf", "fonts-dejavu-extra"}, {"DejaVuSerif-Italic.ttf", "fonts-dejavu-extra"},
-    {"DejaVuSans-Bold.ttf", "fonts-dejavu-core"},      {"DejaVuSans.ttf", "fonts-dejavu-core"},
-    {"DejaVuSansMono.ttf", "fonts-dejavu-core"},       {"DejaVuSansMono-Bold.ttf", "fonts-dejavu-core"},
+    {"DejaVuSerif-Italic.ttf", "fonts-dejavu-extra"},
+    {"DejaVuSerif-Italic.ttf", "fonts-dejavu-extra"},
+    {"DejaVuSans-Bold.ttf", "fonts-dejavu-core"},
+    {"DejaVuSans.ttf", "fonts-dejavu-core"},
+    {"DejaVuSansMono.ttf", "fonts-dejavu-core"},
+    {"DejaVuSansMono-Bold.ttf", "fonts-dejavu-core"},
     {"DejaVuSans.ttf", "fonts-dejavu-core"},
 };
 constexpr float kFontFraction[kFontRoles] = {0.038f, 0.038f * 0.7f, 0.033f, 0.027f,
@@ -49,7 +52,8 @@ std::string font_file(FontRole role) {
 }
 
 float font_pixels(FontRole role, int height) {
-  return std::max(9.0f, std::round(kFontFraction[static_cast<int>(role)] * static_cast<float>(height)));
+  return std::max(9.0f,
+                  std::round(kFontFraction[static_cast<int>(role)] * static_cast<float>(height)));
 }
 
 FontAtlas::FontAtlas() : atlas_(std::make_unique<ImFontAtlas>()) {}
@@ -87,8 +91,8 @@ void FontAtlas::build() {
     config.OversampleH = 1;  // FreeType hints at the exact size: one texel per pixel
     config.OversampleV = 1;
     config.PixelSnapH = true;
-    fonts_[role] = atlas_->AddFontFromFileTTF(path.c_str(), font_pixels(static_cast<FontRole>(role), height_),
-                                              &config, ranges_.Data);
+    fonts_[role] = atlas_->AddFontFromFileTTF(
+        path.c_str(), font_pixels(static_cast<FontRole>(role), height_), &config, ranges_.Data);
     if (fonts_[role] == nullptr) throw RenderError("font " + path + " could not be read");
   }
   unsigned char* pixels = nullptr;

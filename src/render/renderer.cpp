@@ -11,7 +11,6 @@
 namespace rotviz {
 namespace {
 
-
 // Model matrix placing the unit z-axis along `dir` from `origin`: columns are an orthonormal
 // basis (x, y, dir/|dir|) scaled by (sx, sy, sz).
 Eigen::Matrix4d along(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir, double sx,
@@ -83,15 +82,17 @@ const scene::Color& color_of(const scene::Primitive& p) {
 
 }  // namespace
 
-PixelRect content_rect(const scene::Scene& scene, const Eigen::Matrix4d& view_projection,
-                       int width, int height) {
+PixelRect content_rect(const scene::Scene& scene, const Eigen::Matrix4d& view_projection, int width,
+                       int height) {
   const PixelRect full{0, 0, width, height};
   double x0 = width, y0 = height, x1 = 0, y1 = 0;
   for (const scene::Primitive& p : scene.primitives) {
     const Eigen::AlignedBox3d box = bounds_of(p);
     if (box.isEmpty()) continue;
     for (int corner = 0; corner < 8; ++corner) {
-      const Eigen::Vector4d c = view_projection * box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(corner)).homogeneous();
+      const Eigen::Vector4d c =
+          view_projection *
+          box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(corner)).homogeneous();
       if (c.w() <= 1e-9) return full;  // behind the eye: no finite bound, so draw everything
       const double x = (c.x() / c.w() * 0.5 + 0.5) * width;
       const double y = (c.y() / c.w() * 0.5 + 0.5) * height;
@@ -110,9 +111,7 @@ PixelRect content_rect(const scene::Scene& scene, const Eigen::Matrix4d& view_pr
   return {left, bottom, right - left, top - bottom};
 }
 
-Renderer::Renderer(Context& context)
-    : context_(context),
-      shader_("mesh.vert", "mesh.frag") {}
+Renderer::Renderer(Context& context) : context_(context), shader_("mesh.vert", "mesh.frag") {}
 
 double Renderer::pixel_radius(const Eigen::Vector3d& center, double radius) const {
   // Screen-space radius of a ball: r · (h / 2) · P₁₁ / depth in perspective, r · (h / 2) · P₁₁
@@ -142,8 +141,8 @@ void Renderer::draw(const scene::Arrow& a) {
   const double head_radius = a.head_radius * head / a.head_length;
   const double shaft = length - head;
   const Eigen::Vector3d base = a.origin + shaft * dir;
-  const int shaft_segments = segments_for(std::max(pixel_radius(a.origin, a.radius),
-                                                   pixel_radius(base, a.radius)));
+  const int shaft_segments =
+      segments_for(std::max(pixel_radius(a.origin, a.radius), pixel_radius(base, a.radius)));
   // The shaft ends a little inside the cone so no gap shows at the cone's base.
   draw_mesh(meshes_.cylinder(shaft_segments),
             along(a.origin, dir, a.radius, a.radius, shaft + 0.1 * head), a.color);
@@ -270,8 +269,8 @@ DepthImage Renderer::render_depth(const scene::Scene& scene, const RenderOptions
     const scene::Primitive& p = scene.primitives[i];
     const auto* tube = std::get_if<scene::Tube>(&p);
     const auto* sphere = std::get_if<scene::Sphere>(&p);
-    const bool wanted = layer == DepthLayer::occluders ? sphere && sphere->occluder
-                                                       : color_of(p).a >= 1.0f;
+    const bool wanted =
+        layer == DepthLayer::occluders ? sphere && sphere->occluder : color_of(p).a >= 1.0f;
     if (tube) {
       const auto [first, count] = tube_ranges[t++].solid;
       if (wanted) draw_mesh(tubes_, Eigen::Matrix4d::Identity(), tube->color, first, count);
@@ -290,9 +289,10 @@ DepthImage Renderer::render_depth(const scene::Scene& scene, const RenderOptions
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   // GL's row 0 is the bottom: flip so that row 0 is the top, as in Image.
   for (int y = 0; y < out.height / 2; ++y) {
-    std::swap_ranges(out.depth.begin() + static_cast<std::ptrdiff_t>(y) * out.width,
-                     out.depth.begin() + static_cast<std::ptrdiff_t>(y + 1) * out.width,
-                     out.depth.begin() + static_cast<std::ptrdiff_t>(out.height - 1 - y) * out.width);
+    std::swap_ranges(
+        out.depth.begin() + static_cast<std::ptrdiff_t>(y) * out.width,
+        out.depth.begin() + static_cast<std::ptrdiff_t>(y + 1) * out.width,
+        out.depth.begin() + static_cast<std::ptrdiff_t>(out.height - 1 - y) * out.width);
   }
   return out;
 }
@@ -433,8 +433,8 @@ void Renderer::unpremultiply(Image& image) {
   }
 }
 
-void Renderer::render_band(const std::string& text, const RenderOptions& options,
-                           int type_height, Image& out) {
+void Renderer::render_band(const std::string& text, const RenderOptions& options, int type_height,
+                           Image& out) {
   if (out.width != options.width || out.height != options.height) {
     out = Image(options.width, options.height);
   }

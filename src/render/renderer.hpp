@@ -13,7 +13,6 @@
 
 #include <vector>
 
-
 namespace rotviz {
 
 /// The largest image rotviz renders: per side (llvmpipe's limit) and in area, which bounds the
@@ -31,8 +30,8 @@ struct RenderOptions {
 /// The pixels that can be touched by the scene's primitives: the projection of each
 /// primitive's world-space bounding box, with a 2-pixel margin for antialiasing. The whole
 /// image when any box reaches behind the eye. Conservative: it never clips a primitive.
-PixelRect content_rect(const scene::Scene& scene, const Eigen::Matrix4d& view_projection,
-                       int width, int height);
+PixelRect content_rect(const scene::Scene& scene, const Eigen::Matrix4d& view_projection, int width,
+                       int height);
 
 /// Which primitives a depth image holds: the opaque ones (alpha 1, as the figure's opaque pass
 /// writes them, `show_hidden` curves whole) or the occluder spheres alone.
@@ -101,7 +100,7 @@ class Renderer {
 
   MeshCache meshes_;
   TextOverlay text_;
-  GpuMesh tubes_;                // every tube of the frame, streamed in one buffer
+  GpuMesh tubes_;  // every tube of the frame, streamed in one buffer
   Eigen::Matrix4d view_ = Eigen::Matrix4d::Identity();  // of the frame being drawn
   Eigen::Matrix4d projection_ = Eigen::Matrix4d::Identity();
   int height_ = 1;

@@ -1,7 +1,7 @@
 #include "render/text_overlay.hpp"
 
-#include <Eigen/Geometry>
 #include <imgui.h>
+#include <Eigen/Geometry>
 
 #include <algorithm>
 #include <cfloat>
@@ -69,8 +69,9 @@ void halo_text(ImDrawList* list, ImFont* font, const Eigen::Vector2d& at, const 
                     halo, text.c_str());
     }
   }
-  list->AddText(font, font->FontSize, ImVec2(static_cast<float>(at.x()), static_cast<float>(at.y())),
-                color, text.c_str());
+  list->AddText(font, font->FontSize,
+                ImVec2(static_cast<float>(at.x()), static_cast<float>(at.y())), color,
+                text.c_str());
 }
 
 Eigen::Vector2d text_size(ImFont* f, const std::string& text) {
@@ -89,7 +90,9 @@ TextOverlay::TextOverlay() {
   ImGui::SetCurrentContext(caller);  // CreateContext made it current only if none was
 }
 
-TextOverlay::~TextOverlay() { ImGui::DestroyContext(context_); }
+TextOverlay::~TextOverlay() {
+  ImGui::DestroyContext(context_);
+}
 
 void TextOverlay::prepare(const scene::Scene& scene, int height) {
   std::vector<std::string> texts{scene.title, scene.caption, scene.readout.warning};
@@ -125,7 +128,8 @@ TextOverlay::TableLayout TextOverlay::table_layout(const scene::Table& table) co
   l.columns.assign(table.header.size(), 0.0);
   for (std::size_t c = 0; c < table.header.size(); ++c) {
     l.columns[c] = text_size(bold, table.header[c]).x() * f->FontSize / bold->FontSize;
-    for (const auto& row : table.rows) l.columns[c] = std::max(l.columns[c], text_size(f, row[c]).x());
+    for (const auto& row : table.rows)
+      l.columns[c] = std::max(l.columns[c], text_size(f, row[c]).x());
   }
   double width = 0;
   for (double w : l.columns) width += w;
@@ -207,8 +211,8 @@ FigureText TextOverlay::layout(const scene::Scene& scene, const Eigen::Matrix4d&
       y += line;
     }
     if (!readout.warning.empty()) {
-      piece(TextKind::warning, FontRole::mono_bold, bold, {panel.min.x() + pad, y},
-            readout.warning, {0.78f, 0.24f, 0.0f, 1.0f});
+      piece(TextKind::warning, FontRole::mono_bold, bold, {panel.min.x() + pad, y}, readout.warning,
+            {0.78f, 0.24f, 0.0f, 1.0f});
     }
     taken.push_back(panel);
   }
@@ -218,8 +222,7 @@ FigureText TextOverlay::layout(const scene::Scene& scene, const Eigen::Matrix4d&
     const TableLayout l = table_layout(scene.table);
     ImFont* f = fonts_.font(FontRole::caption);
     ImFont* bold = fonts_.font(FontRole::title);
-    Box box{{std::round(0.5 * (width - l.size.x())), std::round(h - margin - l.size.y())},
-            l.size};
+    Box box{{std::round(0.5 * (width - l.size.x())), std::round(h - margin - l.size.y())}, l.size};
     for (const Box& t : taken) {
       if (box.overlaps(t)) box.min.y() = std::round(t.min.y() - 0.5 * margin - l.size.y());
     }
@@ -229,8 +232,9 @@ FigureText TextOverlay::layout(const scene::Scene& scene, const Eigen::Matrix4d&
       double x = box.min.x() + l.pad;
       for (std::size_t c = 0; c < cells.size(); ++c) {
         // The header is bold at the caption's size.
-        TextPiece& p = piece(kind, kind == TextKind::table_header ? FontRole::title : FontRole::caption,
-                             kind == TextKind::table_header ? bold : f, {x, y}, cells[c], kInk);
+        TextPiece& p =
+            piece(kind, kind == TextKind::table_header ? FontRole::title : FontRole::caption,
+                  kind == TextKind::table_header ? bold : f, {x, y}, cells[c], kInk);
         p.ascent *= f->FontSize / p.font_pixels;
         p.font_pixels = f->FontSize;
         x += l.columns[c] + gap;
@@ -267,11 +271,11 @@ FigureText TextOverlay::layout(const scene::Scene& scene, const Eigen::Matrix4d&
   }
   ImFont* label_font = fonts_.font(FontRole::label);
   const double label_size = label_font->FontSize;
-  const std::vector<Box> boxes = place_labels(
-      requests, 0.25 * label_size, inner, taken,
-      requests.empty() ? std::vector<Capsule>()
-                       : figure_capsules(scene, view_projection, width, height, 0.1 * label_size,
-                                         0.08 * label_size));
+  const std::vector<Box> boxes =
+      place_labels(requests, 0.25 * label_size, inner, taken,
+                   requests.empty() ? std::vector<Capsule>()
+                                    : figure_capsules(scene, view_projection, width, height,
+                                                      0.1 * label_size, 0.08 * label_size));
   for (std::size_t i = 0; i < boxes.size(); ++i) {
     const Eigen::Vector2d origin = boxes[i].min.array().round();
     const scene::Color color = faded(shown[i]->color, alphas[i]);
@@ -290,8 +294,8 @@ FigureText TextOverlay::layout(const scene::Scene& scene, const Eigen::Matrix4d&
   return out;
 }
 
-void TextOverlay::draw(const scene::Scene& scene, const Eigen::Matrix4d& view_projection,
-                       int width, int height) {
+void TextOverlay::draw(const scene::Scene& scene, const Eigen::Matrix4d& view_projection, int width,
+                       int height) {
   const FigureText text = layout(scene, view_projection, width, height);
   if (text.pieces.empty() && text.panels.empty()) return;
 

@@ -76,3 +76,19 @@ endforeach()
 rotviz_add_gtest(huge_pages_tests
   SOURCES huge_pages_test.cpp ${PROJECT_SOURCE_DIR}/src/app/process/huge_pages.cpp)
 target_include_directories(huge_pages_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
+
+# Vector figures (issue 14): each preset's SVG and PDF against its PNG, occlusion in the SVG,
+# text, the LaTeX overlay through pdflatex, bad input (tests/cli/vector_test.py).
+set(ROTVIZ_VECTOR_CASES
+  axis_behind_opaque_sphere interlocking_rings_hide_each_other hidden_curve_dashed_behind_occluder
+  text_is_text latex_overlay_compiles vector_bad_input
+  iou_axis_angle iou_composition iou_euler_branches iou_euler_gimbal iou_euler_gimbal_family
+  iou_euler_xyz_rpy iou_euler_zyz iou_exp_map_sphere iou_fixed_point_rotation
+  iou_interpolation_sphere iou_no_free_lunch iou_quaternion_double_cover iou_rotating_frame
+  iou_sphere_atlas)
+foreach(_case ${ROTVIZ_VECTOR_CASES})
+  add_test(NAME vector.${_case}
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/vector_test.py $<TARGET_FILE:rotviz>
+            ${PROJECT_SOURCE_DIR} ${_case})
+  set_tests_properties(vector.${_case} PROPERTIES ENVIRONMENT "${ROTVIZ_TEST_ENV}" TIMEOUT 120)
+endforeach()

@@ -47,6 +47,13 @@ def gallery_writes_everything():
         for name in presets():
             check(png_header(os.path.join(d, name + ".png"))[:2] == (320, 180), name + ".png")
             check(f'src="{name}.png"' in index, f"index.html does not show {name}")
+            # The vector figures: a PDF page of 320x180 px at 96 dpi (240x135 pt), an SVG.
+            with open(os.path.join(d, name + ".pdf"), "rb") as f:
+                check(b"/MediaBox [ 0 0 240 135 ]" in f.read(), name + ".pdf: not a 240x135 pt page")
+            with open(os.path.join(d, name + ".svg"), encoding="utf-8") as f:
+                check('viewBox="0 0 320 180"' in f.read(), name + ".svg: not a 320x180 figure")
+            for ext in (".pdf", ".svg"):
+                check(f'href="{name}{ext}"' in index, f"index.html does not link {name}{ext}")
             frames = frame_count(name)
             for ext, pix_fmt in ((".gif", "bgra"), (".mp4", "yuv420p")):
                 path = os.path.join(d, name + ext)

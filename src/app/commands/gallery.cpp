@@ -1,17 +1,20 @@
 #include "app/commands/gallery.hpp"
 
-#include "app/commands/figure_record.hpp"
-#include "app/commands/frame_range.hpp"
-#include "app/process/interrupt_signals.hpp"
-#include "app/commands/output_directory.hpp"
 #include "app/animation/output_format.hpp"
 #include "app/animation/render_sequence.hpp"
+#include "app/commands/figure_record.hpp"
+#include "app/commands/frame_range.hpp"
+#include "app/commands/output_directory.hpp"
+#include "app/process/interrupt_signals.hpp"
 #include "output/atomic_file.hpp"
+#include "output/pdf_writer.hpp"
 #include "output/png.hpp"
+#include "output/svg_writer.hpp"
 #include "render/context.hpp"
 #include "render/renderer.hpp"
 #include "scene/evaluate.hpp"
 #include "scene/preset.hpp"
+#include "vector/build_display_list.hpp"
 
 #include <chrono>
 #include <cstdio>
@@ -41,11 +44,20 @@ std::string html_escape(const std::string& s) {
   std::string out;
   for (char c : s) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -60,12 +72,14 @@ std::string index_html(const std::vector<Entry>& entries) {
       "figure { margin: 0 0 3em; } img { width: 100%; border: 1px solid #ddd; }\n"
       "figcaption { margin-top: .5em; } .files { font-size: 90%; }\n"
       "</style>\n</head>\n<body>\n<h1>rotviz gallery</h1>\n"
-      "<p>Every preset's still figure (<code>rotviz gallery</code>); animated presets link to "
-      "their GIF and MP4.</p>\n";
+      "<p>Every preset's still figure (<code>rotviz gallery</code>), with its PDF and SVG; "
+      "animated presets link to their GIF and MP4.</p>\n";
   for (const Entry& e : entries) {
     h += "<figure id=\"" + e.name + "\">\n<img src=\"" + e.name + ".png\" alt=\"" +
-         html_escape(e.title) + "\">\n<figcaption><b>" + e.name + "</b>: " +
-         html_escape(e.title) + "<br>" + html_escape(e.description) + "\n";
+         html_escape(e.title) + "\">\n<figcaption><b>" + e.name + "</b>: " + html_escape(e.title) +
+         "<br>" + html_escape(e.description) + "\n";
+    h += "<div class=\"files\">Vector: <a href=\"" + e.name + ".pdf\">PDF</a> · <a href=\"" +
+         e.name + ".svg\">SVG</a></div>\n";
     if (e.animated) {
       h += "<div class=\"files\">Animation: <a href=\"" + e.name + ".gif\">GIF</a> · <a href=\"" +
            e.name + ".mp4\">MP4</a></div>\n";
@@ -102,7 +116,8 @@ int run(const GalleryArguments& args) {
       const scene::SceneDescription d = scene::load_scene(name);
       const scene::ParameterSet params(d.parameters);
       const int still = scene::still_frame(d, params);
-      renderer.render(scene::evaluate(d, params, still), options, image);
+      const scene::Scene scene = scene::evaluate(d, params, still);
+      renderer.render(scene, options, image);
       const std::string path = (dir / (name + ".png")).string();
       // The record of `rotviz render NAME --frame STILL --size SIZE`: --from-png renders it again.
       PngWriteOptions png = still_png_options(d);
@@ -115,9 +130,14 @@ int run(const GalleryArguments& args) {
       record.dpi = png.dpi;
       png.text.emplace_back(kFigureRecordKeyword, to_json(record));
       save_png(path, image, png);
+      // The same still as vector figures for documents (96 dpi: the PNG's size in points).
+      const DisplayList vector = build_display_list(renderer, scene, options);
+      write_pdf((dir / (name + ".pdf")).string(), vector, png.dpi, true);
+      write_svg((dir / (name + ".svg")).string(), vector, png.dpi);
       entries.push_back(
           {name, d.title, d.description, !args.stills_only && scene::frame_count(d, params) > 1});
-      if (!args.quiet) std::fprintf(stderr, "rotviz: %s (%.2f s)\n", path.c_str(), seconds_since(t0));
+      if (!args.quiet)
+        std::fprintf(stderr, "rotviz: %s (%.2f s)\n", path.c_str(), seconds_since(t0));
     }
   }
 
@@ -161,13 +181,17 @@ Command add_gallery_command(CLI::App& root) {
   Command cmd;
   auto args = std::make_shared<GalleryArguments>();
   cmd.app = root.add_subcommand(
-      "gallery", "Render every preset's still figure, a GIF and an MP4 of the animated ones, "
-                 "and an index.html");
-  cmd.app->add_option("-o,--output", args->out, "directory for NAME.png, .gif, .mp4, index.html")
+      "gallery",
+      "Render every preset's still figure, a GIF and an MP4 of the animated ones, "
+      "and an index.html");
+  cmd.app
+      ->add_option("-o,--output", args->out,
+                   "directory for NAME.png, .pdf, .svg, .gif, .mp4, index.html")
       ->capture_default_str();
   cmd.app->add_option("--size", args->size, "still size WIDTHxHEIGHT")->capture_default_str();
-  cmd.app->add_option("--animation-size", args->animation_size,
-                      "GIF and MP4 size WIDTHxHEIGHT (even numbers for MP4)")
+  cmd.app
+      ->add_option("--animation-size", args->animation_size,
+                   "GIF and MP4 size WIDTHxHEIGHT (even numbers for MP4)")
       ->capture_default_str();
   cmd.app->add_flag("--stills", args->stills_only, "only the still figures (and the index)");
   cmd.app->add_flag("-q,--quiet", args->quiet, "print nothing on success");

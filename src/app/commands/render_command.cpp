@@ -1,16 +1,16 @@
 #include "app/commands/render_command.hpp"
 
 #include "app/animation/contact_sheet.hpp"
-#include "app/commands/figure_record.hpp"
-#include "app/commands/frame_range.hpp"
-#include "app/process/interrupt_signals.hpp"
-#include "app/commands/output_directory.hpp"
 #include "app/animation/output_format.hpp"
 #include "app/animation/progress.hpp"
 #include "app/animation/render_sequence.hpp"
 #include "app/animation/render_sheet.hpp"
-#include "app/commands/scene_arguments.hpp"
 #include "app/animation/supersample.hpp"
+#include "app/commands/figure_record.hpp"
+#include "app/commands/frame_range.hpp"
+#include "app/commands/output_directory.hpp"
+#include "app/commands/scene_arguments.hpp"
+#include "app/process/interrupt_signals.hpp"
 #include "output/downsample.hpp"
 #include "output/latex_overlay.hpp"
 #include "output/pdf_writer.hpp"
@@ -77,8 +77,14 @@ std::string record_text(const RenderArguments& args, const LoadedScene& s,
                         std::optional<int> frame) {
   const FigureRecord record{s.description.source,
                             args.recorded_origin.empty() ? args.scene.scene : args.recorded_origin,
-                            args.scene.assignments, args.scene.degrees, frame, args.strip,
-                            args.size, args.transparent, args.supersample, args.dpi};
+                            args.scene.assignments,
+                            args.scene.degrees,
+                            frame,
+                            args.strip,
+                            args.size,
+                            args.transparent,
+                            args.supersample,
+                            args.dpi};
   std::string text = to_json(record);
   return text.size() + 64 > kMaxPngTextBytes ? std::string() : text;
 }
@@ -171,8 +177,9 @@ std::string vector_format(const RenderArguments& args) {
 int run_vector(const RenderArguments& args, const LoadedScene& s, const RenderOptions& options,
                const std::string& format, int frames) {
   if (!args.frames.empty() || !args.strip.empty() || !args.sheet.empty()) {
-    throw std::invalid_argument("-o " + args.out + ": a ." + format +
-                                " figure holds one frame; --frames, --strip and --sheet write PNGs");
+    throw std::invalid_argument(
+        "-o " + args.out + ": a ." + format +
+        " figure holds one frame; --frames, --strip and --sheet write PNGs");
   }
   if (args.transparent) {
     throw std::invalid_argument("--transparent: a ." + format +
@@ -184,16 +191,17 @@ int run_vector(const RenderArguments& args, const LoadedScene& s, const RenderOp
                                 " figure is resolution-free; it applies to PNG and video");
   }
   if (args.latex && format != "pdf") {
-    throw std::invalid_argument("--latex: the LaTeX overlay goes with a PDF (-o FIG.pdf --latex); "
-                                "an SVG keeps its text as <text>");
+    throw std::invalid_argument(
+        "--latex: the LaTeX overlay goes with a PDF (-o FIG.pdf --latex); "
+        "an SVG keeps its text as <text>");
   }
   const int f = args.frame ? *args.frame : scene::still_frame(s.description, s.params);
   if (f < 0 || f >= frames) {
     throw std::invalid_argument("--frame " + std::to_string(f) + ": the scene has frames 0.." +
                                 std::to_string(frames - 1));
   }
-  const fs::path out =
-      args.out.empty() ? fs::path("renders") / (s.description.name + "." + format) : fs::path(args.out);
+  const fs::path out = args.out.empty() ? fs::path("renders") / (s.description.name + "." + format)
+                                        : fs::path(args.out);
   prepare_directory(out.has_parent_path() ? out.parent_path() : fs::path("."));
   const scene::Scene scene = scene::evaluate(s.description, s.params, f);
   Progress progress(1, args.quiet);
@@ -297,9 +305,10 @@ Command add_render_command(CLI::App& root) {
   cmd.app = root.add_subcommand("render", "Render a preset or scene file to PNG or video");
   CLI::App& app = *cmd.app;
   args->scene.add_to(app, true);
-  app.add_option("-o,--output", args->out,
-                 "a .png, .svg or .pdf file for one frame, a directory for --frames, or a .mp4, .gif or .webm "
-                 "video (default: renders/NAME.png, renders/NAME/ or renders/NAME.EXT)");
+  app.add_option(
+      "-o,--output", args->out,
+      "a .png, .svg or .pdf file for one frame, a directory for --frames, or a .mp4, .gif or .webm "
+      "video (default: renders/NAME.png, renders/NAME/ or renders/NAME.EXT)");
   app.add_option("--size", args->size, "image size WIDTHxHEIGHT (of each tile of a sheet)")
       ->capture_default_str();
   auto* frame =
@@ -340,7 +349,9 @@ Command add_render_command(CLI::App& root) {
                  "render K times wider and taller with MSAA, then filter down (1..4)")
       ->check(CLI::Range(1, kMaxSupersample))
       ->capture_default_str();
-  app.add_option("--dpi", args->dpi, "resolution: the PNG's pHYs chunk; the page size of an SVG or PDF (--size in pixels at DPI)")
+  app.add_option("--dpi", args->dpi,
+                 "resolution: the PNG's pHYs chunk; the page size of an SVG or PDF (--size in "
+                 "pixels at DPI)")
       ->check(CLI::Range(kMinDpi, kMaxDpi))
       ->capture_default_str();
   app.get_option("scene")->required(false);
