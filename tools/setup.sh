@@ -11,6 +11,7 @@ packages=(
   xvfb xauth
   libgtest-dev libgmock-dev libbenchmark-dev
   ffmpeg
+  libcairo2-dev librsvg2-bin poppler-utils texlive-latex-base texlive-pictures
   python3 python3-matplotlib python3-scipy python3-numpy
   clang-14 libclang-rt-14-dev valgrind
 )
