@@ -16,17 +16,19 @@ case "${1-}" in
 esac
 
 # The binary: compiler, build tools, libraries, the DejaVu fonts of its text, SDL2 for the
-# viewer's window, ffmpeg for the videos `rotviz gallery` writes.
+# viewer's window, cairo for PDF figures, ffmpeg for the videos `rotviz gallery` writes.
 packages=(
   build-essential cmake ninja-build pkg-config git python3
   libeigen3-dev libosmesa6-dev nlohmann-json3-dev libcli11-dev libpng-dev libdeflate-dev
   libimgui-dev libstb-dev libfreetype-dev fonts-dejavu-core fonts-dejavu-extra libsdl2-dev
+  libcairo2-dev
   ffmpeg
 )
 # Everything else: GoogleTest and Google Benchmark, Xvfb for the viewer's window test, the
 # comparison benchmarks' and reference data's Python, clang and valgrind for the fuzz targets
 # and memcheck, help2man for the man page, dpkg-dev (dpkg-shlibdeps) and man-db for the package
-# and its test, python3-pil, python3-jsonschema and chromium for rotviz test's report tests.
+# and its test, python3-pil, python3-jsonschema and chromium for rotviz test's report tests,
+# librsvg2-bin, poppler-utils and TeX Live for the vector figures' tests.
 if ((tests)); then
   packages+=(
     xvfb xauth
@@ -35,6 +37,7 @@ if ((tests)); then
     clang-14 libclang-rt-14-dev valgrind
     help2man dpkg-dev man-db
     python3-pil python3-jsonschema chromium
+    librsvg2-bin poppler-utils texlive-latex-base texlive-pictures
   )
 fi
 

@@ -13,12 +13,16 @@
 #include "app/commands/scene_arguments.hpp"
 #include "app/animation/supersample.hpp"
 #include "output/downsample.hpp"
+#include "output/latex_overlay.hpp"
+#include "output/pdf_writer.hpp"
 #include "output/png.hpp"
+#include "output/svg_writer.hpp"
 #include "render/context.hpp"
 #include "render/render_error.hpp"
 #include "render/renderer.hpp"
 #include "scene/evaluate.hpp"
 #include "scene/scene_error.hpp"
+#include "vector/build_display_list.hpp"
 
 #include <cstdio>
 #include <filesystem>
@@ -44,6 +48,7 @@ struct RenderArguments {
   std::optional<double> fps;
   bool resume = false;
   bool transparent = false;
+  bool latex = false;
   bool quiet = false;
   bool watch = false;
   int supersample = 1;
@@ -151,6 +156,76 @@ int run_sequence(const RenderArguments& args, const LoadedScene& s, const Render
   return render_sequence(s, job, signals);
 }
 
+// "svg" or "pdf" when --format or -o's extension asks for a vector figure, else empty.
+std::string vector_format(const RenderArguments& args) {
+  if (args.format == "svg" || args.format == "pdf") {
+    const std::string extension = fs::path(args.out).extension().string();
+    if (!args.out.empty() && extension != "." + args.format) {
+      throw std::invalid_argument("--format " + args.format + " contradicts -o " + args.out +
+                                  "; give one of them, or make them agree");
+    }
+    return args.format;
+  }
+  if (!args.format.empty()) return "";
+  const std::string extension = fs::path(args.out).extension().string();
+  return extension == ".svg" || extension == ".pdf" ? extension.substr(1) : "";
+}
+
+// One frame as an SVG or PDF (and with --latex, its .pdf_tex overlay): the display list of the
+// frame, its visibility from the renderer's depth at the figure's size.
+int run_vector(const RenderArguments& args, const LoadedScene& s, const RenderOptions& options,
+               const std::string& format, int frames) {
+  if (!args.frames.empty() || !args.strip.empty() || !args.sheet.empty()) {
+    throw std::invalid_argument(
+        "-o " + args.out + ": a ." + format +
+        " figure holds one frame; --frames, --strip and --sheet write PNGs");
+  }
+  if (args.transparent) {
+    throw std::invalid_argument("--transparent: a ." + format +
+                                " figure has no background (the page shows through); it applies "
+                                "to PNG and video");
+  }
+  if (args.supersample != 1) {
+    throw std::invalid_argument("--supersample: a ." + format +
+                                " figure is resolution-free; it applies to PNG and video");
+  }
+  if (args.latex && format != "pdf") {
+    throw std::invalid_argument(
+        "--latex: the LaTeX overlay goes with a PDF (-o FIG.pdf --latex); "
+        "an SVG keeps its text as <text>");
+  }
+  const int f = args.frame ? *args.frame : scene::still_frame(s.description, s.params);
+  if (f < 0 || f >= frames) {
+    throw std::invalid_argument("--frame " + std::to_string(f) + ": the scene has frames 0.." +
+                                std::to_string(frames - 1));
+  }
+  const fs::path out = args.out.empty() ? fs::path("renders") / (s.description.name + "." + format)
+                                        : fs::path(args.out);
+  prepare_directory(out.has_parent_path() ? out.parent_path() : fs::path("."));
+  const scene::Scene scene = scene::evaluate(s.description, s.params, f);
+  Progress progress(1, args.quiet);
+  Context context;
+  Renderer renderer(context);
+  const DisplayList list = build_display_list(renderer, scene, options);
+  if (format == "svg") {
+    write_svg(out.string(), list, args.dpi);
+  } else if (!args.latex) {
+    write_pdf(out.string(), list, args.dpi, true);
+  } else {
+    // The overlay first: should the PDF fail, no .pdf_tex points at an old figure.
+    const std::string tex = out.string() + "_tex";
+    write_latex_overlay(tex, list, out.filename().string(), args.dpi);
+    try {
+      write_pdf(out.string(), list, args.dpi, false);
+    } catch (...) {
+      fs::remove(tex);
+      throw;
+    }
+  }
+  progress.summary(1, out.string());
+  return 0;
+}
+
 // One frame to one PNG: the still figure (or --frame) of `s` through `renderer`, written
 // atomically to -o. The one path of a single figure, for a plain render and every --watch update.
 // `progress` times it (a plain render's from before the context is made, as a whole process).
@@ -196,17 +271,29 @@ int run_watch(const RenderArguments& args, InterruptSignals& signals) {
   if (choose_video_format(args.format, args.out)) {
     throw std::invalid_argument("--watch re-renders one still figure into a .png, not a video");
   }
-  if (!args.out.empty()) png_output(args, "", ".png");  // a bad -o now, not at every update
+  // A vector figure (-o FIG.svg or FIG.pdf) makes its own context at every update; a PNG keeps one.
+  const std::string vector = vector_format(args);
+  if (!args.out.empty() && vector.empty()) png_output(args, "", ".png");  // a bad -o now
   const RenderOptions options = render_options(args);
   FileWatch watch(file, "--watch");
-  Context context;
-  Renderer gl_renderer(context);
-  SupersampledRenderer renderer(gl_renderer, options, args.supersample);
+  std::optional<Context> context;
+  std::optional<Renderer> gl_renderer;
+  std::optional<SupersampledRenderer> renderer;
+  if (vector.empty()) {
+    context.emplace();
+    gl_renderer.emplace(*context);
+    renderer.emplace(*gl_renderer, options, args.supersample);
+  }
   std::fprintf(stderr, "rotviz: watching %s (Ctrl-C ends)\n", file.c_str());
   const auto update = [&] {
     try {
+      const LoadedScene s = load_scene(args.scene);
+      if (!vector.empty()) {
+        run_vector(args, s, options, vector, scene::frame_count(s.description, s.params));
+        return;
+      }
       Progress progress(1, args.quiet);
-      render_still(args, load_scene(args.scene), renderer, progress, signals);
+      render_still(args, s, *renderer, progress, signals);
     } catch (const scene::SceneError& e) {
       std::fprintf(stderr, "rotviz: %s\n", e.what());
     } catch (const std::invalid_argument& e) {
@@ -238,6 +325,12 @@ int run(const RenderArguments& given) {
   const LoadedScene s = load_scene(args.scene);
   const RenderOptions options = render_options(args);
   const int frames = scene::frame_count(s.description, s.params);
+  if (const std::string vector = vector_format(args); !vector.empty()) {
+    return run_vector(args, s, options, vector, frames);
+  }
+  if (args.latex) {
+    throw std::invalid_argument("--latex: the LaTeX overlay goes with a PDF (-o FIG.pdf --latex)");
+  }
   const std::optional<VideoFormat> video = choose_video_format(args.format, args.out);
   const bool several = !args.strip.empty() || !args.sheet.empty();
   if (video && several) {
@@ -282,9 +375,10 @@ Command add_render_command(CLI::App& root) {
   cmd.app = root.add_subcommand("render", "Render a preset or scene file to PNG or video");
   CLI::App& app = *cmd.app;
   args->scene.add_to(app, true);
-  app.add_option("-o,--output", args->out,
-                 "a .png file for one frame, a directory for --frames, or a .mp4, .gif or .webm "
-                 "video (default: renders/NAME.png, renders/NAME/ or renders/NAME.EXT)");
+  app.add_option(
+      "-o,--output", args->out,
+      "a .png, .svg or .pdf file for one frame, a directory for --frames, or a .mp4, .gif or .webm "
+      "video (default: renders/NAME.png, renders/NAME/ or renders/NAME.EXT)");
   app.add_option("--size", args->size, "image size WIDTHxHEIGHT (of each tile of a sheet)")
       ->capture_default_str();
   auto* frame =
@@ -298,7 +392,8 @@ Command add_render_command(CLI::App& root) {
       ->excludes(frame)
       ->check(non_empty);
   app.add_option("--format", args->format,
-                 "png, mp4 (H.264), gif or webm (VP9 with alpha); default: from -o's extension");
+                 "png, svg, pdf, mp4 (H.264), gif or webm (VP9 with alpha); default: from -o's "
+                 "extension");
   app.add_option("--fps", args->fps, "frames per second of a video (default: the scene's)");
   auto* strip = app.add_option("--strip", args->strip,
                                "render frames F1,F2,... or A:B:STEP side by side into one .png (a "
@@ -329,7 +424,12 @@ Command add_render_command(CLI::App& root) {
                  "render K times wider and taller with MSAA, then filter down (1..4)")
       ->check(CLI::Range(1, kMaxSupersample))
       ->capture_default_str();
-  app.add_option("--dpi", args->dpi, "resolution written to the PNG's pHYs chunk")
+  app.add_flag("--latex", args->latex,
+               "with -o FIG.pdf: the text as a LaTeX overlay FIG.pdf_tex (\\input it; the PDF "
+               "has no text)");
+  app.add_option("--dpi", args->dpi,
+                 "resolution: the PNG's pHYs chunk; the page size of an SVG or PDF (--size in "
+                 "pixels at DPI)")
       ->check(CLI::Range(kMinDpi, kMaxDpi))
       ->capture_default_str();
   app.get_option("scene")->required(false);
