@@ -37,7 +37,6 @@ add_executable(rotviz
   test/figure_render.cpp
   test/figure_result.cpp
   test/manifest.cpp
-  test/markup_text.cpp
   test/report_html.cpp
   test/report_junit.cpp
   test/report_summary.cpp

@@ -6,6 +6,7 @@ add_library(rotviz_output STATIC
   font_face.cpp
   image_diff.cpp
   latex_overlay.cpp
+  markup_text.cpp
   pdf_writer.cpp
   frame_writer.cpp
   png.cpp

@@ -2,6 +2,7 @@
 
 #include "output/atomic_file.hpp"
 #include "output/font_face.hpp"
+#include "output/markup_text.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -26,29 +27,6 @@ std::string hex(const scene::Color& c) {
   char buf[8];
   std::snprintf(buf, sizeof buf, "#%02x%02x%02x", byte(c.r), byte(c.g), byte(c.b));
   return buf;
-}
-
-std::string escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
 }
 
 void path_data(std::string& d, const Polyline2& p, bool closed) {
@@ -131,7 +109,7 @@ std::string svg_document(const DisplayList& list, double dpi) {
              "\" stroke-width=\"" + num(2 * t.halo_radius) +
              "\" stroke-linejoin=\"round\" paint-order=\"stroke\"";
     }
-    out += ">" + escape(t.text) + "</text>\n";
+    out += ">" + markup_escape(t.text) + "</text>\n";
   }
   return out + "</g>\n</svg>\n";
 }

@@ -7,6 +7,7 @@
 #include "app/commands/output_directory.hpp"
 #include "app/process/interrupt_signals.hpp"
 #include "output/atomic_file.hpp"
+#include "output/markup_text.hpp"
 #include "output/pdf_writer.hpp"
 #include "output/png.hpp"
 #include "output/svg_writer.hpp"
@@ -40,29 +41,6 @@ struct Entry {
   bool animated = false;
 };
 
-std::string html_escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
-
 // renders/index.html: every still, and for the animated presets the GIF and the MP4.
 std::string index_html(const std::vector<Entry>& entries) {
   std::string h =
@@ -76,8 +54,8 @@ std::string index_html(const std::vector<Entry>& entries) {
       "animated presets link to their GIF and MP4.</p>\n";
   for (const Entry& e : entries) {
     h += "<figure id=\"" + e.name + "\">\n<img src=\"" + e.name + ".png\" alt=\"" +
-         html_escape(e.title) + "\">\n<figcaption><b>" + e.name + "</b>: " + html_escape(e.title) +
-         "<br>" + html_escape(e.description) + "\n";
+         markup_escape(e.title) + "\">\n<figcaption><b>" + e.name + "</b>: " + markup_escape(e.title) +
+         "<br>" + markup_escape(e.description) + "\n";
     h += "<div class=\"files\">Vector: <a href=\"" + e.name + ".pdf\">PDF</a> · <a href=\"" +
          e.name + ".svg\">SVG</a></div>\n";
     if (e.animated) {

@@ -1,6 +1,6 @@
 #include "app/test/report_junit.hpp"
 
-#include "app/test/markup_text.hpp"
+#include "output/markup_text.hpp"
 
 #include <cstdio>
 #include <cstring>

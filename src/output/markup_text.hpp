@@ -1,5 +1,6 @@
 #pragma once
-// Text inside HTML and XML (the report's index.html and junit.xml): valid whatever the input.
+// Text inside HTML and XML (rotviz test's index.html and junit.xml, the gallery's index.html,
+// SVG figures): valid whatever the input.
 #include <string>
 
 namespace rotviz {
