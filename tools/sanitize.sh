@@ -21,4 +21,9 @@ cmake --build build-asan -j"$(nproc)"
 export ASAN_OPTIONS=abort_on_error=1:detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1
 export LSAN_OPTIONS="suppressions=$PWD/tools/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-ctest --test-dir build-asan --output-on-failure -j2
+# Two tests bound resident memory (a GIF's peak against its frame count, a long sequence's RSS
+# against its value at frame 100): under ASan they measure its allocator (quarantine, redzones,
+# fake stacks for use-after-return), which grows by design (measured: 352 -> 482 MB and 374 ->
+# 507 MB; with quarantine_size_mb=0 the second still +16%). They run in the plain build only.
+ctest --test-dir build-asan --output-on-failure -j2 \
+  -E '^animation\.(gif_memory_does_not_grow_with_frames|long_sequence_stays_flat)$'
