@@ -74,7 +74,8 @@ def png_header(path):
 
 
 def png_pixels(path):
-    """Decodes an 8-bit RGBA, non-interlaced PNG: rows of bytes."""
+    """Decodes an 8-bit RGBA (or, for another tool's file, RGB) non-interlaced PNG: (width,
+    height, rows of bytes), 4 or 3 bytes a pixel."""
     with open(path, "rb") as f:
         data = f.read()
     at, idat, header = 8, b"", None
@@ -87,14 +88,15 @@ def png_pixels(path):
             idat += body
         at += 12 + length
     width, height, depth, colour, _, _, interlace = header
-    check(depth == 8 and colour == 6 and interlace == 0, f"{path}: not RGBA8")
-    raw, stride, rows, prev = zlib.decompress(idat), width * 4, [], bytearray(width * 4)
+    check(depth == 8 and colour in (2, 6) and interlace == 0, f"{path}: not RGB8/RGBA8")
+    bpp = 4 if colour == 6 else 3
+    raw, stride, rows, prev = zlib.decompress(idat), width * bpp, [], bytearray(width * bpp)
     for y in range(height):
         kind, line = raw[y * (stride + 1)], bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
         for i in range(stride):
-            a = line[i - 4] if i >= 4 else 0
+            a = line[i - bpp] if i >= bpp else 0
             b = prev[i]
-            c = prev[i - 4] if i >= 4 else 0
+            c = prev[i - bpp] if i >= bpp else 0
             if kind == 1:
                 line[i] = (line[i] + a) & 255
             elif kind == 2:

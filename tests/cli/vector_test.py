@@ -12,11 +12,9 @@ import math
 import os
 import re
 import shutil
-import struct
 import subprocess
 import sys
 import tempfile
-import zlib
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import cli_test  # noqa: E402  (the shared helpers)
@@ -37,47 +35,11 @@ def case(fn):
 
 def decode_png(path):
     """An 8-bit RGB or RGBA non-interlaced PNG as (width, height, rows of RGB over white)."""
-    with open(path, "rb") as f:
-        data = f.read()
-    at, idat, header = 8, b"", None
-    while at < len(data):
-        length, kind = struct.unpack(">I4s", data[at:at + 8])
-        body = data[at + 8:at + 8 + length]
-        if kind == b"IHDR":
-            header = struct.unpack(">IIBBBBB", body)
-        elif kind == b"IDAT":
-            idat += body
-        at += 12 + length
-    width, height, depth, colour, _, _, interlace = header
-    check(depth == 8 and colour in (2, 6) and interlace == 0, f"{path}: not RGB8/RGBA8")
-    bpp = 4 if colour == 6 else 3
-    raw, stride, rows, prev = zlib.decompress(idat), width * bpp, [], bytearray(width * bpp)
-    for y in range(height):
-        kind = raw[y * (stride + 1)]
-        line = bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
-        if kind == 1:
-            for i in range(bpp, stride):
-                line[i] = (line[i] + line[i - bpp]) & 255
-        elif kind == 2:
-            for i in range(stride):
-                line[i] = (line[i] + prev[i]) & 255
-        elif kind == 3:
-            for i in range(stride):
-                line[i] = (line[i] + ((line[i - bpp] if i >= bpp else 0) + prev[i]) // 2) & 255
-        elif kind == 4:
-            for i in range(stride):
-                a = line[i - bpp] if i >= bpp else 0
-                b, c = prev[i], (prev[i - bpp] if i >= bpp else 0)
-                p = a + b - c
-                pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
-                line[i] = (line[i] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
-        rows.append(bytes(line))
-        prev = line
+    width, height, rows = cli_test.png_pixels(path)
+    if len(rows[0]) == 3 * width:
+        return width, height, rows
     out = []
     for row in rows:
-        if bpp == 3:
-            out.append(row)
-            continue
         rgb = bytearray(width * 3)
         for x in range(width):
             r, g, b, a = row[4 * x:4 * x + 4]
