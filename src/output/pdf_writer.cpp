@@ -48,7 +48,18 @@ void draw_shape(cairo_t* cr, const Shape& shape) {
   const Fill& f = std::get<Fill>(shape);
   for (const Polyline2& c : f.contours) add_path(cr, c, true);
   cairo_set_fill_rule(cr, CAIRO_FILL_RULE_WINDING);
-  set_color(cr, f.color);
+  if (f.gradient) {
+    const Gradient& g = *f.gradient;
+    cairo_pattern_t* pattern = cairo_pattern_create_radial(g.focus.x(), g.focus.y(), 0,
+                                                           g.center.x(), g.center.y(), g.radius);
+    for (const auto& [offset, c] : g.stops) {
+      cairo_pattern_add_color_stop_rgba(pattern, offset, c.r, c.g, c.b, c.a);
+    }
+    cairo_set_source(cr, pattern);
+    cairo_pattern_destroy(pattern);  // the context holds its own reference
+  } else {
+    set_color(cr, f.color);
+  }
   cairo_fill(cr);
   if (f.outline.empty()) return;
   for (const Polyline2& c : f.outline) add_path(cr, c, f.outline_closed);

@@ -55,11 +55,27 @@ void stroke(std::string& out, const Stroke& s, const std::string& from) {
   out += "/>\n";
 }
 
-void fill(std::string& out, const Fill& f, const std::string& from) {
+// A gradient's definition, placed just before the path that uses it as url(#g<id>).
+std::string gradient_paint(std::string& out, const Gradient& g, int id) {
+  const std::string name = "g" + std::to_string(id);
+  out += "<radialGradient id=\"" + name + "\" gradientUnits=\"userSpaceOnUse\" cx=\"" +
+         num(g.center.x()) + "\" cy=\"" + num(g.center.y()) + "\" r=\"" + num(g.radius) +
+         "\" fx=\"" + num(g.focus.x()) + "\" fy=\"" + num(g.focus.y()) + "\">";
+  for (const auto& [offset, color] : g.stops) {
+    out += "<stop offset=\"" + num(offset) + "\" stop-color=\"" + hex(color) + "\"" +
+           opacity("stop-opacity", color.a) + "/>";
+  }
+  out += "</radialGradient>\n";
+  return "url(#" + name + ")";
+}
+
+void fill(std::string& out, const Fill& f, const std::string& from, int id) {
   std::string d;
   for (const Polyline2& c : f.contours) path_data(d, c, true);
-  out += "<path" + from + " d=\"" + d + "\" fill=\"" + hex(f.color) + "\"" +
-         opacity("fill-opacity", f.color.a) + "/>\n";
+  const std::string paint = f.gradient
+                                ? "\"" + gradient_paint(out, *f.gradient, id) + "\""
+                                : "\"" + hex(f.color) + "\"" + opacity("fill-opacity", f.color.a);
+  out += "<path" + from + " d=\"" + d + "\" fill=" + paint + "/>\n";
   if (f.outline.empty()) return;
   std::string o;
   for (const Polyline2& c : f.outline) path_data(o, c, f.outline_closed);
@@ -80,11 +96,12 @@ std::string svg_document(const DisplayList& list, double dpi) {
       "pt\" viewBox=\"0 0 " + std::to_string(list.width) + " " + std::to_string(list.height) +
       "\">\n";
   out += "<g id=\"figure\">\n";
+  int gradients = 0;
   for (const DisplayItem& item : list.items) {
     if (const auto* s = std::get_if<Stroke>(&item.shape)) {
       stroke(out, *s, source(item));
     } else {
-      fill(out, std::get<Fill>(item.shape), source(item));
+      fill(out, std::get<Fill>(item.shape), source(item), gradients++);
     }
   }
   out += "</g>\n<g id=\"text\">\n";

@@ -1,10 +1,13 @@
 #include "vector/build_display_list.hpp"
 
+#include "vector/shading.hpp"
+
 #include <Eigen/Geometry>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 namespace rotviz {
 namespace {
@@ -34,6 +37,16 @@ class View {
     at = Eigen::Vector2d((c.x() / c.w() * 0.5 + 0.5) * width_,
                          (0.5 - c.y() / c.w() * 0.5) * height_);
     return true;
+  }
+  /// `p` in camera space (the eye at the origin looking down −z), and a direction there and back.
+  Eigen::Vector3d camera_point(const Eigen::Vector3d& p) const {
+    return (view_ * p.homogeneous()).head<3>();
+  }
+  Eigen::Vector3d camera_direction(const Eigen::Vector3d& d) const {
+    return view_.topLeftCorner<3, 3>() * d;
+  }
+  Eigen::Vector3d world_direction(const Eigen::Vector3d& d) const {
+    return view_.topLeftCorner<3, 3>().transpose() * d;
   }
   /// Distance of `p` in front of the eye along the view axis: −z_eye.
   double distance(const Eigen::Vector3d& p) const { return -(view_ * p.homogeneous()).z(); }
@@ -138,8 +151,10 @@ enum class Seen { solid, dashed, hidden };
 
 struct Sample {
   Eigen::Vector2d at;
-  double dist;       // of the centre point
-  double radius_px;  // the curve's radius on screen
+  double dist;        // of the centre point
+  double front_dist;  // of the surface point nearest the viewer
+  double key;         // the paint order's: front_dist, pushed back by the bias when buried
+  double radius_px;   // the curve's radius on screen
   Seen seen;
   int cover;        // the nearest sphere whose front surface hides this sample, or −1
   double front_of;  // the smallest key of a sphere this sample is drawn over in front of
@@ -181,11 +196,16 @@ class Builder {
     keyed_.push_back({key, {std::move(shape), index_, hidden}});
   }
 
+  // How far `front` lies behind the surface the PNG shows at its pixel (negative: in front of
+  // it; kFar: off the page or behind the eye).
+  double behind_surface(const Eigen::Vector3d& front) const {
+    Eigen::Vector2d at;
+    if (!view_.project(front, at)) return kFar;
+    return view_.distance(front) - surface_distance(view_, opaque_, at);
+  }
   // Whether a point whose nearest surface is `front` (moved towards the viewer by `bias`) shows.
   bool visible(const Eigen::Vector3d& front, double bias) const {
-    Eigen::Vector2d at;
-    if (!view_.project(front, at)) return false;
-    return view_.distance(front) <= surface_distance(view_, opaque_, at) + bias;
+    return behind_surface(front) <= bias;
   }
 
   // --- Curves ---------------------------------------------------------------------------------
@@ -202,6 +222,8 @@ class Builder {
       const Eigen::Vector3d front = c + radius / std::max(sin_alpha, 0.25) * to_viewer;
       s.dist = view_.distance(c);
       s.radius_px = radius * view_.pixels_per_unit(s.dist);
+      s.front_dist = view_.distance(front);
+      s.key = s.front_dist;
       s.cover = -1;
       s.front_of = kFar;
       Eigen::Vector2d front_at;
@@ -210,9 +232,15 @@ class Builder {
         samples.push_back(s);
         return;
       }
-      const double front_dist = view_.distance(front);
+      const double front_dist = s.front_dist;
       const double bias = 0.5 * radius + 1e-5 * front_dist;
-      if (front_dist > surface_distance(view_, opaque_, front_at) + bias) {
+      const double surface = surface_distance(view_, opaque_, front_at);
+      // Buried: shown within the bias, but more than a tenth of a radius behind the surface the
+      // PNG shows there (a thinner tube inside a thicker one about the same line, say); painted
+      // as far back as the bias reaches, so that the surface in front is painted over it.
+      const bool buried = front_dist > surface + 0.1 * radius + 1e-5 * front_dist;
+      s.key = front_dist + (buried ? bias : 0);
+      if (front_dist > surface + bias) {
         s.seen = Seen::hidden;
       } else if (dashes && front_dist > surface_distance(view_, occluders_, front_at) + bias) {
         s.seen = Seen::dashed;
@@ -277,7 +305,7 @@ class Builder {
     auto key_of = [&](std::size_t a, std::size_t b) {
       double sum = 0, front_of = kFar;
       for (std::size_t k = a; k < b; ++k) {
-        sum += s[k].dist;
+        sum += s[k].key;
         front_of = std::min(front_of, s[k].front_of);
       }
       double key = sum / static_cast<double>(b - a);
@@ -346,30 +374,43 @@ class Builder {
     const Eigen::Vector3d apex = a.origin + a.vector;
     const Eigen::Vector3d u = dir.unitOrthogonal(), v = dir.cross(u);
     std::vector<Eigen::Vector2d> pts;
-    bool shows = false;
     const double bias = 0.3 * head_radius;
     Eigen::Vector2d at;
     if (!view_.project(apex, at)) return;
     pts.push_back(at);
-    shows = visible(apex + bias * view_.towards_viewer(apex), bias);
+    // The head shows where a point a little inside its rim (nearer the axis and the viewer)
+    // shows within the bias. It is buried where the middle of a generator that faces the viewer
+    // (a point of its true surface, which its own facets lie behind) is more than 2% of its
+    // radius (depth noise) behind the surface the PNG shows: another surface is in front of it,
+    // as a larger head at the same tip is. Mostly buried heads are painted further back.
+    int shown = 0, facing = 0, buried = 0;
+    if (visible(apex + bias * view_.towards_viewer(apex), bias)) ++shown;
     const int n = 48;
     for (int i = 0; i < n; ++i) {
       const double phi = kTwoPi * i / n;
-      const Eigen::Vector3d q = base + head_radius * (std::cos(phi) * u + std::sin(phi) * v);
+      const Eigen::Vector3d radial = std::cos(phi) * u + std::sin(phi) * v;
+      const Eigen::Vector3d q = base + head_radius * radial;
       if (!view_.project(q, at)) return;
       pts.push_back(at);
-      // A point a little inside the rim, nearer the axis and the viewer.
       const Eigen::Vector3d inner = 0.8 * q + 0.2 * (0.5 * (base + apex));
-      shows = shows || visible(inner + bias * view_.towards_viewer(inner), bias);
+      if (visible(inner + bias * view_.towards_viewer(inner), bias)) ++shown;
+      const Eigen::Vector3d middle = 0.5 * (q + apex);
+      const Eigen::Vector3d normal = head * radial + head_radius * dir;  // of the cone there
+      if (normal.dot(view_.towards_viewer(middle)) > 0) {
+        ++facing;
+        if (behind_surface(middle) > 0.02 * head_radius) ++buried;
+      }
     }
-    if (!shows) return;
+    if (shown == 0) return;
     Fill f;
     f.contours.push_back(convex_hull(pts));
     f.color = a.color;
-    f.outline = f.contours;
-    f.outline_color = darker(a.color, 1.0);
+    f.outline.push_back(inset_convex(f.contours.front(), 0.5 * line_));
+    f.outline_color = darker(a.color, a.color.a);
     f.outline_width = line_;
-    emit(f, view_.distance(0.5 * (base + apex)));
+    // Mostly buried: painted behind what covers it, as far back as the head reaches.
+    const double key = view_.distance(0.5 * (base + apex)) + (2 * buried > facing ? head : 0);
+    emit(f, key);
   }
 
   void add(const scene::Sphere& s) {
@@ -408,7 +449,11 @@ class Builder {
     Fill f;
     f.contours.push_back(ring);
     f.color = s.color;
-    f.outline = f.contours;
+    f.gradient = sphere_gradient(s.center, s.radius, s.color);
+    // The outline inside the silhouette, so that the ink ends where the PNG's sphere does.
+    const double inset = std::min(0.5 * line_, 0.5 * px);
+    for (Eigen::Vector2d& q : ring) q = center_at + (q - center_at) * (1 - inset / px);
+    f.outline.push_back(ring);
     f.outline_color = darker(s.color, 0.6);
     f.outline_width = line_;
     emit(f, view_.distance(s.center));
@@ -474,9 +519,88 @@ class Builder {
     }
     f.outline_closed = false;
     f.color = p.color;
+    f.gradient = sphere_gradient(p.center, p.radius, p.color);
     f.outline_color = darker(p.color, 0.6);
     f.outline_width = line_;
     emit(f, view_.distance(p.center));
+  }
+
+  // The shading of the sphere (`center`, `radius`) in colour `color` as a radial gradient over
+  // its silhouette, from the screen image of its brightest point (the focus, where the normal
+  // is the lights' intensity-weighted direction, kept on the visible side) out to the rim. The
+  // stop at offset t is mesh.frag's colour (vector/shading.hpp) averaged over the surface points
+  // above focus + t (Q − focus) for 16 points Q around the rim: the gradient's own geometry, so
+  // that the side towards the light keeps its brightness. Points are lifted from the view plane
+  // along the view axis (exact in orthographic views). No lights: flat colour.
+  std::optional<Gradient> sphere_gradient(const Eigen::Vector3d& center, double radius,
+                                          const scene::Color& color) const {
+    if (scene_.lights.empty()) return std::nullopt;
+    const Eigen::Vector3d n = view_.towards_viewer(center);
+    Eigen::Vector3d key = Eigen::Vector3d::Zero();
+    for (std::size_t i = 0; i < std::min<std::size_t>(scene_.lights.size(), 4); ++i) {
+      key += scene_.lights[i].intensity *
+             view_.world_direction(scene_.lights[i].direction.normalized());
+    }
+    // The view plane's axes: towards the brightest point, and across; how far out it lies.
+    Eigen::Vector3d a = key - key.dot(n) * n;
+    const double spread = a.norm() / std::max(key.norm(), 1e-12);
+    a = spread > 1e-9 ? Eigen::Vector3d(a.normalized()) : n.unitOrthogonal();
+    const Eigen::Vector3d b = n.cross(a);
+    const double bright = std::min(key.dot(n) > 0 ? spread : 1.0, 0.95);  // of the radius
+    auto normal_over = [&](const Eigen::Vector2d& q) {  // q in radii, in the plane (a, b)
+      const double h = std::sqrt(std::max(0.0, 1 - q.squaredNorm()));
+      return Eigen::Vector3d(q.x() * a + q.y() * b + h * n);
+    };
+    Gradient g;
+    Eigen::Vector2d side;
+    if (!view_.project(center, g.center) ||
+        !view_.project(center + radius * normal_over({bright, 0}), g.focus) ||
+        !view_.project(center + radius * b, side)) {
+      return std::nullopt;
+    }
+    g.radius = (side - g.center).norm();
+    const int kStops = 12, kAround = 16;
+    for (int k = 0; k <= kStops; ++k) {
+      const double t = static_cast<double>(k) / kStops;
+      Eigen::Vector4d sum = Eigen::Vector4d::Zero();
+      for (int j = 0; j < kAround; ++j) {
+        const double phi = kTwoPi * j / kAround;
+        const Eigen::Vector2d focus(bright, 0), rim(std::cos(phi), std::sin(phi));
+        const Eigen::Vector3d normal = normal_over(focus + t * (rim - focus)).normalized();
+        const scene::Color c =
+            shade(color, view_.camera_direction(normal),
+                  view_.camera_point(center + radius * normal), scene_.lights, scene_.ambient);
+        sum += Eigen::Vector4d(c.r, c.g, c.b, c.a);
+      }
+      sum /= kAround;
+      g.stops.push_back({t, scene::Color{static_cast<float>(sum[0]), static_cast<float>(sum[1]),
+                                         static_cast<float>(sum[2]), static_cast<float>(sum[3])}});
+    }
+    return g;
+  }
+
+  // The convex polygon `p` moved inwards by `d` (each edge along its normal; a vertex to the
+  // meeting point of its two moved edges, the miter d / cos(θ/2)); `p` itself when it is too
+  // small for that.
+  static Polyline2 inset_convex(const Polyline2& p, double d) {
+    const std::size_t n = p.size();
+    if (n < 3) return p;
+    double area = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      area += p[i].x() * p[(i + 1) % n].y() - p[(i + 1) % n].x() * p[i].y();
+    }
+    const double side = area > 0 ? 1 : -1;  // inward normal of edge e is side · (−e_y, e_x)
+    Polyline2 out(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const Eigen::Vector2d e0 = (p[i] - p[(i + n - 1) % n]).normalized();
+      const Eigen::Vector2d e1 = (p[(i + 1) % n] - p[i]).normalized();
+      const Eigen::Vector2d n0 = side * Eigen::Vector2d(-e0.y(), e0.x());
+      const Eigen::Vector2d n1 = side * Eigen::Vector2d(-e1.y(), e1.x());
+      const double c = 1 + n0.dot(n1);  // 2 cos²(θ/2)
+      if (!std::isfinite(c) || c < 0.1) return p;
+      out[i] = p[i] + d * (n0 + n1) / c;
+    }
+    return out;
   }
 
   static Polyline2 convex_hull(std::vector<Eigen::Vector2d> p) {

@@ -8,6 +8,8 @@
 
 #include <Eigen/Core>
 
+#include <optional>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -24,12 +26,22 @@ struct Stroke {
   double dash = 0, gap = 0;
 };
 
+/// A radial gradient with a focal point (SVG's radialGradient with fx, fy; cairo's pattern
+/// between the circle of radius 0 at `focus` and the circle (`center`, `radius`)): the colour at
+/// a point P is that of offset t where P = focus + t (Q − focus) and Q is on the circle.
+struct Gradient {
+  Eigen::Vector2d focus, center;
+  double radius = 1;
+  std::vector<std::pair<double, scene::Color>> stops;  // offsets 0 to 1, increasing
+};
+
 /// A region: the union of `contours` (filled non-zero; all wound the same way), in a flat
-/// colour, outlined by `outline` (closed contours, or open edges when `outline_closed` is false)
-/// in a darker shade.
+/// colour or a gradient, outlined by `outline` (closed contours, or open edges when
+/// `outline_closed` is false) in a darker shade.
 struct Fill {
   std::vector<Polyline2> contours;
   scene::Color color;
+  std::optional<Gradient> gradient;  // painted instead of `color` when set
   std::vector<Polyline2> outline;
   bool outline_closed = true;
   scene::Color outline_color;

@@ -124,12 +124,9 @@ endforeach()
 set(ROTVIZ_VECTOR_CASES
   axis_behind_opaque_sphere interlocking_rings_hide_each_other hidden_curve_dashed_behind_occluder
   text_is_text latex_overlay_compiles vector_bad_input
-  # The presets whose vector figure meets the IoU bounds today; the others (composition,
-  # euler-gimbal-family, exp-map-sphere, fixed-point-rotation, interpolation-sphere,
-  # no-free-lunch, quaternion-double-cover, sphere-atlas) miss them (flat fills against lit
-  # translucent spheres and patches) and are listed in docs/vector.md as open work.
-  iou_axis_angle iou_euler_branches iou_euler_gimbal iou_euler_xyz_rpy iou_euler_zyz
-  iou_rotating_frame)
+  iou_axis_angle iou_composition iou_euler_branches iou_euler_gimbal iou_euler_xyz_rpy
+  iou_euler_zyz iou_exp_map_sphere iou_fixed_point_rotation iou_no_free_lunch
+  iou_quaternion_double_cover iou_rotating_frame iou_sphere_atlas)
 foreach(_case ${ROTVIZ_VECTOR_CASES})
   add_test(NAME vector.${_case}
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/vector_test.py $<TARGET_FILE:rotviz>

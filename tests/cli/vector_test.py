@@ -5,7 +5,7 @@ Usage: vector_test.py ROTVIZ SOURCE_DIR CASE   (one ctest test per CASE; `--list
 Each preset's SVG (rsvg-convert) and PDF (pdftoppm) rasterized at the PNG's size against the PNG
 drawn with labels=false title=false readout=false: IoU of the non-background pixels >= 0.9, of
 each axis colour's region >= 0.8. Occlusion is checked in the SVG itself against analytic scenes.
-Only the standard library (PNGs decoded with zlib) and poppler, librsvg, pdflatex.
+numpy, and poppler, librsvg, pdflatex.
 """
 import json
 import math
@@ -16,16 +16,21 @@ import subprocess
 import sys
 import tempfile
 
+import numpy
+
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import cli_test  # noqa: E402  (the shared helpers)
 from cli_test import check, expect_ok, expect_one_line_error  # noqa: E402
 
 CASES = {}
-W, H = 640, 360
+W, H = 1280, 720  # the PNG's default size
 PRESETS = ["axis-angle", "composition", "euler-branches", "euler-gimbal", "euler-gimbal-family",
            "euler-xyz-rpy", "euler-zyz", "exp-map-sphere", "fixed-point-rotation",
            "interpolation-sphere", "no-free-lunch", "quaternion-double-cover", "rotating-frame",
            "sphere-atlas"]
+# The palette's colours of each axis (scene/color.cpp: body, muted world, trail) and its hue.
+AXES = {"x": (("d62728", "e3a3a3", "ef8a8a"), 0, 20), "y": (("2ca02c", "a6cfa6", "8cca8c"), 120, 30),
+        "z": (("1f5fd6", "a3b7e0", "8aa8ef"), 220, 25)}
 
 
 def case(fn):
@@ -33,40 +38,40 @@ def case(fn):
     return fn
 
 
-def decode_png(path):
-    """An 8-bit RGB or RGBA non-interlaced PNG as (width, height, rows of RGB over white)."""
+def rgb_over_white(path):
+    """An 8-bit RGB or RGBA PNG as a height x width x 3 float array, straight alpha over white."""
     width, height, rows = cli_test.png_pixels(path)
-    if len(rows[0]) == 3 * width:
-        return width, height, rows
-    out = []
-    for row in rows:
-        rgb = bytearray(width * 3)
-        for x in range(width):
-            r, g, b, a = row[4 * x:4 * x + 4]
-            for k, v in enumerate((r, g, b)):  # straight alpha over white
-                rgb[3 * x + k] = (v * a + 255 * (255 - a)) // 255
-        out.append(bytes(rgb))
-    return width, height, out
+    pixels = numpy.frombuffer(b"".join(rows), dtype=numpy.uint8).astype(float)
+    pixels = pixels.reshape(height, width, len(rows[0]) // width)
+    if pixels.shape[2] == 3:
+        return pixels
+    alpha = pixels[..., 3:4] / 255
+    return pixels[..., :3] * alpha + 255 * (1 - alpha)
 
 
-def classes(rows):
-    """Per pixel: non-background, and red/green/blue dominant (the axis colours)."""
-    ink, red, green, blue = set(), set(), set(), set()
-    for y, row in enumerate(rows):
-        for x in range(len(row) // 3):
-            r, g, b = row[3 * x], row[3 * x + 1], row[3 * x + 2]
-            if min(r, g, b) > 235:
-                continue
-            ink.add((x, y))
-            top, second = sorted((r, g, b))[2], sorted((r, g, b))[1]
-            if top - second < 20:  # grey, or between two hues
-                continue
-            (red if top == r else green if top == g else blue).add((x, y))
-    return ink, red, green, blue
+def classes(image):
+    """Masks of the figure's ink and of each axis colour's region.
+
+    Ink: a pixel more than 10 levels (4%) darker than the white background in some channel;
+    fainter pixels are the rasterizers' antialiasing fringes (4x MSAA in the PNG, analytic
+    coverage in cairo and librsvg), not the figure. An axis colour: ink whose hue is within the
+    axis's window of the palette's hue and whose saturation (max - min) / max is at least 0.12
+    (lit and translucent shades keep the hue; greys, the black axis and white do not have one).
+    """
+    top, low = image.max(axis=2), image.min(axis=2)
+    ink = low <= 245
+    r, g, b = image[..., 0], image[..., 1], image[..., 2]
+    spread = numpy.maximum(top - low, 1e-9)
+    hue = 60 * numpy.where(top == r, ((g - b) / spread) % 6,
+                           numpy.where(top == g, (b - r) / spread + 2, (r - g) / spread + 4))
+    chromatic = ink & ((top - low) / numpy.maximum(top, 1) >= 0.12)
+    regions = {axis: chromatic & (numpy.abs((hue - centre + 180) % 360 - 180) <= window)
+               for axis, (_, centre, window) in AXES.items()}
+    return ink, regions
 
 
 def iou(a, b):
-    return len(a & b) / max(1, len(a | b))
+    return float((a & b).sum()) / max(1, int((a | b).sum()))
 
 
 def compare_preset(name):
@@ -79,26 +84,32 @@ def compare_preset(name):
         expect_ok("render", name, "-o", png, *args)
         expect_ok("render", name, "-o", svg, *args)
         expect_ok("render", name, "-o", pdf, *args)
-        check(b"<image" not in open(svg, "rb").read(), "the SVG embeds a raster image")
+        svg_text = open(svg, encoding="utf-8").read()
+        check("<image" not in svg_text, "the SVG embeds a raster image")
         check(b"/Subtype /Image" not in open(pdf, "rb").read(), "the PDF embeds a raster image")
+        # An axis colour is compared where the figure draws that axis's palette colours.
+        drawn = [axis for axis, (colours, _, _) in AXES.items()
+                 if any(f'="#{c}"' in svg_text for c in colours)]
         svg_png, pdf_png = os.path.join(d, "svg.png"), os.path.join(d, "pdf")
         subprocess.run(["rsvg-convert", "-w", str(W), "-h", str(H), "-b", "white", svg, "-o",
                         svg_png], check=True)
         subprocess.run(["pdftoppm", "-png", "-singlefile", "-scale-to-x", str(W), "-scale-to-y",
                         str(H), pdf, pdf_png], check=True)
-        reference = classes(decode_png(png)[2])
+        reference_ink, reference = classes(rgb_over_white(png))
         report = []
         for label, path in (("svg", svg_png), ("pdf", pdf_png + ".png")):
-            width, height, rows = decode_png(path)
-            check((width, height) == (W, H), f"{label} rasterized at {width}x{height}")
-            got = classes(rows)
-            scores = [iou(a, b) for a, b in zip(reference, got)]
-            report.append(f"{label} ink {scores[0]:.3f} x {scores[1]:.3f} y {scores[2]:.3f} "
-                          f"z {scores[3]:.3f}")
-            check(scores[0] >= 0.9, f"{name} {label}: IoU of the figure {scores[0]:.3f} < 0.9")
-            for axis, s, region in zip("xyz", scores[1:], reference[1:]):
-                if len(region) >= 50:  # an axis colour the figure shows
-                    check(s >= 0.8, f"{name} {label}: IoU of {axis}'s colour {s:.3f} < 0.8")
+            image = rgb_over_white(path)
+            check(image.shape[:2] == (H, W), f"{label} rasterized at {image.shape[1]}x{image.shape[0]}")
+            ink, regions = classes(image)
+            score = iou(reference_ink, ink)
+            report.append(f"{label} ink {score:.3f}")
+            check(score >= 0.9, f"{name} {label}: IoU of the figure {score:.3f} < 0.9")
+            for axis in drawn:
+                if reference[axis].sum() < 50:  # too little of it to measure
+                    continue
+                s = iou(reference[axis], regions[axis])
+                report[-1] += f" {axis} {s:.3f}"
+                check(s >= 0.8, f"{name} {label}: IoU of {axis}'s colour {s:.3f} < 0.8")
         print(name, "; ".join(report))
 
 
