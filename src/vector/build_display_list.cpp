@@ -526,21 +526,20 @@ class Builder {
   }
 
   // The shading of the sphere (`center`, `radius`) in colour `color` as a radial gradient over
-  // its silhouette, from the screen image of its brightest point (the focus, where the normal
-  // is the lights' intensity-weighted direction, kept on the visible side) out to the rim. The
-  // stop at offset t is mesh.frag's colour (vector/shading.hpp) averaged over the surface points
-  // above focus + t (Q − focus) for 16 points Q around the rim: the gradient's own geometry, so
-  // that the side towards the light keeps its brightness. Points are lifted from the view plane
-  // along the view axis (exact in orthographic views). No lights: flat colour.
+  // its silhouette, from the screen image of its highlight (the focus: the normal along the key
+  // light's half vector h = normalize(l₀ + v), as mesh.frag's Blinn–Phong term) out to the rim.
+  // The stop at offset t is mesh.frag's colour (vector/shading.hpp) averaged over the surface
+  // points above focus + t (Q − focus) for 16 points Q around the rim: the gradient's own
+  // geometry, so that the side towards the light keeps its brightness. Points are lifted from
+  // the view plane along the view axis (exact in orthographic views). One radial gradient has
+  // one colour all around the rim, so the side away from the light is lighter than the PNG's
+  // (sphere_shading_matches_png measures it). No lights: flat colour.
   std::optional<Gradient> sphere_gradient(const Eigen::Vector3d& center, double radius,
                                           const scene::Color& color) const {
     if (scene_.lights.empty()) return std::nullopt;
     const Eigen::Vector3d n = view_.towards_viewer(center);
-    Eigen::Vector3d key = Eigen::Vector3d::Zero();
-    for (std::size_t i = 0; i < std::min<std::size_t>(scene_.lights.size(), 4); ++i) {
-      key += scene_.lights[i].intensity *
-             view_.world_direction(scene_.lights[i].direction.normalized());
-    }
+    const Eigen::Vector3d key =
+        (view_.world_direction(scene_.lights.front().direction.normalized()) + n).normalized();
     // The view plane's axes: towards the brightest point, and across; how far out it lies.
     Eigen::Vector3d a = key - key.dot(n) * n;
     const double spread = a.norm() / std::max(key.norm(), 1e-12);

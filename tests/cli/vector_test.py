@@ -166,6 +166,35 @@ def axis_behind_opaque_sphere():
 
 
 @case
+def sphere_shading_matches_png():
+    """The gradient of an opaque sphere takes the PNG's lit colours (mesh.frag's lighting on the
+    CPU, vector/shading): inside the disc (away from its outline) the SVG's pixels are within 15
+    levels of the PNG's on average (the sphere's flat colour is 19 levels off; one radial
+    gradient cannot darken only the side away from the light), and its highlight is within a
+    tenth of the radius of the PNG's."""
+    with tempfile.TemporaryDirectory() as d:
+        path = scene_file(d, [{"type": "sphere", "radius": 1, "color": "#4a90d9"}], "shading")
+        png, svg, svg_png = (os.path.join(d, n) for n in ("f.png", "f.svg", "s.png"))
+        expect_ok("render", path, "-o", png, "--size", f"{W}x{H}", "-q")
+        expect_ok("render", path, "-o", svg, "--size", f"{W}x{H}", "-q")
+        check("<radialGradient" in open(svg, encoding="utf-8").read(), "the sphere is not shaded")
+        subprocess.run(["rsvg-convert", "-w", str(W), "-h", str(H), "-b", "white", svg, "-o",
+                        svg_png], check=True)
+        a, b = rgb_over_white(png), rgb_over_white(svg_png)
+        y, x = numpy.mgrid[0:H, 0:W]
+        inside = (x + 0.5 - W / 2) ** 2 + (y + 0.5 - H / 2) ** 2 < (0.9 * SCALE) ** 2
+        mean = float(numpy.abs(a - b)[inside].mean())
+        flat = float(numpy.abs(a - numpy.array([0x4a, 0x90, 0xd9]))[inside].mean())
+        spots = [numpy.unravel_index(numpy.where(inside, image.sum(axis=2), -1).argmax(),
+                                     inside.shape) for image in (a, b)]
+        apart = float(numpy.hypot(*numpy.subtract(spots[0], spots[1])))
+        print(f"mean difference {mean:.2f} levels (flat colour {flat:.2f}); "
+              f"highlights {apart:.1f} px apart")
+        check(mean <= 15, f"the shaded sphere differs from the PNG by {mean:.2f} levels on average")
+        check(apart <= 0.1 * SCALE, f"the highlight is {apart:.1f} px from the PNG's")
+
+
+@case
 def interlocking_rings_hide_each_other():
     """Ring A (in the screen plane) and ring B through it: each hides the other once."""
     s2 = 1 / math.sqrt(2)
