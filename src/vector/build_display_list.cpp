@@ -233,7 +233,10 @@ class Builder {
         return;
       }
       const double front_dist = s.front_dist;
-      const double bias = 0.5 * radius + 1e-5 * front_dist;
+      // The bias allows for an opaque tube's own facets, which lie inside its true surface; a
+      // translucent one is not in the opaque depth, so only depth noise needs allowing for
+      // (the facets of what is in front lie behind its true surface, never before it).
+      const double bias = (color.a >= 1.0f ? 0.5 : 0.05) * radius + 1e-5 * front_dist;
       const double surface = surface_distance(view_, opaque_, front_at);
       // Buried: shown within the bias, but more than a tenth of a radius behind the surface the
       // PNG shows there (a thinner tube inside a thicker one about the same line, say); painted
