@@ -3,8 +3,8 @@
 #include "scene/json_field.hpp"
 #include "scene/scene_error.hpp"
 #include "scene/timeline.hpp"
-#include "so3/error.hpp"
 #include "so3/axis_angle.hpp"
+#include "so3/error.hpp"
 #include "so3/euler.hpp"
 #include "so3/exp_log.hpp"
 #include "so3/quaternion.hpp"
@@ -19,8 +19,7 @@ const std::vector<Field>& rotation_forms() {
       Field("rotvec", FieldKind::vector,
             "the rotation vector φu (axis times angle in radians; norm ≤ π is canonical)"),
       Field("axis_angle", FieldKind::object, "an axis and an angle").refers("axis_angle"),
-      Field("quat", FieldKind::scalars, "a quaternion [w, x, y, z], normalized when read")
-          .sized(4),
+      Field("quat", FieldKind::scalars, "a quaternion [w, x, y, z], normalized when read").sized(4),
       Field("euler", FieldKind::object, "Euler angles in a sequence").refers("euler"),
       Field("matrix", FieldKind::matrix, "a rotation matrix, rows first (body → world)"),
       Field("compose", FieldKind::rotations,
@@ -73,6 +72,19 @@ std::string rotation_form_names() {
   return names;
 }
 
+namespace {
+
+// An error of the defined rotation `name`, as the place that uses it reports it:
+// "rotation 'R' of \"define\": axis-angle has a zero axis ...".
+std::string defined_here(const std::string& name, const SceneError& e) {
+  std::string message = e.what();
+  const std::string plain = "rotation: ";
+  if (message.compare(0, plain.size(), plain) == 0) message.erase(0, plain.size());
+  return "rotation '" + name + "' of \"define\": " + message;
+}
+
+}  // namespace
+
 RotationSpec RotationSpec::parse(const nlohmann::json& j, const std::string& where,
                                  const RotationLookup& rotations) {
   RotationSpec r;
@@ -105,7 +117,8 @@ RotationSpec RotationSpec::parse(const nlohmann::json& j, const std::string& whe
     r.kind = Kind::euler;
     euler_fields().check_keys(value, here);
     const nlohmann::json& seq = require(value, "seq", here);
-    if (!seq.is_string()) throw SceneError(here + ".seq: expected a sequence string such as \"ZYZ\"");
+    if (!seq.is_string())
+      throw SceneError(here + ".seq: expected a sequence string such as \"ZYZ\"");
     r.sequence = seq.get<std::string>();
     if (r.sequence.empty() || r.sequence[0] != '$') {
       try {
@@ -117,14 +130,16 @@ RotationSpec RotationSpec::parse(const nlohmann::json& j, const std::string& whe
     r.numbers = parse_expressions(require(value, "angles", here), 3, here + ".angles");
   } else if (key == "matrix") {
     r.kind = Kind::matrix;
-    if (!value.is_array() || value.size() != 3) throw SceneError(here + ": expected 3 rows of 3 numbers");
+    if (!value.is_array() || value.size() != 3)
+      throw SceneError(here + ": expected 3 rows of 3 numbers");
     for (std::size_t i = 0; i < 3; ++i) {
       const auto row = parse_expressions(value[i], 3, here + "[" + std::to_string(i) + "]");
       r.numbers.insert(r.numbers.end(), row.begin(), row.end());
     }
   } else if (key == "compose") {
     r.kind = Kind::compose;
-    if (!value.is_array() || value.empty()) throw SceneError(here + ": expected a list of rotations");
+    if (!value.is_array() || value.empty())
+      throw SceneError(here + ": expected a list of rotations");
     for (std::size_t i = 0; i < value.size(); ++i) {
       r.factors.push_back(parse(value[i], here + "[" + std::to_string(i) + "]", rotations));
     }
@@ -142,8 +157,8 @@ RotationSpec RotationSpec::parse(const nlohmann::json& j, const std::string& whe
     }
     r.track = value.get<std::string>();
   } else {
-    throw SceneError(where + ": unknown rotation kind '" + key + "' (allowed: " +
-                     rotation_form_names() + ", \"identity\")");
+    throw SceneError(where + ": unknown rotation kind '" + key +
+                     "' (allowed: " + rotation_form_names() + ", \"identity\")");
   }
   return r;
 }
@@ -204,7 +219,11 @@ Eigen::Matrix3d RotationSpec::evaluate(const Variables& vars, const ParameterSet
         return so3::exp(v->vector);
       }
       case Kind::named:
-        return definition->evaluate(vars, params);
+        try {
+          return definition->evaluate(vars, params);
+        } catch (const SceneError& e) {  // the definition is where to look: name it
+          throw SceneError(defined_here(track, e));
+        }
       case Kind::compose: {
         Eigen::Matrix3d r = Eigen::Matrix3d::Identity();
         for (const RotationSpec& f : factors) r = so3::compose(r, f.evaluate(vars, params));
@@ -217,8 +236,7 @@ Eigen::Matrix3d RotationSpec::evaluate(const Variables& vars, const ParameterSet
   return Eigen::Matrix3d::Identity();
 }
 
-so3::Quaternion RotationSpec::quaternion(const Variables& vars,
-                                         const ParameterSet& params) const {
+so3::Quaternion RotationSpec::quaternion(const Variables& vars, const ParameterSet& params) const {
   try {
     switch (kind) {
       case Kind::identity:
@@ -231,7 +249,11 @@ so3::Quaternion RotationSpec::quaternion(const Variables& vars,
         return so3::normalize({numbers[0].scalar(vars), numbers[1].scalar(vars),
                                numbers[2].scalar(vars), numbers[3].scalar(vars)});
       case Kind::named:
-        return definition->quaternion(vars, params);
+        try {
+          return definition->quaternion(vars, params);
+        } catch (const SceneError& e) {
+          throw SceneError(defined_here(track, e));
+        }
       case Kind::compose: {
         so3::Quaternion q;
         for (const RotationSpec& f : factors) q = so3::compose(q, f.quaternion(vars, params));

@@ -202,6 +202,15 @@ def definitions_errors_name_their_place():
         for name, (scene, where, text) in bad.items():
             path = write(d, "b", scene)
             expect_one_line_error("describe", path, code=2, contains=(where, text))
+        # A defined rotation that fails only when evaluated (a zero axis at every t): the element
+        # that uses it, with its line and column, and the definition's name.
+        path = write(d, "b", {"name": "b", "define": {
+            "R": {"axis_angle": {"axis": [0, 0, "t - t"], "angle": 1}}},
+            "elements": [{"type": "frame", "rotation": "R"}]})
+        expect_one_line_error("render", path, "-o", os.path.join(d, "b.png"), code=2,
+                              contains=("b.json.elements[0] (line ", "rotation 'R' of \"define\"",
+                                        "zero axis"))
+        check(not os.path.exists(os.path.join(d, "b.png")), "a failed render wrote its output")
 
 
 @case

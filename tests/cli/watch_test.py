@@ -159,7 +159,8 @@ def render_follows_saves_in_place_and_by_rename():
 @case
 def render_error_keeps_the_output():
     """A broken save is one line naming the file, line and column; the output is untouched; the
-    watch goes on; a wrong value is named too; the next good save renders again."""
+    watch goes on; a wrong value and a value that fails when evaluated are named too; the next
+    good save renders again."""
     with tempfile.TemporaryDirectory() as d:
         w, path, out = start_render(d)
         good, stamp = read(out), os.stat(out).st_mtime_ns
@@ -173,6 +174,11 @@ def render_error_keeps_the_output():
         # first element's "style" in scene()'s layout).
         w.wait_line(r"^rotviz: " + re.escape(path) +
                     r"\.elements\[0\]\.style \(line 30, column 13\): .*'wrold'")
+        # A scene that loads but cannot be evaluated (a zero axis at tilt = 0): the element's
+        # path, line and column too.
+        write_by_rename(path, scene(30).replace('"[tilt, 0, 1]"', '"[tilt, 0, tilt]"'))
+        w.wait_line(r"^rotviz: " + re.escape(path) +
+                    r"\.elements\[1\] \(line \d+, column \d+\): .*zero axis")
         check(read(out) == good and os.stat(out).st_mtime_ns == stamp,
               "a failed render touched the output")
         check(w.proc.poll() is None, "render --watch ended on a bad save:\n" + w.log())

@@ -1,17 +1,17 @@
 #include "app/commands/render_command.hpp"
 
 #include "app/animation/contact_sheet.hpp"
-#include "app/commands/figure_record.hpp"
-#include "app/commands/frame_range.hpp"
-#include "app/process/file_watch.hpp"
-#include "app/process/interrupt_signals.hpp"
-#include "app/commands/output_directory.hpp"
 #include "app/animation/output_format.hpp"
 #include "app/animation/progress.hpp"
 #include "app/animation/render_sequence.hpp"
 #include "app/animation/render_sheet.hpp"
-#include "app/commands/scene_arguments.hpp"
 #include "app/animation/supersample.hpp"
+#include "app/commands/figure_record.hpp"
+#include "app/commands/frame_range.hpp"
+#include "app/commands/output_directory.hpp"
+#include "app/commands/scene_arguments.hpp"
+#include "app/process/file_watch.hpp"
+#include "app/process/interrupt_signals.hpp"
 #include "output/downsample.hpp"
 #include "output/latex_overlay.hpp"
 #include "output/pdf_writer.hpp"
@@ -81,8 +81,14 @@ std::string record_text(const RenderArguments& args, const LoadedScene& s,
                         std::optional<int> frame) {
   const FigureRecord record{s.description.source,
                             args.recorded_origin.empty() ? args.scene.scene : args.recorded_origin,
-                            args.scene.assignments, args.scene.degrees, frame, args.strip,
-                            args.size, args.transparent, args.supersample, args.dpi};
+                            args.scene.assignments,
+                            args.scene.degrees,
+                            frame,
+                            args.strip,
+                            args.size,
+                            args.transparent,
+                            args.supersample,
+                            args.dpi};
   std::string text = to_json(record);
   return text.size() + 64 > kMaxPngTextBytes ? std::string() : text;
 }
@@ -295,7 +301,7 @@ int run_watch(const RenderArguments& args, InterruptSignals& signals) {
       Progress progress(1, args.quiet);
       render_still(args, s, *renderer, progress, signals);
     } catch (const scene::SceneError& e) {
-      std::fprintf(stderr, "rotviz: %s\n", e.what());
+      std::fprintf(stderr, "rotviz: %s\n", located(e, args.scene).c_str());
     } catch (const std::invalid_argument& e) {
       std::fprintf(stderr, "rotviz: %s\n", e.what());
     } catch (const RenderError& e) {
@@ -312,7 +318,7 @@ int run_watch(const RenderArguments& args, InterruptSignals& signals) {
   return 0;
 }
 
-int run(const RenderArguments& given) {
+int render(const RenderArguments& given) {
   // --- Signals first: every thread started later (llvmpipe's, the encoder) inherits the mask
   InterruptSignals signals;
   if (given.watch) return run_watch(given, signals);
@@ -365,6 +371,15 @@ int run(const RenderArguments& given) {
   Renderer gl_renderer(context);
   SupersampledRenderer renderer(gl_renderer, options, args.supersample);
   return render_still(args, s, renderer, progress, signals);
+}
+
+// A scene error found while evaluating a frame names its place by line and column too.
+int run(const RenderArguments& given) {
+  try {
+    return render(given);
+  } catch (const scene::SceneError& e) {
+    throw scene::SceneError(located(e, given.scene));
+  }
 }
 
 }  // namespace

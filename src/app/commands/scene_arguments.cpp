@@ -48,11 +48,15 @@ LoadedScene load_scene(const SceneArguments& args) {
     for (const std::string& a : args.assignments) loaded.params.set(a, args.degrees);
     return loaded;
   } catch (const scene::SceneError& e) {
-    // "FILE.elements[0].style: ..." gains "(line L, column C)" after its path.
-    std::string located = with_location(e.what(), args.scene, scene_text(args));
-    if (located == e.what()) throw;
-    throw scene::SceneError(located);
+    const std::string message = located(e, args);
+    if (message == e.what()) throw;
+    throw scene::SceneError(message);
   }
+}
+
+std::string located(const scene::SceneError& e, const SceneArguments& args) {
+  // "FILE.elements[0].style: ..." gains "(line L, column C)" after its path.
+  return with_location(e.what(), args.scene, scene_text(args));
 }
 
 }  // namespace rotviz

@@ -2,6 +2,7 @@
 // The arguments every scene-reading subcommand shares: PRESET|FILE.json, --set, --degrees.
 #include "scene/parameter.hpp"
 #include "scene/scene_description.hpp"
+#include "scene/scene_error.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -25,7 +26,13 @@ struct LoadedScene {
   scene::ParameterSet params;
 };
 
-/// Loads the scene and applies the assignments in order; throws SceneError.
+/// Loads the scene and applies the assignments in order; throws SceneError, whose message has
+/// the line and column of its place in the file (located()).
 LoadedScene load_scene(const SceneArguments& args);
+
+/// The message of `e`, found in the scene of `args` (loading it, or evaluating a frame of it),
+/// with "(line L, column C)" after the JSON path of its place when the file has that place
+/// (with_location); otherwise the message unchanged.
+std::string located(const scene::SceneError& e, const SceneArguments& args);
 
 }  // namespace rotviz

@@ -45,8 +45,10 @@ constexpr std::uintmax_t kMaxScriptBytes = 1u << 20;
 std::string read_script(const std::string& path) {
   std::error_code ec;
   const std::uintmax_t size = fs::file_size(path, ec);
-  if (ec) throw std::invalid_argument("--script " + path + ": cannot read it (" + ec.message() + ")");
-  if (size > kMaxScriptBytes) throw std::invalid_argument("--script " + path + ": larger than 1 MiB");
+  if (ec)
+    throw std::invalid_argument("--script " + path + ": cannot read it (" + ec.message() + ")");
+  if (size > kMaxScriptBytes)
+    throw std::invalid_argument("--script " + path + ": larger than 1 MiB");
   std::ifstream in(path, std::ios::binary);
   std::ostringstream text;
   text << in.rdbuf();
@@ -75,7 +77,11 @@ void reload(Viewer& viewer, const SceneArguments& args) {
     const double ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
     std::fprintf(stderr, "rotviz: reloaded %s in %.0f ms (CPU %.0f ms)\n", args.scene.c_str(), ms,
                  process_cpu_ms() - cpu_start);
-  } catch (const std::runtime_error& e) {  // SceneError, so3::InputError, RenderError
+  } catch (const scene::SceneError& e) {  // loading, or evaluating the frame shown
+    const std::string message = located(e, file);
+    viewer.show_reload_error(message);
+    std::fprintf(stderr, "rotviz: %s (showing the last good figure)\n", message.c_str());
+  } catch (const std::runtime_error& e) {  // so3::InputError, RenderError
     viewer.show_reload_error(e.what());
     std::fprintf(stderr, "rotviz: %s (showing the last good figure)\n", e.what());
   }
@@ -114,8 +120,8 @@ int run(const ViewArguments& args) {
   options.export_path = args.export_path.empty()
                             ? (renders / (s.description.name + ".png")).string()
                             : args.export_path;
-  options.save_path = args.save_path.empty() ? (renders / (s.description.name + ".json")).string()
-                                             : args.save_path;
+  options.save_path =
+      args.save_path.empty() ? (renders / (s.description.name + ".json")).string() : args.save_path;
   if (fs::path(options.export_path).extension() != ".png") {
     throw std::invalid_argument("-o " + options.export_path + ": Export PNG writes a .png file");
   }
