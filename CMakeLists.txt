@@ -30,7 +30,9 @@ find_package(CLI11 REQUIRED)
 find_package(PNG REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+# libOSMesa: its headers at build time; the library itself is opened by the first GL context
+# (src/render/context.cpp), so it is not linked and is declared in the package's Depends below.
+pkg_check_modules(OSMESA REQUIRED osmesa)
 pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 # Dear ImGui (Debian builds the core, with its FreeType font builder, as a static library).
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui freetype2)
@@ -97,8 +99,8 @@ add_custom_target(rotviz_docs ALL DEPENDS ${ROTVIZ_DOC_OUTPUTS})
 
 # --- Debian package: cpack -G DEB (tests/package checks it) ---------------------------------
 # The binary embeds the presets and shaders (cmake/embed.cmake); the fonts are read from
-# Debian's DejaVu packages, so those are declared by hand; the libraries are computed by
-# dpkg-shlibdeps from the binary.
+# Debian's DejaVu packages and libOSMesa is opened at run time (dlopen, no DT_NEEDED), so those
+# are declared by hand; the libraries the binary links are computed by dpkg-shlibdeps.
 set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME rotviz)
 set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
@@ -107,7 +109,7 @@ set(CPACK_PACKAGE_CONTACT "rotviz developers <rotviz@invalid>")
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
-set(CPACK_DEBIAN_PACKAGE_DEPENDS "fonts-dejavu-core, fonts-dejavu-extra")
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "libosmesa6 (>= 10.2~), fonts-dejavu-core, fonts-dejavu-extra")
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "ffmpeg")
 set(CPACK_STRIP_FILES ON)
 include(CPack)

@@ -2,6 +2,7 @@
 add_library(rotviz_render STATIC
   context.cpp
   font_atlas.cpp
+  gl.cpp
   gpu_mesh.cpp
   imgui_draw.cpp
   label_layout.cpp
@@ -22,4 +23,7 @@ rotviz_embed(rotviz_render shader_sources
   ${PROJECT_SOURCE_DIR}/shaders/text.frag
 )
 target_include_directories(rotviz_render PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(rotviz_render PUBLIC rotviz_scene PkgConfig::OSMESA PkgConfig::IMGUI)
+# libOSMesa is opened at run time by the first Context (render/context.cpp, render/gl.hpp): only
+# its headers at build time, and libdl to open it.
+target_include_directories(rotviz_render PRIVATE ${OSMESA_INCLUDE_DIRS})
+target_link_libraries(rotviz_render PUBLIC rotviz_scene PkgConfig::IMGUI PRIVATE ${CMAKE_DL_LIBS})

@@ -1,14 +1,80 @@
 #include "render/context.hpp"
 
+#include "render/gl.hpp"
 #include "render/render_error.hpp"
 
 #include <GL/osmesa.h>
+#include <dlfcn.h>
 
 #include <algorithm>
 #include <cstdint>
 #include <string>
+#include <type_traits>
+#include <vector>
 
 namespace rotviz {
+namespace {
+
+// libOSMesa's soname in Debian 12's libosmesa6 (objdump -p). Opened at the first Context, not
+// linked: see render/gl.hpp for what that saves the commands that never render.
+constexpr const char* kLibrary = "libOSMesa.so.8";
+
+// The OSMesa entry points rotviz calls, typed by <GL/osmesa.h>'s own declarations.
+struct OsMesa {
+  decltype(&::OSMesaCreateContextAttribs) create_context_attribs = nullptr;
+  decltype(&::OSMesaMakeCurrent) make_current = nullptr;
+  decltype(&::OSMesaPixelStore) pixel_store = nullptr;
+  decltype(&::OSMesaGetIntegerv) get_integerv = nullptr;
+  decltype(&::OSMesaDestroyContext) destroy_context = nullptr;
+};
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string text;
+  for (const std::string& name : names) text += (text.empty() ? "" : ", ") + name;
+  return text;
+}
+
+// Opens libOSMesa and resolves the OSMesa functions (dlsym) and every GL function of
+// render/gl.hpp (OSMesaGetProcAddress). The library is never closed: the GL pointers and
+// llvmpipe's threads live as long as the process.
+OsMesa load_osmesa() {
+  void* library = dlopen(kLibrary, RTLD_NOW | RTLD_LOCAL);
+  if (library == nullptr) {
+    throw RenderError(std::string("cannot load the OpenGL library: ") + dlerror() +
+                      " (install the Debian package libosmesa6)");
+  }
+  std::vector<std::string> missing;
+  const auto resolve = [&](auto& function, const char* name) {
+    function = reinterpret_cast<std::remove_reference_t<decltype(function)>>(dlsym(library, name));
+    if (function == nullptr) missing.emplace_back(name);
+  };
+  OsMesa api;
+  resolve(api.create_context_attribs, "OSMesaCreateContextAttribs");
+  resolve(api.make_current, "OSMesaMakeCurrent");
+  resolve(api.pixel_store, "OSMesaPixelStore");
+  resolve(api.get_integerv, "OSMesaGetIntegerv");
+  resolve(api.destroy_context, "OSMesaDestroyContext");
+  decltype(&::OSMesaGetProcAddress) get_proc_address = nullptr;
+  resolve(get_proc_address, "OSMesaGetProcAddress");
+  if (get_proc_address != nullptr) {
+    const std::vector<std::string> gl_missing = load_gl_functions(get_proc_address);
+    missing.insert(missing.end(), gl_missing.begin(), gl_missing.end());
+  }
+  if (!missing.empty()) {
+    throw RenderError(std::string(kLibrary) + " lacks " + joined(missing) +
+                      " (rotviz needs libosmesa6 from Debian 12 or later)");
+  }
+  return api;
+}
+
+// The library, loaded once per process by the first Context (a function-local static:
+// thread-safe, and a failed load throws again at the next attempt).
+const OsMesa& osmesa() {
+  static const OsMesa api = load_osmesa();
+  return api;
+}
+
+}  // namespace
 
 struct Context::Impl {
   OSMesaContext ctx = nullptr;
@@ -21,27 +87,27 @@ Context::Context() : impl_(std::make_unique<Impl>()) {
                          OSMESA_PROFILE,      OSMESA_CORE_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION,
                          4,                   OSMESA_CONTEXT_MINOR_VERSION,
                          5,                   0};
-  impl_->ctx = OSMesaCreateContextAttribs(attribs, nullptr);
+  impl_->ctx = osmesa().create_context_attribs(attribs, nullptr);
   if (!impl_->ctx) {
     throw RenderError("OSMesa could not create an OpenGL 4.5 core context (is libosmesa6 installed?)");
   }
   bind_default_framebuffer(impl_->dummy, 1, 1);
-  OSMesaPixelStore(OSMESA_Y_UP, 0);  // row 0 of the caller's buffer is the top of the image
+  osmesa().pixel_store(OSMESA_Y_UP, 0);  // row 0 of the caller's buffer is the top of the image
   int max_w = 0;
   int max_h = 0;
-  OSMesaGetIntegerv(OSMESA_MAX_WIDTH, &max_w);
-  OSMesaGetIntegerv(OSMESA_MAX_HEIGHT, &max_h);
+  osmesa().get_integerv(OSMESA_MAX_WIDTH, &max_w);
+  osmesa().get_integerv(OSMESA_MAX_HEIGHT, &max_h);
   GLint max_rb = 0;
   glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_rb);
   max_size_ = std::min({max_w, max_h, static_cast<int>(max_rb)});
 }
 
 Context::~Context() {
-  if (impl_->ctx) OSMesaDestroyContext(impl_->ctx);
+  if (impl_->ctx) osmesa().destroy_context(impl_->ctx);
 }
 
 void Context::bind_default_framebuffer(std::uint8_t* rgba, int width, int height) {
-  if (!OSMesaMakeCurrent(impl_->ctx, rgba, GL_UNSIGNED_BYTE, width, height)) {
+  if (!osmesa().make_current(impl_->ctx, rgba, GL_UNSIGNED_BYTE, width, height)) {
     throw RenderError("OSMesa could not bind a " + std::to_string(width) + "x" +
                       std::to_string(height) + " framebuffer");
   }

@@ -66,27 +66,27 @@ using GlShader = GlObject<gl_delete::shader>;
 using GlProgram = GlObject<gl_delete::program>;
 
 /// Creates a name with glGen*. (libOSMesa 22.3 exports the bind-to-edit entry points but not
-/// the GL 4.5 direct-state-access ones, so rotviz uses the former and needs no loader.)
-template <typename Handle, void (*Gen)(GLsizei, GLuint*)>
-Handle make_gl_object() {
+/// the GL 4.5 direct-state-access ones, so rotviz uses the former.)
+template <typename Handle>
+Handle make_gl_object(PFNGLGENBUFFERSPROC gen) {
   GLuint id = 0;
-  Gen(1, &id);
+  gen(1, &id);
   return Handle(id);
 }
 inline GlBuffer make_buffer() {
-  return make_gl_object<GlBuffer, glGenBuffers>();
+  return make_gl_object<GlBuffer>(glGenBuffers);
 }
 inline GlVertexArray make_vertex_array() {
-  return make_gl_object<GlVertexArray, glGenVertexArrays>();
+  return make_gl_object<GlVertexArray>(glGenVertexArrays);
 }
 inline GlFramebuffer make_framebuffer() {
-  return make_gl_object<GlFramebuffer, glGenFramebuffers>();
+  return make_gl_object<GlFramebuffer>(glGenFramebuffers);
 }
 inline GlRenderbuffer make_renderbuffer() {
-  return make_gl_object<GlRenderbuffer, glGenRenderbuffers>();
+  return make_gl_object<GlRenderbuffer>(glGenRenderbuffers);
 }
 inline GlTexture make_texture() {
-  return make_gl_object<GlTexture, glGenTextures>();
+  return make_gl_object<GlTexture>(glGenTextures);
 }
 
 }  // namespace rotviz
