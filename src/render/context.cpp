@@ -62,7 +62,7 @@ OsMesa load_osmesa() {
   }
   if (!missing.empty()) {
     throw RenderError(std::string(kLibrary) + " lacks " + joined(missing) +
-                      " (rotviz needs libosmesa6 from Debian 12 or later)");
+                      ", which rotviz calls");
   }
   return api;
 }

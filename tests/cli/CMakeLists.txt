@@ -17,6 +17,17 @@ foreach(_case ${ROTVIZ_CLI_CASES})
   set_tests_properties(cli.${_case} PROPERTIES ENVIRONMENT "${ROTVIZ_TEST_ENV}" TIMEOUT 120)
 endforeach()
 
+# libOSMesa opened at the first context: a library that does not load, and a stand-in
+# libOSMesa.so.8 (osmesa_stub.cpp, in a directory of its own) that lacks two GL functions.
+add_library(osmesa_stub MODULE osmesa_stub.cpp)
+set_target_properties(osmesa_stub PROPERTIES PREFIX "" OUTPUT_NAME libOSMesa SUFFIX .so.8
+                      LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/osmesa_stub)
+add_test(NAME cli.gl_library_errors
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.py $<TARGET_FILE:rotviz>
+          ${PROJECT_SOURCE_DIR} gl_library_errors)
+set_tests_properties(cli.gl_library_errors PROPERTIES
+  ENVIRONMENT "${ROTVIZ_TEST_ENV};ROTVIZ_OSMESA_STUB=$<TARGET_FILE_DIR:osmesa_stub>" TIMEOUT 120)
+
 # Print quality (--supersample, --dpi, --from-png) and the timeline example: print_test.py.
 foreach(_case supersample_and_dpi from_png_renders_the_same_figure from_png_errors
               timeline_example_scene)

@@ -30,8 +30,9 @@ def check(condition, message):
         raise Failure(message)
 
 
-def run(*args, cwd=None, timeout=120):
-    p = subprocess.run([ROTVIZ, *args], capture_output=True, text=True, cwd=cwd, timeout=timeout)
+def run(*args, cwd=None, timeout=120, env=None):
+    p = subprocess.run([ROTVIZ, *args], capture_output=True, text=True, cwd=cwd, timeout=timeout,
+                       env=None if env is None else {**os.environ, **env})
     return p.returncode, p.stdout, p.stderr
 
 
@@ -39,15 +40,15 @@ def describe(args, code, out, err):
     return f"rotviz {' '.join(args)} -> exit {code}\nstdout:\n{out}\nstderr:\n{err}"
 
 
-def expect_ok(*args, cwd=None, timeout=120):
-    code, out, err = run(*args, cwd=cwd, timeout=timeout)
+def expect_ok(*args, cwd=None, timeout=120, env=None):
+    code, out, err = run(*args, cwd=cwd, timeout=timeout, env=env)
     check(code == 0, "expected success: " + describe(args, code, out, err))
     return out, err
 
 
-def expect_one_line_error(*args, contains=(), code=None, cwd=None):
+def expect_one_line_error(*args, contains=(), code=None, cwd=None, env=None):
     """A bad input: non-zero exit (not a signal), exactly one line on stderr, no crash."""
-    rc, out, err = run(*args, cwd=cwd)
+    rc, out, err = run(*args, cwd=cwd, env=env)
     info = describe(args, rc, out, err)
     check(rc > 0, "expected a non-zero exit, not a crash or success: " + info)
     if code is not None:
@@ -555,6 +556,39 @@ def non_utf8_in_scene_files_and_set_values():
             expect_printable_error([b"render", preset.encode(), b"-o", out.encode(), b"--size",
                                     b"32x32", b"--set", assignment], contains=words)
         check(not os.path.exists(out), "output written for a bad scene or --set value")
+
+
+@case
+def gl_library_errors():
+    """libOSMesa is opened by the first GL context only (src/render/context.cpp): a library that
+    cannot be loaded, or one that lacks GL functions, is one line when rendering, and the
+    commands that never render do not touch it. ROTVIZ_OSMESA_STUB is the directory of
+    tests/cli/osmesa_stub.cpp's libOSMesa.so.8, which lacks glBlitFramebuffer and
+    glDrawElementsBaseVertex."""
+    with tempfile.TemporaryDirectory() as d:
+        broken = os.path.join(d, "broken")
+        os.mkdir(broken)
+        open(os.path.join(broken, "libOSMesa.so.8"), "w").close()  # not an ELF file
+        env = {"LD_LIBRARY_PATH": broken}
+        out = os.path.join(d, "x.png")
+        expect_one_line_error("render", "rotating-frame", "--size", "32x32", "-o", out, code=2,
+                              env=env, contains=("render error: cannot load the OpenGL library",
+                                                 "libOSMesa.so.8", "libosmesa6"))
+        check(not os.path.exists(out), "output written without a renderer")
+        version, _ = expect_ok("--version", env=env)
+        check("renderer: unavailable: cannot load the OpenGL library" in version,
+              f"--version without the library printed:\n{version}")
+        listed, _ = expect_ok("list", env=env)
+        check("rotating-frame" in listed, f"rotviz list without the library printed:\n{listed}")
+        p = subprocess.run([ROTVIZ, "convert", "--to", "quat"], input='{"quat":[1,0,0,0]}\n',
+                           capture_output=True, text=True, timeout=60, env={**os.environ, **env})
+        check(p.returncode == 0 and p.stdout == '{"quat":[1,0,0,0]}\n',
+              f"convert without the library: exit {p.returncode}\n{p.stdout}{p.stderr}")
+        expect_one_line_error("render", "rotating-frame", "--size", "32x32", "-o", out, code=2,
+                              env={"LD_LIBRARY_PATH": os.environ["ROTVIZ_OSMESA_STUB"]},
+                              contains=("render error: libOSMesa.so.8 lacks glBlitFramebuffer, "
+                                        "glDrawElementsBaseVertex",))
+        check(not os.path.exists(out), "output written without a renderer")
 
 
 def main(cases=CASES, doc=__doc__):
