@@ -100,7 +100,8 @@ add_custom_target(rotviz_docs ALL DEPENDS ${ROTVIZ_DOC_OUTPUTS})
 # --- Debian package: cpack -G DEB (tests/package checks it) ---------------------------------
 # The binary embeds the presets and shaders (cmake/embed.cmake); the fonts are read from
 # Debian's DejaVu packages and libOSMesa is opened at run time (dlopen, no DT_NEEDED), so those
-# are declared by hand; the libraries the binary links are computed by dpkg-shlibdeps.
+# are declared by hand (libosmesa6's version is its shlibs entry, what dpkg-shlibdeps gave when
+# the binary linked it); the libraries the binary links are computed by dpkg-shlibdeps.
 set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME rotviz)
 set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})

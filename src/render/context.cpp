@@ -61,8 +61,7 @@ OsMesa load_osmesa() {
     missing.insert(missing.end(), gl_missing.begin(), gl_missing.end());
   }
   if (!missing.empty()) {
-    throw RenderError(std::string(kLibrary) + " lacks " + joined(missing) +
-                      ", which rotviz calls");
+    throw RenderError(std::string(kLibrary) + " lacks " + joined(missing) + ", which rotviz calls");
   }
   return api;
 }
