@@ -113,7 +113,7 @@ def main():
         print(f"{a.lines} quaternion lines, best of {a.repeats}, interleaved:")
         start = best.pop("rotviz start-up (empty input)")
         print(f"  rotviz start-up (empty input)            CPU {start[0]:7.3f} s   wall {start[1]:7.3f} s"
-              " (loading the renderer's shared libraries)")
+              " (loading its shared libraries)")
         for name, (c, w) in best.items():
             line = (f"  {name:40s} CPU {c:7.3f} s {a.lines / c:11,.0f}/s   "
                     f"wall {w:7.3f} s {a.lines / w:11,.0f}/s")
