@@ -1,1 +1,2 @@
 add_subdirectory(so3)
+add_subdirectory(frames)

@@ -429,15 +429,29 @@ void Renderer::render(const scene::Scene& scene, const RenderOptions& options, I
   glDepthMask(GL_TRUE);
   glDisable(GL_BLEND);
   glDisable(GL_SCISSOR_TEST);
+  end_stage(RenderStage::draw);
 
   // --- Resolve into the caller's buffer -----------------------------------------------------
   context_.bind_default_framebuffer(out.rgba.data(), out.width, out.height);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glClear(GL_COLOR_BUFFER_BIT);  // background outside the content rectangle
   target_.resolve_to_default(content);
+  end_stage(RenderStage::resolve);
   text_.draw(scene, view_projection, options.width, options.height);
-  glFinish();
+  end_stage(RenderStage::text);
+  glFinish();  // OSMesa copies the default framebuffer into out.rgba
   if (options.transparent) unpremultiply(out);
+  if (stage_observer_) stage_observer_(RenderStage::read_back);
+}
+
+void Renderer::end_stage(RenderStage stage) {
+  if (!stage_observer_) return;
+  GLint bound = 0;
+  glGetIntegerv(GL_FRAMEBUFFER_BINDING, &bound);
+  target_.bind();
+  glFinish();
+  glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(bound));
+  stage_observer_(stage);
 }
 
 void Renderer::unpremultiply(Image& image) {

@@ -12,6 +12,7 @@
 #include "render/text_overlay.hpp"
 #include "scene/scene.hpp"
 
+#include <functional>
 #include <vector>
 
 namespace rotviz {
@@ -52,6 +53,11 @@ struct DepthImage {
   float at(int x, int y) const { return depth[static_cast<std::size_t>(y) * width + x]; }
 };
 
+/// The stages of Renderer::render, in order: the primitives drawn into the multisample target,
+/// their samples resolved into the default framebuffer, the text drawn over it, and OSMesa's copy
+/// of that framebuffer into the caller's Image (at the closing glFinish).
+enum class RenderStage { draw, resolve, text, read_back };
+
 class Renderer {
  public:
   /// Precondition: `context` is current and outlives the renderer.
@@ -60,6 +66,13 @@ class Renderer {
   /// Renders `scene` into `out` (resized as needed). Throws RenderError for a size beyond the
   /// driver's limits.
   void render(const scene::Scene& scene, const RenderOptions& options, Image& out);
+
+  /// For a measurement of each stage (bench/frame_stages): render() then finishes the GL work of
+  /// each stage before calling `observer` with it, which costs a little (an empty observer, the
+  /// default, adds nothing). The pixels are the same either way.
+  void set_stage_observer(std::function<void(RenderStage)> observer) {
+    stage_observer_ = std::move(observer);
+  }
 
   /// How many primitives the last render() copied from its static layer instead of drawing.
   std::size_t static_primitives() const { return static_primitives_; }
@@ -95,6 +108,10 @@ class Renderer {
   void draw(const scene::Sphere& sphere);
   void draw(const scene::Ring& ring);
   void draw(const scene::Patch& patch);
+  /// With a stage observer: completes `stage`'s GL work and reports it. The multisample target
+  /// is bound during the glFinish so that OSMesa does not copy the default framebuffer into the
+  /// Image yet (it does so at a finish with the default framebuffer bound: the read-back stage).
+  void end_stage(RenderStage stage);
   /// Premultiplied → straight alpha in place, as PNG expects.
   static void unpremultiply(Image& image);
 
@@ -110,6 +127,7 @@ class Renderer {
   GpuMesh tubes_;             // every tube of the frame, streamed in one buffer
   StaticLayer static_layer_;  // the parts that have not changed since the previous frame
   std::size_t static_primitives_ = 0;
+  std::function<void(RenderStage)> stage_observer_;
   Eigen::Matrix4d view_ = Eigen::Matrix4d::Identity();  // of the frame being drawn
   Eigen::Matrix4d projection_ = Eigen::Matrix4d::Identity();
   int height_ = 1;

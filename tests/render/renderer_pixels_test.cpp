@@ -88,5 +88,27 @@ TEST_F(RendererPixels, TransparentBackgroundIsStraightAlpha) {
   EXPECT_GT(empty, clear.rgba.size() / 4 / 2);  // most of the frame is background
 }
 
+// A stage observer (bench/frame_stages) sees render()'s four stages in order, every frame, and
+// the finishes between them change no pixel (with the figure's text: the text stage draws).
+TEST_F(RendererPixels, StageObserverSeesEachStageAndChangesNoPixel) {
+  const scene::SceneDescription d = scene::load_scene("rotating-frame");
+  const scene::ParameterSet params(d.parameters);
+  RenderOptions options;
+  options.width = 640;
+  options.height = 360;
+  Image plain, observed;
+  renderer().render(scene::evaluate(d, params, 36), options, plain);
+  std::vector<RenderStage> stages;
+  renderer().set_stage_observer([&](RenderStage s) { stages.push_back(s); });
+  for (int frame : {35, 36}) renderer().render(scene::evaluate(d, params, frame), options, observed);
+  renderer().set_stage_observer({});
+  const std::vector<RenderStage> once = {RenderStage::draw, RenderStage::resolve, RenderStage::text,
+                                         RenderStage::read_back};
+  std::vector<RenderStage> twice = once;
+  twice.insert(twice.end(), once.begin(), once.end());
+  EXPECT_EQ(stages, twice);
+  EXPECT_EQ(plain.rgba, observed.rgba);
+}
+
 }  // namespace
 }  // namespace rotviz
