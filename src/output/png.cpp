@@ -89,41 +89,84 @@ bool decode(std::FILE* in, PngFile& result, std::vector<std::uint8_t>& pixels,
   return true;
 }
 
+// Whether every alpha byte is 255.
+bool is_opaque(const Image& image) {
+  // Eight bytes (two pixels) at a time: every alpha byte must be 0xff.
+  const std::uint8_t* p = image.rgba.data();
+  const std::size_t n = image.rgba.size();
+  constexpr std::uint64_t kAlpha = 0xff000000ff000000ull;  // little-endian RGBA: bytes 3 and 7
+  std::size_t i = 0;
+  for (; i + 8 <= n; i += 8) {
+    std::uint64_t v;
+    std::memcpy(&v, p + i, 8);
+    if ((v & kAlpha) != kAlpha) return false;
+  }
+  for (; i < n; i += 4) {
+    if (p[i + 3] != 0xff) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 void write_png(std::FILE* out, const Image& image, const PngWriteOptions& options) {
-  // PNG (ISO/IEC 15948): signature, IHDR, pHYs, iTXt, one IDAT, IEND. Each row is filtered
-  // with UP when it equals the row above (the background rows of a figure: all zeros) and
-  // with SUB otherwise; the filtered bytes are one zlib stream from libdeflate.
+  // PNG (ISO/IEC 15948): signature, IHDR, pHYs, iTXt, one IDAT, IEND. An image whose every alpha
+  // is 255 (a figure on white) is written as RGB, otherwise as RGBA: a quarter fewer bytes to
+  // deflate, the same pixels when read back as RGBA. Each row is filtered with UP when it equals
+  // the row above (the background rows of a figure: all zeros) and with SUB otherwise; the
+  // filtered bytes are one zlib stream from libdeflate.
   if (image.width < 1 || image.height < 1 ||
       image.rgba.size() != static_cast<std::size_t>(image.width) * image.height * 4) {
     throw OutputError("PNG encoding failed: the image is empty or its size does not match (" +
                       std::to_string(image.width) + "x" + std::to_string(image.height) + ")");
   }
-  const std::size_t stride = static_cast<std::size_t>(image.width) * 4;
-  std::vector<std::uint8_t> filtered((stride + 1) * image.height);
+  const bool opaque = is_opaque(image);
+  const std::size_t channels = opaque ? 3 : 4;
+  const std::size_t rgba_stride = static_cast<std::size_t>(image.width) * 4;
+  const std::size_t stride = static_cast<std::size_t>(image.width) * channels;
+  const std::size_t filtered_size = (stride + 1) * image.height;
+  // Not zero-initialized (3.7 MB a 1280x720 frame): every byte is written below. One spare byte
+  // at the end takes the RGB loop's 4-byte store of the last pixel.
+  const std::unique_ptr<std::uint8_t[]> filtered(new std::uint8_t[filtered_size + 1]);
   for (int y = 0; y < image.height; ++y) {
     const std::uint8_t* row = image.pixel(0, y);
     std::uint8_t* f = &filtered[(stride + 1) * y];
-    if (y > 0 && std::memcmp(row, image.pixel(0, y - 1), stride) == 0) {
+    if (y > 0 && std::memcmp(row, image.pixel(0, y - 1), rgba_stride) == 0) {
       f[0] = 2;  // UP: row − above = 0
       std::memset(f + 1, 0, stride);
       continue;
     }
     f[0] = 1;  // SUB: each byte minus the same channel of the pixel to its left
-    std::memcpy(f + 1, row, 4);
-    for (std::size_t i = 4; i < stride; ++i) {
-      f[1 + i] = static_cast<std::uint8_t>(row[i] - row[i - 4]);
+    std::uint8_t* d = f + 1;
+    if (opaque) {
+      // Four bytes at a time (SWAR): a − b in each byte without borrows between bytes,
+      // ((a | H) − (b & ~H)) ^ ((a ^ ~b) & H) with H the bytes' high bits; the 4-byte store
+      // writes the alpha difference one byte ahead, where the next pixel (or, at the row's end,
+      // the next row's filter byte) is written after it.
+      constexpr std::uint32_t H = 0x80808080u;
+      std::uint32_t before = 0;
+      for (int x = 0; x < image.width; ++x) {
+        std::uint32_t here;
+        std::memcpy(&here, row + 4 * x, 4);
+        const std::uint32_t diff = ((here | H) - (before & ~H)) ^ ((here ^ ~before) & H);
+        std::memcpy(d + 3 * x, &diff, 4);
+        before = here;
+      }
+    } else {
+      std::memcpy(d, row, 4);
+      for (std::size_t i = 4; i < rgba_stride; ++i) {
+        d[i] = static_cast<std::uint8_t>(row[i] - row[i - 4]);
+      }
     }
   }
   std::unique_ptr<libdeflate_compressor, void (*)(libdeflate_compressor*)> compressor(
       libdeflate_alloc_compressor(std::clamp(options.compression, 1, 12)), libdeflate_free_compressor);
   if (!compressor) throw OutputError("PNG encoding failed: out of memory");
-  std::vector<std::uint8_t> idat(
-      libdeflate_zlib_compress_bound(compressor.get(), filtered.size()));
-  idat.resize(libdeflate_zlib_compress(compressor.get(), filtered.data(), filtered.size(),
-                                       idat.data(), idat.size()));
-  if (idat.empty()) throw OutputError("PNG encoding failed: the compressor gave no output");
+  const std::size_t bound = libdeflate_zlib_compress_bound(compressor.get(), filtered_size);
+  const std::unique_ptr<std::uint8_t[]> idat(new std::uint8_t[bound]);  // not zero-initialized
+  const std::size_t idat_size = libdeflate_zlib_compress(compressor.get(), filtered.get(),
+                                                         filtered_size, idat.get(), bound);
+  if (idat_size == 0) throw OutputError("PNG encoding failed: the compressor gave no output");
 
   std::vector<std::uint8_t> file = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
   auto u32 = [](std::vector<std::uint8_t>& v, std::uint32_t x) {
@@ -140,7 +183,8 @@ void write_png(std::FILE* out, const Image& image, const PngWriteOptions& option
   std::vector<std::uint8_t> header;
   u32(header, static_cast<std::uint32_t>(image.width));
   u32(header, static_cast<std::uint32_t>(image.height));
-  header.insert(header.end(), {8, 6, 0, 0, 0});  // 8-bit RGBA, deflate, adaptive filters, no interlace
+  // 8-bit RGB (2) or RGBA (6), deflate, adaptive filters, no interlace.
+  header.insert(header.end(), {8, static_cast<std::uint8_t>(opaque ? 2 : 6), 0, 0, 0});
   chunk("IHDR", header.data(), header.size());
   if (options.dpi > 0) {
     std::vector<std::uint8_t> phys;
@@ -157,7 +201,7 @@ void write_png(std::FILE* out, const Image& image, const PngWriteOptions& option
     text.insert(text.end(), value.begin(), value.end());
     chunk("iTXt", text.data(), text.size());
   }
-  chunk("IDAT", idat.data(), idat.size());
+  chunk("IDAT", idat.get(), idat_size);
   chunk("IEND", nullptr, 0);
   if (std::fwrite(file.data(), 1, file.size(), out) != file.size() || std::ferror(out)) {
     throw OutputError(std::string("PNG write failed: ") + std::strerror(errno));

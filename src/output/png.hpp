@@ -19,7 +19,8 @@ struct PngWriteOptions {
   PngText text;          // e.g. {"Software", "rotviz"}
 };
 
-/// Encodes straight-alpha RGBA8 as an 8-bit RGBA PNG. Throws OutputError.
+/// Encodes straight-alpha RGBA8 as an 8-bit RGBA PNG, or RGB when every alpha is 255 (read back
+/// as the same RGBA). Throws OutputError.
 void write_png(std::FILE* out, const Image& image, const PngWriteOptions& options = {});
 
 /// Writes `path` atomically (temporary file, then rename).

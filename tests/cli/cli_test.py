@@ -74,8 +74,8 @@ def png_header(path):
 
 
 def png_pixels(path):
-    """Decodes an 8-bit RGBA (or, for another tool's file, RGB) non-interlaced PNG: (width,
-    height, rows of bytes), 4 or 3 bytes a pixel."""
+    """Decodes an 8-bit RGBA or RGB (rotviz's opaque figures, other tools' files) non-interlaced
+    PNG: (width, height, rows of RGBA bytes), an RGB file's alpha 255."""
     with open(path, "rb") as f:
         data = f.read()
     at, idat, header = 8, b"", None
@@ -109,6 +109,8 @@ def png_pixels(path):
                 line[i] = (line[i] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
         rows.append(bytes(line))
         prev = line
+    if bpp == 3:
+        rows = [b"".join(row[i:i + 3] + b"\xff" for i in range(0, stride, 3)) for row in rows]
     return width, height, rows
 
 
@@ -312,7 +314,7 @@ def render_one_frame():
         _, err = expect_ok("render", "rotating-frame", "--frame", "5", "--size", "96x64", "-q",
                            "-o", out)
         check(err == "", "stderr with -q: " + err)
-        check(png_header(out) == (96, 64, 8, 6), f"IHDR {png_header(out)}, expected 96x64 RGBA8")
+        check(png_header(out) == (96, 64, 8, 2), f"IHDR {png_header(out)}, expected 96x64 RGB8 (opaque)")
         check(os.listdir(d) == ["frame.png"], f"stray files: {os.listdir(d)}")
         w, h, rows = png_pixels(out)
         check(pixel(rows, 0, 0) == (255, 255, 255, 255), f"corner {pixel(rows, 0, 0)} is not white")
@@ -340,7 +342,7 @@ def render_frame_range():
         check(names == ["frame_00003.png", "frame_00004.png", "frame_00005.png"],
               f"unexpected files {names}")
         for name in names:
-            check(png_header(os.path.join(seq, name)) == (48, 32, 8, 6), f"{name}: bad header")
+            check(png_header(os.path.join(seq, name)) == (48, 32, 8, 2), f"{name}: bad header")
         check(read(os.path.join(seq, names[0])) != read(os.path.join(seq, names[2])),
               "frames 3 and 5 are identical: the frame is not animated")
         # Frame 4 of the range is the same image as --frame 4 alone.
@@ -482,7 +484,7 @@ def diff_exit_codes():
         strip = os.path.join(d, "strip.png")
         code, out, err = run("diff", a, b, "--diff-out", strip)
         check(code == 1, "diff-out run: " + out + err)
-        check(png_header(strip) == (3 * 64, 48, 8, 6), f"diff strip header {png_header(strip)}")
+        check(png_header(strip) == (3 * 64, 48, 8, 2), f"diff strip header {png_header(strip)}")
         check(strip in out, "diff image path not printed:\n" + out)
         _, _, rows = png_pixels(strip)
         _, _, rows_a = png_pixels(a)

@@ -58,7 +58,7 @@ def supersample_and_dpi():
         expect_ok("render", "rotating-frame", "--size", "96x64", "-q", "-o", plain)
         expect_ok("render", "rotating-frame", "--size", "96x64", "--supersample", "3", "--dpi", "300",
                   "-q", "-o", fine)
-        check(png_header(fine) == (96, 64, 8, 6), f"supersampled size {png_header(fine)}")
+        check(png_header(fine) == (96, 64, 8, 2), f"supersampled size {png_header(fine)}")
         phys = [body for kind, body in chunks(fine) if kind == b"pHYs"]
         # 300 dots per inch = 300 / 0.0254 = 11811.02 pixels per metre, unit 1 (metre).
         check(phys == [struct.pack(">IIB", 11811, 11811, 1)], f"pHYs {phys}")
@@ -106,7 +106,7 @@ def from_png_renders_the_same_figure():
         strip = os.path.join(d, "strip.png")
         expect_ok("render", "euler-gimbal", "--strip", "0,120", "--size", "64x48", "-q", "-o", strip)
         expect_ok("render", "--from-png", strip, "-q", "-o", again)
-        check(png_header(again) == (128, 48, 8, 6) and png_pixels(again) == png_pixels(strip),
+        check(png_header(again) == (128, 48, 8, 2) and png_pixels(again) == png_pixels(strip),
               "--from-png of a strip gave other pixels")
         check(json.loads(itxt(strip, "rotviz:scene"))["origin"] == "euler-gimbal", "origin")
         # Every frame of a sequence records its own frame, and renders again to the same file.

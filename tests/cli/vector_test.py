@@ -36,8 +36,6 @@ def case(fn):
 def decode_png(path):
     """An 8-bit RGB or RGBA non-interlaced PNG as (width, height, rows of RGB over white)."""
     width, height, rows = cli_test.png_pixels(path)
-    if len(rows[0]) == 3 * width:
-        return width, height, rows
     out = []
     for row in rows:
         rgb = bytearray(width * 3)

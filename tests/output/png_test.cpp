@@ -126,6 +126,28 @@ TEST(Png, HeaderIsRgba8OfTheImageSize) {
   EXPECT_EQ(c.back().first, "IEND");
 }
 
+// An image whose every alpha is 255 (a figure on white) is written as RGB8 and reads back as the
+// same RGBA: every channel value, rows repeating the row above (the UP filter), odd widths.
+TEST(Png, OpaqueImageIsRgb8AndRoundTripsExactly) {
+  TempDir dir;
+  for (auto [w, h] : {std::pair{1, 1}, std::pair{37, 23}, std::pair{256, 5}}) {
+    Image img = random_image(w, h, static_cast<unsigned>(w * 7 + h));
+    for (std::size_t i = 3; i < img.rgba.size(); i += 4) img.rgba[i] = 255;
+    if (h > 2) std::copy_n(img.pixel(0, 1), w * 4, img.pixel(0, 2));  // row 2 repeats row 1
+    const std::string path = dir / "opaque.png";
+    save_png(path, img);
+    const auto c = chunks(read_bytes(path));
+    ASSERT_FALSE(c.empty());
+    EXPECT_EQ(c.front().second[9], 2);  // colour type RGB
+    const PngFile back = load_png(path);
+    EXPECT_EQ(back.image.rgba, img.rgba);
+    img.rgba[img.rgba.size() - 1] = 254;  // one alpha below 255: RGBA again
+    save_png(path, img);
+    EXPECT_EQ(chunks(read_bytes(path)).front().second[9], 6);
+    EXPECT_EQ(load_png(path).image.rgba, img.rgba);
+  }
+}
+
 TEST(Png, TransparentPixelsKeepTheirColour) {
   // Straight alpha: a premultiplying or alpha-dropping writer would lose these colours.
   TempDir dir;
