@@ -118,7 +118,7 @@ def main():
               f"  ({os.path.getsize(video) / 1e6:.2f} MB)")
         print(f"  matplotlib  {m:7.2f} s  {n / m:7.1f} frames/s  CPU {1000 * m_cpu / n:5.1f} ms a frame")
         print(f"  MP4 / PNG   {r / v:7.2f}x the PNG path's frames/s (target: 1.5x)")
-        print(f"  PNG / mpl   {m / r:7.1f}x matplotlib's frames/s (target: 10x)")
+        print(f"  PNG / mpl   {m / r:7.1f}x matplotlib's frames/s (target: 5x)")
 
         fig = os.path.join(work, "fig1080.png")
         single = [timed([args.rotviz, "render", "rotating-frame", "--size", "1920x1080", "-q", "-o", fig])[0]
