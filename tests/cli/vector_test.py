@@ -40,11 +40,9 @@ def case(fn):
 
 def rgb_over_white(path):
     """An 8-bit RGB or RGBA PNG as a height x width x 3 float array, straight alpha over white."""
-    width, height, rows = cli_test.png_pixels(path)
+    width, height, rows = cli_test.png_pixels(path)  # RGBA rows
     pixels = numpy.frombuffer(b"".join(rows), dtype=numpy.uint8).astype(float)
-    pixels = pixels.reshape(height, width, len(rows[0]) // width)
-    if pixels.shape[2] == 3:
-        return pixels
+    pixels = pixels.reshape(height, width, 4)
     alpha = pixels[..., 3:4] / 255
     return pixels[..., :3] * alpha + 255 * (1 - alpha)
 
