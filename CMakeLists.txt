@@ -30,9 +30,13 @@ find_package(CLI11 REQUIRED)
 find_package(PNG REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
-# libOSMesa: its headers at build time; the library itself is opened by the first GL context
-# (src/render/context.cpp), so it is not linked and is declared in the package's Depends below.
+# libOSMesa, libSDL2 and libcairo: their headers at build time; the libraries themselves are
+# opened when first needed (the first GL context, src/render/context.cpp; the viewer's window,
+# src/app/viewer/sdl_library.cpp; the first PDF, src/output/cairo_library.cpp), so they are not
+# linked and are declared in the package's Depends below. SDL2 is optional: without its headers
+# `rotviz view` is headless only.
 pkg_check_modules(OSMESA REQUIRED osmesa)
+pkg_check_modules(SDL2 sdl2)
 pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 # Dear ImGui (Debian builds the core, with its FreeType font builder, as a static library).
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui freetype2)
@@ -99,9 +103,11 @@ add_custom_target(rotviz_docs ALL DEPENDS ${ROTVIZ_DOC_OUTPUTS})
 
 # --- Debian package: cpack -G DEB (tests/package checks it) ---------------------------------
 # The binary embeds the presets and shaders (cmake/embed.cmake); the fonts are read from
-# Debian's DejaVu packages and libOSMesa is opened at run time (dlopen, no DT_NEEDED), so those
-# are declared by hand (libosmesa6's version is its shlibs entry, what dpkg-shlibdeps gave when
-# the binary linked it); the libraries the binary links are computed by dpkg-shlibdeps.
+# Debian's DejaVu packages and libOSMesa, libSDL2 and libcairo are opened at run time (dlopen,
+# no DT_NEEDED), so those are declared by hand, each with the version dpkg-shlibdeps gave when
+# the binary linked it (libosmesa6's shlibs entry; libsdl2-2.0-0's and libcairo2's symbols
+# files: the newest version among the functions rotviz calls); the libraries the binary links
+# are computed by dpkg-shlibdeps.
 set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME rotviz)
 set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
@@ -110,7 +116,12 @@ set(CPACK_PACKAGE_CONTACT "rotviz developers <rotviz@invalid>")
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
-set(CPACK_DEBIAN_PACKAGE_DEPENDS "libosmesa6 (>= 10.2~), fonts-dejavu-core, fonts-dejavu-extra")
+set(ROTVIZ_OPENED_LIBRARIES "libosmesa6 (>= 10.2~), libcairo2 (>= 1.15.8)")
+if(SDL2_FOUND)
+  string(APPEND ROTVIZ_OPENED_LIBRARIES ", libsdl2-2.0-0 (>= 2.0.12)")
+endif()
+set(CPACK_DEBIAN_PACKAGE_DEPENDS
+    "${ROTVIZ_OPENED_LIBRARIES}, fonts-dejavu-core, fonts-dejavu-extra")
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "ffmpeg")
 set(CPACK_STRIP_FILES ON)
 include(CPack)

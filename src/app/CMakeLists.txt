@@ -53,12 +53,15 @@ add_executable(rotviz
 target_include_directories(rotviz PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(rotviz PRIVATE rotviz_so3 rotviz_scene rotviz_render rotviz_vector rotviz_output
   CLI11::CLI11 nlohmann_json::nlohmann_json)
-# The viewer's window needs SDL2; without it `rotviz view` runs headless only.
-pkg_check_modules(SDL2 IMPORTED_TARGET sdl2)
+# The viewer's window needs SDL2's headers (found in ../../CMakeLists.txt); without them
+# `rotviz view` runs headless only. libSDL2 itself is opened by the first window
+# (viewer/sdl_library.cpp), so it is not linked and is declared in the package's Depends.
 if(SDL2_FOUND)
-  target_sources(rotviz PRIVATE viewer/sdl_window.cpp)
+  target_sources(rotviz PRIVATE viewer/sdl_library.cpp viewer/sdl_window.cpp)
   target_compile_definitions(rotviz PRIVATE ROTVIZ_HAVE_SDL2)
-  target_link_libraries(rotviz PRIVATE PkgConfig::SDL2)
+  target_include_directories(rotviz PRIVATE ${SDL2_INCLUDE_DIRS})
+  target_compile_options(rotviz PRIVATE ${SDL2_CFLAGS_OTHER})
+  target_link_libraries(rotviz PRIVATE ${CMAKE_DL_LIBS})
 else()
   message(STATUS "rotviz: libsdl2-dev not found, `rotviz view` will be headless only")
 endif()

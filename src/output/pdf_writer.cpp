@@ -1,12 +1,9 @@
 #include "output/pdf_writer.hpp"
 
 #include "output/atomic_file.hpp"
+#include "output/cairo_library.hpp"
 #include "output/font_face.hpp"
 #include "output/output_error.hpp"
-
-#include <cairo-ft.h>
-#include <cairo-pdf.h>
-#include <cairo.h>
 
 #include <memory>
 
@@ -19,120 +16,121 @@ cairo_status_t write_to_file(void* closure, const unsigned char* data, unsigned 
              : CAIRO_STATUS_WRITE_ERROR;
 }
 
-void set_color(cairo_t* cr, const scene::Color& c) {
-  cairo_set_source_rgba(cr, c.r, c.g, c.b, c.a);
+void set_color(const CairoLibrary& cairo, cairo_t* cr, const scene::Color& c) {
+  cairo.set_source_rgba(cr, c.r, c.g, c.b, c.a);
 }
 
-void add_path(cairo_t* cr, const Polyline2& p, bool closed) {
+void add_path(const CairoLibrary& cairo, cairo_t* cr, const Polyline2& p, bool closed) {
   for (std::size_t i = 0; i < p.size(); ++i) {
-    (i == 0 ? cairo_move_to : cairo_line_to)(cr, p[i].x(), p[i].y());
+    (i == 0 ? cairo.move_to : cairo.line_to)(cr, p[i].x(), p[i].y());
   }
-  if (closed && !p.empty()) cairo_close_path(cr);
+  if (closed && !p.empty()) cairo.close_path(cr);
 }
 
-void draw_shape(cairo_t* cr, const Shape& shape) {
-  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+void draw_shape(const CairoLibrary& cairo, cairo_t* cr, const Shape& shape) {
+  cairo.set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
   if (const auto* s = std::get_if<Stroke>(&shape)) {
-    add_path(cr, s->points, false);
-    set_color(cr, s->color);
-    cairo_set_line_width(cr, s->width);
-    cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
+    add_path(cairo, cr, s->points, false);
+    set_color(cairo, cr, s->color);
+    cairo.set_line_width(cr, s->width);
+    cairo.set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
     if (s->dash > 0) {
       const double pattern[2] = {s->dash, s->gap};
-      cairo_set_dash(cr, pattern, 2, 0);
+      cairo.set_dash(cr, pattern, 2, 0);
     }
-    cairo_stroke(cr);
-    cairo_set_dash(cr, nullptr, 0, 0);
+    cairo.stroke(cr);
+    cairo.set_dash(cr, nullptr, 0, 0);
     return;
   }
   const Fill& f = std::get<Fill>(shape);
-  for (const Polyline2& c : f.contours) add_path(cr, c, true);
-  cairo_set_fill_rule(cr, CAIRO_FILL_RULE_WINDING);
+  for (const Polyline2& c : f.contours) add_path(cairo, cr, c, true);
+  cairo.set_fill_rule(cr, CAIRO_FILL_RULE_WINDING);
   if (f.gradient) {
     const Gradient& g = *f.gradient;
-    cairo_pattern_t* pattern = cairo_pattern_create_radial(g.focus.x(), g.focus.y(), 0,
+    cairo_pattern_t* pattern = cairo.pattern_create_radial(g.focus.x(), g.focus.y(), 0,
                                                            g.center.x(), g.center.y(), g.radius);
     for (const auto& [offset, c] : g.stops) {
-      cairo_pattern_add_color_stop_rgba(pattern, offset, c.r, c.g, c.b, c.a);
+      cairo.pattern_add_color_stop_rgba(pattern, offset, c.r, c.g, c.b, c.a);
     }
-    cairo_set_source(cr, pattern);
-    cairo_pattern_destroy(pattern);  // the context holds its own reference
+    cairo.set_source(cr, pattern);
+    cairo.pattern_destroy(pattern);  // the context holds its own reference
   } else {
-    set_color(cr, f.color);
+    set_color(cairo, cr, f.color);
   }
-  cairo_fill(cr);
+  cairo.fill(cr);
   if (f.outline.empty()) return;
-  for (const Polyline2& c : f.outline) add_path(cr, c, f.outline_closed);
-  set_color(cr, f.outline_color);
-  cairo_set_line_width(cr, f.outline_width);
-  cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
-  cairo_stroke(cr);
+  for (const Polyline2& c : f.outline) add_path(cairo, cr, c, f.outline_closed);
+  set_color(cairo, cr, f.outline_color);
+  cairo.set_line_width(cr, f.outline_width);
+  cairo.set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+  cairo.stroke(cr);
 }
 
-void rounded_rect(cairo_t* cr, const Box& b, double r) {
+void rounded_rect(const CairoLibrary& cairo, cairo_t* cr, const Box& b, double r) {
   const double x0 = b.min.x(), y0 = b.min.y(), x1 = b.max().x(), y1 = b.max().y();
-  cairo_new_sub_path(cr);
-  cairo_arc(cr, x1 - r, y0 + r, r, -M_PI / 2, 0);
-  cairo_arc(cr, x1 - r, y1 - r, r, 0, M_PI / 2);
-  cairo_arc(cr, x0 + r, y1 - r, r, M_PI / 2, M_PI);
-  cairo_arc(cr, x0 + r, y0 + r, r, M_PI, 3 * M_PI / 2);
-  cairo_close_path(cr);
+  cairo.new_sub_path(cr);
+  cairo.arc(cr, x1 - r, y0 + r, r, -M_PI / 2, 0);
+  cairo.arc(cr, x1 - r, y1 - r, r, 0, M_PI / 2);
+  cairo.arc(cr, x0 + r, y1 - r, r, M_PI / 2, M_PI);
+  cairo.arc(cr, x0 + r, y0 + r, r, M_PI, 3 * M_PI / 2);
+  cairo.close_path(cr);
 }
 
 struct FontFaceDeleter {
-  void operator()(cairo_font_face_t* f) const { cairo_font_face_destroy(f); }
+  void operator()(cairo_font_face_t* f) const { cairo_library().font_face_destroy(f); }
 };
 
 }  // namespace
 
 void write_pdf(const std::string& path, const DisplayList& list, double dpi, bool with_text) {
+  const CairoLibrary& cairo = cairo_library();  // before the file: no output without cairo
   FontFaces faces;
   std::unique_ptr<cairo_font_face_t, FontFaceDeleter> cairo_faces[kFontRoles];
   write_atomically(path, [&](std::FILE* file) {
     const double to_pt = 72.0 / dpi;
-    cairo_surface_t* surface = cairo_pdf_surface_create_for_stream(
+    cairo_surface_t* surface = cairo.pdf_surface_create_for_stream(
         write_to_file, file, list.width * to_pt, list.height * to_pt);
-    cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_CREATOR, "rotviz");
-    cairo_t* cr = cairo_create(surface);
-    cairo_scale(cr, to_pt, to_pt);
-    for (const DisplayItem& item : list.items) draw_shape(cr, item.shape);
+    cairo.pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_CREATOR, "rotviz");
+    cairo_t* cr = cairo.create(surface);
+    cairo.scale(cr, to_pt, to_pt);
+    for (const DisplayItem& item : list.items) draw_shape(cairo, cr, item.shape);
     for (const TextPanel& p : list.text.panels) {
-      rounded_rect(cr, p.box, p.corner);
-      set_color(cr, p.fill);
-      cairo_fill_preserve(cr);
-      set_color(cr, p.edge);
-      cairo_set_line_width(cr, p.line_width);
-      cairo_stroke(cr);
+      rounded_rect(cairo, cr, p.box, p.corner);
+      set_color(cairo, cr, p.fill);
+      cairo.fill_preserve(cr);
+      set_color(cairo, cr, p.edge);
+      cairo.set_line_width(cr, p.line_width);
+      cairo.stroke(cr);
     }
     if (with_text) {
       for (const TextPiece& t : list.text.pieces) {
         auto& face = cairo_faces[static_cast<int>(t.role)];
-        if (!face) face.reset(cairo_ft_font_face_create_for_ft_face(faces.face(t.role), 0));
-        cairo_set_font_face(cr, face.get());
-        cairo_set_font_size(cr, t.font_pixels * faces.em_per_height(t.role));
-        cairo_move_to(cr, t.top_left.x(), t.top_left.y() + t.ascent);
+        if (!face) face.reset(cairo.ft_font_face_create_for_ft_face(faces.face(t.role), 0));
+        cairo.set_font_face(cr, face.get());
+        cairo.set_font_size(cr, t.font_pixels * faces.em_per_height(t.role));
+        cairo.move_to(cr, t.top_left.x(), t.top_left.y() + t.ascent);
         if (t.halo) {  // the PNG's white halo, as the outline of the glyphs under them
-          cairo_text_path(cr, t.text.c_str());
-          cairo_set_source_rgba(cr, 1, 1, 1, 0.92 * t.color.a);
-          cairo_set_line_width(cr, 2 * t.halo_radius);
-          cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
-          cairo_stroke(cr);
-          cairo_move_to(cr, t.top_left.x(), t.top_left.y() + t.ascent);
+          cairo.text_path(cr, t.text.c_str());
+          cairo.set_source_rgba(cr, 1, 1, 1, 0.92 * t.color.a);
+          cairo.set_line_width(cr, 2 * t.halo_radius);
+          cairo.set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+          cairo.stroke(cr);
+          cairo.move_to(cr, t.top_left.x(), t.top_left.y() + t.ascent);
         }
-        set_color(cr, t.color);
-        cairo_show_text(cr, t.text.c_str());
+        set_color(cairo, cr, t.color);
+        cairo.show_text(cr, t.text.c_str());
       }
     }
-    cairo_show_page(cr);
-    const cairo_status_t status = cairo_status(cr);
-    cairo_destroy(cr);
-    cairo_surface_finish(surface);
-    const cairo_status_t surface_status = cairo_surface_status(surface);
-    cairo_surface_destroy(surface);
+    cairo.show_page(cr);
+    const cairo_status_t status = cairo.status(cr);
+    cairo.destroy(cr);
+    cairo.surface_finish(surface);
+    const cairo_status_t surface_status = cairo.surface_status(surface);
+    cairo.surface_destroy(surface);
     if (status != CAIRO_STATUS_SUCCESS || surface_status != CAIRO_STATUS_SUCCESS) {
       throw OutputError(
           path + ": cairo: " +
-          cairo_status_to_string(status != CAIRO_STATUS_SUCCESS ? status : surface_status));
+          cairo.status_to_string(status != CAIRO_STATUS_SUCCESS ? status : surface_status));
     }
   });
 }

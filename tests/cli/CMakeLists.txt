@@ -28,6 +28,28 @@ add_test(NAME cli.gl_library_errors
 set_tests_properties(cli.gl_library_errors PROPERTIES
   ENVIRONMENT "${ROTVIZ_TEST_ENV};ROTVIZ_OSMESA_STUB=$<TARGET_FILE_DIR:osmesa_stub>" TIMEOUT 120)
 
+# libcairo opened by the first PDF and libSDL2 by the viewer's window, the same way: a library
+# that does not load, and a stand-in (cairo_stub.cpp, sdl_stub.cpp, each in a directory of its
+# own) that lacks two functions.
+add_library(cairo_stub MODULE cairo_stub.cpp)
+set_target_properties(cairo_stub PROPERTIES PREFIX "" OUTPUT_NAME libcairo SUFFIX .so.2
+                      LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/cairo_stub)
+add_test(NAME cli.pdf_library_errors
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.py $<TARGET_FILE:rotviz>
+          ${PROJECT_SOURCE_DIR} pdf_library_errors)
+set_tests_properties(cli.pdf_library_errors PROPERTIES
+  ENVIRONMENT "${ROTVIZ_TEST_ENV};ROTVIZ_CAIRO_STUB=$<TARGET_FILE_DIR:cairo_stub>" TIMEOUT 120)
+if(SDL2_FOUND)
+  add_library(sdl_stub MODULE sdl_stub.cpp)
+  set_target_properties(sdl_stub PROPERTIES PREFIX "" OUTPUT_NAME libSDL2-2.0 SUFFIX .so.0
+                        LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/sdl_stub)
+  add_test(NAME cli.window_library_errors
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.py $<TARGET_FILE:rotviz>
+            ${PROJECT_SOURCE_DIR} window_library_errors)
+  set_tests_properties(cli.window_library_errors PROPERTIES
+    ENVIRONMENT "${ROTVIZ_TEST_ENV};ROTVIZ_SDL_STUB=$<TARGET_FILE_DIR:sdl_stub>" TIMEOUT 120)
+endif()
+
 # Print quality (--supersample, --dpi, --from-png) and the timeline example: print_test.py.
 foreach(_case supersample_and_dpi from_png_renders_the_same_figure from_png_errors
               timeline_example_scene)

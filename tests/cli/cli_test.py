@@ -591,6 +591,67 @@ def gl_library_errors():
         check(not os.path.exists(out), "output written without a renderer")
 
 
+@case
+def pdf_library_errors():
+    """libcairo is opened by the first PDF only (src/output/cairo_library.cpp): a library that
+    cannot be loaded, or one that lacks functions, is one line when writing a PDF, and PNG
+    renders and convert do not touch it. ROTVIZ_CAIRO_STUB is the directory of
+    tests/cli/cairo_stub.cpp's libcairo.so.2, which lacks cairo_pdf_surface_set_metadata and
+    cairo_show_text."""
+    with tempfile.TemporaryDirectory() as d:
+        broken = os.path.join(d, "broken")
+        os.mkdir(broken)
+        open(os.path.join(broken, "libcairo.so.2"), "w").close()  # not an ELF file
+        pdf = os.path.join(d, "x.pdf")
+        for env, contains in (
+                ({"LD_LIBRARY_PATH": broken},
+                 ("cannot load the PDF library", "libcairo.so.2", "libcairo2")),
+                ({"LD_LIBRARY_PATH": os.environ["ROTVIZ_CAIRO_STUB"]},
+                 ("libcairo.so.2 lacks cairo_pdf_surface_set_metadata, cairo_show_text",
+                  "libcairo2"))):
+            expect_one_line_error("render", "rotating-frame", "--size", "32x32", "-o", pdf, code=2,
+                                  env=env, contains=contains)
+            check(not os.path.exists(pdf), "a PDF written without cairo")
+            png = os.path.join(d, "x.png")
+            expect_ok("render", "rotating-frame", "--size", "32x32", "-q", "-o", png, env=env)
+            check(png_header(png)[:2] == (32, 32), "no 32x32 PNG without cairo")
+            os.remove(png)
+            p = subprocess.run([ROTVIZ, "convert", "--to", "quat"], input='{"quat":[1,0,0,0]}\n',
+                               capture_output=True, text=True, timeout=60,
+                               env={**os.environ, **env})
+            check(p.returncode == 0 and p.stdout == '{"quat":[1,0,0,0]}\n',
+                  f"convert without cairo: exit {p.returncode}\n{p.stdout}{p.stderr}")
+
+
+@case
+def window_library_errors():
+    """libSDL2 is opened by the viewer's window only (src/app/viewer/sdl_library.cpp): a library
+    that cannot be loaded, or one that lacks functions, is one line when the window opens (before
+    it needs a display), and the headless viewer does not touch it. ROTVIZ_SDL_STUB is the
+    directory of tests/cli/sdl_stub.cpp's libSDL2-2.0.so.0, which lacks SDL_CreateWindow and
+    SDL_PollEvent."""
+    with tempfile.TemporaryDirectory() as d:
+        broken = os.path.join(d, "broken")
+        os.mkdir(broken)
+        open(os.path.join(broken, "libSDL2-2.0.so.0"), "w").close()  # not an ELF file
+        steps = os.path.join(d, "steps.json")
+        with open(steps, "w") as f:
+            f.write('[{"frames": 1}]')
+        for env, contains in (
+                ({"LD_LIBRARY_PATH": broken},
+                 ("cannot load the window library", "libSDL2-2.0.so.0", "libsdl2-2.0-0",
+                  "--headless")),
+                ({"LD_LIBRARY_PATH": os.environ["ROTVIZ_SDL_STUB"]},
+                 ("libSDL2-2.0.so.0 lacks SDL_CreateWindow, SDL_PollEvent", "libsdl2-2.0-0"))):
+            expect_one_line_error("view", "rotating-frame", "--size", "480x270", "--script", steps,
+                                  code=2, env=env, contains=contains)
+            shot = os.path.join(d, "shot.png")
+            expect_ok("view", "rotating-frame", "--headless", "--size", "480x270", "--screenshot",
+                      shot, env=env)
+            check(png_header(shot)[1] == 270, "no headless screenshot without SDL")
+            os.remove(shot)
+
+
 def main(cases=CASES, doc=__doc__):
     """Runs the case named on the command line (animation_test.py shares this)."""
     global ROTVIZ, SOURCE

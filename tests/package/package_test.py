@@ -6,8 +6,8 @@ Usage: package_test.py BUILD_DIR CASE   (one ctest test per CASE; `--list` print
 install_tree: `cmake --install BUILD_DIR --prefix P` gives P/bin/rotviz, the man page and the
   bash completion; the completion, sourced into bash, completes every subcommand that
   `rotviz --help` lists and a subcommand's options.
-deb_package: `cpack -G DEB` builds the .deb; its Depends (dpkg-shlibdeps) names the shared
-  libraries' packages; `dpkg -x` unpacks it into a scratch root, whose rotviz prints its
+deb_package: `cpack -G DEB` builds the .deb; its Depends names the shared libraries'
+  packages, those it links (dpkg-shlibdeps) and those it opens at run time; `dpkg -x` unpacks it into a scratch root, whose rotviz prints its
   version, lists the presets and renders rotating-frame from a directory outside the source
   tree, and whose man page renders with `man -l`.
 """
@@ -109,8 +109,15 @@ def deb_package():
         check(len(debs) == 1, f"cpack made {debs} in {scratch}")
         deb = os.path.join(scratch, debs[0])
         depends = run(["dpkg-deb", "--field", deb, "Depends"])
-        # Computed by dpkg-shlibdeps from the binary: the libraries it links, with versions.
-        for package in ("libosmesa6", "libpng16-16", "libdeflate0", "libc6", "fonts-dejavu-core"):
+        # Computed by dpkg-shlibdeps from the binary (the libraries it links, with versions), and
+        # declared by hand in CMakeLists.txt: the fonts and the libraries opened at run time
+        # (libOSMesa, libcairo, libSDL2 where the viewer has a window).
+        packages = ["libpng16-16", "libdeflate0", "libc6", "fonts-dejavu-core", "libosmesa6",
+                    "libcairo2"]
+        with open(os.path.join(BUILD, "CMakeCache.txt")) as cache:
+            if "SDL2_FOUND:INTERNAL=1" in cache.read():
+                packages.append("libsdl2-2.0-0")
+        for package in packages:
             check(re.search(rf"\b{re.escape(package)}\b", depends),
                   f"Depends of {debs[0]} lacks {package}: {depends}")
         root = os.path.join(scratch, "root")

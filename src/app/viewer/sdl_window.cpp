@@ -1,6 +1,6 @@
 #include "app/viewer/sdl_window.hpp"
 
-#include <SDL.h>
+#include "app/viewer/sdl_library.hpp"
 
 #include <stdexcept>
 
@@ -24,34 +24,34 @@ const char* key_name(SDL_Keycode k) {
 
 }  // namespace
 
-SdlWindow::SdlWindow(const std::string& title, int width, int height) {
+SdlWindow::SdlWindow(const std::string& title, int width, int height) : sdl_(sdl_library()) {
   // The window surface in plain memory (X11 shared memory), not through GLX: a second GL
   // driver in the process beside OSMesa crashes in swrast_dri (design.md, "two GL providers").
-  SDL_SetHint(SDL_HINT_FRAMEBUFFER_ACCELERATION, "0");
-  if (SDL_Init(SDL_INIT_VIDEO) != 0) {
-    throw std::runtime_error(std::string("cannot open a window: ") + SDL_GetError() +
+  sdl_.SetHint(SDL_HINT_FRAMEBUFFER_ACCELERATION, "0");
+  if (sdl_.Init(SDL_INIT_VIDEO) != 0) {
+    throw std::runtime_error(std::string("cannot open a window: ") + sdl_.GetError() +
                              " (use --headless without a display)");
   }
-  window_ = SDL_CreateWindow(title.c_str(), SDL_WINDOWPOS_CENTERED, SDL_WINDOWPOS_CENTERED, width,
-                             height, 0);
+  window_ = sdl_.CreateWindow(title.c_str(), SDL_WINDOWPOS_CENTERED, SDL_WINDOWPOS_CENTERED,
+                              width, height, 0);
   if (window_ == nullptr) {
-    const std::string error = SDL_GetError();
-    SDL_Quit();
+    const std::string error = sdl_.GetError();
+    sdl_.Quit();
     throw std::runtime_error("cannot open a window: " + error);
   }
-  SDL_StartTextInput();
+  sdl_.StartTextInput();
 }
 
 SdlWindow::~SdlWindow() {
-  SDL_DestroyWindow(window_);
-  SDL_Quit();
+  sdl_.DestroyWindow(window_);
+  sdl_.Quit();
 }
 
 bool SdlWindow::poll(UiInput& input) {
   input.wheel = 0;
   input.text.clear();
   SDL_Event e;
-  while (SDL_PollEvent(&e)) {
+  while (sdl_.PollEvent(&e)) {
     switch (e.type) {
       case SDL_QUIT: return false;
       case SDL_MOUSEMOTION: input.mouse = Eigen::Vector2d(e.motion.x, e.motion.y); break;
@@ -70,7 +70,7 @@ bool SdlWindow::poll(UiInput& input) {
         if (const char* k = key_name(e.key.keysym.sym)) {
           if (e.type == SDL_KEYDOWN) held_.insert(k); else held_.erase(k);
         }
-        input.ctrl = (SDL_GetModState() & KMOD_CTRL) != 0;
+        input.ctrl = (sdl_.GetModState() & KMOD_CTRL) != 0;
         break;
       default: break;
     }
@@ -80,16 +80,16 @@ bool SdlWindow::poll(UiInput& input) {
 }
 
 void SdlWindow::present(const Image& image) {
-  SDL_Surface* target = SDL_GetWindowSurface(window_);
+  SDL_Surface* target = sdl_.GetWindowSurface(window_);
   if (target == nullptr) return;
   // RGBA bytes in memory are SDL's ABGR8888 on a little-endian machine (RGBA32 either way).
-  SDL_Surface* source = SDL_CreateRGBSurfaceWithFormatFrom(
+  SDL_Surface* source = sdl_.CreateRGBSurfaceWithFormatFrom(
       const_cast<std::uint8_t*>(image.rgba.data()), image.width, image.height, 32, image.width * 4,
       SDL_PIXELFORMAT_RGBA32);
   if (source == nullptr) return;
-  SDL_BlitSurface(source, nullptr, target, nullptr);
-  SDL_FreeSurface(source);
-  SDL_UpdateWindowSurface(window_);
+  sdl_.UpperBlit(source, nullptr, target, nullptr);  // SDL_BlitSurface
+  sdl_.FreeSurface(source);
+  sdl_.UpdateWindowSurface(window_);
 }
 
 }  // namespace rotviz

@@ -1,6 +1,7 @@
 #pragma once
 // The viewer's window (SDL2): shows the viewer's pixels as they are, with no GL of its own, and
-// turns SDL's events into UiInput. Built only where libsdl2-dev was found.
+// turns SDL's events into UiInput. Built only where libsdl2-dev was found; libSDL2 itself is
+// opened by the first window (app/viewer/sdl_library.hpp).
 #include "app/viewer/viewer.hpp"
 #include "render/image.hpp"
 
@@ -11,9 +12,12 @@ struct SDL_Window;
 
 namespace rotviz {
 
+struct SdlLibrary;
+
 class SdlWindow {
  public:
-  /// Opens a window; throws std::runtime_error with SDL's message (e.g. no display).
+  /// Opens a window; throws std::runtime_error with SDL's message (e.g. no display), or naming
+  /// libSDL2 when it cannot be loaded.
   SdlWindow(const std::string& title, int width, int height);
   ~SdlWindow();
   SdlWindow(const SdlWindow&) = delete;
@@ -25,6 +29,7 @@ class SdlWindow {
   void present(const Image& image);
 
  private:
+  const SdlLibrary& sdl_;
   SDL_Window* window_ = nullptr;
   std::set<std::string> held_;
 };

@@ -1,0 +1,50 @@
+#include "output/cairo_library.hpp"
+
+#include "output/output_error.hpp"
+
+#include <dlfcn.h>
+
+#include <string>
+
+namespace rotviz {
+namespace {
+
+// libcairo's soname in Debian 12's libcairo2 (objdump -p).
+constexpr const char* kLibrary = "libcairo.so.2";
+constexpr const char* kPackage = " (install the Debian package libcairo2)";
+
+// Opens libcairo and resolves every function of ROTVIZ_CAIRO_FUNCTIONS (dlsym). The library is
+// never closed: the table lives as long as the process. cairo links the same libfreetype.so.6
+// as rotviz, so the FT_Face of output/font_face.hpp is one it can use.
+CairoLibrary load_cairo() {
+  void* library = dlopen(kLibrary, RTLD_NOW | RTLD_LOCAL);
+  if (library == nullptr) {
+    throw OutputError(std::string("cannot load the PDF library: ") + dlerror() + kPackage);
+  }
+  CairoLibrary api;
+  std::string missing;
+#define ROTVIZ_CAIRO_LOAD(name)                                                    \
+  api.name = reinterpret_cast<decltype(api.name)>(dlsym(library, "cairo_" #name)); \
+  if (api.name == nullptr)                                                         \
+    missing += (missing.empty() ? "cairo_" : ", cairo_") + std::string(#name);
+  ROTVIZ_CAIRO_FUNCTIONS(ROTVIZ_CAIRO_LOAD)
+#undef ROTVIZ_CAIRO_LOAD
+  if (!missing.empty()) {
+    throw OutputError(std::string(kLibrary) + " lacks " + missing + ", which rotviz calls" +
+                      kPackage);
+  }
+  return api;
+}
+
+}  // namespace
+
+const CairoLibrary& cairo_library() {
+  // A global by nature: the library is loaded once per process and its entry points are the
+  // same for every PDF (gallery writes one per preset). A function-local static: written once,
+  // under its thread-safe initialisation, only read after; a failed load throws again at the next
+  // attempt.
+  static const CairoLibrary api = load_cairo();
+  return api;
+}
+
+}  // namespace rotviz
