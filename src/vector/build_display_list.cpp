@@ -14,6 +14,7 @@ namespace {
 
 constexpr double kTwoPi = 6.283185307179586476925286766559;
 constexpr double kFar = std::numeric_limits<double>::infinity();
+constexpr std::size_t kSpeckleSamples = static_cast<std::size_t>(2.0 / kCurveSamplePixels);
 
 // The camera's projection of world points onto the page, and back from depth to distance.
 class View {
@@ -153,8 +154,12 @@ struct Sample {
   Eigen::Vector2d at;
   double dist;        // of the centre point
   double front_dist;  // of the surface point nearest the viewer
-  double key;         // the paint order's: front_dist, pushed back by the bias when buried
+  double key;         // the paint order's: front_dist, pushed back by `bias` when buried
+  double bias;        // how far behind the surface the PNG shows it may lie and still show
   double radius_px;   // the curve's radius on screen
+  bool buried;        // shown, but behind a surface that the PNG shows in front of it
+  int side;           // 0, or ±1: only the side of `across` (or the opposite one) shows
+  Eigen::Vector2d across;  // one radius on screen, across the curve
   Seen seen;
   int cover;        // the nearest sphere whose front surface hides this sample, or −1
   double front_of;  // the smallest key of a sphere this sample is drawn over in front of
@@ -207,6 +212,19 @@ class Builder {
   bool visible(const Eigen::Vector3d& front, double bias) const {
     return behind_surface(front) <= bias;
   }
+  // Which sides of a tube of `radius` about `c` show, when its middle does not (a tube beside
+  // another from the same point): the surface points 0.7 r to either side of the centre line
+  // on screen (along `side`, unit), √(1 − 0.7²) r ≈ 0.71 r towards the viewer (over sin α, as
+  // the middle's front), against the depth with the same bias. 0: neither, ±1: the side of
+  // ±`side` alone, 2: both.
+  int showing_sides(const Eigen::Vector3d& c, const Eigen::Vector3d& side, double sin_alpha,
+                    const Eigen::Vector3d& to_viewer, double radius, double bias) const {
+    if (sin_alpha < 0.25) return 0;  // near end-on: the middle's test stands
+    const Eigen::Vector3d towards = 0.71 * radius / sin_alpha * to_viewer;
+    const bool plus = visible(c + 0.7 * radius * side + towards, bias);
+    const bool minus = visible(c - 0.7 * radius * side + towards, bias);
+    return plus && minus ? 2 : plus ? 1 : minus ? -1 : 0;
+  }
 
   // --- Curves ---------------------------------------------------------------------------------
   void add_curve(const std::vector<Eigen::Vector3d>& points, double radius,
@@ -222,6 +240,10 @@ class Builder {
       const Eigen::Vector3d front = c + radius / std::max(sin_alpha, 0.25) * to_viewer;
       s.dist = view_.distance(c);
       s.radius_px = radius * view_.pixels_per_unit(s.dist);
+      s.buried = false;
+      s.bias = 0;
+      s.side = 0;
+      s.across = Eigen::Vector2d::Zero();
       s.front_dist = view_.distance(front);
       s.key = s.front_dist;
       s.cover = -1;
@@ -238,12 +260,23 @@ class Builder {
       // (the facets of what is in front lie behind its true surface, never before it).
       const double bias = (color.a >= 1.0f ? 0.5 : 0.05) * radius + 1e-5 * front_dist;
       const double surface = surface_distance(view_, opaque_, front_at);
-      // Buried: shown within the bias, but more than a tenth of a radius behind the surface the
-      // PNG shows there (a thinner tube inside a thicker one about the same line, say); painted
-      // as far back as the bias reaches, so that the surface in front is painted over it.
-      const bool buried = front_dist > surface + 0.1 * radius + 1e-5 * front_dist;
-      s.key = front_dist + (buried ? bias : 0);
-      if (front_dist > surface + bias) {
+      // Buried: shown within the bias or by a side, but more than a tenth of a radius behind the
+      // surface the PNG shows there (a thinner tube inside or beside a thicker one about the
+      // same line, say); painted as far back as the bias reaches, in runs of its own, so that
+      // the surface in front is painted over it.
+      s.buried = front_dist > surface + 0.1 * radius + 1e-5 * front_dist;
+      s.bias = bias;
+      s.key = front_dist + (s.buried ? bias : 0);
+      const Eigen::Vector3d across = tangent.cross(to_viewer);
+      const Eigen::Vector3d side = across.normalized();
+      Eigen::Vector2d side_at;
+      if (view_.project(c + radius * side, side_at)) s.across = side_at - s.at;
+      const int sides = front_dist > surface + bias
+                            ? showing_sides(c, side, across.norm(), to_viewer, radius, bias)
+                            : 2;
+      // One side alone is drawn as that half of the stroke, beside what hides the middle.
+      if (sides == 1 || sides == -1) s.side = sides;
+      if (sides == 0) {
         s.seen = Seen::hidden;
       } else if (dashes && front_dist > surface_distance(view_, occluders_, front_at) + bias) {
         s.seen = Seen::dashed;
@@ -283,17 +316,49 @@ class Builder {
     emit_runs(samples, color);
   }
 
-  // Runs of samples seen alike and behind the same sphere; each run ends half-way to the next
-  // sample, so that runs meet without a gap.
-  void emit_runs(const std::vector<Sample>& s, const scene::Color& color) {
+  static bool alike(const Sample& a, const Sample& b) {
+    return a.seen == b.seen && a.cover == b.cover && a.buried == b.buried && a.side == b.side;
+  }
+
+  // Where a curve lies on a sphere's surface (a grid on its occluder), whether the sphere is in
+  // front of it or it is dashed can flip from sample to sample along the limb, and whether it is
+  // buried with the depth's noise. A run of shown samples shorter than kSpeckleSamples between
+  // two runs alike takes their sphere, dashes and burial (a difference of a tint, or of paint
+  // order, over at most two pixels); hidden runs are kept as they are.
+  static void despeckle(std::vector<Sample>& s) {
     std::size_t start = 0;
     for (std::size_t i = 1; i <= s.size(); ++i) {
-      if (i < s.size() && s[i].seen == s[start].seen && s[i].cover == s[start].cover) continue;
+      if (i < s.size() && alike(s[i], s[start])) continue;
+      const bool shown = s[start].seen != Seen::hidden;
+      if (shown && start > 0 && i < s.size() && i - start < kSpeckleSamples &&
+          alike(s[start - 1], s[i]) && s[i].seen != Seen::hidden) {
+        for (std::size_t k = start; k < i; ++k) {
+          s[k].seen = s[i].seen;
+          s[k].cover = s[i].cover;
+          s[k].buried = s[i].buried;
+          s[k].side = s[i].side;
+          s[k].key = s[k].front_dist + (s[k].buried ? s[k].bias : 0);
+        }
+      }
+      start = i;
+    }
+  }
+
+  // Runs of samples seen alike and behind the same sphere; each run ends half-way to the next
+  // sample, so that runs meet without a gap. A run of one side's half strokes along the middle
+  // of that half.
+  void emit_runs(std::vector<Sample>& s, const scene::Color& color) {
+    despeckle(s);
+    std::size_t start = 0;
+    for (std::size_t i = 1; i <= s.size(); ++i) {
+      if (i < s.size() && alike(s[i], s[start])) continue;
       if (s[start].seen != Seen::hidden) {
+        const double shift = 0.5 * s[start].side;
+        auto at = [&](std::size_t k) -> Eigen::Vector2d { return s[k].at + shift * s[k].across; };
         Polyline2 line;
-        if (start > 0) line.push_back(0.5 * (s[start - 1].at + s[start].at));
-        for (std::size_t k = start; k < i; ++k) line.push_back(s[k].at);
-        if (i < s.size()) line.push_back(0.5 * (s[i - 1].at + s[i].at));
+        if (start > 0) line.push_back(0.5 * (at(start - 1) + at(start)));
+        for (std::size_t k = start; k < i; ++k) line.push_back(at(k));
+        if (i < s.size()) line.push_back(0.5 * (at(i - 1) + at(i)));
         emit_run(s, start, i, line, color);
       }
       start = i;
@@ -318,6 +383,7 @@ class Builder {
     double radius = 0;
     for (std::size_t k = first; k < end; ++k) radius += s[k].radius_px;
     radius /= static_cast<double>(end - first);
+    if (s[first].side != 0) radius *= 0.5;  // one side's half
     if (s[first].seen == Seen::dashed) {
       // As the PNG's dashes: 8 radii on, 6 off, 0.8 of the width, alpha 0.45.
       scene::Color faint = color;

@@ -157,12 +157,11 @@ endforeach()
 set(ROTVIZ_VECTOR_CASES
   axis_behind_opaque_sphere interlocking_rings_hide_each_other hidden_curve_dashed_behind_occluder
   text_is_text latex_overlay_compiles vector_bad_input sphere_shading_matches_png
+  side_beside_a_tube_shows
   iou_axis_angle iou_composition iou_euler_branches iou_euler_gimbal iou_euler_gimbal_family
-  iou_euler_xyz_rpy iou_euler_zyz iou_exp_map_sphere iou_fixed_point_rotation iou_no_free_lunch
-  iou_quaternion_double_cover iou_rotating_frame iou_sphere_atlas)
-# Not registered: iou_interpolation_sphere (z 0.77 < 0.8: the z hue window also takes the sphere
-# grid's blue-grey lines, whose pixels lie at the saturation bound: counted in the SVG's flat
-# strokes, mostly not in the PNG's lit tubes; docs/vector.md).
+  iou_euler_xyz_rpy iou_euler_zyz iou_exp_map_sphere iou_fixed_point_rotation
+  iou_interpolation_sphere iou_no_free_lunch iou_quaternion_double_cover iou_rotating_frame
+  iou_sphere_atlas)
 foreach(_case ${ROTVIZ_VECTOR_CASES})
   add_test(NAME vector.${_case}
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/vector_test.py $<TARGET_FILE:rotviz>

@@ -31,6 +31,11 @@ PRESETS = ["axis-angle", "composition", "euler-branches", "euler-gimbal", "euler
 # The palette's colours of each axis (scene/color.cpp: body, muted world, trail) and its hue.
 AXES = {"x": (("d62728", "e3a3a3", "ef8a8a"), 0, 20), "y": (("2ca02c", "a6cfa6", "8cca8c"), 120, 30),
         "z": (("1f5fd6", "a3b7e0", "8aa8ef"), 220, 25)}
+# The presets' neutral tints (sphere grids, occluders, gimbal rings and their outlines, blue-grey
+# like #a9b4c2) have saturations up to 0.146; the axis palette's least saturated colour, y-muted
+# #a6cfa6, has 0.198. The bound lies in the middle of that gap, so that no colour a figure draws
+# sits on it (at 0.12 the grids' flat strokes and their lit tubes fell on either side of it).
+SATURATION = 0.17
 
 
 def case(fn):
@@ -53,8 +58,9 @@ def classes(image):
     Ink: a pixel more than 10 levels (4%) darker than the white background in some channel;
     fainter pixels are the rasterizers' antialiasing fringes (4x MSAA in the PNG, analytic
     coverage in cairo and librsvg), not the figure. An axis colour: ink whose hue is within the
-    axis's window of the palette's hue and whose saturation (max - min) / max is at least 0.12
-    (lit and translucent shades keep the hue; greys, the black axis and white do not have one).
+    axis's window of the palette's hue and whose saturation (max - min) / max is at least
+    SATURATION (lit and translucent shades keep the hue; greys, the black axis and white do not
+    have one).
     """
     top, low = image.max(axis=2), image.min(axis=2)
     ink = low <= 245
@@ -62,7 +68,7 @@ def classes(image):
     spread = numpy.maximum(top - low, 1e-9)
     hue = 60 * numpy.where(top == r, ((g - b) / spread) % 6,
                            numpy.where(top == g, (b - r) / spread + 2, (r - g) / spread + 4))
-    chromatic = ink & ((top - low) / numpy.maximum(top, 1) >= 0.12)
+    chromatic = ink & ((top - low) / numpy.maximum(top, 1) >= SATURATION)
     regions = {axis: chromatic & (numpy.abs((hue - centre + 180) % 360 - 180) <= window)
                for axis, (_, centre, window) in AXES.items()}
     return ink, regions
@@ -190,6 +196,33 @@ def sphere_shading_matches_png():
               f"highlights {apart:.1f} px apart")
         check(mean <= 15, f"the shaded sphere differs from the PNG by {mean:.2f} levels on average")
         check(apart <= 0.1 * SCALE, f"the highlight is {apart:.1f} px from the PNG's")
+
+
+@case
+def side_beside_a_tube_shows():
+    """A tube leaving another's start behind it shows its side as soon as it clears the other.
+
+    Eye on +x, screen x = W/2 + y SCALE, y = H/2 - z SCALE. A: radius r = 0.05 along y. B: radius
+    r, 0.06 behind A, rising as z = 0.15 y. B's middle is under A while 0.15 y < r (y < 0.33);
+    its upper side, 0.7 r above its middle, clears A's silhouette once 0.15 y + 0.7 r > r
+    (y > 0.10): from there B is drawn as its upper half, above A's middle.
+    """
+    with tempfile.TemporaryDirectory() as d:
+        path = scene_file(d, [
+            {"type": "tube", "radius": 0.05, "color": "x", "points": [[0, 0, 0], [0, 2, 0]]},
+            {"type": "tube", "radius": 0.05, "color": "y",
+             "points": [[-0.06, 0, 0], [-0.06, 2, 0.3]]}])
+        svg = os.path.join(d, "f.svg")
+        expect_ok("render", path, "-o", svg, "--size", f"{W}x{H}", "-q")
+        # Beyond A's end (B's start, half a pixel before it, is not under A).
+        points = [q for p in svg_paths(svg, 1) for q in p["points"] if q[0] > W / 2 + 1]
+        check(points, "B is not drawn at all")
+        first = (min(x for x, _ in points) - W / 2) / SCALE
+        print(f"B drawn from y = {first:.3f} (its side clears A at 0.10, its middle at 0.33)")
+        check(first < 0.2, f"B is drawn only from y = {first:.3f}: its side does not show")
+        early = [(x, y) for x, y in points if x < W / 2 + 0.3 * SCALE]
+        check(all(y < H / 2 - 0.03 * SCALE for _, y in early),
+              f"B's half before y = 0.3 is not above A's middle: {early[:3]}")
 
 
 @case
