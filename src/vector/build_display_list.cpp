@@ -152,13 +152,13 @@ enum class Seen { solid, dashed, hidden };
 
 struct Sample {
   Eigen::Vector2d at;
-  double dist;        // of the centre point
-  double front_dist;  // of the surface point nearest the viewer
-  double key;         // the paint order's: front_dist, pushed back by `bias` when buried
-  double bias;        // how far behind the surface the PNG shows it may lie and still show
-  double radius_px;   // the curve's radius on screen
-  bool buried;        // shown, but behind a surface that the PNG shows in front of it
-  int side;           // 0, or ±1: only the side of `across` (or the opposite one) shows
+  double dist;             // of the centre point
+  double front_dist;       // of the surface point nearest the viewer
+  double key;              // the paint order's: front_dist, pushed back by `bias` when buried
+  double bias;             // how far behind the surface the PNG shows it may lie and still show
+  double radius_px;        // the curve's radius on screen
+  bool buried;             // shown, but behind a surface that the PNG shows in front of it
+  int side;                // 0, or ±1: only the side of `across` (or the opposite one) shows
   Eigen::Vector2d across;  // one radius on screen, across the curve
   Seen seen;
   int cover;        // the nearest sphere whose front surface hides this sample, or −1
