@@ -17,37 +17,24 @@ foreach(_case ${ROTVIZ_CLI_CASES})
   set_tests_properties(cli.${_case} PROPERTIES ENVIRONMENT "${ROTVIZ_TEST_ENV}" TIMEOUT 120)
 endforeach()
 
-# libOSMesa opened at the first context: a library that does not load, and a stand-in
-# libOSMesa.so.8 (osmesa_stub.cpp, in a directory of its own) that lacks two GL functions.
-add_library(osmesa_stub MODULE osmesa_stub.cpp)
-set_target_properties(osmesa_stub PROPERTIES PREFIX "" OUTPUT_NAME libOSMesa SUFFIX .so.8
-                      LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/osmesa_stub)
-add_test(NAME cli.gl_library_errors
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.py $<TARGET_FILE:rotviz>
-          ${PROJECT_SOURCE_DIR} gl_library_errors)
-set_tests_properties(cli.gl_library_errors PROPERTIES
-  ENVIRONMENT "${ROTVIZ_TEST_ENV};ROTVIZ_OSMESA_STUB=$<TARGET_FILE_DIR:osmesa_stub>" TIMEOUT 120)
-
-# libcairo opened by the first PDF and libSDL2 by the viewer's window, the same way: a library
-# that does not load, and a stand-in (cairo_stub.cpp, sdl_stub.cpp, each in a directory of its
-# own) that lacks two functions.
-add_library(cairo_stub MODULE cairo_stub.cpp)
-set_target_properties(cairo_stub PROPERTIES PREFIX "" OUTPUT_NAME libcairo SUFFIX .so.2
-                      LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/cairo_stub)
-add_test(NAME cli.pdf_library_errors
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.py $<TARGET_FILE:rotviz>
-          ${PROJECT_SOURCE_DIR} pdf_library_errors)
-set_tests_properties(cli.pdf_library_errors PROPERTIES
-  ENVIRONMENT "${ROTVIZ_TEST_ENV};ROTVIZ_CAIRO_STUB=$<TARGET_FILE_DIR:cairo_stub>" TIMEOUT 120)
-if(SDL2_FOUND)
-  add_library(sdl_stub MODULE sdl_stub.cpp)
-  set_target_properties(sdl_stub PROPERTIES PREFIX "" OUTPUT_NAME libSDL2-2.0 SUFFIX .so.0
-                        LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/sdl_stub)
-  add_test(NAME cli.window_library_errors
+# The libraries opened at first use (libOSMesa by the first GL context, libcairo by the first PDF,
+# libSDL2 by the viewer's window): for each, a library that does not load, and a stand-in
+# (STUB.cpp, built as FILE_NAME in a directory of its own, given to cli_test.py's CASE in the
+# environment variable VARIABLE) that lacks two functions.
+function(rotviz_stand_in_test stub output_name suffix case variable)
+  add_library(${stub} MODULE ${stub}.cpp)
+  set_target_properties(${stub} PROPERTIES PREFIX "" OUTPUT_NAME ${output_name} SUFFIX ${suffix}
+                        LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/${stub})
+  add_test(NAME cli.${case}
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.py $<TARGET_FILE:rotviz>
-            ${PROJECT_SOURCE_DIR} window_library_errors)
-  set_tests_properties(cli.window_library_errors PROPERTIES
-    ENVIRONMENT "${ROTVIZ_TEST_ENV};ROTVIZ_SDL_STUB=$<TARGET_FILE_DIR:sdl_stub>" TIMEOUT 120)
+            ${PROJECT_SOURCE_DIR} ${case})
+  set_tests_properties(cli.${case} PROPERTIES
+    ENVIRONMENT "${ROTVIZ_TEST_ENV};${variable}=$<TARGET_FILE_DIR:${stub}>" TIMEOUT 120)
+endfunction()
+rotviz_stand_in_test(osmesa_stub libOSMesa .so.8 gl_library_errors ROTVIZ_OSMESA_STUB)
+rotviz_stand_in_test(cairo_stub libcairo .so.2 pdf_library_errors ROTVIZ_CAIRO_STUB)
+if(SDL2_FOUND)
+  rotviz_stand_in_test(sdl_stub libSDL2-2.0 .so.0 window_library_errors ROTVIZ_SDL_STUB)
 endif()
 
 # Print quality (--supersample, --dpi, --from-png) and the timeline example: print_test.py.

@@ -560,6 +560,24 @@ def non_utf8_in_scene_files_and_set_values():
         check(not os.path.exists(out), "output written for a bad scene or --set value")
 
 
+def stand_ins(d, soname, variable):
+    """The environments of a library that does not load (an empty file named `soname`, in a
+    directory of its own under `d`) and of the stand-in in the directory that the environment
+    variable `variable` names (tests/cli/CMakeLists.txt: rotviz_stand_in_test)."""
+    broken = os.path.join(d, "broken")
+    os.makedirs(broken, exist_ok=True)
+    open(os.path.join(broken, soname), "w").close()  # not an ELF file
+    return {"LD_LIBRARY_PATH": broken}, {"LD_LIBRARY_PATH": os.environ[variable]}
+
+
+def expect_convert_works(env, without):
+    """`convert` needs no renderer, PDF or window library: it works in `env` all the same."""
+    p = subprocess.run([ROTVIZ, "convert", "--to", "quat"], input='{"quat":[1,0,0,0]}\n',
+                       capture_output=True, text=True, timeout=60, env={**os.environ, **env})
+    check(p.returncode == 0 and p.stdout == '{"quat":[1,0,0,0]}\n',
+          f"convert without {without}: exit {p.returncode}\n{p.stdout}{p.stderr}")
+
+
 @case
 def gl_library_errors():
     """libOSMesa is opened by the first GL context only (src/render/context.cpp): a library that
@@ -568,10 +586,7 @@ def gl_library_errors():
     tests/cli/osmesa_stub.cpp's libOSMesa.so.8, which lacks glBlitFramebuffer and
     glDrawElementsBaseVertex."""
     with tempfile.TemporaryDirectory() as d:
-        broken = os.path.join(d, "broken")
-        os.mkdir(broken)
-        open(os.path.join(broken, "libOSMesa.so.8"), "w").close()  # not an ELF file
-        env = {"LD_LIBRARY_PATH": broken}
+        env, stand_in = stand_ins(d, "libOSMesa.so.8", "ROTVIZ_OSMESA_STUB")
         out = os.path.join(d, "x.png")
         expect_one_line_error("render", "rotating-frame", "--size", "32x32", "-o", out, code=2,
                               env=env, contains=("render error: cannot load the OpenGL library",
@@ -582,12 +597,9 @@ def gl_library_errors():
               f"--version without the library printed:\n{version}")
         listed, _ = expect_ok("list", env=env)
         check("rotating-frame" in listed, f"rotviz list without the library printed:\n{listed}")
-        p = subprocess.run([ROTVIZ, "convert", "--to", "quat"], input='{"quat":[1,0,0,0]}\n',
-                           capture_output=True, text=True, timeout=60, env={**os.environ, **env})
-        check(p.returncode == 0 and p.stdout == '{"quat":[1,0,0,0]}\n',
-              f"convert without the library: exit {p.returncode}\n{p.stdout}{p.stderr}")
+        expect_convert_works(env, "the library")
         expect_one_line_error("render", "rotating-frame", "--size", "32x32", "-o", out, code=2,
-                              env={"LD_LIBRARY_PATH": os.environ["ROTVIZ_OSMESA_STUB"]},
+                              env=stand_in,
                               contains=("render error: libOSMesa.so.8 lacks glBlitFramebuffer, "
                                         "glDrawElementsBaseVertex",))
         check(not os.path.exists(out), "output written without a renderer")
@@ -601,14 +613,11 @@ def pdf_library_errors():
     tests/cli/cairo_stub.cpp's libcairo.so.2, which lacks cairo_pdf_surface_set_metadata and
     cairo_show_text."""
     with tempfile.TemporaryDirectory() as d:
-        broken = os.path.join(d, "broken")
-        os.mkdir(broken)
-        open(os.path.join(broken, "libcairo.so.2"), "w").close()  # not an ELF file
+        broken, stand_in = stand_ins(d, "libcairo.so.2", "ROTVIZ_CAIRO_STUB")
         pdf = os.path.join(d, "x.pdf")
         for env, contains in (
-                ({"LD_LIBRARY_PATH": broken},
-                 ("cannot load the PDF library", "libcairo.so.2", "libcairo2")),
-                ({"LD_LIBRARY_PATH": os.environ["ROTVIZ_CAIRO_STUB"]},
+                (broken, ("cannot load the PDF library", "libcairo.so.2", "libcairo2")),
+                (stand_in,
                  ("libcairo.so.2 lacks cairo_pdf_surface_set_metadata, cairo_show_text",
                   "libcairo2"))):
             expect_one_line_error("render", "rotating-frame", "--size", "32x32", "-o", pdf, code=2,
@@ -618,11 +627,7 @@ def pdf_library_errors():
             expect_ok("render", "rotating-frame", "--size", "32x32", "-q", "-o", png, env=env)
             check(png_header(png)[:2] == (32, 32), "no 32x32 PNG without cairo")
             os.remove(png)
-            p = subprocess.run([ROTVIZ, "convert", "--to", "quat"], input='{"quat":[1,0,0,0]}\n',
-                               capture_output=True, text=True, timeout=60,
-                               env={**os.environ, **env})
-            check(p.returncode == 0 and p.stdout == '{"quat":[1,0,0,0]}\n',
-                  f"convert without cairo: exit {p.returncode}\n{p.stdout}{p.stderr}")
+            expect_convert_works(env, "cairo")
 
 
 @case
@@ -633,17 +638,14 @@ def window_library_errors():
     directory of tests/cli/sdl_stub.cpp's libSDL2-2.0.so.0, which lacks SDL_CreateWindow and
     SDL_PollEvent."""
     with tempfile.TemporaryDirectory() as d:
-        broken = os.path.join(d, "broken")
-        os.mkdir(broken)
-        open(os.path.join(broken, "libSDL2-2.0.so.0"), "w").close()  # not an ELF file
+        broken, stand_in = stand_ins(d, "libSDL2-2.0.so.0", "ROTVIZ_SDL_STUB")
         steps = os.path.join(d, "steps.json")
         with open(steps, "w") as f:
             f.write('[{"frames": 1}]')
         for env, contains in (
-                ({"LD_LIBRARY_PATH": broken},
-                 ("cannot load the window library", "libSDL2-2.0.so.0", "libsdl2-2.0-0",
-                  "--headless")),
-                ({"LD_LIBRARY_PATH": os.environ["ROTVIZ_SDL_STUB"]},
+                (broken, ("cannot load the window library", "libSDL2-2.0.so.0", "libsdl2-2.0-0",
+                          "--headless")),
+                (stand_in,
                  ("libSDL2-2.0.so.0 lacks SDL_CreateWindow, SDL_PollEvent", "libsdl2-2.0-0"))):
             expect_one_line_error("view", "rotating-frame", "--size", "480x270", "--script", steps,
                                   code=2, env=env, contains=contains)
