@@ -1,8 +1,7 @@
 #include "output/cairo_library.hpp"
 
 #include "output/output_error.hpp"
-
-#include <dlfcn.h>
+#include "render/shared_library.hpp"
 
 #include <string>
 
@@ -13,25 +12,21 @@ namespace {
 constexpr const char* kLibrary = "libcairo.so.2";
 constexpr const char* kPackage = " (install the Debian package libcairo2)";
 
-// Opens libcairo and resolves every function of ROTVIZ_CAIRO_FUNCTIONS (dlsym). The library is
-// never closed: the table lives as long as the process. cairo links the same libfreetype.so.6
-// as rotviz, so the FT_Face of output/font_face.hpp is one it can use.
+// Opens libcairo and resolves every function of ROTVIZ_CAIRO_FUNCTIONS (render/shared_library).
+// cairo links the same libfreetype.so.6 as rotviz, so the FT_Face of output/font_face.hpp is one it
+// can use.
 CairoLibrary load_cairo() {
-  void* library = dlopen(kLibrary, RTLD_NOW | RTLD_LOCAL);
-  if (library == nullptr) {
-    throw OutputError(std::string("cannot load the PDF library: ") + dlerror() + kPackage);
+  SharedLibrary library(kLibrary);
+  if (!library.loaded()) {
+    throw OutputError("cannot load the PDF library: " + library.error() + kPackage);
   }
   CairoLibrary api;
-  std::string missing;
-#define ROTVIZ_CAIRO_LOAD(name)                                                    \
-  api.name = reinterpret_cast<decltype(api.name)>(dlsym(library, "cairo_" #name)); \
-  if (api.name == nullptr)                                                         \
-    missing += (missing.empty() ? "cairo_" : ", cairo_") + std::string(#name);
+#define ROTVIZ_CAIRO_LOAD(name) library.resolve(api.name, "cairo_" #name);
   ROTVIZ_CAIRO_FUNCTIONS(ROTVIZ_CAIRO_LOAD)
 #undef ROTVIZ_CAIRO_LOAD
-  if (!missing.empty()) {
-    throw OutputError(std::string(kLibrary) + " lacks " + missing + ", which rotviz calls" +
-                      kPackage);
+  if (!library.missing().empty()) {
+    throw OutputError(std::string(kLibrary) + " lacks " + library.missing() +
+                      ", which rotviz calls" + kPackage);
   }
   return api;
 }

@@ -12,6 +12,7 @@ add_library(rotviz_render STATIC
   static_layer.cpp
   renderer.cpp
   shader.cpp
+  shared_library.cpp
   text_markup.cpp
   text_overlay.cpp
   ui_canvas.cpp

@@ -2,14 +2,13 @@
 
 #include "render/gl.hpp"
 #include "render/render_error.hpp"
+#include "render/shared_library.hpp"
 
 #include <GL/osmesa.h>
-#include <dlfcn.h>
 
 #include <algorithm>
 #include <cstdint>
 #include <string>
-#include <type_traits>
 #include <vector>
 
 namespace rotviz {
@@ -34,28 +33,25 @@ std::string joined(const std::vector<std::string>& names) {
   return text;
 }
 
-// Opens libOSMesa and resolves the OSMesa functions (dlsym) and every GL function of
-// render/gl.hpp (OSMesaGetProcAddress). The library is never closed: the GL pointers and
-// llvmpipe's threads live as long as the process.
+// Opens libOSMesa and resolves the OSMesa functions (render/shared_library) and every GL
+// function of render/gl.hpp (OSMesaGetProcAddress). The GL pointers and llvmpipe's threads live
+// as long as the process.
 OsMesa load_osmesa() {
-  void* library = dlopen(kLibrary, RTLD_NOW | RTLD_LOCAL);
-  if (library == nullptr) {
-    throw RenderError(std::string("cannot load the OpenGL library: ") + dlerror() +
+  SharedLibrary library(kLibrary);
+  if (!library.loaded()) {
+    throw RenderError("cannot load the OpenGL library: " + library.error() +
                       " (install the Debian package libosmesa6)");
   }
-  std::vector<std::string> missing;
-  const auto resolve = [&](auto& function, const char* name) {
-    function = reinterpret_cast<std::remove_reference_t<decltype(function)>>(dlsym(library, name));
-    if (function == nullptr) missing.emplace_back(name);
-  };
   OsMesa api;
-  resolve(api.create_context_attribs, "OSMesaCreateContextAttribs");
-  resolve(api.make_current, "OSMesaMakeCurrent");
-  resolve(api.pixel_store, "OSMesaPixelStore");
-  resolve(api.get_integerv, "OSMesaGetIntegerv");
-  resolve(api.destroy_context, "OSMesaDestroyContext");
+  library.resolve(api.create_context_attribs, "OSMesaCreateContextAttribs");
+  library.resolve(api.make_current, "OSMesaMakeCurrent");
+  library.resolve(api.pixel_store, "OSMesaPixelStore");
+  library.resolve(api.get_integerv, "OSMesaGetIntegerv");
+  library.resolve(api.destroy_context, "OSMesaDestroyContext");
   decltype(&::OSMesaGetProcAddress) get_proc_address = nullptr;
-  resolve(get_proc_address, "OSMesaGetProcAddress");
+  library.resolve(get_proc_address, "OSMesaGetProcAddress");
+  std::vector<std::string> missing;
+  if (!library.missing().empty()) missing.push_back(library.missing());
   if (get_proc_address != nullptr) {
     const std::vector<std::string> gl_missing = load_gl_functions(get_proc_address);
     missing.insert(missing.end(), gl_missing.begin(), gl_missing.end());
@@ -81,14 +77,23 @@ struct Context::Impl {
 };
 
 Context::Context() : impl_(std::make_unique<Impl>()) {
-  const int attribs[] = {OSMESA_FORMAT,       OSMESA_RGBA,         OSMESA_DEPTH_BITS,
-                         0,                   OSMESA_STENCIL_BITS, 0,
-                         OSMESA_PROFILE,      OSMESA_CORE_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION,
-                         4,                   OSMESA_CONTEXT_MINOR_VERSION,
-                         5,                   0};
+  const int attribs[] = {OSMESA_FORMAT,
+                         OSMESA_RGBA,
+                         OSMESA_DEPTH_BITS,
+                         0,
+                         OSMESA_STENCIL_BITS,
+                         0,
+                         OSMESA_PROFILE,
+                         OSMESA_CORE_PROFILE,
+                         OSMESA_CONTEXT_MAJOR_VERSION,
+                         4,
+                         OSMESA_CONTEXT_MINOR_VERSION,
+                         5,
+                         0};
   impl_->ctx = osmesa().create_context_attribs(attribs, nullptr);
   if (!impl_->ctx) {
-    throw RenderError("OSMesa could not create an OpenGL 4.5 core context (is libosmesa6 installed?)");
+    throw RenderError(
+        "OSMesa could not create an OpenGL 4.5 core context (is libosmesa6 installed?)");
   }
   bind_default_framebuffer(impl_->dummy, 1, 1);
   osmesa().pixel_store(OSMESA_Y_UP, 0);  // row 0 of the caller's buffer is the top of the image

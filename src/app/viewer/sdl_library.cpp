@@ -1,10 +1,9 @@
 #include "app/viewer/sdl_library.hpp"
 
-#include <dlfcn.h>
+#include "render/shared_library.hpp"
 
 #include <stdexcept>
 #include <string>
-#include <vector>
 
 namespace rotviz {
 namespace {
@@ -13,25 +12,21 @@ namespace {
 constexpr const char* kLibrary = "libSDL2-2.0.so.0";
 constexpr const char* kPackage = " (install the Debian package libsdl2-2.0-0, or use --headless)";
 
-// Opens libSDL2 and resolves every function of ROTVIZ_SDL_FUNCTIONS (dlsym). The library is
-// never closed: SDL's video subsystem and the X11 connection it opens live as long as the window,
-// and the table as long as the process.
+// Opens libSDL2 and resolves every function of ROTVIZ_SDL_FUNCTIONS (render/shared_library). SDL's
+// video subsystem and the X11 connection it opens live as long as the window, the table as long
+// as the process.
 SdlLibrary load_sdl() {
-  void* library = dlopen(kLibrary, RTLD_NOW | RTLD_LOCAL);
-  if (library == nullptr) {
-    throw std::runtime_error(std::string("cannot load the window library: ") + dlerror() +
-                             kPackage);
+  SharedLibrary library(kLibrary);
+  if (!library.loaded()) {
+    throw std::runtime_error("cannot load the window library: " + library.error() + kPackage);
   }
   SdlLibrary api;
-  std::string missing;
-#define ROTVIZ_SDL_LOAD(name)                                                    \
-  api.name = reinterpret_cast<decltype(api.name)>(dlsym(library, "SDL_" #name)); \
-  if (api.name == nullptr) missing += (missing.empty() ? "SDL_" : ", SDL_") + std::string(#name);
+#define ROTVIZ_SDL_LOAD(name) library.resolve(api.name, "SDL_" #name);
   ROTVIZ_SDL_FUNCTIONS(ROTVIZ_SDL_LOAD)
 #undef ROTVIZ_SDL_LOAD
-  if (!missing.empty()) {
-    throw std::runtime_error(std::string(kLibrary) + " lacks " + missing + ", which rotviz calls" +
-                             kPackage);
+  if (!library.missing().empty()) {
+    throw std::runtime_error(std::string(kLibrary) + " lacks " + library.missing() +
+                             ", which rotviz calls" + kPackage);
   }
   return api;
 }
