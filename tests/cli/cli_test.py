@@ -636,7 +636,7 @@ def window_library_errors():
     that cannot be loaded, or one that lacks functions, is one line when the window opens (before
     it needs a display), and the headless viewer does not touch it. ROTVIZ_SDL_STUB is the
     directory of tests/cli/sdl_stub.cpp's libSDL2-2.0.so.0, which lacks SDL_CreateWindow and
-    SDL_PollEvent."""
+    SDL_PollEvent. Without a display, the window is one line too."""
     with tempfile.TemporaryDirectory() as d:
         broken, stand_in = stand_ins(d, "libSDL2-2.0.so.0", "ROTVIZ_SDL_STUB")
         steps = os.path.join(d, "steps.json")
@@ -654,6 +654,11 @@ def window_library_errors():
                       shot, env=env)
             check(png_header(shot)[1] == 270, "no headless screenshot without SDL")
             os.remove(shot)
+        # The library itself, without a display: one line at once (SDL would otherwise fall back
+        # to its offscreen driver, and the viewer wait for events that never come).
+        expect_one_line_error("view", "rotating-frame", "--size", "480x270", "--script", steps,
+                              code=2, env={"DISPLAY": "", "WAYLAND_DISPLAY": ""},
+                              contains=("no display", "--headless"))
 
 
 def main(cases=CASES, doc=__doc__):

@@ -6,6 +6,7 @@ extern "C" {
 void SDL_CreateRGBSurfaceWithFormatFrom() {}
 void SDL_DestroyWindow() {}
 void SDL_FreeSurface() {}
+void SDL_GetCurrentVideoDriver() {}
 void SDL_GetError() {}
 void SDL_GetModState() {}
 void SDL_GetWindowSurface() {}

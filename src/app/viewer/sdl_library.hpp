@@ -15,6 +15,7 @@ namespace rotviz {
   X(CreateWindow)                   \
   X(DestroyWindow)                  \
   X(FreeSurface)                    \
+  X(GetCurrentVideoDriver)          \
   X(GetError)                       \
   X(GetModState)                    \
   X(GetWindowSurface)               \
