@@ -234,6 +234,10 @@ def bad_manifests_are_one_line_and_write_nothing():
         bad(figure(set={"no_such": 1}), "unknown parameter")
         bad(figure(tolerance={"max_fraction": 2}), "max_fraction")
         bad(figure(), "--only b", "has no figure of that name", extra=("--only", "b"))
+        # The manifest after --only NAME... is taken as a name: the line says so.
+        path = write_manifest(d, figure(), "only.json")
+        expect_one_line_error("test", "--only", "a", path, code=2,
+                              contains=("--only takes every name after it", "give MANIFEST.json first"))
         bad({"figures": []}, '"figures" must be a list')
         # Allowed explicitly, a golden outside the tree is fine (it fails as missing, exit 1).
         path = write_manifest(d, dict(figure(golden="../outside-allowed.png"), allow_golden_outside=True),

@@ -31,6 +31,13 @@ int run(const TestArguments& args) {
     }
     return init_suite(args.init, args.paths, jobs);
   }
+  const auto json = [](const std::string& s) {
+    return s.size() > 5 && s.compare(s.size() - 5, 5, ".json") == 0;
+  };
+  if (args.paths.empty() && !args.only.empty() && json(args.only.back())) {
+    throw std::invalid_argument("test: --only takes every name after it, so '" + args.only.back() +
+                                "' was read as a figure's name: give MANIFEST.json first");
+  }
   if (args.paths.size() != 1) {
     throw std::invalid_argument(
         "test: give one MANIFEST.json (or --init DIR to start a suite); see `rotviz test --help`");
