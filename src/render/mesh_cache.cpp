@@ -31,6 +31,16 @@ int segments_for(double pixels) {
   return kLevels[std::size(kLevels) - 1];
 }
 
+int tube_segments_for(double pixels) {
+  constexpr double kTubeSilhouettePixels = 0.35;
+  for (int level : kLevels) {
+    if (std::max(pixels, 0.0) * (1.0 - std::cos(M_PI / level)) <= kTubeSilhouettePixels) {
+      return level;
+    }
+  }
+  return kLevels[std::size(kLevels) - 1];
+}
+
 std::size_t MeshCache::size() const {
   return cylinders_.size() + cones_.size() + spheres_.size() + tori_.size() + bands_.size();
 }
@@ -60,9 +70,8 @@ const GpuMesh& MeshCache::band(double theta0, double theta1, int segments) {
 
 const GpuMesh& MeshCache::torus(double minor, int segments, int tube_segments) {
   const int key = std::clamp(static_cast<int>(std::lround(minor * 1000)), 1, 999);
-  return find_or_build(tori_, std::make_tuple(key, segments, tube_segments), [&] {
-    return make_torus(key / 1000.0, segments, tube_segments);
-  });
+  return find_or_build(tori_, std::make_tuple(key, segments, tube_segments),
+                       [&] { return make_torus(key / 1000.0, segments, tube_segments); });
 }
 
 }  // namespace rotviz

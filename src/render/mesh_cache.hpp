@@ -15,6 +15,12 @@ namespace rotviz {
 /// rounded up to one of a few levels (so few meshes are built) between 6 and 64.
 int segments_for(double pixels);
 
+/// Sides of a tube of `pixels` radius (trails, paths, orbits: the curves of many short pieces):
+/// the fewest of the same levels whose polygon's silhouette lies within 0.35 px of the circle's,
+/// r (1 − cos(π / n)) ≤ 0.35 (6 sides up to r = 2.6 px, 8 up to 4.6, 12 up to 10.3). The
+/// shading is the circle's either way (the vertex normals are the circle's).
+int tube_segments_for(double pixels);
+
 /// Meshes kept per kind. Bands and tori are keyed by angles and ratios a scene may animate, so
 /// a long sequence could otherwise build a new mesh every frame and keep them all; beyond this
 /// the kind's cache starts again (the presets use fewer than 20 meshes of a kind).

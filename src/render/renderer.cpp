@@ -235,7 +235,7 @@ std::vector<Renderer::TubeRanges> Renderer::stream_tubes(const scene::Scene& sce
     for (const Eigen::Vector3d& q : tube->points) {
       radius_px = std::max(radius_px, pixel_radius(q, tube->radius));
     }
-    const int segments = segments_for(radius_px);
+    const int segments = tube_segments_for(radius_px);
     TubeRanges ranges{append(make_tube(tube->points, tube->radius, segments)), {}};
     if (tube->show_hidden) {
       // Hidden parts: dashes of 8 tube radii with gaps of 6, a little thinner.
