@@ -84,10 +84,18 @@ const scene::Color& color_of(const scene::Primitive& p) {
 
 PixelRect content_rect(const scene::Scene& scene, const Eigen::Matrix4d& view_projection, int width,
                        int height) {
+  std::vector<const scene::Primitive*> all;
+  all.reserve(scene.primitives.size());
+  for (const scene::Primitive& p : scene.primitives) all.push_back(&p);
+  return screen_rect(all, view_projection, width, height);
+}
+
+PixelRect screen_rect(const std::vector<const scene::Primitive*>& primitives,
+                      const Eigen::Matrix4d& view_projection, int width, int height) {
   const PixelRect full{0, 0, width, height};
   double x0 = width, y0 = height, x1 = 0, y1 = 0;
-  for (const scene::Primitive& p : scene.primitives) {
-    const Eigen::AlignedBox3d box = bounds_of(p);
+  for (const scene::Primitive* p : primitives) {
+    const Eigen::AlignedBox3d box = bounds_of(*p);
     if (box.isEmpty()) continue;
     for (int corner = 0; corner < 8; ++corner) {
       const Eigen::Vector4d c =
@@ -393,7 +401,29 @@ void Renderer::render(const scene::Scene& scene, const RenderOptions& options, I
     glEnable(GL_SCISSOR_TEST);
   }
   static_primitives_ = first_opaque;
-  if (first_opaque > 0) {
+  const PixelRect whole{0, 0, options.width, options.height};
+  // With the layer, only the dirty region is restored and resolved: the pixels that the moving
+  // primitives (all but the layer's) cover in this frame or covered in the previous one. Until
+  // then target_ holds the previous frame's samples, which are the layer's outside the previous
+  // moving rectangle, and resolved_ their resolve; on the first frame of a layer both are made
+  // whole. Outside the content rectangle the layer holds the background, so resolving the whole
+  // target gives the pixels of a clear and a resolve of the content.
+  const bool dirty_region = first_opaque > 0 && options.dirty_region;
+  const bool previous_held = dirty_region && drawn_layer_ == static_layer_.generation();
+  PixelRect moving = content;
+  if (dirty_region) {
+    std::vector<const scene::Primitive*> rest;
+    for (std::size_t k = first_opaque; k < opaque.size(); ++k) {
+      rest.push_back(&scene.primitives[opaque[k]]);
+    }
+    for (std::size_t i : hidden_curves) rest.push_back(&scene.primitives[i]);
+    for (std::size_t i : translucent) rest.push_back(&scene.primitives[i]);
+    moving = screen_rect(rest, view_projection, options.width, options.height);
+    glDisable(GL_SCISSOR_TEST);  // a blit is scissored too; the copy's rectangle is explicit
+    static_layer_.copy_to(target_, previous_held ? previous_moving_ : whole);
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(moving.x, moving.y, moving.width, moving.height);
+  } else if (first_opaque > 0) {
     static_layer_.copy_to(target_, content);
   } else {
     target_.bind();
@@ -432,10 +462,27 @@ void Renderer::render(const scene::Scene& scene, const RenderOptions& options, I
   end_stage(RenderStage::draw);
 
   // --- Resolve into the caller's buffer -----------------------------------------------------
-  context_.bind_default_framebuffer(out.rgba.data(), out.width, out.height);
+  if (dirty_region) {
+    resolved_.ensure(options.width, options.height, 0, false);
+    if (previous_held) {
+      target_.resolve_to(resolved_, previous_moving_);
+      target_.resolve_to(resolved_, moving);
+    } else {
+      target_.resolve_to(resolved_, whole);
+    }
+    drawn_layer_ = static_layer_.generation();
+    previous_moving_ = moving;
+    context_.bind_default_framebuffer(out.rgba.data(), out.width, out.height);
+    resolved_.resolve_to_default(whole);  // one sample: a copy, whatever `out` held
+  } else {
+    drawn_layer_ = 0;
+    previous_moving_ = {};
+    context_.bind_default_framebuffer(out.rgba.data(), out.width, out.height);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glClear(GL_COLOR_BUFFER_BIT);  // background outside the content rectangle
+    target_.resolve_to_default(content);
+  }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  glClear(GL_COLOR_BUFFER_BIT);  // background outside the content rectangle
-  target_.resolve_to_default(content);
   end_stage(RenderStage::resolve);
   text_.draw(scene, view_projection, options.width, options.height);
   end_stage(RenderStage::text);

@@ -12,6 +12,7 @@
 #include "render/text_overlay.hpp"
 #include "scene/scene.hpp"
 
+#include <cstdint>
 #include <functional>
 #include <vector>
 
@@ -30,6 +31,10 @@ struct RenderOptions {
   /// Keep the leading opaque primitives that equal the previous frame's in a StaticLayer and
   /// copy them instead of drawing them again (the same pixels; false draws everything).
   bool static_layer = true;
+  /// With the static layer: restore and resolve only the pixels that the moving primitives cover
+  /// in this frame or the previous one, keeping the rest of the previous frame's resolved figure
+  /// (the same pixels; false restores and resolves the whole content rectangle each frame).
+  bool dirty_region = true;
 };
 
 /// The pixels that can be touched by the scene's primitives: the projection of each
@@ -37,6 +42,10 @@ struct RenderOptions {
 /// image when any box reaches behind the eye. Conservative: it never clips a primitive.
 PixelRect content_rect(const scene::Scene& scene, const Eigen::Matrix4d& view_projection, int width,
                        int height);
+
+/// The pixels that can be touched by `primitives`, as content_rect for the whole scene.
+PixelRect screen_rect(const std::vector<const scene::Primitive*>& primitives,
+                      const Eigen::Matrix4d& view_projection, int width, int height);
 
 /// Which primitives a depth image holds: the opaque ones (alpha 1, as the figure's opaque pass
 /// writes them, `show_hidden` curves whole) or the occluder spheres alone.
@@ -76,6 +85,9 @@ class Renderer {
 
   /// How many primitives the last render() copied from its static layer instead of drawing.
   std::size_t static_primitives() const { return static_primitives_; }
+  /// The screen rectangle of the moving primitives of the last render() when it drew with the
+  /// dirty region (RenderOptions::dirty_region); empty when it did not.
+  PixelRect moving_rect() const { return previous_moving_; }
 
   /// The depth of `layer` of `scene` at options' size, drawn with the meshes render() uses (so
   /// equal to the figure's depth there), one sample a pixel. Throws RenderError as render().
@@ -127,6 +139,12 @@ class Renderer {
   GpuMesh tubes_;             // every tube of the frame, streamed in one buffer
   StaticLayer static_layer_;  // the parts that have not changed since the previous frame
   std::size_t static_primitives_ = 0;
+  /// The previous frame's figure resolved, without its text (one sample; with the dirty region).
+  MultisampleTarget resolved_;
+  /// The layer generation that target_ and resolved_ were last drawn with (0: none, or drawn
+  /// without the dirty region), and the rectangle of that frame's moving primitives.
+  std::uint64_t drawn_layer_ = 0;
+  PixelRect previous_moving_;
   std::function<void(RenderStage)> stage_observer_;
   Eigen::Matrix4d view_ = Eigen::Matrix4d::Identity();  // of the frame being drawn
   Eigen::Matrix4d projection_ = Eigen::Matrix4d::Identity();

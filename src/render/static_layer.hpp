@@ -12,6 +12,7 @@
 #include <Eigen/Core>
 
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 namespace rotviz {
@@ -44,6 +45,10 @@ class StaticLayer {
   void copy_to(const MultisampleTarget& target, const PixelRect& rect) const {
     layer_.copy_to(target, rect);
   }
+  /// Which build of the layer holds its pixels: changes at every (re)build (0: never built). Two
+  /// frames for which prepare() returned non-zero with the same generation share every sample of
+  /// the layer.
+  std::uint64_t generation() const { return generation_; }
 
  private:
   /// How many leading primitives of `opaque` equal `held`'s.
@@ -57,6 +62,7 @@ class StaticLayer {
   StaticLayerKey previous_key_;             // of the previous frame
   std::vector<scene::Primitive> previous_;  // the previous frame's opaque primitives
   bool has_previous_ = false;
+  std::uint64_t generation_ = 0;
 };
 
 template <class Draw>
@@ -86,6 +92,7 @@ std::size_t StaticLayer::prepare(const StaticLayerKey& key,
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   held_.assign(previous_.begin(), previous_.begin() + static_cast<std::ptrdiff_t>(unchanged));
   key_ = key;
+  ++generation_;
   for (std::size_t i = 0; i < unchanged; ++i) draw(i);
   return unchanged;
 }

@@ -1,6 +1,8 @@
-// The static layer (render/static_layer) changes no pixel: every preset's animation rendered
-// frame after frame with the layer (the unchanged leading opaque primitives copied, the rest
-// drawn) equals the same frames drawn whole, sample for sample, opaque and transparent.
+// The static layer (render/static_layer) and the dirty region change no pixel: every preset's
+// animation rendered frame after frame with the layer (the unchanged leading opaque primitives
+// copied, the rest drawn) and the dirty region (only the pixels of this and the previous frame's
+// moving primitives restored and resolved) equals the same frames drawn whole, opaque and
+// transparent, with and without text, into buffers that alternate as the sequence writer's do.
 #include "render/static_layer.hpp"
 #include "gl_suite.hpp"
 #include "render/renderer.hpp"
@@ -11,36 +13,67 @@
 
 #include <algorithm>
 #include <string>
+#include <vector>
 
 namespace rotviz {
 namespace {
 
 class StaticLayerPresets : public GlSuite<::testing::TestWithParam<std::string>> {};
 
+// Sets the boolean parameter `name` when the scene has it (labels, title, readout).
+void set_if_present(scene::ParameterSet& params, const std::string& name, bool value) {
+  for (const scene::ParameterSpec& spec : params.specs()) {
+    if (spec.name == name) params.set(name + (value ? "=true" : "=false"), false);
+  }
+}
+
 TEST_P(StaticLayerPresets, AnimationEqualsDrawingEverything) {
   const scene::SceneDescription d = scene::load_scene(GetParam());
-  const scene::ParameterSet params(d.parameters);
-  const int frames = scene::frame_count(d, params);
-  Renderer whole(context());  // its own renderer: the layer of one is not the other's
-  for (bool transparent : {false, true}) {
-    RenderOptions cached;
-    cached.width = 160;
-    cached.height = 90;
-    cached.transparent = transparent;
-    RenderOptions drawn = cached;
-    drawn.static_layer = false;
-    // About 24 frames spread over the animation, consecutive pairs among them (the layer is
-    // built on the second frame that shares its primitives).
-    const int step = std::max(1, frames / 12);
-    Image a, b;
-    for (int f = 0; f < frames; f += (f % step == 0 ? 1 : step - 1)) {
-      const scene::Scene s = scene::evaluate(d, params, f);
-      renderer().render(s, cached, a);
-      whole.render(s, drawn, b);
-      ASSERT_EQ(whole.static_primitives(), 0u);
-      ASSERT_TRUE(a.rgba == b.rgba)
-          << GetParam() << " frame " << f << (transparent ? " transparent" : "") << " with "
-          << renderer().static_primitives() << " primitives copied";
+  for (bool text : {true, false}) {
+    scene::ParameterSet params(d.parameters);
+    set_if_present(params, "labels", text);
+    set_if_present(params, "title", text);
+    set_if_present(params, "readout", text);  // a panel whose numbers change every frame
+    const int frames = scene::frame_count(d, params);
+    // Renderers of their own: the layer and the kept frame of one are not another's.
+    Renderer whole(context());
+    Renderer layer_only(context());
+    for (bool transparent : {false, true}) {
+      RenderOptions dirty;
+      dirty.width = 160;
+      dirty.height = 90;
+      dirty.transparent = transparent;
+      RenderOptions layered = dirty;
+      layered.dirty_region = false;
+      RenderOptions drawn = dirty;
+      drawn.static_layer = false;
+      // About 12 frames spread over the animation, consecutive pairs among them (the layer is
+      // built on the second frame that shares its primitives), forward then backward (trails
+      // shrink: the previous frame's moving parts reach beyond this frame's).
+      const int step = std::max(1, frames / 6);
+      std::vector<int> order;
+      for (int f = 0; f < frames; f += (f % step == 0 ? 1 : step - 1)) order.push_back(f);
+      order.insert(order.end(), order.rbegin(), order.rend());
+      Image a[2], b, c;
+      for (std::size_t n = 0; n < order.size(); ++n) {
+        const int f = order[n];
+        const scene::Scene s = scene::evaluate(d, params, f);
+        Image& out = a[n % 2];
+        renderer().render(s, dirty, out);
+        whole.render(s, drawn, b);
+        layer_only.render(s, layered, c);
+        ASSERT_EQ(whole.static_primitives(), 0u);
+        ASSERT_EQ(layer_only.moving_rect().width, 0);
+        const std::string where = GetParam() + " frame " + std::to_string(f) +
+                                  (transparent ? " transparent" : "") +
+                                  (text ? " with text" : " without text");
+        ASSERT_TRUE(out.rgba == b.rgba)
+            << where << ", dirty region, " << renderer().static_primitives()
+            << " primitives copied, moving " << renderer().moving_rect().width << "x"
+            << renderer().moving_rect().height;
+        ASSERT_TRUE(c.rgba == b.rgba)
+            << where << ", layer only, " << layer_only.static_primitives() << " primitives copied";
+      }
     }
   }
 }
@@ -73,6 +106,37 @@ TEST(StaticLayerRotatingFrame, CopiesTheFixedParts) {
   options.width = 192;  // another size: nothing held fits
   renderer.render(scene::evaluate(d, params, 3), options, image);
   EXPECT_EQ(renderer.static_primitives(), 0u);
+}
+
+// rotating-frame with the layer: the moving primitives (body frame, trails) cover a part of the
+// figure, and only that part (with the previous frame's) is restored and resolved.
+TEST(StaticLayerRotatingFrame, DirtyRegionIsTheMovingParts) {
+  Context context;
+  Renderer renderer(context);
+  const scene::SceneDescription d = scene::load_scene("rotating-frame");
+  const scene::ParameterSet params(d.parameters);
+  RenderOptions options;
+  options.width = 640;
+  options.height = 360;
+  Image image;
+  renderer.render(scene::evaluate(d, params, 0), options, image);
+  EXPECT_EQ(renderer.moving_rect().width, 0);  // no layer yet: the whole content
+  for (int f = 1; f <= 2; ++f) {
+    const scene::Scene s = scene::evaluate(d, params, f);
+    renderer.render(s, options, image);
+    const PixelRect moving = renderer.moving_rect();
+    // No readout panel here, so no lens shift: the camera's own projection.
+    const Eigen::Matrix4d view_projection =
+        s.camera.projection_matrix(static_cast<double>(options.width) / options.height) *
+        s.camera.view();
+    const PixelRect content = content_rect(s, view_projection, options.width, options.height);
+    EXPECT_GT(moving.width * moving.height, 0);
+    EXPECT_LT(moving.width * moving.height, content.width * content.height / 2) << "frame " << f;
+    EXPECT_GE(moving.x, content.x);
+    EXPECT_GE(moving.y, content.y);
+    EXPECT_LE(moving.x + moving.width, content.x + content.width);
+    EXPECT_LE(moving.y + moving.height, content.y + content.height);
+  }
 }
 
 TEST(SamePrimitive, EveryFieldCounts) {
