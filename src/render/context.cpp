@@ -106,6 +106,7 @@ Context::~Context() {
 }
 
 void Context::bind_default_framebuffer(std::uint8_t* rgba, int width, int height) {
+  ++binds_;
   if (!osmesa().make_current(impl_->ctx, rgba, GL_UNSIGNED_BYTE, width, height)) {
     throw RenderError("OSMesa could not bind a " + std::to_string(width) + "x" +
                       std::to_string(height) + " framebuffer");

@@ -19,6 +19,12 @@ class Context {
   /// Makes `rgba` (width × height × 4 bytes, row 0 at the top) the default framebuffer.
   /// The buffer must outlive its use; glFinish() writes the rendered pixels into it.
   void bind_default_framebuffer(std::uint8_t* rgba, int width, int height);
+  /// How many binds there have been. OSMesa (its gallium frontend, Mesa 22) renders into a colour
+  /// buffer of its own, one for each size, and only copies it into the caller's buffer at
+  /// glFinish: it keeps what was drawn across binds of the same size, whatever buffer each gives.
+  /// So a caller that binds, draws and finds the count unchanged at its next frame knows that the
+  /// default framebuffer still holds its drawing (Renderer's dirty region).
+  std::uint64_t binds() const { return binds_; }
 
   /// The largest width or height the driver accepts for a framebuffer.
   int max_size() const { return max_size_; }
@@ -29,6 +35,7 @@ class Context {
   struct Impl;
   std::unique_ptr<Impl> impl_;
   int max_size_ = 0;
+  std::uint64_t binds_ = 0;
 };
 
 }  // namespace rotviz

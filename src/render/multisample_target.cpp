@@ -7,27 +7,19 @@
 
 namespace rotviz {
 
-void MultisampleTarget::ensure(int width, int height, int samples, bool depth) {
-  if (fbo_.id() != 0 && width == width_ && height == height_ && samples == samples_ &&
-      depth == depth_attached_) {
-    return;
-  }
+void MultisampleTarget::ensure(int width, int height, int samples) {
+  if (fbo_.id() != 0 && width == width_ && height == height_ && samples == samples_) return;
   fbo_ = make_framebuffer();
   color_ = make_renderbuffer();
-  depth_ = depth ? make_renderbuffer() : GlRenderbuffer();
+  depth_ = make_renderbuffer();
   glBindRenderbuffer(GL_RENDERBUFFER, color_.id());
   glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, width, height);
-  if (depth) {
-    glBindRenderbuffer(GL_RENDERBUFFER, depth_.id());
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, width,
-                                     height);
-  }
+  glBindRenderbuffer(GL_RENDERBUFFER, depth_.id());
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, width, height);
   glBindRenderbuffer(GL_RENDERBUFFER, 0);
   glBindFramebuffer(GL_FRAMEBUFFER, fbo_.id());
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_.id());
-  if (depth) {
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_.id());
-  }
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_.id());
   const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   if (status != GL_FRAMEBUFFER_COMPLETE) {
@@ -38,7 +30,6 @@ void MultisampleTarget::ensure(int width, int height, int samples, bool depth) {
   width_ = width;
   height_ = height;
   samples_ = samples;
-  depth_attached_ = depth;
 }
 
 void MultisampleTarget::bind() const {
@@ -52,18 +43,6 @@ void MultisampleTarget::resolve_to_default(const PixelRect& r) const {
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
   glBlitFramebuffer(r.x, r.y, r.x + r.width, r.y + r.height, r.x, r.y, r.x + r.width,
                     r.y + r.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-}
-
-void MultisampleTarget::resolve_to(const MultisampleTarget& other, const PixelRect& r) const {
-  assert(width_ == other.width_ && height_ == other.height_ && other.samples_ == 0 &&
-         "a resolve needs a single-sampled target of the same size");
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_.id());
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, other.fbo_.id());
-  if (r.width > 0 && r.height > 0) {
-    glBlitFramebuffer(r.x, r.y, r.x + r.width, r.y + r.height, r.x, r.y, r.x + r.width,
-                      r.y + r.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-  }
-  other.bind();
 }
 
 void MultisampleTarget::copy_to(const MultisampleTarget& other, const PixelRect& r) const {

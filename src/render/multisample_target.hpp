@@ -8,15 +8,11 @@ namespace rotviz {
 
 class MultisampleTarget {
  public:
-  /// (Re)allocates when the size, sample count or depth changes (`depth` false: colour alone, for
-  /// a copy that is only resolved into). Throws RenderError if incomplete.
-  void ensure(int width, int height, int samples, bool depth = true);
+  /// (Re)allocates when the size or sample count changes. Throws RenderError if incomplete.
+  void ensure(int width, int height, int samples);
   void bind() const;
-  /// Averages the samples of `rect` into the same rectangle of framebuffer 0 (one sample: copies).
+  /// Averages the samples of `rect` into the same rectangle of framebuffer 0.
   void resolve_to_default(const PixelRect& rect) const;
-  /// Averages the colour samples of `rect` into the same rectangle of `other` (single-sampled, the
-  /// same size). Leaves `other` bound.
-  void resolve_to(const MultisampleTarget& other, const PixelRect& rect) const;
   /// Copies the colour and depth samples of `rect` into the same rectangle of `other`, sample
   /// for sample. Precondition: the same size and sample count. Leaves `other` bound.
   void copy_to(const MultisampleTarget& other, const PixelRect& rect) const;
@@ -26,7 +22,6 @@ class MultisampleTarget {
   GlRenderbuffer color_;
   GlRenderbuffer depth_;
   int width_ = 0, height_ = 0, samples_ = 0;
-  bool depth_attached_ = true;
 };
 
 }  // namespace rotviz

@@ -403,13 +403,15 @@ void Renderer::render(const scene::Scene& scene, const RenderOptions& options, I
   static_primitives_ = first_opaque;
   const PixelRect whole{0, 0, options.width, options.height};
   // With the layer, only the dirty region is restored and resolved: the pixels that the moving
-  // primitives (all but the layer's) cover in this frame or covered in the previous one. Until
-  // then target_ holds the previous frame's samples, which are the layer's outside the previous
-  // moving rectangle, and resolved_ their resolve; on the first frame of a layer both are made
-  // whole. Outside the content rectangle the layer holds the background, so resolving the whole
-  // target gives the pixels of a clear and a resolve of the content.
+  // primitives (all but the layer's) cover in this frame or covered in the previous one, and the
+  // previous frame's text. That frame's samples are still in target_ (the layer's outside its
+  // moving rectangle) and its pixels in the default framebuffer when no one has bound another
+  // buffer since (Context::binds); on the first frame of a layer both are made whole. Outside
+  // the content rectangle the layer holds the background, so the whole target resolves to the
+  // pixels of a clear and a resolve of the content.
   const bool dirty_region = first_opaque > 0 && options.dirty_region;
-  const bool previous_held = dirty_region && drawn_layer_ == static_layer_.generation();
+  const bool previous_held = dirty_region && drawn_layer_ == static_layer_.generation() &&
+                             context_.binds() == drawn_bind_;
   PixelRect moving = content;
   if (dirty_region) {
     std::vector<const scene::Primitive*> rest;
@@ -462,29 +464,29 @@ void Renderer::render(const scene::Scene& scene, const RenderOptions& options, I
   end_stage(RenderStage::draw);
 
   // --- Resolve into the caller's buffer -----------------------------------------------------
-  if (dirty_region) {
-    resolved_.ensure(options.width, options.height, 0, false);
-    if (previous_held) {
-      target_.resolve_to(resolved_, previous_moving_);
-      target_.resolve_to(resolved_, moving);
-    } else {
-      target_.resolve_to(resolved_, whole);
-    }
-    drawn_layer_ = static_layer_.generation();
-    previous_moving_ = moving;
-    context_.bind_default_framebuffer(out.rgba.data(), out.width, out.height);
-    resolved_.resolve_to_default(whole);  // one sample: a copy, whatever `out` held
+  context_.bind_default_framebuffer(out.rgba.data(), out.width, out.height);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  if (previous_held) {
+    // The previous frame's pixels stand outside these; this frame's text goes over the result.
+    target_.resolve_to_default(previous_moving_);
+    target_.resolve_to_default(previous_text_);
+    target_.resolve_to_default(moving);
   } else {
-    drawn_layer_ = 0;
-    previous_moving_ = {};
-    context_.bind_default_framebuffer(out.rgba.data(), out.width, out.height);
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glClear(GL_COLOR_BUFFER_BIT);  // background outside the content rectangle
     target_.resolve_to_default(content);
   }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   end_stage(RenderStage::resolve);
-  text_.draw(scene, view_projection, options.width, options.height);
+  const PixelRect text = text_.draw(scene, view_projection, options.width, options.height);
+  if (dirty_region) {
+    drawn_layer_ = static_layer_.generation();
+    drawn_bind_ = context_.binds();
+    previous_moving_ = moving;
+    previous_text_ = text;
+  } else {
+    drawn_layer_ = 0;
+    previous_moving_ = {};
+  }
   end_stage(RenderStage::text);
   glFinish();  // OSMesa copies the default framebuffer into out.rgba
   if (options.transparent) unpremultiply(out);

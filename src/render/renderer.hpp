@@ -139,12 +139,12 @@ class Renderer {
   GpuMesh tubes_;             // every tube of the frame, streamed in one buffer
   StaticLayer static_layer_;  // the parts that have not changed since the previous frame
   std::size_t static_primitives_ = 0;
-  /// The previous frame's figure resolved, without its text (one sample; with the dirty region).
-  MultisampleTarget resolved_;
-  /// The layer generation that target_ and resolved_ were last drawn with (0: none, or drawn
-  /// without the dirty region), and the rectangle of that frame's moving primitives.
+  /// The layer generation and Context::binds() of the last frame drawn with the dirty region (0:
+  /// none, or drawn without it), and the rectangles of that frame's moving primitives and text.
   std::uint64_t drawn_layer_ = 0;
+  std::uint64_t drawn_bind_ = 0;
   PixelRect previous_moving_;
+  PixelRect previous_text_;
   std::function<void(RenderStage)> stage_observer_;
   Eigen::Matrix4d view_ = Eigen::Matrix4d::Identity();  // of the frame being drawn
   Eigen::Matrix4d projection_ = Eigen::Matrix4d::Identity();

@@ -294,10 +294,10 @@ FigureText TextOverlay::layout(const scene::Scene& scene, const Eigen::Matrix4d&
   return out;
 }
 
-void TextOverlay::draw(const scene::Scene& scene, const Eigen::Matrix4d& view_projection, int width,
-                       int height) {
+PixelRect TextOverlay::draw(const scene::Scene& scene, const Eigen::Matrix4d& view_projection,
+                            int width, int height) {
   const FigureText text = layout(scene, view_projection, width, height);
-  if (text.pieces.empty() && text.panels.empty()) return;
+  if (text.pieces.empty() && text.panels.empty()) return {};
 
   ImGuiContext* const caller = ImGui::GetCurrentContext();  // the viewer's UI, if any
   ImGui::SetCurrentContext(context_);
@@ -324,8 +324,27 @@ void TextOverlay::draw(const scene::Scene& scene, const Eigen::Matrix4d& view_pr
     }
   }
   ImGui::Render();
-  draw_.render(*ImGui::GetDrawData(), width, height);
+  const ImDrawData& data = *ImGui::GetDrawData();
+  draw_.render(data, width, height);
   ImGui::SetCurrentContext(caller);
+  // Every pixel drawn lies in the hull of its triangle's vertices (y down from the top here).
+  float x0 = FLT_MAX, y0 = FLT_MAX, x1 = -FLT_MAX, y1 = -FLT_MAX;
+  for (int i = 0; i < data.CmdListsCount; ++i) {
+    for (const ImDrawVert& v : data.CmdLists[i]->VtxBuffer) {
+      x0 = std::min(x0, v.pos.x);
+      y0 = std::min(y0, v.pos.y);
+      x1 = std::max(x1, v.pos.x);
+      y1 = std::max(y1, v.pos.y);
+    }
+  }
+  if (x1 < x0) return {};
+  // One pixel of margin; flipped to GL's rows (0 at the bottom) and clamped to the image.
+  const int left = std::clamp(static_cast<int>(std::floor(x0)) - 1, 0, width);
+  const int right = std::clamp(static_cast<int>(std::ceil(x1)) + 1, 0, width);
+  const int bottom = std::clamp(height - static_cast<int>(std::ceil(y1)) - 1, 0, height);
+  const int top = std::clamp(height - static_cast<int>(std::floor(y0)) + 1, 0, height);
+  if (right <= left || top <= bottom) return {};
+  return {left, bottom, right - left, top - bottom};
 }
 
 void TextOverlay::draw_band(const std::string& text, int width, int height, int type_height) {

@@ -7,6 +7,7 @@
 #include "render/font_atlas.hpp"
 #include "render/imgui_draw.hpp"
 #include "render/label_layout.hpp"
+#include "render/pixel_rect.hpp"
 #include "render/text_markup.hpp"
 #include "scene/scene.hpp"
 
@@ -31,8 +32,10 @@ class TextOverlay {
 
   /// Draws `scene`'s text over the bound framebuffer (`width` × `height`, premultiplied), the
   /// labels at their anchors under `view_projection`. Does nothing for a scene without text.
-  void draw(const scene::Scene& scene, const Eigen::Matrix4d& view_projection, int width,
-            int height);
+  /// Returns the pixels it can have touched (the bounds of its triangles, GL's convention;
+  /// empty without text).
+  PixelRect draw(const scene::Scene& scene, const Eigen::Matrix4d& view_projection, int width,
+                 int height);
 
   /// Draws `text` centred in the bound framebuffer (`width` × `height`) in the caption font of
   /// a figure `type_height` pixels high: a contact sheet's band under a tile.

@@ -54,23 +54,28 @@ TEST_P(StaticLayerPresets, AnimationEqualsDrawingEverything) {
       std::vector<int> order;
       for (int f = 0; f < frames; f += (f % step == 0 ? 1 : step - 1)) order.push_back(f);
       order.insert(order.end(), order.rbegin(), order.rend());
-      Image a[2], b, c;
+      // The dirty region's renderer first, alone on the context (so that it finds its previous
+      // frame in the default framebuffer), into two buffers in turn as the sequence writer's.
+      std::vector<Image> frames_dirty;
+      Image a[2];
+      for (std::size_t n = 0; n < order.size(); ++n) {
+        Image& out = a[n % 2];
+        renderer().render(scene::evaluate(d, params, order[n]), dirty, out);
+        frames_dirty.push_back(out);
+      }
+      Image b, c;
       for (std::size_t n = 0; n < order.size(); ++n) {
         const int f = order[n];
         const scene::Scene s = scene::evaluate(d, params, f);
-        Image& out = a[n % 2];
-        renderer().render(s, dirty, out);
         whole.render(s, drawn, b);
         layer_only.render(s, layered, c);
         ASSERT_EQ(whole.static_primitives(), 0u);
         ASSERT_EQ(layer_only.moving_rect().width, 0);
-        const std::string where = GetParam() + " frame " + std::to_string(f) +
+        const std::string where = GetParam() + " frame " + std::to_string(f) + " (" +
+                                  std::to_string(n) + " of the sequence)" +
                                   (transparent ? " transparent" : "") +
                                   (text ? " with text" : " without text");
-        ASSERT_TRUE(out.rgba == b.rgba)
-            << where << ", dirty region, " << renderer().static_primitives()
-            << " primitives copied, moving " << renderer().moving_rect().width << "x"
-            << renderer().moving_rect().height;
+        ASSERT_TRUE(frames_dirty[n].rgba == b.rgba) << where << ", dirty region";
         ASSERT_TRUE(c.rgba == b.rgba)
             << where << ", layer only, " << layer_only.static_primitives() << " primitives copied";
       }
