@@ -468,9 +468,10 @@ void Renderer::render(const scene::Scene& scene, const RenderOptions& options, I
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   if (previous_held) {
     // The previous frame's pixels stand outside these; this frame's text goes over the result.
-    target_.resolve_to_default(previous_moving_);
-    target_.resolve_to_default(previous_text_);
-    target_.resolve_to_default(moving);
+    // Each pixel resolved once: llvmpipe's resolve costs by the pixel.
+    for (const PixelRect& r : disjoint_union({moving, previous_moving_, previous_text_})) {
+      target_.resolve_to_default(r);
+    }
   } else {
     glClear(GL_COLOR_BUFFER_BIT);  // background outside the content rectangle
     target_.resolve_to_default(content);

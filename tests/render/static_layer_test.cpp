@@ -5,6 +5,7 @@
 // transparent, with and without text, into buffers that alternate as the sequence writer's do.
 #include "render/static_layer.hpp"
 #include "gl_suite.hpp"
+#include "render/pixel_rect.hpp"
 #include "render/renderer.hpp"
 #include "scene/evaluate.hpp"
 #include "scene/preset.hpp"
@@ -141,6 +142,28 @@ TEST(StaticLayerRotatingFrame, DirtyRegionIsTheMovingParts) {
     EXPECT_GE(moving.y, content.y);
     EXPECT_LE(moving.x + moving.width, content.x + content.width);
     EXPECT_LE(moving.y + moving.height, content.y + content.height);
+  }
+}
+
+// The dirty region's rectangles: every pixel of the union resolved exactly once.
+TEST(PixelRectUnion, CoversEachPixelOnce) {
+  const std::vector<std::vector<PixelRect>> cases = {
+      {{2, 3, 10, 8}, {5, 1, 4, 4}, {0, 0, 0, 0}},   // overlapping, one empty
+      {{0, 0, 6, 6}, {1, 1, 2, 2}, {8, 8, 3, 3}},    // contained, disjoint
+      {{3, 3, 4, 4}, {0, 0, 12, 12}, {3, 3, 4, 4}},  // containing, repeated
+      {{0, 4, 12, 2}, {4, 0, 2, 12}, {5, 5, 1, 1}}};  // a cross
+  for (const auto& rects : cases) {
+    const std::vector<PixelRect> pieces = disjoint_union(rects);
+    for (int y = 0; y < 14; ++y) {
+      for (int x = 0; x < 14; ++x) {
+        auto inside = [x, y](const PixelRect& r) {
+          return x >= r.x && x < r.x + r.width && y >= r.y && y < r.y + r.height;
+        };
+        const bool wanted = std::any_of(rects.begin(), rects.end(), inside);
+        EXPECT_EQ(std::count_if(pieces.begin(), pieces.end(), inside), wanted ? 1 : 0)
+            << "pixel " << x << "," << y;
+      }
+    }
   }
 }
 
