@@ -24,10 +24,10 @@ inline std::vector<PixelRect> subtract(const PixelRect& a, const PixelRect& b) {
   auto add = [&out](int l, int bottom, int r, int top) {
     if (r > l && top > bottom) out.push_back({l, bottom, r - l, top - bottom});
   };
-  add(a.x, a.y, ax1, y0);   // below
-  add(a.x, y1, ax1, ay1);   // above
-  add(a.x, y0, x0, y1);     // left, beside the overlap
-  add(x1, y0, ax1, y1);     // right
+  add(a.x, a.y, ax1, y0);  // below
+  add(a.x, y1, ax1, ay1);  // above
+  add(a.x, y0, x0, y1);    // left, beside the overlap
+  add(x1, y0, ax1, y1);    // right
   return out;
 }
 

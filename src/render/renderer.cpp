@@ -410,8 +410,8 @@ void Renderer::render(const scene::Scene& scene, const RenderOptions& options, I
   // the content rectangle the layer holds the background, so the whole target resolves to the
   // pixels of a clear and a resolve of the content.
   const bool dirty_region = first_opaque > 0 && options.dirty_region;
-  const bool previous_held = dirty_region && drawn_layer_ == static_layer_.generation() &&
-                             context_.binds() == drawn_bind_;
+  const bool previous_held =
+      dirty_region && drawn_layer_ == static_layer_.generation() && context_.binds() == drawn_bind_;
   PixelRect moving = content;
   if (dirty_region) {
     std::vector<const scene::Primitive*> rest;

@@ -148,9 +148,9 @@ TEST(StaticLayerRotatingFrame, DirtyRegionIsTheMovingParts) {
 // The dirty region's rectangles: every pixel of the union resolved exactly once.
 TEST(PixelRectUnion, CoversEachPixelOnce) {
   const std::vector<std::vector<PixelRect>> cases = {
-      {{2, 3, 10, 8}, {5, 1, 4, 4}, {0, 0, 0, 0}},   // overlapping, one empty
-      {{0, 0, 6, 6}, {1, 1, 2, 2}, {8, 8, 3, 3}},    // contained, disjoint
-      {{3, 3, 4, 4}, {0, 0, 12, 12}, {3, 3, 4, 4}},  // containing, repeated
+      {{2, 3, 10, 8}, {5, 1, 4, 4}, {0, 0, 0, 0}},    // overlapping, one empty
+      {{0, 0, 6, 6}, {1, 1, 2, 2}, {8, 8, 3, 3}},     // contained, disjoint
+      {{3, 3, 4, 4}, {0, 0, 12, 12}, {3, 3, 4, 4}},   // containing, repeated
       {{0, 4, 12, 2}, {4, 0, 2, 12}, {5, 5, 1, 1}}};  // a cross
   for (const auto& rects : cases) {
     const std::vector<PixelRect> pieces = disjoint_union(rects);
