@@ -469,7 +469,9 @@ void Renderer::render(const scene::Scene& scene, const RenderOptions& options, I
   if (previous_held) {
     // The previous frame's pixels stand outside these; this frame's text goes over the result.
     // Each pixel resolved once: llvmpipe's resolve costs by the pixel.
-    for (const PixelRect& r : disjoint_union({moving, previous_moving_, previous_text_})) {
+    std::vector<PixelRect> dirty = {moving, previous_moving_};
+    dirty.insert(dirty.end(), previous_text_.begin(), previous_text_.end());
+    for (const PixelRect& r : disjoint_union(dirty)) {
       target_.resolve_to_default(r);
     }
   } else {
@@ -478,12 +480,12 @@ void Renderer::render(const scene::Scene& scene, const RenderOptions& options, I
   }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   end_stage(RenderStage::resolve);
-  const PixelRect text = text_.draw(scene, view_projection, options.width, options.height);
+  std::vector<PixelRect> text = text_.draw(scene, view_projection, options.width, options.height);
   if (dirty_region) {
     drawn_layer_ = static_layer_.generation();
     drawn_bind_ = context_.binds();
     previous_moving_ = moving;
-    previous_text_ = text;
+    previous_text_ = std::move(text);
   } else {
     drawn_layer_ = 0;
     previous_moving_ = {};

@@ -144,7 +144,7 @@ class Renderer {
   std::uint64_t drawn_layer_ = 0;
   std::uint64_t drawn_bind_ = 0;
   PixelRect previous_moving_;
-  PixelRect previous_text_;
+  std::vector<PixelRect> previous_text_;
   std::function<void(RenderStage)> stage_observer_;
   Eigen::Matrix4d view_ = Eigen::Matrix4d::Identity();  // of the frame being drawn
   Eigen::Matrix4d projection_ = Eigen::Matrix4d::Identity();

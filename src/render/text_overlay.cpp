@@ -294,8 +294,9 @@ FigureText TextOverlay::layout(const scene::Scene& scene, const Eigen::Matrix4d&
   return out;
 }
 
-PixelRect TextOverlay::draw(const scene::Scene& scene, const Eigen::Matrix4d& view_projection,
-                            int width, int height) {
+std::vector<PixelRect> TextOverlay::draw(const scene::Scene& scene,
+                                         const Eigen::Matrix4d& view_projection, int width,
+                                         int height) {
   const FigureText text = layout(scene, view_projection, width, height);
   if (text.pieces.empty() && text.panels.empty()) return {};
 
@@ -306,12 +307,14 @@ PixelRect TextOverlay::draw(const scene::Scene& scene, const Eigen::Matrix4d& vi
   io.DeltaTime = 1.0f / 60.0f;
   ImGui::NewFrame();
   ImDrawList* list = ImGui::GetForegroundDrawList();
+  std::vector<int> ends;  // where each panel's and each run's vertices end in the list
   for (const TextPanel& p : text.panels) {
     const ImVec2 a(static_cast<float>(p.box.min.x()), static_cast<float>(p.box.min.y()));
     const ImVec2 b(static_cast<float>(p.box.max().x()), static_cast<float>(p.box.max().y()));
     list->AddRectFilled(a, b, rgba(p.fill), static_cast<float>(p.corner));
     list->AddRect(a, b, rgba(p.edge), static_cast<float>(p.corner), 0,
                   static_cast<float>(p.line_width));
+    ends.push_back(list->VtxBuffer.Size);
   }
   for (const TextPiece& p : text.pieces) {
     ImFont* f = fonts_.font(p.role);
@@ -322,29 +325,31 @@ PixelRect TextOverlay::draw(const scene::Scene& scene, const Eigen::Matrix4d& vi
                     ImVec2(static_cast<float>(p.top_left.x()), static_cast<float>(p.top_left.y())),
                     rgba(p.color), p.text.c_str());
     }
+    ends.push_back(list->VtxBuffer.Size);
+  }
+  // Every pixel drawn lies in the hull of its triangle's vertices (y down from the top here);
+  // one pixel of margin, flipped to GL's rows (0 at the bottom) and clamped to the image.
+  std::vector<PixelRect> drawn;
+  for (std::size_t k = 0, begin = 0; k < ends.size(); begin = static_cast<std::size_t>(ends[k++])) {
+    float x0 = FLT_MAX, y0 = FLT_MAX, x1 = -FLT_MAX, y1 = -FLT_MAX;
+    for (std::size_t i = begin; i < static_cast<std::size_t>(ends[k]); ++i) {
+      const ImVec2& v = list->VtxBuffer[static_cast<int>(i)].pos;
+      x0 = std::min(x0, v.x);
+      y0 = std::min(y0, v.y);
+      x1 = std::max(x1, v.x);
+      y1 = std::max(y1, v.y);
+    }
+    if (x1 < x0) continue;
+    const int left = std::clamp(static_cast<int>(std::floor(x0)) - 1, 0, width);
+    const int right = std::clamp(static_cast<int>(std::ceil(x1)) + 1, 0, width);
+    const int bottom = std::clamp(height - static_cast<int>(std::ceil(y1)) - 1, 0, height);
+    const int top = std::clamp(height - static_cast<int>(std::floor(y0)) + 1, 0, height);
+    if (right > left && top > bottom) drawn.push_back({left, bottom, right - left, top - bottom});
   }
   ImGui::Render();
-  const ImDrawData& data = *ImGui::GetDrawData();
-  draw_.render(data, width, height);
+  draw_.render(*ImGui::GetDrawData(), width, height);
   ImGui::SetCurrentContext(caller);
-  // Every pixel drawn lies in the hull of its triangle's vertices (y down from the top here).
-  float x0 = FLT_MAX, y0 = FLT_MAX, x1 = -FLT_MAX, y1 = -FLT_MAX;
-  for (int i = 0; i < data.CmdListsCount; ++i) {
-    for (const ImDrawVert& v : data.CmdLists[i]->VtxBuffer) {
-      x0 = std::min(x0, v.pos.x);
-      y0 = std::min(y0, v.pos.y);
-      x1 = std::max(x1, v.pos.x);
-      y1 = std::max(y1, v.pos.y);
-    }
-  }
-  if (x1 < x0) return {};
-  // One pixel of margin; flipped to GL's rows (0 at the bottom) and clamped to the image.
-  const int left = std::clamp(static_cast<int>(std::floor(x0)) - 1, 0, width);
-  const int right = std::clamp(static_cast<int>(std::ceil(x1)) + 1, 0, width);
-  const int bottom = std::clamp(height - static_cast<int>(std::ceil(y1)) - 1, 0, height);
-  const int top = std::clamp(height - static_cast<int>(std::floor(y0)) + 1, 0, height);
-  if (right <= left || top <= bottom) return {};
-  return {left, bottom, right - left, top - bottom};
+  return drawn;
 }
 
 void TextOverlay::draw_band(const std::string& text, int width, int height, int type_height) {

@@ -13,6 +13,8 @@
 
 #include <Eigen/Core>
 
+#include <vector>
+
 struct ImGuiContext;
 struct ImDrawList;
 
@@ -32,10 +34,10 @@ class TextOverlay {
 
   /// Draws `scene`'s text over the bound framebuffer (`width` × `height`, premultiplied), the
   /// labels at their anchors under `view_projection`. Does nothing for a scene without text.
-  /// Returns the pixels it can have touched (the bounds of its triangles, GL's convention;
-  /// empty without text).
-  PixelRect draw(const scene::Scene& scene, const Eigen::Matrix4d& view_projection, int width,
-                 int height);
+  /// Returns the pixels it can have touched: the bounds of each panel's and each run's
+  /// triangles, in GL's convention (none without text).
+  std::vector<PixelRect> draw(const scene::Scene& scene, const Eigen::Matrix4d& view_projection,
+                              int width, int height);
 
   /// Draws `text` centred in the bound framebuffer (`width` × `height`) in the caption font of
   /// a figure `type_height` pixels high: a contact sheet's band under a tile.
