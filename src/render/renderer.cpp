@@ -84,10 +84,18 @@ const scene::Color& color_of(const scene::Primitive& p) {
 
 PixelRect content_rect(const scene::Scene& scene, const Eigen::Matrix4d& view_projection, int width,
                        int height) {
+  std::vector<const scene::Primitive*> all;
+  all.reserve(scene.primitives.size());
+  for (const scene::Primitive& p : scene.primitives) all.push_back(&p);
+  return screen_rect(all, view_projection, width, height);
+}
+
+PixelRect screen_rect(const std::vector<const scene::Primitive*>& primitives,
+                      const Eigen::Matrix4d& view_projection, int width, int height) {
   const PixelRect full{0, 0, width, height};
   double x0 = width, y0 = height, x1 = 0, y1 = 0;
-  for (const scene::Primitive& p : scene.primitives) {
-    const Eigen::AlignedBox3d box = bounds_of(p);
+  for (const scene::Primitive* p : primitives) {
+    const Eigen::AlignedBox3d box = bounds_of(*p);
     if (box.isEmpty()) continue;
     for (int corner = 0; corner < 8; ++corner) {
       const Eigen::Vector4d c =
@@ -393,7 +401,31 @@ void Renderer::render(const scene::Scene& scene, const RenderOptions& options, I
     glEnable(GL_SCISSOR_TEST);
   }
   static_primitives_ = first_opaque;
-  if (first_opaque > 0) {
+  const PixelRect whole{0, 0, options.width, options.height};
+  // With the layer, only the dirty region is restored and resolved: the pixels that the moving
+  // primitives (all but the layer's) cover in this frame or covered in the previous one, and the
+  // previous frame's text. That frame's samples are still in target_ (the layer's outside its
+  // moving rectangle) and its pixels in the default framebuffer when no one has bound another
+  // buffer since (Context::binds); on the first frame of a layer both are made whole. Outside
+  // the content rectangle the layer holds the background, so the whole target resolves to the
+  // pixels of a clear and a resolve of the content.
+  const bool dirty_region = first_opaque > 0 && options.dirty_region;
+  const bool previous_held =
+      dirty_region && drawn_layer_ == static_layer_.generation() && context_.binds() == drawn_bind_;
+  PixelRect moving = content;
+  if (dirty_region) {
+    std::vector<const scene::Primitive*> rest;
+    for (std::size_t k = first_opaque; k < opaque.size(); ++k) {
+      rest.push_back(&scene.primitives[opaque[k]]);
+    }
+    for (std::size_t i : hidden_curves) rest.push_back(&scene.primitives[i]);
+    for (std::size_t i : translucent) rest.push_back(&scene.primitives[i]);
+    moving = screen_rect(rest, view_projection, options.width, options.height);
+    glDisable(GL_SCISSOR_TEST);  // a blit is scissored too; the copy's rectangle is explicit
+    static_layer_.copy_to(target_, previous_held ? previous_moving_ : whole);
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(moving.x, moving.y, moving.width, moving.height);
+  } else if (first_opaque > 0) {
     static_layer_.copy_to(target_, content);
   } else {
     target_.bind();
@@ -434,10 +466,30 @@ void Renderer::render(const scene::Scene& scene, const RenderOptions& options, I
   // --- Resolve into the caller's buffer -----------------------------------------------------
   context_.bind_default_framebuffer(out.rgba.data(), out.width, out.height);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  glClear(GL_COLOR_BUFFER_BIT);  // background outside the content rectangle
-  target_.resolve_to_default(content);
+  if (previous_held) {
+    // The previous frame's pixels stand outside these; this frame's text goes over the result.
+    // Each pixel resolved once: llvmpipe's resolve costs by the pixel.
+    std::vector<PixelRect> dirty = {moving, previous_moving_};
+    dirty.insert(dirty.end(), previous_text_.begin(), previous_text_.end());
+    for (const PixelRect& r : disjoint_union(dirty)) {
+      target_.resolve_to_default(r);
+    }
+  } else {
+    glClear(GL_COLOR_BUFFER_BIT);  // background outside the content rectangle
+    target_.resolve_to_default(content);
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
   end_stage(RenderStage::resolve);
-  text_.draw(scene, view_projection, options.width, options.height);
+  std::vector<PixelRect> text = text_.draw(scene, view_projection, options.width, options.height);
+  if (dirty_region) {
+    drawn_layer_ = static_layer_.generation();
+    drawn_bind_ = context_.binds();
+    previous_moving_ = moving;
+    previous_text_ = std::move(text);
+  } else {
+    drawn_layer_ = 0;
+    previous_moving_ = {};
+  }
   end_stage(RenderStage::text);
   glFinish();  // OSMesa copies the default framebuffer into out.rgba
   if (options.transparent) unpremultiply(out);

@@ -7,10 +7,13 @@
 #include "render/font_atlas.hpp"
 #include "render/imgui_draw.hpp"
 #include "render/label_layout.hpp"
+#include "render/pixel_rect.hpp"
 #include "render/text_markup.hpp"
 #include "scene/scene.hpp"
 
 #include <Eigen/Core>
+
+#include <vector>
 
 struct ImGuiContext;
 struct ImDrawList;
@@ -31,8 +34,10 @@ class TextOverlay {
 
   /// Draws `scene`'s text over the bound framebuffer (`width` × `height`, premultiplied), the
   /// labels at their anchors under `view_projection`. Does nothing for a scene without text.
-  void draw(const scene::Scene& scene, const Eigen::Matrix4d& view_projection, int width,
-            int height);
+  /// Returns the pixels it can have touched: the bounds of each panel's and each run's
+  /// triangles, in GL's convention (none without text).
+  std::vector<PixelRect> draw(const scene::Scene& scene, const Eigen::Matrix4d& view_projection,
+                              int width, int height);
 
   /// Draws `text` centred in the bound framebuffer (`width` × `height`) in the caption font of
   /// a figure `type_height` pixels high: a contact sheet's band under a tile.
