@@ -34,8 +34,12 @@ TEST(MeshCache, TubeSidesKeepTheSilhouetteWithinAThirdOfAPixel) {
     const int n = tube_segments_for(r);
     const auto at = std::find(levels.begin(), levels.end(), n);
     ASSERT_NE(at, levels.end()) << r;
-    if (n < 64) EXPECT_LE(r * (1 - std::cos(M_PI / n)), 0.35) << r;
-    if (n > 6) EXPECT_GT(r * (1 - std::cos(M_PI / *(at - 1))), 0.35) << r;  // fewer: too coarse
+    if (n < 64) {
+      EXPECT_LE(r * (1 - std::cos(M_PI / n)), 0.35) << r;
+    }
+    if (n > 6) {
+      EXPECT_GT(r * (1 - std::cos(M_PI / *(at - 1))), 0.35) << r;  // fewer: too coarse
+    }
   }
   EXPECT_EQ(tube_segments_for(2.6), 6);
   EXPECT_EQ(tube_segments_for(4.0), 8);  // a trail at 1280x720: 12 by segments_for

@@ -86,8 +86,8 @@ TEST_P(StaticLayerPresets, AnimationEqualsDrawingEverything) {
 
 INSTANTIATE_TEST_SUITE_P(EveryPreset, StaticLayerPresets,
                          ::testing::ValuesIn(scene::preset_names()),
-                         [](const ::testing::TestParamInfo<std::string>& info) {
-                           std::string name = info.param;
+                         [](const ::testing::TestParamInfo<std::string>& preset) {
+                           std::string name = preset.param;
                            std::replace(name.begin(), name.end(), '-', '_');
                            return name;
                          });
