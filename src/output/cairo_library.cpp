@@ -16,17 +16,13 @@ constexpr const char* kPackage = " (install the Debian package libcairo2)";
 // cairo links the same libfreetype.so.6 as rotviz, so the FT_Face of output/font_face.hpp is one it
 // can use.
 CairoLibrary load_cairo() {
-  SharedLibrary library(kLibrary);
-  if (!library.loaded()) {
-    throw OutputError("cannot load the PDF library: " + library.error() + kPackage);
-  }
+  SharedLibrary library(kLibrary, "the PDF library");
   CairoLibrary api;
 #define ROTVIZ_CAIRO_LOAD(name) library.resolve(api.name, "cairo_" #name);
   ROTVIZ_CAIRO_FUNCTIONS(ROTVIZ_CAIRO_LOAD)
 #undef ROTVIZ_CAIRO_LOAD
-  if (!library.missing().empty()) {
-    throw OutputError(std::string(kLibrary) + " lacks " + library.missing() +
-                      ", which rotviz calls" + kPackage);
+  if (const std::string failure = library.failure(); !failure.empty()) {
+    throw OutputError(failure + kPackage);
   }
   return api;
 }

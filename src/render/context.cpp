@@ -27,21 +27,11 @@ struct OsMesa {
   decltype(&::OSMesaDestroyContext) destroy_context = nullptr;
 };
 
-std::string joined(const std::vector<std::string>& names) {
-  std::string text;
-  for (const std::string& name : names) text += (text.empty() ? "" : ", ") + name;
-  return text;
-}
-
 // Opens libOSMesa and resolves the OSMesa functions (render/shared_library) and every GL
 // function of render/gl.hpp (OSMesaGetProcAddress). The GL pointers and llvmpipe's threads live
 // as long as the process.
 OsMesa load_osmesa() {
-  SharedLibrary library(kLibrary);
-  if (!library.loaded()) {
-    throw RenderError("cannot load the OpenGL library: " + library.error() +
-                      " (install the Debian package libosmesa6)");
-  }
+  SharedLibrary library(kLibrary, "the OpenGL library");
   OsMesa api;
   library.resolve(api.create_context_attribs, "OSMesaCreateContextAttribs");
   library.resolve(api.make_current, "OSMesaMakeCurrent");
@@ -50,14 +40,11 @@ OsMesa load_osmesa() {
   library.resolve(api.destroy_context, "OSMesaDestroyContext");
   decltype(&::OSMesaGetProcAddress) get_proc_address = nullptr;
   library.resolve(get_proc_address, "OSMesaGetProcAddress");
-  std::vector<std::string> missing;
-  if (!library.missing().empty()) missing.push_back(library.missing());
   if (get_proc_address != nullptr) {
-    const std::vector<std::string> gl_missing = load_gl_functions(get_proc_address);
-    missing.insert(missing.end(), gl_missing.begin(), gl_missing.end());
+    for (const std::string& name : load_gl_functions(get_proc_address)) library.add_missing(name);
   }
-  if (!missing.empty()) {
-    throw RenderError(std::string(kLibrary) + " lacks " + joined(missing) + ", which rotviz calls");
+  if (const std::string failure = library.failure(); !failure.empty()) {
+    throw RenderError(failure + " (install the Debian package libosmesa6)");
   }
   return api;
 }

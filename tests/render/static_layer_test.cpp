@@ -92,17 +92,27 @@ INSTANTIATE_TEST_SUITE_P(EveryPreset, StaticLayerPresets,
                            return name;
                          });
 
+// rotating-frame's frames through one renderer.
+class StaticLayerRotatingFrame : public ::testing::Test {
+ protected:
+  static RenderOptions sized(int width, int height) {
+    RenderOptions options;
+    options.width = width;
+    options.height = height;
+    return options;
+  }
+
+  Context context;
+  Renderer renderer{context};
+  const scene::SceneDescription d = scene::load_scene("rotating-frame");
+  const scene::ParameterSet params{d.parameters};
+  Image image;
+};
+
 // rotating-frame: the world frame, the axis and its sphere lead and stay; the trails and the
 // body frame move. From the second frame on, exactly those are copied.
-TEST(StaticLayerRotatingFrame, CopiesTheFixedParts) {
-  Context context;
-  Renderer renderer(context);
-  const scene::SceneDescription d = scene::load_scene("rotating-frame");
-  const scene::ParameterSet params(d.parameters);
-  RenderOptions options;
-  options.width = 160;
-  options.height = 90;
-  Image image;
+TEST_F(StaticLayerRotatingFrame, CopiesTheFixedParts) {
+  RenderOptions options = sized(160, 90);
   renderer.render(scene::evaluate(d, params, 0), options, image);
   EXPECT_EQ(renderer.static_primitives(), 0u);  // nothing to compare with yet
   renderer.render(scene::evaluate(d, params, 1), options, image);
@@ -116,15 +126,8 @@ TEST(StaticLayerRotatingFrame, CopiesTheFixedParts) {
 
 // rotating-frame with the layer: the moving primitives (body frame, trails) cover a part of the
 // figure, and only that part (with the previous frame's) is restored and resolved.
-TEST(StaticLayerRotatingFrame, DirtyRegionIsTheMovingParts) {
-  Context context;
-  Renderer renderer(context);
-  const scene::SceneDescription d = scene::load_scene("rotating-frame");
-  const scene::ParameterSet params(d.parameters);
-  RenderOptions options;
-  options.width = 640;
-  options.height = 360;
-  Image image;
+TEST_F(StaticLayerRotatingFrame, DirtyRegionIsTheMovingParts) {
+  const RenderOptions options = sized(640, 360);
   renderer.render(scene::evaluate(d, params, 0), options, image);
   EXPECT_EQ(renderer.moving_rect().width, 0);  // no layer yet: the whole content
   for (int f = 1; f <= 2; ++f) {

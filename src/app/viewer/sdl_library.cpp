@@ -16,17 +16,13 @@ constexpr const char* kPackage = " (install the Debian package libsdl2-2.0-0, or
 // video subsystem and the X11 connection it opens live as long as the window, the table as long
 // as the process.
 SdlLibrary load_sdl() {
-  SharedLibrary library(kLibrary);
-  if (!library.loaded()) {
-    throw std::runtime_error("cannot load the window library: " + library.error() + kPackage);
-  }
+  SharedLibrary library(kLibrary, "the window library");
   SdlLibrary api;
 #define ROTVIZ_SDL_LOAD(name) library.resolve(api.name, "SDL_" #name);
   ROTVIZ_SDL_FUNCTIONS(ROTVIZ_SDL_LOAD)
 #undef ROTVIZ_SDL_LOAD
-  if (!library.missing().empty()) {
-    throw std::runtime_error(std::string(kLibrary) + " lacks " + library.missing() +
-                             ", which rotviz calls" + kPackage);
+  if (const std::string failure = library.failure(); !failure.empty()) {
+    throw std::runtime_error(failure + kPackage);
   }
   return api;
 }
