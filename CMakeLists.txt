@@ -130,6 +130,11 @@ if(ROTVIZ_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   include(GoogleTest)
+  # Every program ctest runs, and nothing else (not the man page and completion of rotviz_docs,
+  # which only the package tests read): tools/sanitize.sh builds just this. Each test program,
+  # stand-in library and corpus replay adds itself.
+  add_custom_target(rotviz_test_programs)
+  add_dependencies(rotviz_test_programs rotviz)
   add_subdirectory(tests)
 endif()
 

@@ -10,6 +10,7 @@ function(rotviz_fuzz_target name)
     target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
   else()
     add_executable(fuzz_${name} ${name}.cpp replay_main.cpp ${ARG_SOURCES})
+    add_dependencies(rotviz_test_programs fuzz_${name})
     # Crashers found by fuzzing stay in regressions/NAME/, outside the minimized corpus.
     set(inputs ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name})

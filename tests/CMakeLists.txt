@@ -6,6 +6,7 @@ set(ROTVIZ_TEST_ENV "LP_NUM_THREADS=2;LP_NATIVE_VECTOR_WIDTH=128")
 function(rotviz_add_gtest name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
+  add_dependencies(rotviz_test_programs ${name})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   gtest_discover_tests(${name}

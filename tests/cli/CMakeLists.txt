@@ -23,6 +23,7 @@ endforeach()
 # environment variable VARIABLE) that lacks two functions.
 function(rotviz_stand_in_test stub output_name suffix case variable)
   add_library(${stub} MODULE ${stub}.cpp)
+  add_dependencies(rotviz_test_programs ${stub})
   set_target_properties(${stub} PROPERTIES PREFIX "" OUTPUT_NAME ${output_name} SUFFIX ${suffix}
                         LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/${stub})
   add_test(NAME cli.${case}

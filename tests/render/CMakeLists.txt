@@ -29,3 +29,14 @@ target_compile_definitions(rotviz_text_render_test PRIVATE
 rotviz_add_gtest(static_layer_tests
   SOURCES static_layer_test.cpp
   LIBS rotviz_scene rotviz_render)
+
+# LeakSanitizer at exit with a dlopened library's dynamic TLS block where GCC 12's runtime
+# misreads it (the cause of the ASan crash of 2026-12-17, docs/hardening.md): the test program
+# places the block and must end cleanly under tools/sanitize.sh's options; other builds skip it.
+add_library(tls_module MODULE tls_module.cpp)
+add_executable(dlopened_tls_test dlopened_tls_test.cpp)
+target_link_libraries(dlopened_tls_test PRIVATE ${CMAKE_DL_LIBS})
+add_dependencies(rotviz_test_programs tls_module dlopened_tls_test)
+add_test(NAME render.dlopened_tls_at_exit
+  COMMAND dlopened_tls_test $<TARGET_FILE:tls_module>)
+set_tests_properties(render.dlopened_tls_at_exit PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60)
