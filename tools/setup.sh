@@ -16,13 +16,15 @@ case "${1-}" in
 esac
 
 # The binary: compiler, build tools, libraries, the DejaVu fonts of its text, SDL2 for the
-# viewer's window, cairo for PDF figures, ffmpeg for the videos `rotviz gallery` writes.
+# viewer's window, cairo for PDF figures, ffmpeg for the videos `rotviz gallery` writes, ccache
+# so that a second build of the same sources (the sanitizer build's unchanged files, a rebuild
+# after `git pull`, another clone) compiles only what changed.
 packages=(
   build-essential cmake ninja-build pkg-config git python3
   libeigen3-dev libosmesa6-dev nlohmann-json3-dev libcli11-dev libpng-dev libdeflate-dev
   libimgui-dev libstb-dev libfreetype-dev fonts-dejavu-core fonts-dejavu-extra libsdl2-dev
   libcairo2-dev
-  ffmpeg
+  ffmpeg ccache
 )
 # Everything else: GoogleTest and Google Benchmark, Xvfb for the viewer's window test, the
 # comparison benchmarks' and reference data's Python, clang and valgrind for the fuzz targets
@@ -41,6 +43,10 @@ if ((tests)); then
   )
 fi
 
+# ccache keys on paths relative to the checkout, so two clones of the same sources share hits.
+export CCACHE_BASEDIR="$PWD"
+launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -54,7 +60,7 @@ if ((${#missing[@]})); then
 fi
 
 if ((tests)); then
-  cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DROTVIZ_BUILD_TESTS=ON \
+  cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release "${launcher[@]}" -DROTVIZ_BUILD_TESTS=ON \
     -DROTVIZ_BUILD_BENCHMARKS=ON
   cmake --build build -j"$(nproc)"
 else
@@ -62,6 +68,6 @@ else
   # that the test command configured keeps them, and only the binary is rebuilt.
   options=()
   [[ -f build/CMakeCache.txt ]] || options=(-DROTVIZ_BUILD_TESTS=OFF -DROTVIZ_BUILD_BENCHMARKS=OFF)
-  cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release "${options[@]}"
+  cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release "${launcher[@]}" "${options[@]}"
   cmake --build build -j"$(nproc)" --target rotviz
 fi
