@@ -4,8 +4,7 @@
 
 namespace rotviz {
 
-GpuMesh::GpuMesh()
-    : vao_(make_vertex_array()), vertices_(make_buffer()), indices_(make_buffer()) {
+GpuMesh::GpuMesh() : vao_(make_vertex_array()), vertices_(make_buffer()), indices_(make_buffer()) {
   glBindVertexArray(vao_.id());
   glBindBuffer(GL_ARRAY_BUFFER, vertices_.id());
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indices_.id());  // recorded in the vertex array
@@ -30,12 +29,14 @@ void GpuMesh::upload(const Mesh& mesh) {
   index_count_ = static_cast<GLsizei>(mesh.indices.size());
 }
 
-void GpuMesh::draw(GLsizei first, GLsizei count) const {
+GLsizei GpuMesh::draw(GLsizei first, GLsizei count) const {
   if (count < 0) count = index_count_ - first;
-  if (count <= 0) return;
+  if (count <= 0) return 0;
   glBindVertexArray(vao_.id());
-  glDrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT,
-                 reinterpret_cast<const void*>(static_cast<std::size_t>(first) * sizeof(std::uint32_t)));
+  glDrawElements(
+      GL_TRIANGLES, count, GL_UNSIGNED_INT,
+      reinterpret_cast<const void*>(static_cast<std::size_t>(first) * sizeof(std::uint32_t)));
+  return count;
 }
 
 }  // namespace rotviz

@@ -11,8 +11,9 @@ class GpuMesh {
   explicit GpuMesh(const Mesh& mesh) : GpuMesh() { upload(mesh); }
   /// Replaces the contents (buffers are re-specified, so streaming per frame is fine).
   void upload(const Mesh& mesh);
-  /// Draws `count` indices starting at index `first` (all of them by default).
-  void draw(GLsizei first = 0, GLsizei count = -1) const;
+  /// Draws `count` indices starting at index `first` (all of them by default); returns how
+  /// many it drew.
+  GLsizei draw(GLsizei first = 0, GLsizei count = -1) const;
   GLsizei index_count() const { return index_count_; }
 
  private:

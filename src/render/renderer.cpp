@@ -138,7 +138,7 @@ void Renderer::draw_mesh(const GpuMesh& mesh, const Eigen::Matrix4d& model,
   glUniformMatrix3fv(shader_.uniform("u_normal_matrix"), 1, GL_FALSE, normal.data());
   glUniform3f(shader_.uniform("u_base"), color.r * color.r, color.g * color.g, color.b * color.b);
   glUniform1f(shader_.uniform("u_alpha"), color.a);
-  mesh.draw(first, count);
+  indices_drawn_ += static_cast<std::size_t>(mesh.draw(first, count));
 }
 
 void Renderer::draw(const scene::Arrow& a) {
@@ -260,6 +260,7 @@ std::vector<Renderer::TubeRanges> Renderer::stream_tubes(const scene::Scene& sce
 DepthImage Renderer::render_depth(const scene::Scene& scene, const RenderOptions& options,
                                   DepthLayer layer) {
   check_size(options);
+  indices_drawn_ = 0;
   depth_target_.ensure(options.width, options.height, 0);  // one sample: the exact depth
   depth_target_.bind();
   DepthImage out;
@@ -323,6 +324,7 @@ void Renderer::check_size(const RenderOptions& options) const {
 
 void Renderer::render(const scene::Scene& scene, const RenderOptions& options, Image& out) {
   check_size(options);
+  indices_drawn_ = 0;
   if (out.width != options.width || out.height != options.height) {
     out = Image(options.width, options.height);
   }

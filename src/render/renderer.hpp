@@ -85,6 +85,10 @@ class Renderer {
 
   /// How many primitives the last render() copied from its static layer instead of drawing.
   std::size_t static_primitives() const { return static_primitives_; }
+  /// How many triangle indices the last render() (or render_depth()) drew (the static layer's
+  /// copied primitives not counted, the text not included): a deterministic measure of a frame's
+  /// work, for the tests that a long sequence does no more work per frame as it goes on.
+  std::size_t indices_drawn() const { return indices_drawn_; }
   /// The screen rectangle of the moving primitives of the last render() when it drew with the
   /// dirty region (RenderOptions::dirty_region); empty when it did not.
   PixelRect moving_rect() const { return previous_moving_; }
@@ -139,6 +143,7 @@ class Renderer {
   GpuMesh tubes_;             // every tube of the frame, streamed in one buffer
   StaticLayer static_layer_;  // the parts that have not changed since the previous frame
   std::size_t static_primitives_ = 0;
+  std::size_t indices_drawn_ = 0;
   /// The layer generation and Context::binds() of the last frame drawn with the dirty region (0:
   /// none, or drawn without it), and the rectangles of that frame's moving primitives and text.
   std::uint64_t drawn_layer_ = 0;

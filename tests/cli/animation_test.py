@@ -245,8 +245,7 @@ def gif_memory_does_not_grow_with_frames():
 
 def sampled_sequence(d, frames, turns, size):
     """Renders rotating-frame without trails turning `turns` times over `frames` frames into a
-    PNG sequence, sampling every 20 ms [(frames written, rotviz's VmRSS KiB, its CPU ns: every
-    thread's /proc/PID/task/*/schedstat summed)]."""
+    PNG sequence, sampling every 20 ms [(frames written, rotviz's VmRSS KiB)]."""
     seq = os.path.join(d, "seq")
     os.mkdir(seq)
     p = subprocess.Popen([cli_test.ROTVIZ, "render", "rotating-frame", "--set", f"frames={frames}",
@@ -258,12 +257,8 @@ def sampled_sequence(d, frames, turns, size):
             try:
                 with open(f"/proc/{p.pid}/status") as f:
                     rss = next(int(line.split()[1]) for line in f if line.startswith("VmRSS:"))
-                cpu = 0
-                for task in os.listdir(f"/proc/{p.pid}/task"):
-                    with open(f"/proc/{p.pid}/task/{task}/schedstat") as f:
-                        cpu += int(f.read().split()[0])
-                samples.append((len(os.listdir(seq)), rss, cpu))
-            except (OSError, StopIteration):  # a thread or the process has just exited
+                samples.append((len(os.listdir(seq)), rss))
+            except (OSError, StopIteration):  # the process has just exited
                 pass
             time.sleep(0.02)
     finally:
@@ -278,36 +273,19 @@ def sampled_sequence(d, frames, turns, size):
 @case
 def long_sequence_stays_flat():
     # Issue 19's long-run property at a small scale (bench/long_run.py measures 20,000 frames at
-    # 640x360): 2,000 frames in 4 turns of the same views. Resident memory after frame 100 stays
-    # within 10% of its value there, and the CPU time a frame of turn 4 is within 10% of turn 2's
-    # at the same phase (a ratio within one run; CPU time, not wall time, so that other work on
-    # the machine matters less). On a loaded machine CPU time itself varies by several per cent:
-    # up to 3 runs, and the property must hold in one (a leak or a growing cost fails all).
-    frames, turns, period = 2000, 4, 500
-    first, last = (550, 950), (550 + 2 * period, 950 + 2 * period)
-    ratios = []
-    for _ in range(3):
-        with tempfile.TemporaryDirectory() as d:
-            samples = sampled_sequence(d, frames, turns, "96x54")
-
-        def at(frame):
-            return next(s for s in samples if s[0] >= frame)
-
-        base = at(frames // 20)[1]
-        peak = max(s[1] for s in samples if s[0] >= frames // 20)
-        check(peak <= 1.1 * base, f"VmRSS {base} KiB at frame {frames // 20}, {peak} KiB later")
-
-        def cpu_per_frame(window):
-            a, b = at(window[0]), at(window[1])
-            return (b[2] - a[2]) / (b[0] - a[0])
-
-        ratios.append(cpu_per_frame(last) / cpu_per_frame(first))
-        if abs(ratios[-1] - 1) <= 0.1:
-            print(f"VmRSS {base} KiB at frame {frames // 20}, at most {peak} KiB later; CPU a "
-                  f"frame of frames {last} / frames {first}: {ratios}")
-            return
-    raise Failure(f"CPU time a frame of frames {last} against {first} (the same views): "
-                  f"{', '.join(f'{r:.3f}' for r in ratios)}, none within 10%")
+    # 640x360): 2,000 frames in 4 turns of the same views, as a whole process writing PNGs.
+    # Resident memory after frame 100 stays within 10% of its value there. That the work of a
+    # frame does not grow is counted, not timed: long_run_tests (tests/render/long_run_test.cpp)
+    # compares the triangles drawn, the primitives copied and the text of every frame of turn 4
+    # with turn 2's, and the heap; frames per second are bench/'s (no test here reads a clock).
+    frames, turns = 2000, 4
+    with tempfile.TemporaryDirectory() as d:
+        samples = sampled_sequence(d, frames, turns, "96x54")
+    later = [rss for written, rss in samples if written >= frames // 20]
+    check(len(later) >= 2, f"only {len(later)} samples after frame {frames // 20}")
+    base, peak = later[0], max(later)
+    check(peak <= 1.1 * base, f"VmRSS {base} KiB at frame {frames // 20}, {peak} KiB later")
+    print(f"VmRSS {base} KiB at frame {frames // 20}, at most {peak} KiB later")
 
 
 @case

@@ -29,3 +29,9 @@ target_compile_definitions(rotviz_text_render_test PRIVATE
 rotviz_add_gtest(static_layer_tests
   SOURCES static_layer_test.cpp
   LIBS rotviz_scene rotviz_render)
+
+# A long sequence: the same views do the same work (indices drawn, primitives copied, text) and
+# the heap stays flat (one context; counters, not clocks).
+rotviz_add_gtest(long_run_tests
+  SOURCES long_run_test.cpp
+  LIBS rotviz_scene rotviz_render)

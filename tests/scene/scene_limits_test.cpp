@@ -7,7 +7,6 @@
 
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <string>
 
 namespace rotviz::scene {
@@ -36,12 +35,10 @@ std::string scene_with(const std::string& elements) {
 
 TEST(SceneLimits, TwoMillionElementsAreRefusedBeforeParsing) {
   const std::string json = scene_with(repeated(R"({"type": "frame"})", 2'000'000));
-  const auto start = std::chrono::steady_clock::now();
+  // The message names the size limit: refused by a size comparison, before a parse that would
+  // build a 34 MB DOM (no clock: CI shares the machine).
   const std::string m = parse_error(json);
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   EXPECT_TRUE(contains(m, "the limit is " + std::to_string(kMaxSceneFileBytes))) << m;
-  EXPECT_LT(seconds, 0.5);  // a size comparison; parsing 34 MB into a DOM takes seconds
 }
 
 TEST(SceneLimits, ElementsWithinTheFileSizeAreCounted) {
@@ -125,15 +122,12 @@ TEST(SceneLimits, TrailWorkIsBoundedBeforeSampling) {
   const std::string trail = R"({"type": "trail", "point": [1, 0, 0], "to": 1, "samples": 20000,
       "rotation": {"axis_angle": {"axis": [0, 0, 1], "angle": ")" +
                             angle + R"("}}})";
-  const auto start = std::chrono::steady_clock::now();
+  // "would evaluate": refused from the sizes before sampling, not after 2e7 evaluations.
   const std::string m = evaluate_error(scene_with(trail));
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   EXPECT_TRUE(contains(m,
                        "elements[0]: the trails of one frame would evaluate more than 2000000 "
                        "expression nodes"))
       << m;
-  EXPECT_LT(seconds, 0.5);  // refused from the sizes, not after 2e7 evaluations
 }
 
 TEST(SceneLimits, NameCannotNameAnotherPath) {
