@@ -5,7 +5,12 @@
 #include "output/font_face.hpp"
 #include "output/output_error.hpp"
 
+#include <cerrno>
+#include <cstdlib>
+#include <ctime>
 #include <memory>
+#include <mutex>
+#include <optional>
 
 namespace rotviz {
 namespace {
@@ -14,6 +19,31 @@ cairo_status_t write_to_file(void* closure, const unsigned char* data, unsigned 
   return std::fwrite(data, 1, length, static_cast<std::FILE*>(closure)) == length
              ? CAIRO_STATUS_SUCCESS
              : CAIRO_STATUS_WRITE_ERROR;
+}
+
+// The document's creation date: SOURCE_DATE_EPOCH (seconds since 1970, UTC) when it is set, as
+// reproducible builds define it (https://reproducible-builds.org/specs/source-date-epoch/);
+// otherwise none, so that the same figure is the same bytes on every run (cairo 1.16 writes the
+// current time unless told otherwise, and ignores SOURCE_DATE_EPOCH itself). A malformed value
+// is an error, as the specification asks.
+std::optional<std::string> creation_date() {
+  const char* epoch = std::getenv("SOURCE_DATE_EPOCH");
+  if (epoch == nullptr) return std::nullopt;
+  char* end = nullptr;
+  errno = 0;
+  const long long seconds = std::strtoll(epoch, &end, 10);
+  std::tm utc{};
+  const auto t = static_cast<std::time_t>(seconds);
+  if (*epoch < '0' || *epoch > '9' || *end != '\0' || errno == ERANGE || seconds > 253402300799 ||
+      gmtime_r(&t, &utc) == nullptr) {
+    throw OutputError(
+        "SOURCE_DATE_EPOCH must be a whole number of seconds since 1970-01-01 "
+        "(0 to 253402300799), not '" +
+        std::string(epoch).substr(0, 32) + "'");
+  }
+  char iso[32];
+  std::strftime(iso, sizeof iso, "%Y-%m-%dT%H:%M:%SZ", &utc);
+  return std::string(iso);
 }
 
 void set_color(const CairoLibrary& cairo, cairo_t* cr, const scene::Color& c) {
@@ -80,17 +110,46 @@ struct FontFaceDeleter {
   void operator()(cairo_font_face_t* f) const { cairo_library().font_face_destroy(f); }
 };
 
+// The FreeType faces and their cairo font faces, made once for the process. cairo keeps its
+// font caches for the process and keys them by the FT_Face's address, beyond
+// cairo_font_face_destroy: faces freed after one PDF and made again for the next could come back
+// at an address a cached face of another font had, and cairo then drew that font's glyphs (a
+// label's halo outlined in DejaVu Serif Italic instead of Sans, in the second figure of a
+// `rotviz gallery` run, depending on where malloc put the faces). Faces that live as long as
+// cairo's caches cannot be mistaken. The mutex serialises writers (an FT_Face is not safe to
+// share between threads).
+struct PdfFonts {
+  std::mutex mutex;
+  FontFaces faces;
+  std::unique_ptr<cairo_font_face_t, FontFaceDeleter> cairo_faces[kFontRoles];
+
+  cairo_font_face_t* face(const CairoLibrary& cairo, FontRole role) {
+    auto& f = cairo_faces[static_cast<int>(role)];
+    if (!f) f.reset(cairo.ft_font_face_create_for_ft_face(faces.face(role), 0));
+    return f.get();
+  }
+};
+
+PdfFonts& pdf_fonts() {
+  static PdfFonts fonts;  // throws OutputError (a font file unreadable) until it succeeds
+  return fonts;
+}
+
 }  // namespace
 
 void write_pdf(const std::string& path, const DisplayList& list, double dpi, bool with_text) {
   const CairoLibrary& cairo = cairo_library();  // before the file: no output without cairo
-  FontFaces faces;
-  std::unique_ptr<cairo_font_face_t, FontFaceDeleter> cairo_faces[kFontRoles];
+  const std::optional<std::string> date = creation_date();  // before the file too
+  PdfFonts& fonts = pdf_fonts();
+  const std::lock_guard<std::mutex> lock(fonts.mutex);
   write_atomically(path, [&](std::FILE* file) {
     const double to_pt = 72.0 / dpi;
     cairo_surface_t* surface = cairo.pdf_surface_create_for_stream(
         write_to_file, file, list.width * to_pt, list.height * to_pt);
     cairo.pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_CREATOR, "rotviz");
+    // nullptr: no /CreationDate at all.
+    cairo.pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_CREATE_DATE,
+                                   date ? date->c_str() : nullptr);
     cairo_t* cr = cairo.create(surface);
     cairo.scale(cr, to_pt, to_pt);
     for (const DisplayItem& item : list.items) draw_shape(cairo, cr, item.shape);
@@ -104,10 +163,8 @@ void write_pdf(const std::string& path, const DisplayList& list, double dpi, boo
     }
     if (with_text) {
       for (const TextPiece& t : list.text.pieces) {
-        auto& face = cairo_faces[static_cast<int>(t.role)];
-        if (!face) face.reset(cairo.ft_font_face_create_for_ft_face(faces.face(t.role), 0));
-        cairo.set_font_face(cr, face.get());
-        cairo.set_font_size(cr, t.font_pixels * faces.em_per_height(t.role));
+        cairo.set_font_face(cr, fonts.face(cairo, t.role));
+        cairo.set_font_size(cr, t.font_pixels * fonts.faces.em_per_height(t.role));
         cairo.move_to(cr, t.top_left.x(), t.top_left.y() + t.ascent);
         if (t.halo) {  // the PNG's white halo, as the outline of the glyphs under them
           cairo.text_path(cr, t.text.c_str());

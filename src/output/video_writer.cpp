@@ -78,7 +78,9 @@ std::vector<std::string> ffmpeg_arguments(const VideoSpec& spec, int pass,
     case VideoFormat::webm:
       // Constant quality (-b:v 0); alpha goes into a second VP9 stream (alpha_mode=1).
       words(a, "-c:v libvpx-vp9 -pix_fmt yuva420p -crf 30 -b:v 0 -deadline good -cpu-used 4");
-      words(a, "-row-mt 1 -f webm");
+      // bitexact: the Matroska muxer's segment and track UIDs are otherwise random, so two runs
+      // would differ in those bytes.
+      words(a, "-row-mt 1 -fflags +bitexact -f webm");
       break;
   }
   a.insert(a.end(), {"-y", "file:" + output});  // file: so that "a:b/x.mp4" is not a protocol

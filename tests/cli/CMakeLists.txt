@@ -155,3 +155,14 @@ foreach(_case ${ROTVIZ_VECTOR_CASES})
             ${PROJECT_SOURCE_DIR} ${_case})
   set_tests_properties(vector.${_case} PROPERTIES ENVIRONMENT "${ROTVIZ_TEST_ENV}" TIMEOUT 120)
 endforeach()
+
+# Reproducible files (issue 28): every output kind twice at the same time gives the same bytes,
+# rotviz test's reports too (but for timings), and renders/ is what the binary makes.
+foreach(_case every_format_is_the_same_bytes_twice test_reports_are_the_same_bytes_twice
+              renders_are_what_the_binary_makes)
+  add_test(NAME reproducible.${_case}
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reproducible_test.py
+            $<TARGET_FILE:rotviz> ${PROJECT_SOURCE_DIR} ${_case})
+  set_tests_properties(reproducible.${_case} PROPERTIES ENVIRONMENT "${ROTVIZ_TEST_ENV}"
+                       TIMEOUT 600)
+endforeach()

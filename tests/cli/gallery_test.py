@@ -68,6 +68,10 @@ def gallery_writes_everything():
                 check(f'href="{name}{ext}"' in index, f"index.html does not link {name}{ext}")
         leftovers = [f for f in os.listdir(d) if f.startswith(".")]
         check(not leftovers, f"temporary files left: {leftovers}")
+        # The index depends on the presets alone, not on the sizes: it is renders/index.html.
+        with open(os.path.join(cli_test.SOURCE, "renders", "index.html"), encoding="utf-8") as f:
+            check(index == f.read(), "renders/index.html is not the index `rotviz gallery` "
+                  "writes: regenerate renders/ with `build/rotviz gallery`")
 
 
 @case
