@@ -23,3 +23,11 @@ foreach(_page ${ROTVIZ_DOC_PAGES})
   set_tests_properties(docs.examples.${_name} PROPERTIES ENVIRONMENT "${ROTVIZ_TEST_ENV}"
                        TIMEOUT 600)
 endforeach()
+
+# The README's first command in a fresh clone of the committed sources (it builds the binary
+# again there, with the compiler cache) leaves `git status` clean: renders/ is what the binary
+# makes (first_command_test.py). Skipped outside a git checkout.
+add_test(NAME docs.first_command_leaves_a_clean_clone
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/first_command_test.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs.first_command_leaves_a_clean_clone PROPERTIES
+  ENVIRONMENT "${ROTVIZ_TEST_ENV}" TIMEOUT 1800 SKIP_RETURN_CODE 77)
