@@ -20,6 +20,7 @@ add_executable(rotviz
   convert/convert.cpp
   convert/convert_json.cpp
   convert/convert_line.cpp
+  convert/convert_log.cpp
   convert/convert_rotation.cpp
   # viewer
   viewer/script_runner.cpp

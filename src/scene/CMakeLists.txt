@@ -2,13 +2,21 @@
 add_library(rotviz_scene STATIC
   camera.cpp
   color.cpp
+  csv_log.cpp
   definitions.cpp
+  euroc_log.cpp
   evaluate.cpp
   expression.cpp
   field_table.cpp
   gimbal.cpp
   json_field.cpp
+  jsonl_log.cpp
+  kitti_log.cpp
+  log_columns.cpp
+  log_reader.cpp
+  npy_log.cpp
   orbit.cpp
+  orientation_log.cpp
   quaternion_path.cpp
   parameter.cpp
   preset.cpp
@@ -20,6 +28,7 @@ add_library(rotviz_scene STATIC
   sphere_grid.cpp
   text_template.cpp
   timeline.cpp
+  tum_log.cpp
   user_text.cpp
 )
 file(GLOB ROTVIZ_PRESETS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/assets/scenes/*.json)

@@ -4,6 +4,7 @@
 
 #include "app/convert/convert_json.hpp"
 #include "app/convert/convert_line.hpp"
+#include "app/convert/convert_log.hpp"
 #include "app/convert/convert_rotation.hpp"
 #include "scene/user_text.hpp"
 
@@ -31,6 +32,7 @@ struct ConvertArgs {
   bool json = false;
   std::string tolerance;
   std::vector<std::string> values;
+  convert::LogArgs log;  // --from-file and its options
 };
 
 int usage_error(const std::string& msg) {
@@ -179,6 +181,16 @@ int run_convert(CLI::App& app, const ConvertArgs& args) {
                          "\"");
     opt.tolerance = convert::to_radians(t, opt);
   }
+  if (!args.log.file.empty()) {
+    if (!args.from.empty() || !args.values.empty())
+      return usage_error("--from-file reads rotations from a file: no --from or values with it");
+    return convert::run_log(args.log, req, opt, write_all);
+  }
+  const convert::LogArgs no_log;
+  if (args.log.format != no_log.format || !args.log.columns.empty() || !args.log.times.empty() ||
+      args.log.strict || !args.log.at.empty() || !args.log.rate.empty())
+    return usage_error(
+        "--format, --columns, --times, --strict, --at and --rate go with --from-file FILE");
   if (args.from.empty()) {
     if (!args.values.empty())
       return usage_error(
@@ -201,6 +213,8 @@ Command add_convert_command(CLI::App& root) {
       "  rotviz convert --to KINDS [--degrees] < in.jsonl    JSON Lines in, one JSON line out "
       "per line\n"
       "  rotviz convert --from KIND --to KINDS [--json] V... one rotation from the command line\n"
+      "  rotviz convert --from-file LOG --format F --to KINDS [--at A:B:STEP | --rate HZ]\n"
+      "                                                    a recorded log, one line per sample\n"
       "Input lines: {\"matrix\": [[..],[..],[..]]} | {\"quat\": [w,x,y,z]} | {\"rotvec\": "
       "[x,y,z]} |\n"
       "  {\"axis_angle\": {\"axis\": [x,y,z], \"angle\": a}} | {\"euler\": {\"seq\": \"ZYZ\", "
@@ -220,6 +234,25 @@ Command add_convert_command(CLI::App& root) {
                   "An Euler solution is singular (gimbal lock) when the rotation is within this "
                   "angle of a singular one; in radians, or degrees with --degrees "
                   "(default 1e-8 rad)");
+  app->add_option("--from-file", args->log.file,
+                  "Read a recorded orientation log (docs/recorded-orientations.md) and write one "
+                  "line {\"t\": seconds from its first sample, ...} per sample or resampled time");
+  app->add_option("--format", args->log.format,
+                  "The log's format: tum, euroc, kitti, csv, jsonl, npy or auto (by extension and "
+                  "first line; never guesses a quaternion order)");
+  app->add_option("--columns", args->log.columns,
+                  "csv and npy: which columns hold what, as JSON, e.g. {\"time\": \"t\", "
+                  "\"quat\": [\"qw\", \"qx\", \"qy\", \"qz\"]} (w, x, y, z in that order)");
+  app->add_option("--times", args->log.times,
+                  "kitti (and logs without a time column): a file of one time a line, seconds");
+  app->add_flag("--strict", args->log.strict,
+                "A repeated time in the log is an error, not a warning");
+  app->add_option("--at", args->log.at,
+                  "Resample at A, A+STEP, ... up to B (seconds from the first sample; B included "
+                  "when it falls on a step): slerp between the neighbouring samples");
+  app->add_option("--rate", args->log.rate,
+                  "Resample at HZ times per second over the whole log (kitti without --times: "
+                  "also the samples' rate)");
   app->add_option("values", args->values, "The rotation's values, with --from")->allow_extra_args();
   app->allow_extras();
   app->positionals_at_end(false);
