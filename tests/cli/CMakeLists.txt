@@ -166,3 +166,17 @@ foreach(_case every_format_is_the_same_bytes_twice test_reports_are_the_same_byt
   set_tests_properties(reproducible.${_case} PROPERTIES ENVIRONMENT "${ROTVIZ_TEST_ENV}"
                        TIMEOUT 600)
 endforeach()
+
+# Recorded orientation logs through `rotviz convert --from-file` (issue 25): log_cli_test.py.
+# real_tum_log reads ../shared/data beside the source directory and skips (77) without it.
+foreach(_case every_format_prints_the_known_rotations resampled_times_equal_slerp_of_the_samples
+              same_keys_and_numbers_as_convert sign_flips_do_not_turn_the_long_way
+              gaps_are_slerped_across_and_rate_covers_the_log
+              repeated_time_warns_and_strict_refuses corrupt_files_get_one_line_each
+              auto_refuses_to_guess_a_quaternion_order usage_errors_exit_2 real_tum_log)
+  add_test(NAME cli.log_${_case}
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/log_cli_test.py $<TARGET_FILE:rotviz>
+            ${PROJECT_SOURCE_DIR} ${_case})
+  set_tests_properties(cli.log_${_case} PROPERTIES ENVIRONMENT "${ROTVIZ_TEST_ENV}" TIMEOUT 120
+                       SKIP_RETURN_CODE 77)
+endforeach()
