@@ -87,6 +87,7 @@ OrientationLog read_csv(const std::string& path, const LogOptions& opt) {
     }
     ++count;
     const so3::Quaternion q = rotation_of(spec, v, path, n, "line");
+    out.reserve_estimate(lines);
     if (pos_cols.empty()) {
       out.add(t, q, n);
     } else {

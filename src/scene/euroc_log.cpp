@@ -77,6 +77,7 @@ OrientationLog read_euroc(const std::string& path, const LogOptions& opt) {
     }
     // Exact integer difference, then one correctly rounded division.
     const double t = static_cast<double>(ns - first) / 1e9;
+    out.reserve_estimate(lines);
     out.add(t, quat(v[4], v[5], v[6], v[7], path, n), {v[1], v[2], v[3]}, n);
   }
   if (!header) throw SceneError(path + " holds no sample: an empty file?");

@@ -102,6 +102,7 @@ OrientationLog read_jsonl(const std::string& path, const LogOptions& opt) {
            with_position ? "no \"position\", which the first sample has: all or none"
                          : "a \"position\", which the first sample has not: all or none");
     }
+    out.reserve_estimate(lines);
     if (with_position) {
       double p[3];
       numbers(j["position"], 3, "position", p, path, n);

@@ -26,6 +26,7 @@ OrientationLog read_kitti(const std::string& path, const LogOptions& opt) {
     for (int k = 0; k < 12; ++k) v[k] = number(f[k], path, n, "value " + std::to_string(k + 1));
     const double m[9] = {v[0], v[1], v[2], v[4], v[5], v[6], v[8], v[9], v[10]};
     const double t = times.at(count++, n);
+    out.reserve_estimate(lines);
     out.add(t, matrix(m, path, n), {v[3], v[7], v[11]}, n);
   }
   times.check_count(count);

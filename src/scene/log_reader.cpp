@@ -9,6 +9,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -29,6 +30,45 @@ std::string num(double v) {
 
 std::string quoted(std::string_view text) {
   return "\"" + printable_text(text, kQuotedChars) + "\"";
+}
+
+constexpr double kPow10[23] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                               1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
+                               1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+
+// Clinger's fast path: a plain decimal [+-]digits[.digits] (no exponent) whose digits, read as
+// an integer m, are at most 2^53 with k <= 22 of them after the point is exactly m / 10^k
+// rounded once (m and 10^k are exact doubles; IEEE division rounds correctly), so the result is
+// what std::from_chars gives. Anything else (more digits, an exponent, nan, inf, text) returns
+// false for the general path. Source: W. D. Clinger, "How to read floating point numbers
+// accurately", PLDI 1990.
+bool fast_decimal(const char* p, const char* end, double& out) {
+  bool negative = false;
+  if (p != end && (*p == '-' || *p == '+')) negative = *p++ == '-';
+  std::uint64_t m = 0;
+  int digits = 0, frac = 0;
+  const char* start = p;
+  while (p != end && static_cast<unsigned>(*p - '0') < 10u && digits < 19) {
+    m = m * 10 + static_cast<unsigned>(*p++ - '0');
+    ++digits;
+  }
+  const bool has_int = p != start;
+  if (p != end && *p == '.') {
+    ++p;
+    const char* fs = p;
+    while (p != end && static_cast<unsigned>(*p - '0') < 10u && digits < 19) {
+      m = m * 10 + static_cast<unsigned>(*p++ - '0');
+      ++digits;
+    }
+    frac = static_cast<int>(p - fs);
+    if (frac == 0 && !has_int) return false;
+  } else if (!has_int) {
+    return false;
+  }
+  if (p != end || m > (std::uint64_t{1} << 53) || frac > 22) return false;
+  const double v = static_cast<double>(m) / kPow10[frac];
+  out = negative ? -v : v;
+  return true;
 }
 
 }  // namespace
@@ -82,7 +122,7 @@ std::uint64_t File::size() const {
 }
 
 LineReader::LineReader(const std::string& path)
-    : file_(path), buf_(new char[kMaxLogLineBytes + kChunk]) {}
+    : file_(path), size_(file_.size()), buf_(new char[kMaxLogLineBytes + kChunk]) {}
 
 bool LineReader::next(std::string_view& line) {
   for (;;) {
@@ -113,19 +153,20 @@ bool LineReader::next(std::string_view& line) {
            "the line is longer than " + std::to_string(kMaxLogLineBytes) + " bytes");
     line = std::string_view(start, len);
     begin_ += nl ? len + 1 : len;
+    consumed_ += nl ? len + 1 : len;
     ++number_;
-    // NUL or a byte >= 0x80 is rare in a log: only then the full checks.
-    for (const char c : line) {
-      const auto u = static_cast<unsigned char>(c);
-      if (u == 0 || u >= 0x80) {
-        if (line.find('\0') != std::string_view::npos)
-          fail(path(), "line", number_, "a NUL byte: this is a binary file, not a text log");
-        if (const std::size_t bad = first_invalid_utf8(line); bad != std::string_view::npos)
-          fail(path(), "line", number_,
-               "not valid UTF-8 (byte " + printable_char_at(line, bad) + " at column " +
-                   std::to_string(bad + 1) + "): a binary file?");
-        break;
-      }
+    // NUL or a byte >= 0x80 is rare in a log: only then the full checks. (u - 1) mod 256 >= 127
+    // is exactly u == 0 or u >= 0x80; the loop has no branch, so the compiler vectorizes it.
+    unsigned char unusual = 0;
+    for (const char c : line)
+      unusual |= static_cast<unsigned char>(static_cast<unsigned char>(c) - 1u) >= 127u;
+    if (unusual) {
+      if (line.find('\0') != std::string_view::npos)
+        fail(path(), "line", number_, "a NUL byte: this is a binary file, not a text log");
+      if (const std::size_t bad = first_invalid_utf8(line); bad != std::string_view::npos)
+        fail(path(), "line", number_,
+             "not valid UTF-8 (byte " + printable_char_at(line, bad) + " at column " +
+                 std::to_string(bad + 1) + "): a binary file?");
     }
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
     return true;
@@ -172,8 +213,9 @@ double number(std::string_view text, const std::string& file, long line, std::st
               const char* place) {
   const char* first = text.data();
   const char* last = first + text.size();
-  if (first != last && *first == '+') ++first;
   double v = 0.0;
+  if (fast_decimal(first, last, v)) return v;
+  if (first != last && *first == '+') ++first;
   const auto res = std::from_chars(first, last, v);
   if (res.ptr != last || first == last ||
       (res.ec != std::errc() && res.ec != std::errc::result_out_of_range))
@@ -211,15 +253,17 @@ Time time(std::string_view text, const std::string& file, long line, std::string
     std::from_chars(text.data() + digits_start, text.data() + i, t.whole);
     t.digits = 0;
     if (i < text.size()) {
-      // "0.xxxx" read by from_chars: the fraction correctly rounded.
-      const std::string frac = "0" + std::string(text.substr(i));
-      std::from_chars(frac.data(), frac.data() + frac.size(), t.frac);
+      // The fraction "0.xxxx", correctly rounded (fast_decimal, or from_chars beyond its range).
       const std::size_t d = text.size() - i - 1;
       if (d >= 1 && d <= 18) {
         std::from_chars(text.data() + i + 1, text.data() + text.size(), t.units);
         t.digits = static_cast<int>(d);
       } else {
         t.digits = -1;
+      }
+      if (!fast_decimal(text.data() + i, text.data() + text.size(), t.frac)) {
+        const std::string frac = "0" + std::string(text.substr(i));
+        std::from_chars(frac.data(), frac.data() + frac.size(), t.frac);
       }
     }
     if (negative) {
@@ -253,8 +297,9 @@ Time split_time(double v) {
 
 so3::Quaternion quat(double w, double x, double y, double z, const std::string& file, long line,
                      const char* place) {
-  const so3::Quaternion q{w, x, y, z};
-  const double n = so3::norm(q);
+  // Direct sum of squares: no overflow or underflow matters, as only norms within 1e-2 of 1 pass
+  // (and NaN or inf fails the test below).
+  const double n = std::sqrt(w * w + x * x + y * y + z * z);
   if (!(std::abs(n - 1.0) <= kLogQuatNormTolerance))
     fail(file, place, line,
          "the quaternion [w, x, y, z] = [" + num(w) + ", " + num(x) + ", " + num(y) + ", " +
@@ -285,7 +330,7 @@ so3::Quaternion euler(double a, double b, double c, const so3::Sequence& seq) {
 }
 
 Builder::Builder(std::string file, const LogOptions& opt, const char* place)
-    : strict_(opt.strict), max_samples_(opt.max_samples), place_(place) {
+    : strict_(opt.strict), positions_(opt.positions), max_samples_(opt.max_samples), place_(place) {
   log_.file = std::move(file);
 }
 
@@ -329,7 +374,20 @@ void Builder::add(double t, const so3::Quaternion& q, long line) {
   log_.lines.push_back(line);
 }
 
+void Builder::reserve(std::uint64_t done, std::uint64_t total) {
+  if (done == 0 || total <= done) return;
+  const double estimate =
+      static_cast<double>(size()) * static_cast<double>(total) / static_cast<double>(done) * 1.05 +
+      64.0;
+  const auto n = static_cast<std::size_t>(std::min(estimate, static_cast<double>(max_samples_)));
+  log_.times.reserve(n);
+  log_.rotations.reserve(n);
+  log_.lines.reserve(n);
+  if (!log_.positions.empty()) log_.positions.reserve(n);
+}
+
 void Builder::add(double t, const so3::Quaternion& q, const so3::Vector3& p, long line) {
+  if (!positions_) return add(t, q, line);
   const std::size_t before = log_.times.size();
   add(t, q, line);
   if (log_.times.size() != before) log_.positions.push_back(p);

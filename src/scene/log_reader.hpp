@@ -48,9 +48,14 @@ class LineReader {
   bool next(std::string_view& line);
   long number() const { return number_; }
   const std::string& path() const { return file_.path(); }
+  /// Bytes of the lines returned so far, and the file's size (0 for a pipe).
+  std::uint64_t consumed() const { return consumed_; }
+  std::uint64_t size() const { return size_; }
 
  private:
   File file_;
+  std::uint64_t size_ = 0;
+  std::uint64_t consumed_ = 0;
   std::unique_ptr<char[]> buf_;
   std::size_t begin_ = 0, end_ = 0;
   bool eof_ = false;
@@ -115,13 +120,22 @@ class Builder {
   void add(double t, const so3::Quaternion& q, const so3::Vector3& p, long line);
   void set_t0(double t0) { log_.t0 = t0; }
   std::size_t size() const { return log_.times.size(); }
+  /// After kEstimateAfter samples, reserves room for the whole file's, estimated from the bytes
+  /// they took (5% more; at most the sample limit): no reallocation copies a large log, and the
+  /// memory is that of the samples. Call once a sample; a no-op but at that one sample count.
+  void reserve_estimate(const LineReader& lines) {
+    if (size() == kEstimateAfter) reserve(lines.consumed(), lines.size());
+  }
   /// The log; refused when it holds no sample ("holds no sample: an empty file?").
   OrientationLog finish();
 
  private:
+  static constexpr std::size_t kEstimateAfter = 1024;
   bool accept(double t, long line);
+  void reserve(std::uint64_t done, std::uint64_t total);
   OrientationLog log_;
   bool strict_;
+  bool positions_;
   std::size_t max_samples_;
   const char* place_;
   std::size_t dropped_warnings_ = 0;

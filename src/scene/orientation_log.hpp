@@ -41,6 +41,9 @@ struct LogOptions {
   /// A repeated time is an error instead of a warning.
   bool strict = false;
   std::size_t max_samples = kMaxLogSamples;
+  /// Keep the positions where the format has them; false keeps the rotations only (24 bytes a
+  /// sample less: rotviz convert prints no position).
+  bool positions = true;
 };
 
 /// A log's samples. Invariants: times.size() == rotations.size() == lines.size() >= 1;

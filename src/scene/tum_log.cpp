@@ -6,27 +6,47 @@
 
 namespace rotviz::scene::log {
 
+namespace {
+
+// The next field of `line` from `p` (spaces and tabs separate), or an empty view at the end.
+std::string_view next_field(const char*& p, const char* end) {
+  while (p != end && (*p == ' ' || *p == '\t')) ++p;
+  const char* s = p;
+  while (p != end && *p != ' ' && *p != '\t') ++p;
+  return {s, static_cast<std::size_t>(p - s)};
+}
+
+}  // namespace
+
 OrientationLog read_tum(const std::string& path, const LogOptions& opt) {
   static const char* const kNames[8] = {"timestamp", "tx", "ty", "tz", "qx", "qy", "qz", "qw"};
   LineReader lines(path);
   Builder out(path, opt);
-  std::vector<std::string_view> f;
+  std::vector<std::string_view> all;
   std::string_view line;
   Time first;
+  std::string_view f[8];
   double v[8];
   while (lines.next(line)) {
-    split_ws(line, f);
-    if (f.empty() || f[0][0] == '#') continue;
+    const char* p = line.data();
+    const char* const end = p + line.size();
+    f[0] = next_field(p, end);
+    if (f[0].empty() || f[0][0] == '#') continue;
     const long n = lines.number();
-    if (f.size() != 8)
+    int count = 1;
+    while (count < 8 && !(f[count] = next_field(p, end)).empty()) ++count;
+    if (count < 8 || !next_field(p, end).empty()) {
+      split_ws(line, all);
       fail(path, "line", n,
-           "expected 8 values (timestamp tx ty tz qx qy qz qw), got " + std::to_string(f.size()));
+           "expected 8 values (timestamp tx ty tz qx qy qz qw), got " + std::to_string(all.size()));
+    }
     const Time t = time(f[0], path, n, "the timestamp");
     for (int k = 1; k < 8; ++k) v[k] = number(f[k], path, n, kNames[k]);
     if (out.size() == 0) {
       first = t;
       out.set_t0(t.value());
     }
+    out.reserve_estimate(lines);
     out.add(t.minus(first), quat(v[7], v[4], v[5], v[6], path, n), {v[1], v[2], v[3]}, n);
   }
   return out.finish();

@@ -3,6 +3,7 @@
 // slerp, sign flips, gaps, repeated times (a warning; strict: an error), and one clear error,
 // naming the file and the line, for each kind of bad file.
 #include "scene/orientation_log.hpp"
+#include "scene/log_reader.hpp"
 #include "scene/scene_error_of.hpp"
 #include "so3/euler.hpp"
 #include "so3/so3.hpp"
@@ -10,6 +11,7 @@
 #include <gtest/gtest.h>
 #include <Eigen/Geometry>
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -96,8 +98,8 @@ TEST(OrientationLog, TumReadsKnownRotationsAndPositions) {
   std::string text = "# timestamp tx ty tz qx qy qz qw\n\n";
   for (std::size_t i = 0; i < known.size(); ++i) {
     const auto& q = known[i];
-    text += g(1305031098.0 + 0.25 * i) + " " + g(i) + " 2 3 " + g(q.x()) + " " + g(q.y()) + " " +
-            g(q.z()) + "\t" + g(q.w()) + "\n";
+    text += g(1305031098.0 + 0.25 * static_cast<double>(i)) + " " + g(static_cast<double>(i)) +
+            " 2 3 " + g(q.x()) + " " + g(q.y()) + " " + g(q.z()) + "\t" + g(q.w()) + "\n";
   }
   TempFile f("known.txt", text);
   const OrientationLog log = read_orientation_log(f.path(), with(LogFormat::Tum));
@@ -141,9 +143,9 @@ TEST(OrientationLog, KittiMatricesWithTimesFileOrRate) {
   for (std::size_t i = 0; i < known.size(); ++i) {
     const Eigen::Matrix3d R = known[i].toRotationMatrix();
     for (int r = 0; r < 3; ++r)
-      text += g(R(r, 0)) + " " + g(R(r, 1)) + " " + g(R(r, 2)) + " " + g(r + 10.0 * i) +
-              (r < 2 ? " " : "\n");
-    times += g(100 + 0.25 * i) + "\n";
+      text += g(R(r, 0)) + " " + g(R(r, 1)) + " " + g(R(r, 2)) + " " +
+              g(r + 10.0 * static_cast<double>(i)) + (r < 2 ? " " : "\n");
+    times += g(100 + 0.25 * static_cast<double>(i)) + "\n";
   }
   TempFile f("poses.txt", text), t("times.txt", times);
   LogOptions o = with(LogFormat::Kitti);
@@ -172,7 +174,7 @@ TEST(OrientationLog, CsvColumnsNamedByTheUser) {
   const so3::Sequence zyx = so3::parse_sequence("ZYX");
   for (std::size_t i = 0; i < known.size(); ++i) {
     const auto& q = known[i];
-    const std::string t = g(0.25 * i);
+    const std::string t = g(0.25 * static_cast<double>(i));
     quat += t + "," + g(q.x()) + "," + g(q.y()) + "," + g(q.z()) + "," + g(q.w()) + ",0\n";
     const so3::Matrix3 R = q.toRotationMatrix();
     const so3::Vector3 a = so3::matrix_to_euler(R, zyx).canonical;
@@ -225,7 +227,7 @@ TEST(OrientationLog, JsonLinesShapes) {
   std::string text;
   for (std::size_t i = 0; i < known.size(); ++i) {
     const auto& q = known[i];
-    const std::string t = "{\"t\": " + g(7 + 0.25 * i) + ", ";
+    const std::string t = "{\"t\": " + g(7 + 0.25 * static_cast<double>(i)) + ", ";
     if (i % 3 == 0) {
       text += t + "\"quat\": [" + g(q.w()) + ", " + g(q.x()) + ", " + g(q.y()) + ", " + g(q.z()) +
               "]}\n";
@@ -282,7 +284,8 @@ TEST(OrientationLog, NpyOrdersShapesAndTypes) {
   // N x 5: time, then x, y, z, w; C order and Fortran order (column after column).
   std::vector<double> c, fo(5 * n), m, rv;
   for (std::size_t i = 0; i < n; ++i) {
-    const double row[5] = {3 + 0.25 * i, known[i].x(), known[i].y(), known[i].z(), known[i].w()};
+    const double row[5] = {3 + 0.25 * static_cast<double>(i), known[i].x(), known[i].y(),
+                           known[i].z(), known[i].w()};
     for (int j = 0; j < 5; ++j) {
       c.push_back(row[j]);
       fo[j * n + i] = row[j];
@@ -478,6 +481,39 @@ TEST(OrientationLog, AutoGuessesByExtensionAndFirstLineButNoQuaternionOrder) {
   EXPECT_EQ(
       guess_log_format(csv.path(), with(LogFormat::Csv, R"({"quat": ["qw","qx","qy","qz"]})")),
       LogFormat::Csv);
+}
+
+// The readers' number parsing (a fast path for plain decimals) gives what std::from_chars gives,
+// for decimals of every length, and the text the fast path leaves to it.
+TEST(OrientationLog, NumbersAreReadAsFromCharsReadsThem) {
+  std::mt19937_64 rng(3);
+  std::uniform_int_distribution<int> digits(1, 22), point(0, 22), sign(0, 2);
+  for (int k = 0; k < 200000; ++k) {
+    std::string s = sign(rng) == 0 ? "-" : sign(rng) == 1 ? "+" : "";
+    const int n = digits(rng), p = point(rng);
+    for (int d = 0; d < n; ++d) {
+      if (d == p && d > 0) s += '.';
+      s += static_cast<char>('0' + rng() % 10);
+    }
+    const std::string_view digits_only = s[0] == '+' ? std::string_view(s).substr(1) : s;
+    double want = 0;
+    std::from_chars(digits_only.data(), digits_only.data() + digits_only.size(), want);
+    ASSERT_EQ(log::number(s, "f", 1, "v"), want) << s;
+  }
+  for (const char* s : {"1e3", "-2.5E-3", "0x1p3", ".5", "5.", "123456789012345678901234.5"}) {
+    double want = 0;
+    const auto res = std::from_chars(s, s + std::strlen(s), want);
+    if (res.ec == std::errc() && res.ptr == s + std::strlen(s))
+      EXPECT_EQ(log::number(s, "f", 1, "v"), want) << s;
+    else
+      EXPECT_TRUE(contains(error_of([&] { log::number(s, "f", 1, "v"); }), "is not a number")) << s;
+  }
+  // Times with the same number of decimals differ by the correctly rounded difference.
+  const log::Time a = log::time("1305031098.6659", "f", 1, "t");
+  const log::Time b = log::time("1305031098.6758", "f", 2, "t");
+  EXPECT_EQ(b.minus(a), 0.0099);
+  EXPECT_EQ(log::time("-3.25", "f", 1, "t").minus(log::time("1.5", "f", 1, "t")), -4.75);
+  EXPECT_EQ(log::time("2", "f", 1, "t").minus(log::time("0.75", "f", 1, "t")), 1.25);
 }
 
 // The real TUM RGB-D log beside the project (../shared/data): read whole.

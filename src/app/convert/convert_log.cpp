@@ -44,6 +44,7 @@ int run_log(const LogArgs& args, const Request& req, const Options& opt,
   lo.columns = args.columns;
   lo.times_file = args.times;
   lo.strict = args.strict;
+  lo.positions = false;  // not printed
   const bool guess = args.format == "auto";
   if (!guess) {
     const auto f = scene::parse_log_format(args.format);
