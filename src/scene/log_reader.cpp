@@ -39,10 +39,11 @@ constexpr double kPow10[23] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
 // Clinger's fast path: a plain decimal [+-]digits[.digits] (no exponent) whose digits, read as
 // an integer m, are at most 2^53 with k <= 22 of them after the point is exactly m / 10^k
 // rounded once (m and 10^k are exact doubles; IEEE division rounds correctly), so the result is
-// what std::from_chars gives. Anything else (more digits, an exponent, nan, inf, text) returns
-// false for the general path. Source: W. D. Clinger, "How to read floating point numbers
+// what std::from_chars gives. scan_decimal reads one from p up to a space, a tab or the end and
+// returns where it stopped; anything else (more digits, an exponent, nan, inf, text) returns
+// nullptr for the general path. Source: W. D. Clinger, "How to read floating point numbers
 // accurately", PLDI 1990.
-bool fast_decimal(const char* p, const char* end, double& out) {
+const char* scan_decimal(const char* p, const char* end, double& out) {
   bool negative = false;
   if (p != end && (*p == '-' || *p == '+')) negative = *p++ == '-';
   std::uint64_t m = 0;
@@ -61,17 +62,30 @@ bool fast_decimal(const char* p, const char* end, double& out) {
       ++digits;
     }
     frac = static_cast<int>(p - fs);
-    if (frac == 0 && !has_int) return false;
+    if (frac == 0 && !has_int) return nullptr;
   } else if (!has_int) {
-    return false;
+    return nullptr;
   }
-  if (p != end || m > (std::uint64_t{1} << 53) || frac > 22) return false;
+  if ((p != end && *p != ' ' && *p != '\t') || m > (std::uint64_t{1} << 53) || frac > 22)
+    return nullptr;
   const double v = static_cast<double>(m) / kPow10[frac];
   out = negative ? -v : v;
-  return true;
+  return p;
+}
+
+bool fast_decimal(const char* p, const char* end, double& out) {
+  return scan_decimal(p, end, out) == end;
 }
 
 }  // namespace
+
+bool next_number(const char*& p, const char* end, double& v) {
+  while (p != end && (*p == ' ' || *p == '\t')) ++p;
+  const char* stop = scan_decimal(p, end, v);
+  if (!stop) return false;
+  p = stop;
+  return true;
+}
 
 void fail(const std::string& file, const char* place, long number, const std::string& what) {
   throw SceneError(file + ", " + place + " " + std::to_string(number) + ": " + what);
@@ -250,18 +264,22 @@ Time time(std::string_view text, const std::string& file, long line, std::string
   }
   if (plain) {
     Time t;
-    std::from_chars(text.data() + digits_start, text.data() + i, t.whole);
+    for (std::size_t k = digits_start; k < i; ++k)  // at most 18 digits: no overflow
+      t.whole = t.whole * 10 + (text[k] - '0');
     t.digits = 0;
     if (i < text.size()) {
-      // The fraction "0.xxxx", correctly rounded (fast_decimal, or from_chars beyond its range).
+      // The fraction "0.xxxx", correctly rounded: units / 10^d is one correctly rounded division
+      // of exact doubles while units < 10^15 < 2^53 (as in fast_decimal); from_chars beyond.
       const std::size_t d = text.size() - i - 1;
       if (d >= 1 && d <= 18) {
-        std::from_chars(text.data() + i + 1, text.data() + text.size(), t.units);
+        for (std::size_t k = i + 1; k < text.size(); ++k) t.units = t.units * 10 + (text[k] - '0');
         t.digits = static_cast<int>(d);
       } else {
         t.digits = -1;
       }
-      if (!fast_decimal(text.data() + i, text.data() + text.size(), t.frac)) {
+      if (d >= 1 && d <= 15) {
+        t.frac = static_cast<double>(t.units) / kPow10[d];
+      } else {
         const std::string frac = "0" + std::string(text.substr(i));
         std::from_chars(frac.data(), frac.data() + frac.size(), t.frac);
       }

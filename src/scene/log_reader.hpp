@@ -76,6 +76,12 @@ void split_commas(std::string_view line, std::vector<std::string_view>& out);
 double number(std::string_view text, const std::string& file, long line, std::string_view what,
               const char* place = "line");
 
+/// The fast path of number() for whitespace-separated fields: skips spaces and tabs from p, reads
+/// a plain decimal up to the next space, tab or `end` exactly as number() would, and advances p;
+/// false (p unchanged but for the spaces) when the field is anything else (then take the field
+/// and number() it, for its value or its message).
+bool next_number(const char*& p, const char* end, double& v);
+
 /// A time read exactly enough that differences of nearby times lose nothing to the size of the
 /// times themselves (1305031098.6659 s): an integer part and a fraction, t = whole + frac with
 /// |frac| < 1 and the sign of whole. A plain decimal also keeps its fraction's digits as an

@@ -33,15 +33,19 @@ OrientationLog read_tum(const std::string& path, const LogOptions& opt) {
     f[0] = next_field(p, end);
     if (f[0].empty() || f[0][0] == '#') continue;
     const long n = lines.number();
+    const Time t = time(f[0], path, n, "the timestamp");
     int count = 1;
-    while (count < 8 && !(f[count] = next_field(p, end)).empty()) ++count;
+    for (; count < 8; ++count) {
+      if (next_number(p, end, v[count])) continue;  // the common case: a plain decimal
+      f[count] = next_field(p, end);
+      if (f[count].empty()) break;
+      v[count] = number(f[count], path, n, kNames[count]);
+    }
     if (count < 8 || !next_field(p, end).empty()) {
       split_ws(line, all);
       fail(path, "line", n,
            "expected 8 values (timestamp tx ty tz qx qy qz qw), got " + std::to_string(all.size()));
     }
-    const Time t = time(f[0], path, n, "the timestamp");
-    for (int k = 1; k < 8; ++k) v[k] = number(f[k], path, n, kNames[k]);
     if (out.size() == 0) {
       first = t;
       out.set_t0(t.value());
