@@ -27,15 +27,16 @@ packages=(
   ffmpeg ccache
 )
 # Everything else: GoogleTest and Google Benchmark, Xvfb for the viewer's window test, the
-# comparison benchmarks' and reference data's Python, clang and valgrind for the fuzz targets
-# and memcheck, help2man for the man page, dpkg-dev (dpkg-shlibdeps) and man-db for the package
-# and its test, python3-pil, python3-jsonschema and chromium for rotviz test's report tests,
-# librsvg2-bin, poppler-utils and TeX Live for the vector figures' tests.
+# comparison benchmarks' and reference data's Python (pandas: the log reader's benchmark), clang
+# and valgrind for the fuzz targets and memcheck, help2man for the man page, dpkg-dev
+# (dpkg-shlibdeps) and man-db for the package and its test, python3-pil, python3-jsonschema and
+# chromium for rotviz test's report tests, librsvg2-bin, poppler-utils and TeX Live for the
+# vector figures' tests.
 if ((tests)); then
   packages+=(
     xvfb xauth
     libgtest-dev libgmock-dev libbenchmark-dev
-    python3-matplotlib python3-scipy python3-numpy
+    python3-matplotlib python3-scipy python3-numpy python3-pandas
     clang-14 libclang-rt-14-dev valgrind
     help2man dpkg-dev man-db
     python3-pil python3-jsonschema chromium
