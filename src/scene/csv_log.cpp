@@ -42,7 +42,7 @@ OrientationLog read_csv(const std::string& path, const LogOptions& opt) {
   const ColumnSpec spec = parse_column_spec(opt.columns, false);
   std::unique_ptr<GivenTimes> given;
   if (!spec.has_time)
-    given = std::make_unique<GivenTimes>(opt, path, "CSV log without a time column");
+    given = std::make_unique<GivenTimes>(opt, path, "a CSV log without a \"time\" column");
   LineReader lines(path);
   Builder out(path, opt);
   std::vector<std::string_view> f;

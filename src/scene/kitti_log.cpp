@@ -8,7 +8,7 @@
 namespace rotviz::scene::log {
 
 OrientationLog read_kitti(const std::string& path, const LogOptions& opt) {
-  const GivenTimes times(opt, path, "KITTI");
+  const GivenTimes times(opt, path, "a KITTI file");
   LineReader lines(path);
   Builder out(path, opt);
   std::vector<std::string_view> f;

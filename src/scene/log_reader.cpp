@@ -169,6 +169,7 @@ bool LineReader::next(std::string_view& line) {
     begin_ += nl ? len + 1 : len;
     consumed_ += nl ? len + 1 : len;
     ++number_;
+    if (number_ == 1 && line.substr(0, 3) == "\xEF\xBB\xBF") line.remove_prefix(3);  // a UTF-8 BOM
     // NUL or a byte >= 0x80 is rare in a log: only then the full checks. (u - 1) mod 256 >= 127
     // is exactly u == 0 or u >= 0x80; the loop has no branch, so the compiler vectorizes it.
     unsigned char unusual = 0;
@@ -420,13 +421,12 @@ OrientationLog Builder::finish() {
   return std::move(log_);
 }
 
-GivenTimes::GivenTimes(const LogOptions& opt, const std::string& file, const char* format)
+GivenTimes::GivenTimes(const LogOptions& opt, const std::string& file, const char* what)
     : file_(file), times_file_(opt.times_file), rate_(opt.rate) {
   if (times_file_.empty()) {
     if (!(rate_ > 0.0) || !std::isfinite(rate_))
-      throw SceneError(
-          file + ": a " + format +
-          " file has no times; give a times file (--times FILE) or a rate (--rate HZ)");
+      throw SceneError(file + ": " + what +
+                       " has no times; give a times file (--times FILE) or a rate (--rate HZ)");
     return;
   }
   LineReader lines(times_file_);

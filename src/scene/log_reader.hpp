@@ -153,7 +153,8 @@ class Builder {
 /// or opt.rate (sample i at i / rate). Refused when neither is given.
 class GivenTimes {
  public:
-  GivenTimes(const LogOptions& opt, const std::string& file, const char* format);
+  /// `what` names the log in the message: "a KITTI file".
+  GivenTimes(const LogOptions& opt, const std::string& file, const char* what);
   /// Sample i's time; refused (naming `line`) when the times file has fewer.
   double at(std::size_t i, long line, const char* place = "line") const;
   /// Refused when the times file has more times than the `count` samples read.

@@ -237,7 +237,7 @@ OrientationLog read_npy(const std::string& path, const LogOptions& opt) {
   }
   std::unique_ptr<GivenTimes> given;
   if (!spec.has_time)
-    given = std::make_unique<GivenTimes>(opt, path, ".npy array without a time column");
+    given = std::make_unique<GivenTimes>(opt, path, "a .npy array without a \"time\" column");
 
   // Element (i, j) of the row-major flattening (j = r * 3 + c for matrices) is at
   // i * k + j in C order, and i + rows * f(j) in Fortran order, with f(j) = j for 2-D arrays
@@ -263,11 +263,14 @@ OrientationLog read_npy(const std::string& path, const LogOptions& opt) {
       }
     };
     if (!h.fortran) {
-      file.read_at(raw.data(), n * k * item, data_at + r0 * k * item);
+      if (file.read_at(raw.data(), n * k * item, data_at + r0 * k * item) != n * k * item)
+        throw SceneError(path + ": the file became shorter while it was read");
       convert(raw.data(), n * k, vals.data(), 1);
     } else {
       for (std::uint64_t j = 0; j < k; ++j) {
-        file.read_at(raw.data(), n * item, data_at + (fortran_column(j) * rows + r0) * item);
+        if (file.read_at(raw.data(), n * item, data_at + (fortran_column(j) * rows + r0) * item) !=
+            n * item)
+          throw SceneError(path + ": the file became shorter while it was read");
         convert(raw.data(), n, vals.data() + j, k);
       }
     }

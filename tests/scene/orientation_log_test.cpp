@@ -206,6 +206,13 @@ TEST(OrientationLog, CsvColumnsNamedByTheUser) {
   expect_known(read_orientation_log(
                    fr.path(), with(LogFormat::Csv, R"({"time": "t", "rotvec": ["a", "b", "c"]})")),
                known);
+  // A UTF-8 byte-order mark before the header (spreadsheets write one) is not part of a name.
+  TempFile bom("bom.csv", "\xEF\xBB\xBFt,qw,qx,qy,qz\r\n0,1,0,0,0\r\n");
+  EXPECT_EQ(
+      read_orientation_log(
+          bom.path(), with(LogFormat::Csv, R"({"time": "t", "quat": ["qw", "qx", "qy", "qz"]})"))
+          .times.size(),
+      1u);
   // A header naming columns that are not there.
   EXPECT_TRUE(contains(
       error_of([&] {
