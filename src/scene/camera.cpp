@@ -9,8 +9,9 @@ namespace rotviz::scene {
 
 Eigen::Vector3d Camera::eye() const {
   const double ce = std::cos(elevation);
-  return target + distance * Eigen::Vector3d(ce * std::cos(azimuth), ce * std::sin(azimuth),
-                                             std::sin(elevation));
+  return target +
+         distance * Eigen::Vector3d(ce * std::cos(azimuth), ce * std::sin(azimuth),
+                                    std::sin(elevation));
 }
 
 Eigen::Matrix4d Camera::view() const {

@@ -9,9 +9,7 @@
 namespace rotviz::scene {
 namespace {
 
-float channel(long value) {
-  return static_cast<float>(value & 0xff) / 255.0f;
-}
+float channel(long value) { return static_cast<float>(value & 0xff) / 255.0f; }
 
 Color rgb(long hex, float alpha = 1.0f) {
   return {channel(hex >> 16), channel(hex >> 8), channel(hex), alpha};
@@ -26,18 +24,10 @@ bool is_hex(const std::string& s) {
 
 // Saturated body axes, muted world axes (same hues, lighter and greyer), trails between.
 constexpr std::array<std::pair<const char*, long>, 13> kPalette = {{
-    {"x", 0xd62728},
-    {"y", 0x2ca02c},
-    {"z", 0x1f5fd6},
-    {"x-muted", 0xe3a3a3},
-    {"y-muted", 0xa6cfa6},
-    {"z-muted", 0xa3b7e0},
-    {"trail-x", 0xef8a8a},
-    {"trail-y", 0x8cca8c},
-    {"trail-z", 0x8aa8ef},
-    {"axis", 0x3a3a3a},
-    {"warning", 0xff8c00},
-    {"neutral", 0x9a9a9a},
+    {"x", 0xd62728},        {"y", 0x2ca02c},       {"z", 0x1f5fd6},
+    {"x-muted", 0xe3a3a3},  {"y-muted", 0xa6cfa6}, {"z-muted", 0xa3b7e0},
+    {"trail-x", 0xef8a8a},  {"trail-y", 0x8cca8c}, {"trail-z", 0x8aa8ef},
+    {"axis", 0x3a3a3a},     {"warning", 0xff8c00}, {"neutral", 0x9a9a9a},
     {"point", 0x6a3d9a},
 }};
 

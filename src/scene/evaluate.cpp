@@ -4,8 +4,8 @@
 #include "scene/gimbal.hpp"
 #include "scene/orbit.hpp"
 #include "scene/readout.hpp"
-#include "scene/scene_error.hpp"
 #include "scene/sphere_grid.hpp"
+#include "scene/scene_error.hpp"
 
 #include <cmath>
 
@@ -271,14 +271,8 @@ Scene evaluate(const SceneDescription& d, const ParameterSet& params, int frame)
   }
   const TrackValues tracks(d.timeline, params);
   const int last = d.timeline.loop ? frames : frames - 1;
-  const Context ctx{params,
-                    tracks,
-                    d.definitions,
-                    time_of(d, frame, frames),
-                    static_cast<double>(frame),
-                    static_cast<double>(frames),
-                    frame / d.timeline.fps,
-                    last / d.timeline.fps};
+  const Context ctx{params, tracks, d.definitions, time_of(d, frame, frames), static_cast<double>(frame),
+                    static_cast<double>(frames), frame / d.timeline.fps, last / d.timeline.fps};
   Scene s;
   Builder build(ctx, switched_on(params, "labels", true), s);
   const Variables& vars = build.variables();  // the camera's parameters may have tracks

@@ -199,8 +199,7 @@ class Evaluator {
       }
       case Node::Kind::binary: {
         Value acc = eval(*n.children[0]);
-        for (std::size_t i = 0; i < n.ops.size(); ++i)
-          acc = apply(n.ops[i], acc, eval(*n.children[i + 1]));
+        for (std::size_t i = 0; i < n.ops.size(); ++i) acc = apply(n.ops[i], acc, eval(*n.children[i + 1]));
         return acc;
       }
       case Node::Kind::call:
@@ -227,16 +226,11 @@ class Evaluator {
   Value apply(char op, const Value& a, const Value& b) const {
     if (!a.is_vector && !b.is_vector) {
       switch (op) {
-        case '+':
-          return Value::of(a.scalar + b.scalar);
-        case '-':
-          return Value::of(a.scalar - b.scalar);
-        case '*':
-          return Value::of(a.scalar * b.scalar);
-        case '/':
-          return Value::of(a.scalar / b.scalar);
-        default:
-          return Value::of(std::pow(a.scalar, b.scalar));
+        case '+': return Value::of(a.scalar + b.scalar);
+        case '-': return Value::of(a.scalar - b.scalar);
+        case '*': return Value::of(a.scalar * b.scalar);
+        case '/': return Value::of(a.scalar / b.scalar);
+        default: return Value::of(std::pow(a.scalar, b.scalar));
       }
     }
     if (a.is_vector && b.is_vector && (op == '+' || op == '-')) {
@@ -246,8 +240,7 @@ class Evaluator {
     if (op == '*' && a.is_vector != b.is_vector) {
       return Value::of(Eigen::Vector3d(a.is_vector ? a.vector * b.scalar : b.vector * a.scalar));
     }
-    if (op == '/' && a.is_vector && !b.is_vector)
-      return Value::of(Eigen::Vector3d(a.vector / b.scalar));
+    if (op == '/' && a.is_vector && !b.is_vector) return Value::of(Eigen::Vector3d(a.vector / b.scalar));
     type_error(text_, std::string("'") + op + "' does not apply to " +
                           (a.is_vector ? "a vector" : "a number") + " and " +
                           (b.is_vector ? "a vector" : "a number"));
@@ -264,25 +257,19 @@ class Evaluator {
       }
     };
     auto num = [&](std::size_t i) {
-      if (args[i].is_vector)
-        type_error(text_, f + "() argument " + std::to_string(i + 1) + " must be a number");
+      if (args[i].is_vector) type_error(text_, f + "() argument " + std::to_string(i + 1) + " must be a number");
       return args[i].scalar;
     };
     auto vec = [&](std::size_t i) {
-      if (!args[i].is_vector)
-        type_error(text_, f + "() argument " + std::to_string(i + 1) + " must be a vector");
+      if (!args[i].is_vector) type_error(text_, f + "() argument " + std::to_string(i + 1) + " must be a vector");
       return args[i].vector;
     };
     using Fn = double (*)(double);
     static const std::pair<const char*, Fn> unary[] = {
-        {"sin", [](double x) { return std::sin(x); }},
-        {"cos", [](double x) { return std::cos(x); }},
-        {"tan", [](double x) { return std::tan(x); }},
-        {"asin", [](double x) { return std::asin(x); }},
-        {"acos", [](double x) { return std::acos(x); }},
-        {"atan", [](double x) { return std::atan(x); }},
-        {"sqrt", [](double x) { return std::sqrt(x); }},
-        {"abs", [](double x) { return std::abs(x); }},
+        {"sin", [](double x) { return std::sin(x); }},   {"cos", [](double x) { return std::cos(x); }},
+        {"tan", [](double x) { return std::tan(x); }},   {"asin", [](double x) { return std::asin(x); }},
+        {"acos", [](double x) { return std::acos(x); }}, {"atan", [](double x) { return std::atan(x); }},
+        {"sqrt", [](double x) { return std::sqrt(x); }}, {"abs", [](double x) { return std::abs(x); }},
         {"floor", [](double x) { return std::floor(x); }},
     };
     for (const auto& [name, fn] : unary) {
@@ -291,22 +278,10 @@ class Evaluator {
         return Value::of(fn(num(0)));
       }
     }
-    if (f == "atan2") {
-      want(2);
-      return Value::of(std::atan2(num(0), num(1)));
-    }
-    if (f == "min") {
-      want(2);
-      return Value::of(std::min(num(0), num(1)));
-    }
-    if (f == "max") {
-      want(2);
-      return Value::of(std::max(num(0), num(1)));
-    }
-    if (f == "clamp") {
-      want(3);
-      return Value::of(std::clamp(num(0), num(1), std::max(num(1), num(2))));
-    }
+    if (f == "atan2") { want(2); return Value::of(std::atan2(num(0), num(1))); }
+    if (f == "min") { want(2); return Value::of(std::min(num(0), num(1))); }
+    if (f == "max") { want(2); return Value::of(std::max(num(0), num(1))); }
+    if (f == "clamp") { want(3); return Value::of(std::clamp(num(0), num(1), std::max(num(1), num(2)))); }
     if (f == "lerp") {  // lerp(a, b, s) = a + (b − a) s, for numbers or vectors
       want(3);
       const double s = num(2);
@@ -320,40 +295,19 @@ class Evaluator {
       const double s = std::clamp(num(0), 0.0, 1.0);
       return Value::of(s * s * (3 - 2 * s));
     }
-    if (f == "norm") {
-      want(1);
-      return Value::of(vec(0).norm());
-    }
-    if (f == "dot") {
-      want(2);
-      return Value::of(vec(0).dot(vec(1)));
-    }
-    if (f == "cross") {
-      want(2);
-      return Value::of(Eigen::Vector3d(vec(0).cross(vec(1))));
-    }
+    if (f == "norm") { want(1); return Value::of(vec(0).norm()); }
+    if (f == "dot") { want(2); return Value::of(vec(0).dot(vec(1))); }
+    if (f == "cross") { want(2); return Value::of(Eigen::Vector3d(vec(0).cross(vec(1)))); }
     if (f == "normalize") {
       want(1);
       const Eigen::Vector3d v = vec(0);
       if (!(v.norm() > 0)) type_error(text_, "normalize() of a zero vector");
       return Value::of(Eigen::Vector3d(v.normalized()));
     }
-    if (f == "vec") {
-      want(3);
-      return Value::of(Eigen::Vector3d(num(0), num(1), num(2)));
-    }
-    if (f == "x") {
-      want(1);
-      return Value::of(vec(0).x());
-    }
-    if (f == "y") {
-      want(1);
-      return Value::of(vec(0).y());
-    }
-    if (f == "z") {
-      want(1);
-      return Value::of(vec(0).z());
-    }
+    if (f == "vec") { want(3); return Value::of(Eigen::Vector3d(num(0), num(1), num(2))); }
+    if (f == "x") { want(1); return Value::of(vec(0).x()); }
+    if (f == "y") { want(1); return Value::of(vec(0).y()); }
+    if (f == "z") { want(1); return Value::of(vec(0).z()); }
     type_error(text_, "unknown function '" + f + "'");
   }
 

@@ -26,6 +26,7 @@ constexpr double kAxleDarkening = 0.35;
 const char* const kAxisColor[3] = {"x", "y", "z"};
 const char* const kAxisLetter[3] = {"x", "y", "z"};
 
+
 // The angles of the element, before any family slide.
 Eigen::Vector3d base_angles(const GimbalElement& g, const so3::Sequence& seq, const Variables& vars,
                             const ParameterSet& params) {
@@ -144,12 +145,12 @@ const FieldTable& gimbal_fields() {
          Field("scale", FieldKind::scalar, "its size").defaults("1"),
          Field("frame", FieldKind::scalar, "draw the body frame triad (0/1)").defaults("1"),
          Field("aircraft", FieldKind::scalar, "draw the body aircraft (0/1)").defaults("1"),
-         Field("highlight", FieldKind::scalar,
-               "blend rings towards the warning colour near the "
-               "singularity (0/1)")
+         Field("highlight", FieldKind::scalar, "blend rings towards the warning colour near the "
+                                                "singularity (0/1)")
              .defaults("1"),
          Field("opacity", FieldKind::scalar, "the mechanism's opacity").defaults("1"),
-         Field("family", FieldKind::scalar, "faint copies per side at a singular configuration")
+         Field("family", FieldKind::scalar,
+               "faint copies per side at a singular configuration")
              .defaults("0")
              .between(0, kMaxGimbalFamily),
          Field("spread", FieldKind::scalar, "the family's first angles reach ± this")

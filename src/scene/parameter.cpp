@@ -41,26 +41,20 @@ std::string join(const std::vector<std::string>& items) {
 
 const char* to_string(ParameterType type) {
   switch (type) {
-    case ParameterType::number:
-      return "number";
-    case ParameterType::angle:
-      return "angle";
-    case ParameterType::integer:
-      return "integer";
-    case ParameterType::boolean:
-      return "boolean";
-    case ParameterType::vec3:
-      return "vec3";
-    case ParameterType::choice:
-      return "choice";
+    case ParameterType::number: return "number";
+    case ParameterType::angle: return "angle";
+    case ParameterType::integer: return "integer";
+    case ParameterType::boolean: return "boolean";
+    case ParameterType::vec3: return "vec3";
+    case ParameterType::choice: return "choice";
   }
   return "?";
 }
 
 const std::vector<ParameterType>& parameter_types() {
-  static const std::vector<ParameterType> types = {ParameterType::number,  ParameterType::angle,
-                                                   ParameterType::integer, ParameterType::boolean,
-                                                   ParameterType::vec3,    ParameterType::choice};
+  static const std::vector<ParameterType> types = {
+      ParameterType::number,  ParameterType::angle, ParameterType::integer,
+      ParameterType::boolean, ParameterType::vec3,  ParameterType::choice};
   return types;
 }
 
@@ -68,8 +62,7 @@ std::string format_value(const ParameterSpec& spec, const ParameterValue& value)
   if (const auto* b = std::get_if<bool>(&value)) return *b ? "true" : "false";
   if (const auto* s = std::get_if<std::string>(&value)) return *s;
   if (const auto* v = std::get_if<Eigen::Vector3d>(&value)) {
-    return "[" + number_text((*v)[0]) + ", " + number_text((*v)[1]) + ", " + number_text((*v)[2]) +
-           "]";
+    return "[" + number_text((*v)[0]) + ", " + number_text((*v)[1]) + ", " + number_text((*v)[2]) + "]";
   }
   const double d = std::get<double>(value);
   if (spec.type == ParameterType::angle) {
@@ -85,8 +78,7 @@ void check_value(const ParameterSpec& spec, const ParameterValue& value) {
     case ParameterType::angle:
     case ParameterType::integer: {
       const auto* d = std::get_if<double>(&value);
-      if (!d || !std::isfinite(*d))
-        throw SceneError(where + " takes a finite " + to_string(spec.type));
+      if (!d || !std::isfinite(*d)) throw SceneError(where + " takes a finite " + to_string(spec.type));
       if (spec.type == ParameterType::integer && *d != std::floor(*d)) {
         throw SceneError(where + " takes a whole number, not " + number_text(*d));
       }

@@ -72,8 +72,7 @@ const FieldTable& quaternion_path_fields() {
        Field("rotation", FieldKind::rotation,
              "R(τ), written as rotvec, axis_angle, quat, identity or a compose of them")
            .needed(),
-       Field("pole", FieldKind::vector, "the projection pole's vector part n")
-           .defaults("[1, 0, 0]"),
+       Field("pole", FieldKind::vector, "the projection pole's vector part n").defaults("[1, 0, 0]"),
        Field("center", FieldKind::vector, "the picture's origin").defaults("[0, 0, 0]"),
        Field("radius", FieldKind::scalar, "the image of the great sphere q ⊥ (0, n)").defaults("1"),
        Field("from", FieldKind::scalar, "the first τ drawn").defaults("0"),
@@ -125,8 +124,8 @@ void expand_quaternion_path(const QuaternionPathElement& e, const Variables& var
     const double d = std::min(pic.chart.distance_to_pole(q), pic.chart.distance_to_pole(negate(q)));
     if (d < kMinPoleDistance) {
       std::ostringstream msg;
-      msg << "the quaternion path passes within " << d
-          << " of the projection pole (0, n) at τ = " << tau << " (at least " << kMinPoleDistance
+      msg << "the quaternion path passes within " << d << " of the projection pole (0, n) at τ = "
+          << tau << " (at least " << kMinPoleDistance
           << " is needed to keep it in the picture): choose a pole farther from the rotation axis";
       throw SceneError(msg.str());
     }

@@ -34,9 +34,7 @@ std::string tuple(std::initializer_list<double> values) {
   }
   return out + ")";
 }
-std::string triple(const Eigen::Vector3d& v) {
-  return tuple({v.x(), v.y(), v.z()});
-}
+std::string triple(const Eigen::Vector3d& v) { return tuple({v.x(), v.y(), v.z()}); }
 
 std::string angle_triple(const Eigen::Vector3d& a) {
   return "(" + degrees(a.x()) + ", " + degrees(a.y()) + ", " + degrees(a.z()) + ")";
@@ -91,8 +89,7 @@ Readout make_readout(const Eigen::Matrix3d& R, const so3::Sequence& seq) {
     out.lines.push_back("  other branch  " + angle_triple(*e.alternate));
   } else if (e.family) {
     const char* op = e.family->combination == so3::Combination::FirstPlusThird ? "+" : "−";
-    out.lines.push_back(std::string("  any φ, ψ with φ ") + op +
-                        " ψ = " + degrees(e.family->value));
+    out.lines.push_back(std::string("  any φ, ψ with φ ") + op + " ψ = " + degrees(e.family->value));
   }
   const so3::Quaternion q = so3::canonical(so3::from_matrix(R));
   const so3::AxisAngle aa = so3::to_axis_angle(q);
@@ -105,14 +102,14 @@ Readout make_readout(const Eigen::Matrix3d& R, const so3::Sequence& seq) {
   out.lines.push_back("Rotation vector  φu = " + triple(so3::log(R)));
   out.lines.push_back("Quaternion  (w, x, y, z) = " + tuple({q.w, q.x, q.y, q.z}));
   if (e.singular) {
-    out.warning =
-        "Gimbal lock: θ is singular, only φ " +
-        std::string(e.family && e.family->combination == so3::Combination::FirstMinusThird ? "−"
-                                                                                           : "+") +
-        " ψ is determined";
+    out.warning = "Gimbal lock: θ is singular, only φ " +
+                  std::string(e.family && e.family->combination == so3::Combination::FirstMinusThird
+                                  ? "−"
+                                  : "+") +
+                  " ψ is determined";
   } else if (e.distance_to_singularity < kReadoutWarnWithin) {
-    out.warning =
-        "Near gimbal lock: θ is " + degrees(e.distance_to_singularity) + " from its singular value";
+    out.warning = "Near gimbal lock: θ is " + degrees(e.distance_to_singularity) +
+                  " from its singular value";
   }
   return out;
 }

@@ -18,8 +18,7 @@ nlohmann::ordered_json to_json(const ParameterValue& v) {
 std::string with_values(const std::string& source, const ParameterSet& params) {
   nlohmann::ordered_json j = nlohmann::ordered_json::parse(source);
   if (j.contains("parameters")) {
-    for (auto& p : j["parameters"])
-      p["default"] = to_json(params.get(p["name"].get<std::string>()));
+    for (auto& p : j["parameters"]) p["default"] = to_json(params.get(p["name"].get<std::string>()));
   }
   auto& camera = j["camera"];
   camera["projection"] = params.text("camera.projection");

@@ -17,8 +17,7 @@ namespace rotviz::scene {
 const FieldTable& scene_fields() {
   static const FieldTable t{
       "scene",
-      "a rotviz scene: parameters, a timeline, a camera and the elements drawn "
-      "(docs/scene-format.md)",
+      "a rotviz scene: parameters, a timeline, a camera and the elements drawn (docs/scene-format.md)",
       {Field("name", FieldKind::text,
              "the scene's name, also the default output file renders/NAME.png")
            .sized(1, kMaxNameLength)
@@ -35,13 +34,15 @@ const FieldTable& scene_fields() {
        Field("readout", FieldKind::object,
              "a rotation shown in all five coordinate systems (adds the parameter `readout`)")
            .refers("readout"),
-       Field("table", FieldKind::object, "a table of text drawn beside the figure").refers("table"),
+       Field("table", FieldKind::object, "a table of text drawn beside the figure")
+           .refers("table"),
        Field("labels", FieldKind::flag, "draw the text labels of axes, vectors, points and angles")
            .defaults("true"),
        Field("show_title", FieldKind::flag,
              "draw the scene's title at the top and its caption at the bottom")
            .defaults("true"),
-       Field("timeline", FieldKind::object, "frames, rate and keyframed tracks").refers("timeline"),
+       Field("timeline", FieldKind::object, "frames, rate and keyframed tracks")
+           .refers("timeline"),
        Field("camera", FieldKind::object,
              "the defaults of the camera parameters camera.projection, camera.azimuth, …")
            .refers("camera"),
@@ -77,8 +78,7 @@ const FieldTable& parameter_fields() {
          Field("description", FieldKind::text, "shown by `rotviz describe` and the viewer"),
          Field("min", FieldKind::scalar, "the smallest value allowed (a constant)"),
          Field("max", FieldKind::scalar, "the largest value allowed (a constant)"),
-         Field("choices", FieldKind::strings, "a choice parameter's values")
-             .sized(1, kMaxChoices)}};
+         Field("choices", FieldKind::strings, "a choice parameter's values").sized(1, kMaxChoices)}};
   }();
   return t;
 }
@@ -263,8 +263,8 @@ FieldTable element_table(const std::string& type, const std::string& description
 }
 
 Field label_field(const char* where) {
-  return Field("label", FieldKind::text,
-               std::string("text drawn ") + where + ", with {expression} fields");
+  return Field("label", FieldKind::text, std::string("text drawn ") + where +
+                                             ", with {expression} fields");
 }
 
 const FieldTable& frame_fields() {
@@ -282,13 +282,13 @@ const FieldTable& frame_fields() {
 }
 
 const FieldTable& arrow_fields() {
-  static const FieldTable t =
-      element_table("arrow", "an arrow from one point to another",
-                    {Field("from", FieldKind::vector, "the tail").defaults("[0, 0, 0]"),
-                     Field("to", FieldKind::vector, "the tip").needed(),
-                     Field("radius", FieldKind::scalar, "the shaft's radius").defaults("0.02"),
-                     Field("color", FieldKind::color, "the colour").defaults("neutral"),
-                     label_field("at the tip")});
+  static const FieldTable t = element_table(
+      "arrow", "an arrow from one point to another",
+      {Field("from", FieldKind::vector, "the tail").defaults("[0, 0, 0]"),
+       Field("to", FieldKind::vector, "the tip").needed(),
+       Field("radius", FieldKind::scalar, "the shaft's radius").defaults("0.02"),
+       Field("color", FieldKind::color, "the colour").defaults("neutral"),
+       label_field("at the tip")});
   return t;
 }
 
@@ -304,33 +304,32 @@ const FieldTable& axis_fields() {
 }
 
 const FieldTable& sphere_fields() {
-  static const FieldTable t =
-      element_table("sphere", "a ball, e.g. a point or an occluding unit sphere",
-                    {Field("center", FieldKind::vector, "its centre").defaults("[0, 0, 0]"),
-                     Field("radius", FieldKind::scalar, "its radius").defaults("0.05"),
-                     Field("color", FieldKind::color, "the colour").defaults("point"),
-                     Field("occluder", FieldKind::flag, "hides the back parts of `hidden` curves")
-                         .defaults("false"),
-                     label_field("beside it, away from the origin")});
+  static const FieldTable t = element_table(
+      "sphere", "a ball, e.g. a point or an occluding unit sphere",
+      {Field("center", FieldKind::vector, "its centre").defaults("[0, 0, 0]"),
+       Field("radius", FieldKind::scalar, "its radius").defaults("0.05"),
+       Field("color", FieldKind::color, "the colour").defaults("point"),
+       Field("occluder", FieldKind::flag, "hides the back parts of `hidden` curves")
+           .defaults("false"),
+       label_field("beside it, away from the origin")});
   return t;
 }
 
 const FieldTable& tube_fields() {
-  static const FieldTable t =
-      element_table("tube", "a polyline drawn as a tube",
-                    {Field("points", FieldKind::vectors, "the points, in order")
-                         .sized(2, kMaxTubePoints)
-                         .needed(),
-                     Field("radius", FieldKind::scalar, "the tube's radius").defaults("0.01"),
-                     Field("color", FieldKind::color, "the colour").defaults("neutral"),
-                     Field("hidden", FieldKind::flag, "faint and dashed where an occluder hides it")
-                         .defaults("false")});
+  static const FieldTable t = element_table(
+      "tube", "a polyline drawn as a tube",
+      {Field("points", FieldKind::vectors, "the points, in order").sized(2, kMaxTubePoints).needed(),
+       Field("radius", FieldKind::scalar, "the tube's radius").defaults("0.01"),
+       Field("color", FieldKind::color, "the colour").defaults("neutral"),
+       Field("hidden", FieldKind::flag, "faint and dashed where an occluder hides it")
+           .defaults("false")});
   return t;
 }
 
 const FieldTable& trail_fields() {
   static const FieldTable t = element_table(
-      "trail", "the path of R(τ) · point for τ from `from` to `to`, R's expressions seeing t = τ",
+      "trail",
+      "the path of R(τ) · point for τ from `from` to `to`, R's expressions seeing t = τ",
       {Field("rotation", FieldKind::rotation, "the animated rotation R").needed(),
        Field("point", FieldKind::vector, "the body point traced").needed(),
        Field("from", FieldKind::scalar, "the first τ").defaults("0"),
@@ -364,9 +363,8 @@ const FieldTable& patch_fields() {
       {Field("center", FieldKind::vector, "the sphere's centre").defaults("[0, 0, 0]"),
        Field("pole", FieldKind::vector, "the band's axis").defaults("[0, 0, 1]"),
        Field("radius", FieldKind::scalar, "the sphere's radius").defaults("1"),
-       Field("theta", FieldKind::scalars, "[θ0, θ1], 0 ≤ θ0 < θ1 ≤ π")
-           .sized(2)
-           .defaults("[0, \"pi\"]"),
+       Field("theta", FieldKind::scalars, "[θ0, θ1], 0 ≤ θ0 < θ1 ≤ π").sized(2).defaults(
+           "[0, \"pi\"]"),
        Field("color", FieldKind::color, "the colour").defaults("neutral")});
   return t;
 }
@@ -460,9 +458,9 @@ Element parse_element(const json& j, const std::string& where, const RotationLoo
   } else if (type == "ring") {
     const FieldTable& t = ring_fields();
     t.check_keys(j, where);
-    e.shape = RingElement{t.expression(j, "center", where), t.expression(j, "normal", where),
-                          t.expression(j, "radius", where), t.expression(j, "thickness", where),
-                          t.color(j, "color", where),       text_field(j, "label", where)};
+    e.shape = RingElement{t.expression(j, "center", where),    t.expression(j, "normal", where),
+                          t.expression(j, "radius", where),    t.expression(j, "thickness", where),
+                          t.color(j, "color", where),          text_field(j, "label", where)};
   } else if (type == "gimbal") {
     e.shape = parse_gimbal(j, where, rotations);
   } else if (type == "sphere_grid") {
@@ -476,12 +474,9 @@ Element parse_element(const json& j, const std::string& where, const RotationLoo
     t.check_keys(j, where);
     const json theta = j.contains("theta") ? j["theta"] : json::parse(*t.field("theta").fallback);
     const auto range = parse_expressions(theta, 2, where + ".theta");
-    e.shape = PatchElement{t.expression(j, "center", where),
-                           t.expression(j, "pole", where),
-                           t.expression(j, "radius", where),
-                           range[0],
-                           range[1],
-                           t.color(j, "color", where)};
+    e.shape = PatchElement{t.expression(j, "center", where), t.expression(j, "pole", where),
+                           t.expression(j, "radius", where), range[0],
+                           range[1],                        t.color(j, "color", where)};
   } else if (type == "label") {
     const FieldTable& t = label_fields();
     t.check_keys(j, where);
@@ -491,7 +486,8 @@ Element parse_element(const json& j, const std::string& where, const RotationLoo
   } else {
     std::string types;
     for (const FieldTable* t : element_tables()) types += (types.empty() ? "" : ", ") + t->name;
-    throw SceneError(where + ".type: unknown element type '" + type + "' (allowed: " + types + ")");
+    throw SceneError(where + ".type: unknown element type '" + type + "' (allowed: " + types +
+                     ")");
   }
   return e;
 }
@@ -574,16 +570,16 @@ void parse_camera(const json& j, SceneDescription& d) {
 }  // namespace
 
 std::vector<const FieldTable*> element_tables() {
-  return {&frame_fields(),       &arrow_fields(), &axis_fields(),  &sphere_fields(),
-          &tube_fields(),        &trail_fields(), &ring_fields(),  &gimbal_fields(),
-          &sphere_grid_fields(), &orbit_fields(), &patch_fields(), &quaternion_path_fields(),
+  return {&frame_fields(),       &arrow_fields(),  &axis_fields(),  &sphere_fields(),
+          &tube_fields(),        &trail_fields(),  &ring_fields(),  &gimbal_fields(),
+          &sphere_grid_fields(), &orbit_fields(),  &patch_fields(), &quaternion_path_fields(),
           &label_fields()};
 }
 
 std::vector<const FieldTable*> object_tables() {
-  return {&camera_fields(),         &timeline_fields(),   &parameter_track_fields(),
-          &rotation_track_fields(), &readout_fields(),    &table_fields(),
-          &light_fields(),          &axis_angle_fields(), &euler_fields(),
+  return {&camera_fields(),          &timeline_fields(),     &parameter_track_fields(),
+          &rotation_track_fields(),  &readout_fields(),      &table_fields(),
+          &light_fields(),           &axis_angle_fields(),   &euler_fields(),
           &slerp_fields()};
 }
 
@@ -605,7 +601,8 @@ SceneDescription parse_scene(const std::string& json_text, const std::string& or
   d.description = bounded_text(j, "description", origin);
 
   std::set<std::string> names;
-  const json& parameters = bounded_list(j, "parameters", fields.field("parameters").limit, origin);
+  const json& parameters =
+      bounded_list(j, "parameters", fields.field("parameters").limit, origin);
   for (std::size_t i = 0; i < parameters.size(); ++i) {
     ParameterSpec p =
         parse_parameter(parameters[i], origin + ".parameters[" + std::to_string(i) + "]");
@@ -615,23 +612,11 @@ SceneDescription parse_scene(const std::string& json_text, const std::string& or
     d.parameters.push_back(std::move(p));
   }
   parse_camera(j.value("camera", json()), d);
-  add_reserved(d,
-               {"labels",
-                ParameterType::boolean,
-                table_flag(fields, j, "labels", origin),
-                fields.field("labels").description,
-                {},
-                {},
-                {}},
+  add_reserved(d, {"labels", ParameterType::boolean, table_flag(fields, j, "labels", origin),
+                   fields.field("labels").description, {}, {}, {}},
                "every scene has it");
-  add_reserved(d,
-               {"title",
-                ParameterType::boolean,
-                table_flag(fields, j, "show_title", origin),
-                fields.field("show_title").description,
-                {},
-                {},
-                {}},
+  add_reserved(d, {"title", ParameterType::boolean, table_flag(fields, j, "show_title", origin),
+                   fields.field("show_title").description, {}, {}, {}},
                "every scene has it");
   if (j.contains("define")) {
     d.definitions = parse_definitions(j["define"], origin + ".define", d.parameters);
@@ -639,15 +624,9 @@ SceneDescription parse_scene(const std::string& json_text, const std::string& or
   const RotationLookup rotations = d.definitions.lookup();
   if (j.contains("readout")) {
     d.readout = parse_readout(j["readout"], origin + ".readout", rotations);
-    add_reserved(d,
-                 {"readout",
-                  ParameterType::boolean,
-                  d.readout->show,
-                  "draw the rotation in all five coordinate systems (matrix, Euler angles, "
-                  "axis-angle, rotation vector, quaternion)",
-                  {},
-                  {},
-                  {}},
+    add_reserved(d, {"readout", ParameterType::boolean, d.readout->show,
+                     "draw the rotation in all five coordinate systems (matrix, Euler angles, "
+                     "axis-angle, rotation vector, quaternion)", {}, {}, {}},
                  "a scene with a \"readout\" block has it");
   }
 
@@ -663,10 +642,10 @@ SceneDescription parse_scene(const std::string& json_text, const std::string& or
       const json& l = j["lights"][i];
       const FieldTable& light = light_fields();
       light.check_keys(l, where);
-      d.lights.push_back(
-          {constant_vector(parse_expression(require(l, "direction", where), where),
-                           where + ".direction"),
-           constant_scalar(l, "intensity", light.field("intensity").fallback->c_str(), where)});
+      d.lights.push_back({constant_vector(parse_expression(require(l, "direction", where), where),
+                                          where + ".direction"),
+                          constant_scalar(l, "intensity", light.field("intensity").fallback->c_str(),
+                                          where)});
     }
   } else {
     // Key light from the upper left, a soft fill from the right, a little light from the front.

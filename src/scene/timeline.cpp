@@ -152,9 +152,9 @@ RotationTrack parse_rotation_track(const json& t, const std::string& where) {
   RotationTrack track;
   track.where = where;
   track.name = string_member(t, "rotation", where);
-  const std::string interpolation = t.contains("interpolation")
-                                        ? string_member(t, "interpolation", where)
-                                        : *fields.field("interpolation").fallback;
+  const std::string interpolation =
+      t.contains("interpolation") ? string_member(t, "interpolation", where)
+                                  : *fields.field("interpolation").fallback;
   track.interpolation = interpolation;
   if (interpolation == "slerp") {
     track.path = RotationPath::slerp;
@@ -285,8 +285,7 @@ const FieldTable& parameter_track_fields() {
 const FieldTable& rotation_track_fields() {
   static const FieldTable t = [] {
     std::vector<std::string> paths = {"slerp", "angular_velocity", "step"};
-    for (std::string_view seq : so3::all_sequence_names())
-      paths.push_back("euler:" + std::string(seq));
+    for (std::string_view seq : so3::all_sequence_names()) paths.push_back("euler:" + std::string(seq));
     FieldTable r{
         "rotation_track",
         "keys that define a named rotation, used as {\"track\": NAME}",
