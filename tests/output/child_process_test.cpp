@@ -6,9 +6,14 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/types.h>
+
+#include <cerrno>
 #include <chrono>
 #include <csignal>
+#include <filesystem>
 #include <string>
+#include <thread>
 
 namespace rotviz {
 namespace {
@@ -64,9 +69,23 @@ TEST(ChildProcess, AMissingProgramIsProgramNotFound) {
 }
 
 TEST(ChildProcess, DestructionKillsARunningChild) {
-  const auto start = std::chrono::steady_clock::now();
-  { ChildProcess child({"sleep", "100"}); }
-  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(10));
+  // A child that would run for a day: a destructor that waited instead of killing would hang
+  // the test (ctest's timeout fails it). After destruction the process is gone (killed and
+  // reaped). No clock is read.
+  TempDir dir;
+  const std::string pid_file = dir / "pid";
+  pid_t pid = 0;
+  {
+    ChildProcess child({"sh", "-c",
+                        "echo $$ > '" + pid_file + ".tmp' && mv '" + pid_file + ".tmp' '" +
+                            pid_file + "' && exec sleep 86400"});
+    while (!std::filesystem::exists(pid_file))
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    pid = static_cast<pid_t>(std::stol(read_bytes(pid_file)));
+    ASSERT_EQ(kill(pid, 0), 0) << "the child is not running";
+  }
+  EXPECT_EQ(kill(pid, 0), -1);
+  EXPECT_EQ(errno, ESRCH) << "process " << pid << " is still there after the destructor";
 }
 
 }  // namespace
