@@ -37,6 +37,7 @@ add_executable(rotviz
   test/figure_render.cpp
   test/figure_result.cpp
   test/manifest.cpp
+  test/report_directory.cpp
   test/report_html.cpp
   test/report_junit.cpp
   test/report_summary.cpp

@@ -1,6 +1,8 @@
 # output: PNG files and sequences, videos through ffmpeg, image comparison, atomic writes (no GL).
 add_library(rotviz_output STATIC
   atomic_file.cpp
+  confinement.cpp
+  directory.cpp
   cairo_library.cpp
   child_process.cpp
   downsample.cpp

@@ -212,6 +212,11 @@ void save_png(const std::string& path, const Image& image, const PngWriteOptions
   write_atomically(path, [&](std::FILE* f) { write_png(f, image, options); });
 }
 
+void save_png(const Directory& dir, const std::string& name, const Image& image,
+              const PngWriteOptions& options) {
+  write_atomically(dir, name, [&](std::FILE* f) { write_png(f, image, options); });
+}
+
 PngFile load_png(const std::string& path) {
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> in(std::fopen(path.c_str(), "rb"), &std::fclose);
   if (!in) throw OutputError("cannot open '" + path + "': " + std::strerror(errno));

@@ -1,6 +1,7 @@
 #pragma once
 // PNG files: written by a small encoder over libdeflate (fast: rendered frames are mostly
 // background), read through libpng, a decoder built for untrusted input.
+#include "output/directory.hpp"
 #include "render/image.hpp"
 
 #include <cstdio>
@@ -25,6 +26,9 @@ void write_png(std::FILE* out, const Image& image, const PngWriteOptions& option
 
 /// Writes `path` atomically (temporary file, then rename).
 void save_png(const std::string& path, const Image& image, const PngWriteOptions& options = {});
+/// The same for the file `name` in `dir`.
+void save_png(const Directory& dir, const std::string& name, const Image& image,
+              const PngWriteOptions& options = {});
 
 /// The limits a PNG must respect, checked from its header before any pixel memory is
 /// allocated: each side, and the area (decoded to RGBA8: 4 bytes a pixel, 256 MiB at the limit).

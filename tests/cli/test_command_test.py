@@ -220,8 +220,9 @@ def bad_manifests_are_one_line_and_write_nothing():
         bad(figure(colour="red"), "figures[0]: unknown key 'colour'")
         bad(figure(scene="no-such.json"), "no-such.json", "does not exist")
         bad(figure(scene="rotating-fram"), "unknown preset 'rotating-fram'", "did you mean rotating-frame")
-        bad(figure(golden="../outside.png"), "outside the manifest's directory", "allow_golden_outside")
-        bad(figure(golden="/tmp/abs.png"), "outside the manifest's directory")
+        bad(figure(golden="../outside.png"), "leads outside the manifest's folder", "--allow-outside DIR")
+        bad(figure(golden="/tmp/abs.png"), "leads outside the manifest's folder")
+        bad(dict(figure(), allow_golden_outside=True), "allow_golden_outside", "--allow-outside DIR")
         bad(figure(size="20000x10"), "figures[0].size")
         bad(figure(size="big"), "expected WIDTHxHEIGHT")
         bad({"figures": [figure()["figures"][0], figure()["figures"][0]]}, "'a' is also the name of figures[0]")
@@ -239,10 +240,10 @@ def bad_manifests_are_one_line_and_write_nothing():
         expect_one_line_error("test", "--only", "a", path, code=2,
                               contains=("--only takes every name after it", "give MANIFEST.json first"))
         bad({"figures": []}, '"figures" must be a list')
-        # Allowed explicitly, a golden outside the tree is fine (it fails as missing, exit 1).
-        path = write_manifest(d, dict(figure(golden="../outside-allowed.png"), allow_golden_outside=True),
-                              "allowed.json")
-        out, _ = expect_exit(1, path, "--report", os.path.join(d, "r"))
+        # Allowed on the command line, a golden outside the tree is fine (missing: exit 1).
+        path = write_manifest(d, figure(golden="../outside-allowed.png"), "allowed.json")
+        out, _ = expect_exit(1, path, "--report", os.path.join(d, "r"),
+                             "--allow-outside", os.path.dirname(d))
         check("no golden ../outside-allowed.png" in out, out)
 
 

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <stdexcept>
 #include <string>
@@ -28,7 +29,61 @@ TEST(AtomicFile, WritesTheFileAndNothingElse) {
   EXPECT_EQ(dir.entries(), std::vector<std::string>{"out.txt"});
   struct stat st {};
   ASSERT_EQ(stat((dir / "out.txt").c_str(), &st), 0);
-  EXPECT_EQ(st.st_mode & 0777, 0644u);  // an ordinary file, not mkstemp's 0600
+  const mode_t mask = umask(0);
+  umask(mask);
+  EXPECT_EQ(st.st_mode & 0777, 0666u & ~mask);  // as open(2) makes a file, not mkstemp's 0600
+}
+
+// Issue 31, item 11: the umask decides a new file's mode; a replaced file keeps its own.
+TEST(AtomicFile, TheUmaskDecidesAndAReplacedFileKeepsItsMode) {
+  TempDir dir;
+  const mode_t saved = umask(0077);
+  write_atomically(dir / "private.txt", [](std::FILE* f) { put(f, "x"); });
+  umask(0002);
+  write_atomically(dir / "shared.txt", [](std::FILE* f) { put(f, "x"); });
+  write_bytes(dir / "kept.txt", "old");
+  chmod((dir / "kept.txt").c_str(), 0640);
+  write_atomically(dir / "kept.txt", [](std::FILE* f) { put(f, "new"); });
+  umask(saved);
+  struct stat st {};
+  ASSERT_EQ(stat((dir / "private.txt").c_str(), &st), 0);
+  EXPECT_EQ(st.st_mode & 0777, 0600u);
+  ASSERT_EQ(stat((dir / "shared.txt").c_str(), &st), 0);
+  EXPECT_EQ(st.st_mode & 0777, 0664u);
+  ASSERT_EQ(stat((dir / "kept.txt").c_str(), &st), 0);
+  EXPECT_EQ(st.st_mode & 0777, 0640u);
+  EXPECT_EQ(read_bytes(dir / "kept.txt"), "new");
+}
+
+// Issue 31, item 11: a name of NAME_MAX (255) bytes, and its temporary, fit in one component.
+TEST(AtomicFile, NamesUpToTheLongestFileNameAreWritten) {
+  TempDir dir;
+  for (const std::size_t length : {246u, 247u, 248u, 255u}) {
+    const std::string name(length, 'n');
+    write_atomically(dir / name, [](std::FILE* f) { put(f, "x"); });
+    EXPECT_EQ(read_bytes(dir / name), "x") << length;
+    EXPECT_LE(temporary_prefix(name).size() + 6, 255u);
+  }
+  EXPECT_EQ(dir.entries().size(), 4u);
+  // A cut never splits a UTF-8 character.
+  const std::string greek = std::string(245, 'a') + "φφφ";  // 251 bytes
+  EXPECT_EQ(temporary_prefix(greek), "." + std::string(245, 'a') + "φ.");
+}
+
+// Issue 31, item 11: --resume removes the temporaries killed writers of its files left, and
+// nothing else.
+TEST(AtomicFile, RemovesOnlyTheStaleTemporariesOfTheNamesGiven) {
+  TempDir dir;
+  for (const char* name : {".f1.png.Ab3xYz", ".f2.png.000000", ".f3.png.Ab3xYz", ".f1.png.Ab3xY",
+                           ".f1.png.Ab-xYz", "f1.png", ".f1.png.Ab3xYzz"}) {
+    write_bytes(dir / name, "x");
+  }
+  EXPECT_EQ(remove_stale_temporaries(Directory::open(dir.path().string()), {"f1.png", "f2.png"}),
+            2);
+  std::vector<std::string> left = dir.entries();
+  std::sort(left.begin(), left.end());
+  EXPECT_EQ(left, (std::vector<std::string>{".f1.png.Ab-xYz", ".f1.png.Ab3xY", ".f1.png.Ab3xYzz",
+                                            ".f3.png.Ab3xYz", "f1.png"}));
 }
 
 TEST(AtomicFile, ReplacesAnExistingFile) {

@@ -19,6 +19,7 @@ struct TestArguments {
   std::string init;
   bool update = false;
   bool worker = false;
+  std::vector<std::string> allow_outside;
 };
 
 int run(const TestArguments& args) {
@@ -42,8 +43,10 @@ int run(const TestArguments& args) {
     throw std::invalid_argument(
         "test: give one MANIFEST.json (or --init DIR to start a suite); see `rotviz test --help`");
   }
-  if (args.worker) return run_test_worker(args.paths[0], args.report, args.update);
-  return run_suite({args.paths[0], jobs, args.only, args.report, args.update});
+  if (args.worker) {
+    return run_test_worker(args.paths[0], args.report, args.allow_outside, args.update);
+  }
+  return run_suite({args.paths[0], jobs, args.only, args.report, args.update, args.allow_outside});
 }
 
 }  // namespace
@@ -67,6 +70,11 @@ Command add_test_command(CLI::App& root) {
   app.add_option("--report", args->report,
                  "directory for index.html, junit.xml, summary.json and the figures' images "
                  "(default: rotviz-report/ beside the manifest)");
+  app.add_option("--allow-outside", args->allow_outside,
+                 "a folder the manifest may also name scenes and goldens in (repeatable); "
+                 "without it, every file a manifest names lies inside the manifest's folder")
+      ->type_name("DIR")
+      ->allow_extra_args(false);
   app.add_flag("--update", args->update,
                "write the goldens of failing and missing figures (never of passing ones)");
   app.add_option("--init", args->init,

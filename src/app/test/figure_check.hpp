@@ -10,13 +10,13 @@
 
 namespace rotviz {
 
-/// Writes REPORT/figures/NAME.result.png, .golden.png (a copy of the golden's bytes) and
-/// .diff.png (difference × 10) as far as they exist, removing older ones that do not. With
-/// `update`, a figure that failed (beyond tolerance, size, missing or unreadable golden) gets
+/// Writes into `figures` (REPORT/figures/) NAME.result.png, .golden.png (a copy of the golden's
+/// bytes) and .diff.png (difference × 10) as far as they exist, removing older ones that do not.
+/// With `update`, a figure that failed (beyond tolerance, size, missing or unreadable golden) gets
 /// its golden written from the result, atomically; a passing one is never touched. Errors of
 /// the figure itself (its frame cannot be evaluated) are its result; errors writing the report
 /// throw OutputError.
 FigureResult check_figure(const Manifest& manifest, const FigureSpec& figure, Renderer& renderer,
-                          const std::filesystem::path& report, bool update);
+                          const Directory& figures, bool update);
 
 }  // namespace rotviz

@@ -3,18 +3,53 @@
 #include "app/animation/contact_sheet.hpp"
 #include "app/animation/render_sheet.hpp"
 #include "app/animation/supersample.hpp"
+#include "output/output_error.hpp"
 #include "scene/evaluate.hpp"
 #include "scene/scene_error.hpp"
+#include "scene/scene_limits.hpp"
+
+#include <unistd.h>
+#include <cstdio>
+#include <memory>
 
 namespace rotviz {
+
+namespace {
+
+// The scene file's text, read through the manifest's confinement (never a file outside its
+// folders, whatever links lie on the way).
+std::string scene_file_text(const Manifest& manifest, const FigureSpec& figure) {
+  const int fd = manifest.files->open_file(figure.scene_label);
+  if (fd < 0) throw scene::SceneError("'" + figure.scene_label + "' does not exist");
+  const std::unique_ptr<std::FILE, int (*)(std::FILE*)> in(fdopen(fd, "rb"), &std::fclose);
+  if (!in) {
+    close(fd);
+    throw scene::SceneError("cannot read '" + figure.scene_label + "'");
+  }
+  std::string text;
+  char buffer[65536];
+  std::size_t n;
+  while ((n = std::fread(buffer, 1, sizeof buffer, in.get())) > 0) {
+    text.append(buffer, n);
+    if (text.size() > scene::kMaxSceneFileBytes) {
+      throw scene::SceneError("'" + figure.scene_label + "' is larger than " +
+                              std::to_string(scene::kMaxSceneFileBytes) + " bytes, the limit");
+    }
+  }
+  if (std::ferror(in.get())) throw scene::SceneError("cannot read '" + figure.scene_label + "'");
+  if (text.empty()) throw scene::SceneError("'" + figure.scene_label + "' is empty");
+  return text;
+}
+
+}  // namespace
 
 FigureScene load_figure(const Manifest& manifest, const FigureSpec& figure) {
   const std::string where =
       manifest.path.string() + ": figure '" + figure.name + "' (scene " + figure.scene_label + ")";
   try {
-    FigureScene s{load_scene(SceneArguments{figure.scene, figure.assignments, figure.degrees, {}}),
-                  {},
-                  !figure.frames.empty()};
+    SceneArguments args{figure.scene_label, figure.assignments, figure.degrees, {}};
+    if (figure.scene_file) args.text = scene_file_text(manifest, figure);
+    FigureScene s{load_scene(args), {}, !figure.frames.empty()};
     const int count = scene::frame_count(s.scene.description, s.scene.params);
     if (s.strip) {
       s.frames = parse_frame_list("frames", figure.frames, count);
@@ -34,6 +69,8 @@ FigureScene load_figure(const Manifest& manifest, const FigureSpec& figure) {
   } catch (const scene::SceneError& e) {
     throw ManifestError(where + ": " + e.what());
   } catch (const std::invalid_argument& e) {
+    throw ManifestError(where + ": " + e.what());
+  } catch (const OutputError& e) {
     throw ManifestError(where + ": " + e.what());
   }
 }

@@ -79,8 +79,12 @@ std::string explain(const FigureResult& r, const FigureSpec& f, const Manifest& 
   return r.message;
 }
 
+std::string report_image_name(const FigureSpec& figure, const char* kind) {
+  return figure.name + "." + kind + ".png";
+}
+
 std::string report_image(const FigureSpec& figure, const char* kind) {
-  return "figures/" + figure.name + "." + kind + ".png";
+  return "figures/" + report_image_name(figure, kind);
 }
 
 std::string to_json_line(const FigureResult& r) {

@@ -47,6 +47,8 @@ std::string explain(const FigureResult& r, const FigureSpec& figure, const Manif
 
 /// The report's images of a figure, relative to the report directory.
 std::string report_image(const FigureSpec& figure, const char* kind);  // "golden", "result", "diff"
+/// The same image's name in the report's figures/ directory.
+std::string report_image_name(const FigureSpec& figure, const char* kind);
 
 /// The worker's line (without '\n') and its reading; from_json_line throws std::runtime_error
 /// for a line that is not one.

@@ -2,6 +2,7 @@
 
 #include "app/animation/supersample.hpp"
 #include "output/downsample.hpp"
+#include "output/output_error.hpp"
 #include "scene/json_field.hpp"
 #include "scene/scene_error.hpp"
 #include "scene/scene_limits.hpp"
@@ -148,17 +149,18 @@ bool ends_with(const std::string& s, const std::string& suffix) {
          s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
-// Whether `path` lies inside `dir` once symbolic links and ".." are resolved.
-bool inside(const fs::path& path, const fs::path& dir) {
-  std::error_code ec;
-  const fs::path p = fs::weakly_canonical(path, ec);
-  const fs::path d = fs::weakly_canonical(dir, ec);
-  const fs::path rel = p.lexically_relative(d);
-  return !ec && !rel.empty() && *rel.begin() != ".." && rel != ".";
+// A path the manifest names: no control character, inside the permitted folders (as far as it
+// exists: --update makes a golden's directories).
+void check_path(const Confinement& files, const std::string& path, const std::string& where) {
+  try {
+    files.check(path);
+  } catch (const OutputError& e) {
+    throw ManifestError(where + ": " + e.what());
+  }
 }
 
 FigureSpec read_figure(const json& j, const std::string& where, const Common& defaults,
-                       const fs::path& dir, bool outside_allowed) {
+                       const Confinement& files) {
   check_keys(j, where,
              {"name", "description", "scene", "set", "degrees", "frame", "frames", "size",
               "transparent", "supersample", "tolerance", "golden"});
@@ -169,7 +171,8 @@ FigureSpec read_figure(const json& j, const std::string& where, const Common& de
   f.scene_label = text(j["scene"], where + ".scene");
   if (f.scene_label.empty())
     throw ManifestError(where + ".scene: expected a preset or a .json file");
-  f.scene = ends_with(f.scene_label, ".json") ? (dir / f.scene_label).string() : f.scene_label;
+  f.scene_file = ends_with(f.scene_label, ".json");
+  if (f.scene_file) check_path(files, f.scene_label, where + ".scene");
   Common c = defaults;
   read_common(j, where, c);
   for (const auto& [name, value] : c.set) f.assignments.push_back(name + "=" + value);
@@ -209,41 +212,51 @@ FigureSpec read_figure(const json& j, const std::string& where, const Common& de
   }
   f.golden_label =
       j.contains("golden") ? text(j["golden"], where + ".golden") : "goldens/" + f.name + ".png";
+  check_path(files, f.golden_label, where + ".golden");
   if (!ends_with(f.golden_label, ".png")) {
     throw ManifestError(where + ".golden: '" + f.golden_label + "' is not a .png file");
-  }
-  f.golden = dir / f.golden_label;
-  if (!outside_allowed && !inside(f.golden, dir)) {
-    throw ManifestError(
-        where + ".golden: '" + f.golden_label + "' is outside the manifest's directory " +
-        dir.string() +
-        " (--update writes goldens; set \"allow_golden_outside\": true to allow it)");
   }
   return f;
 }
 
 }  // namespace
 
-Manifest read_manifest(const std::string& path) {
+Manifest read_manifest(const std::string& path, const std::vector<std::string>& allow_outside) {
   Manifest m;
   m.path = path;
   m.dir = m.path.has_parent_path() ? m.path.parent_path() : fs::path(".");
   const std::string where = path;
+  for (const std::string& dir : allow_outside) {
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec)) {
+      throw ManifestError("--allow-outside " + dir + ": not a directory");
+    }
+  }
   json j;
   try {
     j = scene::parse_json_text(read_text(m.path), where);
   } catch (const scene::SceneError& e) {
     throw ManifestError(e.what());
   }
-  check_keys(j, where, {"$schema", "defaults", "figures", "allow_golden_outside"});
+  if (j.is_object() && j.contains("allow_golden_outside")) {
+    throw ManifestError(where +
+                        ": \"allow_golden_outside\" is no longer a manifest key: the "
+                        "manifest's author cannot widen what it may reach; give the folder on the "
+                        "command line instead: rotviz test " +
+                        path + " --allow-outside DIR");
+  }
+  check_keys(j, where, {"$schema", "defaults", "figures"});
   Common defaults;
   if (j.contains("defaults")) {
     check_keys(j["defaults"], where + ": defaults",
                {"set", "degrees", "size", "transparent", "supersample", "tolerance"});
     read_common(j["defaults"], where + ": defaults", defaults);
   }
-  const bool outside_allowed = j.contains("allow_golden_outside") &&
-                               boolean(j["allow_golden_outside"], where + ": allow_golden_outside");
+  try {
+    m.files.emplace(m.dir.string(), "the manifest's folder", allow_outside);
+  } catch (const OutputError& e) {
+    throw ManifestError(where + ": " + e.what());
+  }
   const auto figures = j.find("figures");
   if (figures == j.end() || !figures->is_array() || figures->empty() ||
       figures->size() > kMaxManifestFigures) {
@@ -254,13 +267,12 @@ Manifest read_manifest(const std::string& path) {
   std::map<std::string, std::size_t> goldens;
   for (std::size_t i = 0; i < figures->size(); ++i) {
     const std::string here = where + ": figures[" + std::to_string(i) + "]";
-    FigureSpec f = read_figure((*figures)[i], here, defaults, m.dir, outside_allowed);
+    FigureSpec f = read_figure((*figures)[i], here, defaults, *m.files);
     if (const auto [it, fresh] = names.emplace(f.name, i); !fresh) {
       throw ManifestError(here + ".name: '" + f.name + "' is also the name of figures[" +
                           std::to_string(it->second) + "]; names must be unique");
     }
-    std::error_code ec;
-    const std::string golden = fs::weakly_canonical(f.golden, ec).string();
+    const std::string golden = (fs::absolute(m.dir) / f.golden_label).lexically_normal().string();
     if (const auto [it, fresh] = goldens.emplace(golden, i); !fresh) {
       throw ManifestError(here + ".golden: '" + f.golden_label +
                           "' is also the golden of figures[" + std::to_string(it->second) +

@@ -3,6 +3,7 @@
 // of a user's suite, each a scene with parameter values, a frame or a strip of frames, a size,
 // and the golden PNG it must match.
 #include "app/commands/frame_range.hpp"
+#include "output/confinement.hpp"
 #include "output/image_diff.hpp"
 
 #include <filesystem>
@@ -26,8 +27,8 @@ constexpr std::size_t kMaxManifestFigures = 10000;
 struct FigureSpec {
   std::string name;         // [A-Za-z0-9_.-], 1..64 characters, not starting with '.'
   std::string description;  // shown in the report
-  std::string scene;        // a preset's name, or a scene file's path (manifest directory applied)
-  std::string scene_label;  // as the manifest writes it
+  std::string scene_label;  // a preset's name, or a scene file's path, as the manifest writes it
+  bool scene_file = false;  // the label ends in .json: the file is read through Manifest::files
   std::vector<std::string> assignments;  // name=value (--set syntax), sorted by name
   bool degrees = false;
   std::optional<int> frame;  // one frame; neither this nor `frames`: the scene's still
@@ -36,20 +37,23 @@ struct FigureSpec {
   bool transparent = false;
   int supersample = 1;
   DiffTolerance tolerance;
-  std::filesystem::path golden;  // the manifest directory applied
-  std::string golden_label;      // as the manifest writes it
+  std::string golden_label;  // as the manifest writes it; read and written through Manifest::files
 };
 
 struct Manifest {
   std::filesystem::path path;
   std::filesystem::path dir;  // the directory relative paths start from
   std::vector<FigureSpec> figures;
+  // Every file the manifest names (scenes, goldens, the default report directory) is reached
+  // through this: inside the manifest's folder or one of --allow-outside (docs/hardening.md).
+  std::optional<Confinement> files;
 };
 
 /// Reads and checks a manifest: JSON syntax (line and column), known keys and types, names
-/// unique, goldens unique .png files inside the manifest's directory tree (unless
-/// "allow_golden_outside"), sizes within the renderer's limits. The scenes are not loaded
-/// (check_figure does). Throws ManifestError.
-Manifest read_manifest(const std::string& path);
+/// unique, paths without control characters, goldens unique .png files, scenes and goldens
+/// inside the manifest's folder or a folder of `allow_outside` (the command line's
+/// --allow-outside) with symbolic links resolved, sizes within the renderer's limits. The
+/// scenes are not loaded (check_figure does). Throws ManifestError.
+Manifest read_manifest(const std::string& path, const std::vector<std::string>& allow_outside);
 
 }  // namespace rotviz

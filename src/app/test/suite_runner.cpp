@@ -1,9 +1,9 @@
 #include "app/test/suite_runner.hpp"
 
-#include "app/commands/output_directory.hpp"
 #include "app/process/interrupt_signals.hpp"
 #include "app/test/figure_render.hpp"
 #include "app/test/manifest.hpp"
+#include "app/test/report_directory.hpp"
 #include "app/test/report_html.hpp"
 #include "app/test/report_junit.hpp"
 #include "app/test/report_summary.hpp"
@@ -11,6 +11,7 @@
 #include "app/test/worker_pool.hpp"
 #include "output/atomic_file.hpp"
 #include "scene/parameter.hpp"
+#include "scene/user_text.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -43,9 +44,8 @@ std::vector<std::size_t> selected(const Manifest& m, const std::vector<std::stri
   return indices;
 }
 
-void write_text(const fs::path& path, const std::string& text) {
-  write_atomically(path.string(),
-                   [&](std::FILE* f) { std::fwrite(text.data(), 1, text.size(), f); });
+void write_text(const Directory& dir, const std::string& name, const std::string& text) {
+  write_atomically(dir, name, [&](std::FILE* f) { std::fwrite(text.data(), 1, text.size(), f); });
 }
 
 std::string upper(std::string s) {
@@ -60,16 +60,19 @@ int run_suite(const SuiteOptions& options) {
   const auto start = std::chrono::steady_clock::now();
 
   // --- The manifest and every figure's scene, checked before anything is written ------------
-  const Manifest m = read_manifest(options.manifest);
+  const Manifest m = read_manifest(options.manifest, options.allow_outside);
   const std::vector<std::size_t> indices = selected(m, options.only);
   for (std::size_t i : indices) load_figure(m, m.figures[i]);
-  const fs::path report =
-      options.report.empty() ? m.dir / "rotviz-report" : fs::path(options.report);
-  prepare_directory(report / "figures");
+  const Directory report = open_report_directory(m, options.report);
+  open_report_figures(report);
 
   // --- The figures, by the workers; one line each, in manifest order ------------------------
-  std::vector<std::string> argv = {"/proc/self/exe", "test",     options.manifest,
-                                   "--worker",       "--report", report.string()};
+  // Each worker opens the same report directory the same way (--report only when it was given).
+  std::vector<std::string> argv = {"/proc/self/exe", "test", options.manifest, "--worker"};
+  if (!options.report.empty()) argv.insert(argv.end(), {"--report", options.report});
+  for (const std::string& dir : options.allow_outside) {
+    argv.insert(argv.end(), {"--allow-outside", dir});
+  }
   if (options.update) argv.push_back("--update");
   SuiteRun run;
   run.manifest = &m;
@@ -85,7 +88,8 @@ int run_suite(const SuiteOptions& options) {
                                                       : to_string(r.verdict) + (": " + why)) +
                 ")";
         }
-        std::printf("%-7s %s: %s\n", upper(status_word(r)).c_str(), f.name.c_str(), why.c_str());
+        std::printf("%-7s %s: %s\n", upper(status_word(r)).c_str(), f.name.c_str(),
+                    scene::printable_text(why).c_str());
         std::fflush(stdout);
       },
       signals);
@@ -100,14 +104,15 @@ int run_suite(const SuiteOptions& options) {
   run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   // --- The report and the summary -------------------------------------------------------------
-  write_text(report / "summary.json", report_summary(run));
-  write_text(report / "junit.xml", report_junit(run));
-  write_text(report / "index.html", report_html(run));
+  write_text(report, "summary.json", report_summary(run));
+  write_text(report, "junit.xml", report_junit(run));
+  write_text(report, "index.html", report_html(run));
   const int failed = run.count("fail"), errors = run.count("error"), updated = run.count("updated");
   std::printf("rotviz test: %zu figures, %d passed, %d failed, %d errors", run.results.size(),
               run.count("pass"), failed, errors);
   if (updated > 0) std::printf(", %d golden%s written", updated, updated == 1 ? "" : "s");
-  std::printf(" (%.2f s); report: %s\n", run.seconds, (report / "index.html").c_str());
+  std::printf(" (%.2f s); report: %s\n", run.seconds,
+              scene::printable_text(report.path_of("index.html")).c_str());
   if (updated > 0) {
     std::printf("look at every golden written (the report shows them) before committing it\n");
   }

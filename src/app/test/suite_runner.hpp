@@ -13,6 +13,7 @@ struct SuiteOptions {
   std::vector<std::string> only;  // figure names; empty: all
   std::string report;             // empty: rotviz-report/ beside the manifest
   bool update = false;
+  std::vector<std::string> allow_outside;  // --allow-outside: folders the manifest may name too
 };
 
 /// Checks every figure before any is rendered (scenes, values, frames, sizes, --only), so a bad

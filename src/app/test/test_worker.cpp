@@ -1,7 +1,9 @@
 #include "app/test/test_worker.hpp"
 
 #include "app/test/figure_check.hpp"
+#include "app/test/report_directory.hpp"
 #include "render/context.hpp"
+#include "scene/user_text.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -11,9 +13,10 @@
 
 namespace rotviz {
 
-int run_test_worker(const std::string& manifest_path, const std::filesystem::path& report,
-                    bool update) {
-  const Manifest manifest = read_manifest(manifest_path);
+int run_test_worker(const std::string& manifest_path, const std::string& report,
+                    const std::vector<std::string>& allow_outside, bool update) {
+  const Manifest manifest = read_manifest(manifest_path, allow_outside);
+  const Directory figures = open_report_figures(open_report_directory(manifest, report));
   Context context;
   Renderer renderer(context);
   const nlohmann::json hello = {{"renderer", context.renderer()}, {"version", context.version()}};
@@ -28,11 +31,12 @@ int run_test_worker(const std::string& manifest_path, const std::filesystem::pat
       index = manifest.figures.size();
     }
     if (index >= manifest.figures.size()) {
-      std::fprintf(stderr, "rotviz: test worker: '%s' is not a figure's index\n", line.c_str());
+      std::fprintf(stderr, "rotviz: test worker: '%s' is not a figure's index\n",
+                   scene::printable_text(line, scene::kQuotedChars).c_str());
       return 2;
     }
     const FigureResult r =
-        check_figure(manifest, manifest.figures[index], renderer, report, update);
+        check_figure(manifest, manifest.figures[index], renderer, figures, update);
     std::printf("%s\n", to_json_line(r).c_str());
     std::fflush(stdout);
   }

@@ -10,10 +10,13 @@
 // that figure's FigureResult (figure_result.hpp). It exits at the end of its input.
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace rotviz {
 
 /// Runs the worker; returns its exit status (2 when the manifest or the context fails).
-int run_test_worker(const std::string& manifest, const std::filesystem::path& report, bool update);
+/// `report` and `allow_outside` as the runner was given them (report_directory.hpp).
+int run_test_worker(const std::string& manifest, const std::string& report,
+                    const std::vector<std::string>& allow_outside, bool update);
 
 }  // namespace rotviz
