@@ -49,6 +49,16 @@ std::size_t first_invalid_utf8(std::string_view text) {
   return std::string_view::npos;
 }
 
+unsigned utf8_code_point(std::string_view text, std::size_t pos, std::size_t len) {
+  assert(len >= 1 && len <= 4 && pos + len <= text.size() && "utf8_code_point: not a character");
+  static constexpr unsigned kLeadMask[] = {0, 0x7F, 0x1F, 0x0F, 0x07};
+  unsigned cp = static_cast<unsigned char>(text[pos]) & kLeadMask[len];
+  for (std::size_t k = 1; k < len; ++k) {
+    cp = (cp << 6) | (static_cast<unsigned char>(text[pos + k]) & 0x3Fu);
+  }
+  return cp;
+}
+
 bool valid_utf8(std::string_view text) {
   return first_invalid_utf8(text) == std::string_view::npos;
 }
@@ -60,6 +70,22 @@ void append_hex_byte(std::string& out, unsigned char b) {
   out += "\\x";
   out += digits[b >> 4];
   out += digits[b & 15];
+}
+
+// Characters a terminal acts on rather than shows (beyond C0 and DEL, which are bytes): the C1
+// controls U+0080..009F (CSI U+009B and OSC U+009D start sequences like ESC [ and ESC ]), the
+// line and paragraph separators U+2028/2029 (a line break to some viewers), and the bidirectional
+// embeddings, overrides and isolates U+202A..202E, U+2066..2069 (they reorder what follows:
+// "Trojan Source", CVE-2021-42574).
+bool acts_on_terminal(unsigned cp) {
+  return (cp >= 0x80 && cp <= 0x9F) || cp == 0x2028 || cp == 0x2029 ||
+         (cp >= 0x202A && cp <= 0x202E) || (cp >= 0x2066 && cp <= 0x2069);
+}
+
+void append_code_point(std::string& out, unsigned cp) {
+  static const char* digits = "0123456789abcdef";
+  out += "\\u";
+  for (int shift = 12; shift >= 0; shift -= 4) out += digits[(cp >> shift) & 15];
 }
 
 }  // namespace
@@ -79,6 +105,9 @@ std::string printable_text(std::string_view text, std::size_t max_chars) {
     if (len == 0 || c < 0x20 || c == 0x7F) {
       append_hex_byte(out, c);
       ++i;
+    } else if (len > 1 && acts_on_terminal(utf8_code_point(text, i, len))) {
+      append_code_point(out, utf8_code_point(text, i, len));
+      i += len;
     } else {
       out.append(text, i, len);
       i += len;

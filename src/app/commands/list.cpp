@@ -1,6 +1,7 @@
 #include "app/commands/list.hpp"
 
 #include "scene/preset.hpp"
+#include "scene/user_text.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -16,7 +17,8 @@ Command add_list_command(CLI::App& root) {
     for (const std::string& n : names) width = std::max(width, n.size());
     for (const std::string& n : names) {
       const scene::SceneDescription d = scene::load_scene(n);
-      std::printf("%-*s  %s\n", static_cast<int>(width), n.c_str(), d.title.c_str());
+      std::printf("%-*s  %s\n", static_cast<int>(width), n.c_str(),
+                  scene::printable_text(d.title).c_str());
     }
     return 0;
   };

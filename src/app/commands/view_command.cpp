@@ -10,6 +10,7 @@
 #include "output/png.hpp"
 #ifdef ROTVIZ_HAVE_SDL2
 #include "app/viewer/sdl_window.hpp"
+#include "scene/user_text.hpp"
 #endif
 
 #include <algorithm>
@@ -80,10 +81,12 @@ void reload(Viewer& viewer, const SceneArguments& args) {
   } catch (const scene::SceneError& e) {  // loading, or evaluating the frame shown
     const std::string message = located(e, file);
     viewer.show_reload_error(message);
-    std::fprintf(stderr, "rotviz: %s (showing the last good figure)\n", message.c_str());
+    std::fprintf(stderr, "rotviz: %s (showing the last good figure)\n",
+                 scene::printable_text(message).c_str());
   } catch (const std::runtime_error& e) {  // so3::InputError, RenderError
     viewer.show_reload_error(e.what());
-    std::fprintf(stderr, "rotviz: %s (showing the last good figure)\n", e.what());
+    std::fprintf(stderr, "rotviz: %s (showing the last good figure)\n",
+                 scene::printable_text(e.what()).c_str());
   }
 }
 
