@@ -1,11 +1,14 @@
 #include "output/latex_overlay.hpp"
 
 #include "output/atomic_file.hpp"
+#include "output/output_error.hpp"
 #include "render/text_markup.hpp"
+#include "scene/user_text.hpp"
 
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
+#include <cstring>
 #include <map>
 
 namespace rotviz {
@@ -37,16 +40,33 @@ const std::map<std::string, std::string>& math_symbols() {
   return symbols;
 }
 
-std::size_t utf8_length(unsigned char c) {
-  return c < 0x80 ? 1 : c < 0xE0 ? 2 : c < 0xF0 ? 3 : 4;
+// Every character the writer emits is mapped here (issue 31): what pdflatex reads must
+// compile in any document that loads graphicx and color, whatever the scene's text holds.
+// ASCII letters, digits and the punctuation that means itself in both modes pass; TeX's
+// specials become commands; whitespace controls (newline, carriage return, tab, form feed: a
+// blank line would end the paragraph inside \makebox) become a space; every other control
+// character (C0, DEL: TeX's "invalid character") is dropped; beyond ASCII, a math symbol
+// becomes its command, an ill-formed byte or any other character "?" (pdflatex cannot set it
+// without the document's own packages).
+bool plain_ascii(unsigned char c) {
+  return std::isalnum(c) || (c != 0 && std::strchr(" !\"'()*+,-./:;=?@[]`", c) != nullptr);
+}
+
+bool whitespace_control(unsigned char c) {
+  return c == '\n' || c == '\r' || c == '\t' || c == '\f';
+}
+
+// The character at text[i], its length (1 for an ill-formed byte), and whether it is valid UTF-8.
+std::size_t char_length(const std::string& text, std::size_t i) {
+  return std::max<std::size_t>(1, scene::utf8_char_length(text, i));
 }
 
 std::string math_of(const std::string& text) {
   std::string out;
   for (std::size_t i = 0; i < text.size();) {
-    const std::size_t n =
-        std::min(utf8_length(static_cast<unsigned char>(text[i])), text.size() - i);
+    const std::size_t n = char_length(text, i);
     const std::string c = text.substr(i, n);
+    const auto b = static_cast<unsigned char>(text[i]);
     i += n;
     const auto it = math_symbols().find(c);
     if (it != math_symbols().end()) {
@@ -54,22 +74,24 @@ std::string math_of(const std::string& text) {
       if (it->second[0] == '\\' && i < text.size() &&
           std::isalpha(static_cast<unsigned char>(text[i])))
         out += ' ';
-    } else if (c == "{" || c == "}" || c == "_" || c == "^" || c == "%" || c == "#" || c == "&" ||
-               c == "$") {
+    } else if (n > 1 || b >= 0x80) {
+      out += "?";
+    } else if (b == ' ' || whitespace_control(b)) {
+      out += "\\ ";
+    } else if (plain_ascii(b) || b == '<' || b == '>' || b == '|') {
+      out += c;
+    } else if (c == "{" || c == "}" || c == "_" || c == "%" || c == "#" || c == "&" || c == "$") {
       out += "\\" + c;
     } else if (c == "\\") {
       out += "\\backslash ";
-    } else if (c == " ") {
-      out += "\\ ";
-    } else if (n > 1) {
-      out += "?";  // a character pdflatex cannot set without the document's own packages
-    } else {
-      out += c;
-    }
+    } else if (c == "^") {  // the markup's \^: a caret, not a superscript (\^ is text-only)
+      out += "\\mbox{\\textasciicircum}";
+    } else if (c == "~") {
+      out += "\\mbox{\\textasciitilde}";
+    }  // else a control character: dropped
   }
   return out;
 }
-
 }  // namespace
 
 std::string latex_math(const std::string& markup) {
@@ -98,38 +120,33 @@ std::string latex_math(const std::string& markup) {
 std::string latex_text(const std::string& text) {
   std::string out;
   for (std::size_t i = 0; i < text.size();) {
-    const unsigned char c = static_cast<unsigned char>(text[i]);
-    const std::size_t n = std::min(utf8_length(c), text.size() - i);
-    if (n > 1) {  // beyond ASCII: a math symbol, or a character pdflatex cannot set
+    const auto c = static_cast<unsigned char>(text[i]);
+    const std::size_t n = char_length(text, i);
+    if (n > 1 || c >= 0x80) {  // beyond ASCII: a math symbol, or a character pdflatex cannot set
       const auto it = math_symbols().find(text.substr(i, n));
       out += it != math_symbols().end() ? "\\ensuremath{" + it->second + "}" : "?";
       i += n;
       continue;
     }
     ++i;
-    switch (c) {
-      case '\\':
-        out += "\\textbackslash{}";
-        break;
-      case '{':
-      case '}':
-      case '_':
-      case '%':
-      case '#':
-      case '&':
-      case '$':
-        out += '\\';
-        out += static_cast<char>(c);
-        break;
-      case '^':
-        out += "\\^{}";
-        break;
-      case '~':
-        out += "\\~{}";
-        break;
-      default:
-        out += static_cast<char>(c);
-    }
+    if (plain_ascii(c)) {
+      out += static_cast<char>(c);
+    } else if (whitespace_control(c)) {
+      out += ' ';
+    } else if (c == '\\') {
+      out += "\\textbackslash{}";
+    } else if (c != 0 && std::strchr("{}_%#&$", c) != nullptr) {
+      out += '\\';
+      out += static_cast<char>(c);
+    } else if (c == '^') {
+      out += "\\^{}";
+    } else if (c == '~') {
+      out += "\\~{}";
+    } else if (c == '<' || c == '>' || c == '|') {  // OT1 text fonts have other glyphs there
+      out += "\\ensuremath{";
+      out += static_cast<char>(c);
+      out += '}';
+    }  // else a control character: dropped
   }
   return out;
 }
@@ -183,6 +200,17 @@ std::string latex_overlay(const DisplayList& list, const std::string& pdf_name, 
 
 void write_latex_overlay(const std::string& path, const DisplayList& list,
                          const std::string& pdf_name, double dpi) {
+  // The PDF's name goes into \includegraphics verbatim: only characters every TeX reads as
+  // themselves there.
+  const bool plain = !pdf_name.empty() && std::all_of(pdf_name.begin(), pdf_name.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.' ||
+           c == '+';
+  });
+  if (!plain) {
+    throw OutputError("cannot write '" + path + "': the PDF's name '" + pdf_name +
+                      "' would not survive \\includegraphics; for --latex, name the PDF with "
+                      "letters, digits and - _ . + only");
+  }
   const std::string tex = latex_overlay(list, pdf_name, dpi);
   write_atomically(path, [&](std::FILE* f) { std::fwrite(tex.data(), 1, tex.size(), f); });
 }
