@@ -38,13 +38,16 @@ nlohmann::json parse_json_text(const std::string& text, const std::string& origi
     };
     return json::parse(text, depth_limit);
   } catch (const json::parse_error& e) {
-    // nlohmann's "[json.exception...] parse error at line L, column C: WHAT": keep WHAT, which
-    // ends with the text last read (it may hold ": " itself, or any bytes: SceneError keeps
-    // them printable).
+    // nlohmann's "[json.exception...] parse error at line L, column C: WHAT": keep WHAT up to
+    // "; last read: '…'", which quotes the bytes of the file. A file that is not JSON may be
+    // anything (a key, a password file), so no byte of it is quoted until it parsed as JSON: the
+    // message says where (line and column) and what the parser expected (issue 31).
     std::string what = e.what();
     const std::size_t column = what.find(", column ");
     const std::size_t colon = what.find(": ", column == std::string::npos ? 0 : column);
     if (colon != std::string::npos) what = what.substr(colon + 2);
+    const std::size_t quote = what.find("; last read: ");
+    if (quote != std::string::npos) what.resize(quote);
     throw SceneError(origin + ": malformed JSON at " + line_column(text, e.byte - (e.byte > 0)) +
                      ": " + what);
   } catch (const json::out_of_range& e) {
