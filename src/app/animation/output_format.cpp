@@ -48,9 +48,12 @@ void check_video_options(VideoFormat format, int width, int height, bool transpa
     throw std::invalid_argument("--size " + std::to_string(width) + "x" + std::to_string(height) +
                                 ": an MP4 (H.264, yuv420p) needs an even width and height");
   }
-  if (!(fps > 0 && fps <= 240)) {
-    char text[64];
-    std::snprintf(text, sizeof text, "--fps %g: expected a number in (0, 240]", fps);
+  if (!(fps >= kMinVideoFps && fps <= kMaxVideoFps)) {
+    char text[160];
+    std::snprintf(text, sizeof text,
+                  "--fps %g (or the scene's timeline.fps): a video's frames per second must lie "
+                  "in [%g, %g]",
+                  fps, kMinVideoFps, kMaxVideoFps);
     throw std::invalid_argument(text);
   }
 }

@@ -4,10 +4,12 @@
 #include "app/animation/progress.hpp"
 #include "app/animation/supersample.hpp"
 #include "app/commands/output_directory.hpp"
+#include "output/atomic_file.hpp"
 #include "output/frame_writer.hpp"
 #include "output/png_sequence.hpp"
 #include "render/context.hpp"
 #include "scene/evaluate.hpp"
+#include "scene/user_text.hpp"
 
 #include <cassert>
 #include <cstdio>
@@ -46,9 +48,24 @@ void prepare_output(const SequenceJob& job) {
   }
 }
 
+// --resume: the temporaries a killed run left beside the frames of this range
+// (.frame_N.png.XXXXXX), and no other file: another shard may be writing other frames there.
+void remove_stale_frames(const SequenceJob& job) {
+  std::vector<std::string> names;
+  for (int f = job.range.begin; f < job.range.end; ++f) {
+    names.push_back(fs::path(sequence_frame_path(job.out, f)).filename().string());
+  }
+  const int removed = remove_stale_temporaries(Directory::open(job.out), names);
+  if (removed > 0 && !job.quiet) {
+    std::fprintf(stderr, "rotviz: removed %d temporar%s an interrupted run left in %s\n", removed,
+                 removed == 1 ? "y" : "ies", scene::printable_text(job.out).c_str());
+  }
+}
+
 // The frames of the range still to render: all of them, or with --resume those without a
 // complete PNG of the right size.
 std::vector<int> frames_to_render(const SequenceJob& job) {
+  if (job.resume) remove_stale_frames(job);
   std::vector<int> frames;
   for (int f = job.range.begin; f < job.range.end; ++f) {
     if (job.resume &&

@@ -17,7 +17,7 @@ inline constexpr const char* kFigureRecordKeyword = "rotviz:scene";
 /// The arguments of `rotviz render` for one figure, with the scene itself instead of its name.
 struct FigureRecord {
   std::string scene;   // the scene's JSON text, self-contained (a preset's as it was then)
-  std::string origin;  // "preset NAME" or the file name: where the scene came from
+  std::string origin;  // where it came from: a preset's name, or the file (render_command.cpp)
   std::vector<std::string> assignments;  // --set name=value, in order
   bool degrees = false;
   std::optional<int> frame;  // one frame; or

@@ -22,6 +22,7 @@
 #include "render/renderer.hpp"
 #include "scene/evaluate.hpp"
 #include "scene/scene_error.hpp"
+#include "scene/user_text.hpp"
 #include "vector/build_display_list.hpp"
 
 #include <cstdio>
@@ -55,6 +56,7 @@ struct RenderArguments {
   double dpi = 96;
   std::string from_png;
   std::string recorded_origin;  // --from-png: where the recorded scene first came from
+  bool record_paths = false;    // --record-paths: the scene file's absolute path in the record
 };
 
 // --from-png: the arguments recorded in the figure, with this call's -o and -q.
@@ -75,12 +77,33 @@ RenderArguments recorded_arguments(const RenderArguments& given) {
   return a;
 }
 
+// Where the scene came from, as the PNG records it (issue 31): a preset's name; a scene file's
+// path relative to the PNG's directory when the file lies there or below, else its file name
+// alone (a published figure must not tell the author's directory layout); with --record-paths
+// its absolute path; with --from-png what the PNG recorded.
+std::string recorded_origin(const RenderArguments& args) {
+  if (!args.recorded_origin.empty()) return args.recorded_origin;
+  const std::string& scene = args.scene.scene;
+  std::error_code ec;
+  const bool file = (scene.size() > 5 && scene.compare(scene.size() - 5, 5, ".json") == 0) ||
+                    fs::is_regular_file(scene, ec);
+  if (!file) return scene;
+  const fs::path absolute = fs::absolute(scene, ec).lexically_normal();
+  if (args.record_paths) return absolute.string();
+  // The PNG's directory: a sequence's frames lie in -o itself, other figures beside -o.
+  const fs::path out = args.out.empty() ? fs::path("renders") / "x" : fs::path(args.out);
+  const fs::path png_dir = args.frames.empty() ? out.parent_path() : out;
+  const fs::path rel = absolute.lexically_relative(fs::absolute(png_dir, ec).lexically_normal());
+  if (!rel.empty() && *rel.begin() != "..") return rel.string();
+  return absolute.filename().string();
+}
+
 // The record of what made a figure (one frame, or the strip or sheet when `frame` is nullopt)
 // as PNG text; empty when it is too large for a PNG reader's text limit.
 std::string record_text(const RenderArguments& args, const LoadedScene& s,
                         std::optional<int> frame) {
   const FigureRecord record{s.description.source,
-                            args.recorded_origin.empty() ? args.scene.scene : args.recorded_origin,
+                            recorded_origin(args),
                             args.scene.assignments,
                             args.scene.degrees,
                             frame,
@@ -301,13 +324,13 @@ int run_watch(const RenderArguments& args, InterruptSignals& signals) {
       Progress progress(1, args.quiet);
       render_still(args, s, *renderer, progress, signals);
     } catch (const scene::SceneError& e) {
-      std::fprintf(stderr, "rotviz: %s\n", located(e, args.scene).c_str());
+      std::fprintf(stderr, "rotviz: %s\n", scene::printable_text(located(e, args.scene)).c_str());
     } catch (const std::invalid_argument& e) {
-      std::fprintf(stderr, "rotviz: %s\n", e.what());
+      std::fprintf(stderr, "rotviz: %s\n", scene::printable_text(e.what()).c_str());
     } catch (const RenderError& e) {
-      std::fprintf(stderr, "rotviz: render error: %s\n", e.what());
+      std::fprintf(stderr, "rotviz: render error: %s\n", scene::printable_text(e.what()).c_str());
     } catch (const std::runtime_error& e) {  // OutputError, so3::InputError
-      std::fprintf(stderr, "rotviz: %s\n", e.what());
+      std::fprintf(stderr, "rotviz: %s\n", scene::printable_text(e.what()).c_str());
     }
   };
   const auto removed = [&] {
@@ -409,7 +432,8 @@ Command add_render_command(CLI::App& root) {
   app.add_option("--format", args->format,
                  "png, svg, pdf, mp4 (H.264), gif or webm (VP9 with alpha); default: from -o's "
                  "extension");
-  app.add_option("--fps", args->fps, "frames per second of a video (default: the scene's)");
+  app.add_option("--fps", args->fps,
+                 "frames per second of a video, 0.01 to 240 (default: the scene's)");
   auto* strip = app.add_option("--strip", args->strip,
                                "render frames F1,F2,... or A:B:STEP side by side into one .png (a "
                                "handout strip)");
@@ -424,6 +448,9 @@ Command add_render_command(CLI::App& root) {
   app.add_flag("--resume", args->resume,
                "with --frames into a directory: skip frames already complete (a decodable PNG "
                "of the right size)");
+  app.add_flag("--record-paths", args->record_paths,
+               "record the scene file's absolute path in the PNG (by default only its path "
+               "relative to the PNG, when it lies beside or below it, or else its file name)");
   app.add_flag("--transparent", args->transparent,
                "transparent background (straight alpha); always on for .webm");
   app.add_flag("-q,--quiet", args->quiet, "print nothing on success (no progress)");
