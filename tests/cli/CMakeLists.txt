@@ -155,3 +155,19 @@ foreach(_case ${ROTVIZ_VECTOR_CASES})
             ${PROJECT_SOURCE_DIR} ${_case})
   set_tests_properties(vector.${_case} PROPERTIES ENVIRONMENT "${ROTVIZ_TEST_ENV}" TIMEOUT 120)
 endforeach()
+
+# Untrusted manifests, scenes and PNGs (issue 31, items 4-11): what a manifest may reach, what
+# errors quote, control characters in paths, terminal output, XML and LaTeX writers, file modes,
+# the PNG record's path, long names, --fps and --resume's temporaries (tests/cli/hardening_test.py).
+set(ROTVIZ_HARDENING_CASES
+  report_directory_link_cannot_leave_the_folder only_the_command_line_allows_outside
+  errors_never_quote_a_file_that_is_not_json paths_with_control_characters_are_refused
+  terminal_output_is_escaped xml_writers_drop_what_xml_forbids
+  latex_overlay_compiles_whatever_the_text files_take_the_umask_and_keep_their_mode
+  png_record_holds_no_absolute_path long_names_bounded_fps_and_resume_cleans_its_temporaries)
+foreach(_case ${ROTVIZ_HARDENING_CASES})
+  add_test(NAME hardening.${_case}
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/hardening_test.py $<TARGET_FILE:rotviz>
+            ${PROJECT_SOURCE_DIR} ${_case})
+  set_tests_properties(hardening.${_case} PROPERTIES ENVIRONMENT "${ROTVIZ_TEST_ENV}" TIMEOUT 180)
+endforeach()
