@@ -289,7 +289,11 @@ def init_starts_a_working_suite():
               f"scenes {m['figures']}")
         for f in m["figures"]:
             check(cli_test.png_header(os.path.join(suite, f["golden"]))[:2] == (640, 360), f["golden"])
-        out, _ = expect_exit(0, manifest)
+        # The scenes lie outside the suite's folder: the manifest reaches them only when the
+        # command line allows their folder, as --init says.
+        check(f"run it as `rotviz test {manifest} --allow-outside {scenes}`" in out, out)
+        expect_one_line_error("test", manifest, code=2, contains=("leads outside",))
+        out, _ = expect_exit(0, manifest, "--allow-outside", scenes)
         check("2 figures, 2 passed" in out, out)
         expect_one_line_error("test", "--init", suite, code=2, contains=("already exists",))
         expect_one_line_error("test", "--init", os.path.join(d, "other"), os.path.join(scenes, "axis-angle.json"),

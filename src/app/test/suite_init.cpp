@@ -6,6 +6,7 @@
 #include "output/atomic_file.hpp"
 #include "scene/preset.hpp"
 #include "scene/scene_error.hpp"
+#include "scene/user_text.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -37,13 +38,20 @@ int init_suite(const std::string& dir, const std::vector<std::string>& scene_fil
     for (const std::string& preset : scene::preset_names()) add(preset, preset, "preset " + preset);
   }
   const fs::path base = fs::absolute(dir);
+  // Scene files outside DIR: the manifest cannot reach them by itself (docs/hardening.md, paths);
+  // the user named them here, so this run allows their folders, and says how to run it again.
+  std::set<std::string> outside;
   for (const std::string& file : scene_files) {
     if (fs::path(file).extension() != ".json") {
       throw ManifestError("--init: '" + file + "' is not a scene file (.json)");
     }
     try {
       const std::string name = scene::load_scene(file).name;
-      add(name, fs::absolute(file).lexically_normal().lexically_relative(base).string(), file);
+      const fs::path relative = fs::absolute(file).lexically_normal().lexically_relative(base);
+      add(name, relative.string(), file);
+      if (relative.empty() || *relative.begin() == "..") {
+        outside.insert(fs::absolute(file).lexically_normal().parent_path().string());
+      }
     } catch (const scene::SceneError& e) {
       throw ManifestError(std::string("--init: ") + e.what());
     }
@@ -53,11 +61,21 @@ int init_suite(const std::string& dir, const std::vector<std::string>& scene_fil
   prepare_directory(dir);
   write_atomically(manifest.string(),
                    [&](std::FILE* f) { std::fwrite(text.data(), 1, text.size(), f); });
-  std::printf("wrote %s (%zu figures); making their goldens\n", manifest.c_str(), figures.size());
+  std::printf("wrote %s (%zu figures); making their goldens\n",
+              scene::printable_text(manifest.string()).c_str(), figures.size());
   SuiteOptions options;
   options.manifest = manifest.string();
   options.jobs = jobs;
   options.update = true;
+  options.allow_outside.assign(outside.begin(), outside.end());
+  if (!outside.empty()) {
+    std::string flags;
+    for (const std::string& folder : outside) flags += " --allow-outside " + folder;
+    std::printf("its scene files lie outside %s: run it as `rotviz test %s%s`\n",
+                scene::printable_text(dir).c_str(),
+                scene::printable_text(manifest.string()).c_str(),
+                scene::printable_text(flags).c_str());
+  }
   return run_suite(options);
 }
 
