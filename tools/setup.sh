@@ -28,7 +28,8 @@ packages=(
 # comparison benchmarks' and reference data's Python, clang and valgrind for the fuzz targets
 # and memcheck, help2man for the man page, dpkg-dev (dpkg-shlibdeps) and man-db for the package
 # and its test, python3-pil, python3-jsonschema and chromium for rotviz test's report tests,
-# librsvg2-bin, poppler-utils and TeX Live for the vector figures' tests.
+# librsvg2-bin, poppler-utils and TeX Live for the vector figures' tests, libxml2-utils (xmllint)
+# for the hardening tests' XML checks.
 if ((tests)); then
   packages+=(
     xvfb xauth
@@ -37,7 +38,7 @@ if ((tests)); then
     clang-14 libclang-rt-14-dev valgrind
     help2man dpkg-dev man-db
     python3-pil python3-jsonschema chromium
-    librsvg2-bin poppler-utils texlive-latex-base texlive-pictures
+    librsvg2-bin poppler-utils texlive-latex-base texlive-pictures libxml2-utils
   )
 fi
 
