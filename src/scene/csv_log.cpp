@@ -6,6 +6,7 @@
 #include "scene/log_columns.hpp"
 #include "scene/log_reader.hpp"
 #include "scene/scene_error.hpp"
+#include "scene/user_text.hpp"
 
 #include <memory>
 
@@ -25,10 +26,12 @@ std::size_t find_column(const std::vector<std::string>& header, const std::strin
   for (std::size_t i = 0; i < header.size(); ++i)
     if (header[i] == name) return i;
   std::string names;
-  for (std::size_t i = 0; i < header.size() && i < 20; ++i) names += (i ? ", " : "") + header[i];
+  for (std::size_t i = 0; i < header.size() && i < 20; ++i)
+    names += (i ? ", " : "") + printable_text(header[i], kQuotedChars);
   if (header.size() > 20) names += ", ...";
   fail(path, "line", line,
-       "the header has no column \"" + name + "\" named in --columns (its columns: " + names + ")");
+       "the header has no column \"" + printable_text(name, kQuotedChars) +
+           "\" named in --columns (its columns: " + names + ")");
 }
 
 }  // namespace
