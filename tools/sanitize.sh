@@ -38,5 +38,7 @@ export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 # that are not instrumented, run on a 120 MB instrumented binary whose commands (--help,
 # --version, the completion) the cli tests already run under the sanitizers. They too run in
 # the plain build only, and so the man page and completion (target rotviz_docs) are not built.
+# docs.first_command_leaves_a_clean_clone builds a plain rotviz of its own in a fresh clone and
+# runs that: nothing in it is instrumented, so it too runs in the plain stage only.
 ctest --test-dir build-asan --output-on-failure -j2 \
-  -E '^(animation\.(gif_memory_does_not_grow_with_frames|long_sequence_stays_flat)|package\..*)$'
+  -E '^(animation\.(gif_memory_does_not_grow_with_frames|long_sequence_stays_flat)|package\..*|docs\.first_command_leaves_a_clean_clone)$'

@@ -20,6 +20,7 @@ add_executable(rotviz
   convert/convert.cpp
   convert/convert_json.cpp
   convert/convert_line.cpp
+  convert/convert_log.cpp
   convert/convert_rotation.cpp
   # viewer
   viewer/script_runner.cpp
@@ -37,6 +38,7 @@ add_executable(rotviz
   test/figure_render.cpp
   test/figure_result.cpp
   test/manifest.cpp
+  test/report_directory.cpp
   test/report_html.cpp
   test/report_junit.cpp
   test/report_summary.cpp

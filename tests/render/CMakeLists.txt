@@ -30,6 +30,12 @@ rotviz_add_gtest(static_layer_tests
   SOURCES static_layer_test.cpp
   LIBS rotviz_scene rotviz_render)
 
+# A long sequence: the same views do the same work (indices drawn, primitives copied, text) and
+# the heap stays flat (one context; counters, not clocks).
+rotviz_add_gtest(long_run_tests
+  SOURCES long_run_test.cpp
+  LIBS rotviz_scene rotviz_render)
+
 # LeakSanitizer at exit with a dlopened library's dynamic TLS block where GCC 12's runtime
 # misreads it (the cause of the ASan crash of 2026-12-17, docs/hardening.md): the test program
 # places the block and must end cleanly under tools/sanitize.sh's options; other builds skip it.
