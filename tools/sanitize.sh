@@ -12,6 +12,7 @@ cd "$(dirname "$0")/.."
 sanitize="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
 launcher=()
 if command -v ccache >/dev/null; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
+export CCACHE_BASEDIR="$PWD"  # paths relative to the checkout: another clone hits the same cache
 cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo "${launcher[@]}" \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
   -DCMAKE_CXX_FLAGS="$sanitize" -DCMAKE_EXE_LINKER_FLAGS="$sanitize" \
@@ -40,5 +41,8 @@ export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 # the plain build only, and so the man page and completion (target rotviz_docs) are not built.
 # docs.first_command_leaves_a_clean_clone builds a plain rotviz of its own in a fresh clone and
 # runs that: nothing in it is instrumented, so it too runs in the plain stage only.
+# reproducible.renders_are_what_the_binary_makes checks the repository's renders/ against the
+# binary (the gallery's stills at 1920x1080): a fact about the committed files, which the plain
+# stage establishes; the same rendering paths run under the sanitizers in gallery.* and vector.*.
 ctest --test-dir build-asan --output-on-failure -j2 \
-  -E '^(animation\.(gif_memory_does_not_grow_with_frames|long_sequence_stays_flat)|package\..*|docs\.first_command_leaves_a_clean_clone)$'
+  -E '^(animation\.(gif_memory_does_not_grow_with_frames|long_sequence_stays_flat)|package\..*|docs\.first_command_leaves_a_clean_clone|reproducible\.renders_are_what_the_binary_makes)$'
