@@ -5,6 +5,7 @@
 #include "app/commands/diff.hpp"
 #include "app/commands/gallery.hpp"
 #include "app/process/huge_pages.hpp"
+#include "app/process/interrupt_signals.hpp"
 #include "app/commands/list.hpp"
 #include "app/commands/new_command.hpp"
 #include "app/commands/render_command.hpp"
@@ -56,6 +57,10 @@ int main(int argc, char** argv) {
     if (!cmd.app->parsed()) continue;
     try {
       return cmd.run();
+    } catch (const rotviz::scene::EvaluationStopped& e) {
+      // SIGINT or SIGTERM during an evaluation: the unwinding removed every temporary.
+      std::fprintf(stderr, "rotviz: stopped by %s\n", rotviz::signal_name(e.signal()));
+      return rotviz::interrupted_status(e.signal());
     } catch (const rotviz::scene::SceneError& e) {
       std::fprintf(stderr, "rotviz: %s\n", rotviz::scene::printable_text(e.what()).c_str());
     } catch (const rotviz::RenderError& e) {

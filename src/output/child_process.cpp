@@ -186,6 +186,10 @@ void ChildProcess::kill() {
   close_and_wait();
 }
 
+void ChildProcess::terminate() const {
+  if (pid_ >= 0) ::kill(pid_, SIGTERM);
+}
+
 std::string ChildProcess::last_error_line() const {
   const off_t end = lseek(stderr_fd_, 0, SEEK_END);
   const off_t start = std::max<off_t>(0, end - 4096);

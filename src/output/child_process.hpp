@@ -37,6 +37,9 @@ class ChildProcess {
   int close_and_wait();
   /// Kills the child (SIGKILL) and reaps it; nothing if it has already been reaped.
   void kill();
+  /// Asks the child to stop: SIGTERM to it (it is still reaped by close_and_wait or kill). Safe
+  /// beside a read_line in another thread as long as neither reaps it meanwhile.
+  void terminate() const;
   /// The last non-empty line the child wrote to stderr, at most 300 bytes.
   std::string last_error_line() const;
 

@@ -87,6 +87,12 @@ TextOverlay::TextOverlay() {
   ImGuiIO& io = ImGui::GetIO();
   io.IniFilename = nullptr;  // no imgui.ini: nothing is read or written
   io.LogFilename = nullptr;
+  // ImguiDraw draws each command from its VtxOffset (glDrawElementsBaseVertex), so one draw
+  // list may hold more than the 65536 vertices its 16-bit indices reach: ImGui starts a new
+  // command at a new offset before that. A label is 9 copies of its text (the halo), 4 vertices
+  // a glyph: 200 labels of ten characters are 72000 vertices, and kMaxLabels labels of
+  // kMaxLabelBytes each about 9 million; one AddText stays below 65536 (kMaxLabelBytes · 4).
+  io.BackendFlags |= ImGuiBackendFlags_RendererHasVtxOffset;
   ImGui::SetCurrentContext(caller);  // CreateContext made it current only if none was
 }
 

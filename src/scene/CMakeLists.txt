@@ -21,6 +21,7 @@ add_library(rotviz_scene STATIC
   text_template.cpp
   timeline.cpp
   user_text.cpp
+  work_budget.cpp
 )
 file(GLOB ROTVIZ_PRESETS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/assets/scenes/*.json)
 rotviz_embed(rotviz_scene preset_sources ${ROTVIZ_PRESETS})

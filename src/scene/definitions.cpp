@@ -170,9 +170,13 @@ class Reader {
 
 }  // namespace
 
-std::optional<Value> Definitions::value(const std::string& name, const Variables& vars) const {
+std::optional<Value> Definitions::value(const std::string& name, const Variables& vars,
+                                        WorkBudget* budget) const {
   const auto it = expressions.find(name);
-  if (it != expressions.end()) return it->second.evaluate(vars);
+  if (it != expressions.end()) {
+    if (budget) budget->charge(it->second.size());
+    return it->second.evaluate(vars);
+  }
   if (rotations.count(name) != 0) {
     throw SceneError("'" + name +
                      "' is a defined rotation; an expression takes numbers and "

@@ -14,6 +14,7 @@
 #include "scene/expression.hpp"
 #include "scene/parameter.hpp"
 #include "scene/rotation_spec.hpp"
+#include "scene/work_budget.hpp"
 
 #include <nlohmann/json_fwd.hpp>
 
@@ -38,8 +39,10 @@ struct Definitions {
   std::map<std::string, std::shared_ptr<const RotationSpec>> rotations;
 
   /// The value of the defined expression `name` evaluated with `vars`; nothing when no
-  /// expression has that name. Throws SceneError when `name` is a defined rotation.
-  std::optional<Value> value(const std::string& name, const Variables& vars) const;
+  /// expression has that name. Throws SceneError when `name` is a defined rotation. Each
+  /// evaluation charges `budget` (when given) the expression's nodes first.
+  std::optional<Value> value(const std::string& name, const Variables& vars,
+                             WorkBudget* budget = nullptr) const;
   /// Finds a defined rotation for RotationSpec::parse; throws SceneError naming `where` and the
   /// defined rotations for an unknown name.
   RotationLookup lookup() const;

@@ -16,6 +16,7 @@ struct Context {
   const ParameterSet& params;
   const TrackValues& tracks;
   const Definitions& definitions;
+  WorkBudget* budget;  // the frame's, shared by the copies a trail makes for its samples
   double t, frame, frames, seconds;
   double span;  // seconds from t = 0 to t = 1: tracks are read at t · span (a trail's τ too)
 
@@ -28,7 +29,7 @@ struct Context {
       if (std::optional<Value> v = tracks.variable(name, t * span)) return v;
       if (std::optional<Value> v = params.variable(name)) return v;
       // A definition is evaluated with these variables, so inside a trail it sees the trail's t.
-      return definitions.value(name, variables());
+      return definitions.value(name, variables(), budget);
     };
   }
 };
@@ -47,6 +48,7 @@ class Builder {
       : ctx_(ctx), vars_(ctx.variables()), labels_(labels), out_(out) {}
 
   void operator()(const FrameElement& f) {
+    ctx_.budget->charge(f.rotation.size());
     const Eigen::Matrix3d r = f.rotation.evaluate(vars_, ctx_.params);
     const Eigen::Vector3d origin = f.origin.vector(vars_);
     const double s = f.scale.scalar(vars_);
@@ -159,11 +161,14 @@ class Builder {
     expand_quaternion_path(e, vars_, samples, q_at, parts);
     for (Primitive& p : parts) add(std::move(p));
     if (labels_) {
+      ctx_.budget->charge(e.rotation.size());  // q at the path's end, once more
       for (Label& l : quaternion_path_labels(e, vars_, ctx_.params, q_at)) add(std::move(l));
     }
   }
 
   void operator()(const GimbalElement& g) {
+    // The rotation is evaluated twice: for the rings and for the labels.
+    if (g.rotation) ctx_.budget->charge(saturating_multiply(2, g.rotation->size()));
     std::vector<Primitive> parts;
     expand_gimbal(g, vars_, ctx_.params, parts);
     for (Primitive& p : parts) add(std::move(p));
@@ -181,12 +186,14 @@ class Builder {
  private:
   // A trail's rotation is evaluated once a sample: bound the frame's total before any of it.
   void count_trail_work(std::size_t samples, const RotationSpec& rotation) {
-    trail_work_ += samples * rotation.size();
+    const std::size_t work = saturating_multiply(samples, rotation.size());
+    trail_work_ = saturating_add(trail_work_, work);
     if (trail_work_ > kMaxTrailWork) {
       throw SceneError("the trails of one frame would evaluate more than " +
                        std::to_string(kMaxTrailWork) +
                        " expression nodes (fewer samples or simpler rotations)");
     }
+    ctx_.budget->charge(work);
   }
   void label(const TextTemplate& text, const Eigen::Vector3d& anchor, const Eigen::Vector3d& away,
              const Color& color) {
@@ -195,6 +202,10 @@ class Builder {
   void add(Label l) {
     if (out_.labels.size() >= kMaxLabels) {
       throw SceneError("more than " + std::to_string(kMaxLabels) + " labels");
+    }
+    if (l.text.size() > kMaxLabelBytes) {
+      throw SceneError("a label of " + std::to_string(l.text.size()) + " bytes; the limit is " +
+                       std::to_string(kMaxLabelBytes));
     }
     l.color = ink(l.color);
     out_.labels.push_back(std::move(l));
@@ -263,7 +274,14 @@ int still_frame(const SceneDescription& d, const ParameterSet& params) {
   return std::min(frames - 1, static_cast<int>(std::lround(s * last)));
 }
 
-Scene evaluate(const SceneDescription& d, const ParameterSet& params, int frame) {
+Scene evaluate(const SceneDescription& d, const ParameterSet& params, int frame,
+               const StopCheck& stop) {
+  WorkBudget budget(stop);
+  return evaluate(d, params, frame, budget);
+}
+
+Scene evaluate(const SceneDescription& d, const ParameterSet& params, int frame,
+               WorkBudget& budget) {
   const int frames = frame_count(d, params);
   if (frame < 0 || frame >= frames) {
     throw SceneError(d.name + ": frame " + std::to_string(frame) + " is outside 0.." +
@@ -271,8 +289,15 @@ Scene evaluate(const SceneDescription& d, const ParameterSet& params, int frame)
   }
   const TrackValues tracks(d.timeline, params);
   const int last = d.timeline.loop ? frames : frames - 1;
-  const Context ctx{params, tracks, d.definitions, time_of(d, frame, frames), static_cast<double>(frame),
-                    static_cast<double>(frames), frame / d.timeline.fps, last / d.timeline.fps};
+  const Context ctx{params,
+                    tracks,
+                    d.definitions,
+                    &budget,
+                    time_of(d, frame, frames),
+                    static_cast<double>(frame),
+                    static_cast<double>(frames),
+                    frame / d.timeline.fps,
+                    last / d.timeline.fps};
   Scene s;
   Builder build(ctx, switched_on(params, "labels", true), s);
   const Variables& vars = build.variables();  // the camera's parameters may have tracks
@@ -287,6 +312,7 @@ Scene evaluate(const SceneDescription& d, const ParameterSet& params, int frame)
   s.lights = d.lights;
   s.ambient = d.ambient;
   for (const Element& e : d.elements) {
+    budget.check_stop();
     try {
       if (e.visible.scalar(build.variables()) == 0.0) continue;
       std::visit(build, e.shape);
@@ -305,6 +331,7 @@ Scene evaluate(const SceneDescription& d, const ParameterSet& params, int frame)
   }
   if (d.readout && switched_on(params, "readout", false)) {
     try {
+      budget.charge(d.readout->rotation.size());
       s.readout = make_readout(d.readout->rotation.evaluate(build.variables(), params),
                                resolve_sequence(d.readout->sequence, params));
     } catch (const SceneError& err) {

@@ -4,6 +4,7 @@
 #include "scene/scene.hpp"
 #include "scene/scene_description.hpp"
 #include "scene/scene_limits.hpp"
+#include "scene/work_budget.hpp"
 
 namespace rotviz::scene {
 
@@ -15,7 +16,14 @@ int still_frame(const SceneDescription& d, const ParameterSet& params);
 double time_of(const SceneDescription& d, int frame, int frames);
 
 /// The scene at `frame`. Expressions see the parameters and t, frame, frames, time (seconds).
-/// Throws SceneError naming the element for any evaluation failure.
-Scene evaluate(const SceneDescription& d, const ParameterSet& params, int frame);
+/// Throws SceneError naming the element for any evaluation failure, the work budget
+/// (kMaxFrameWork) included; EvaluationStopped when `stop` reports a signal (it is asked
+/// between elements and every kStopCheckUnits units of work).
+Scene evaluate(const SceneDescription& d, const ParameterSet& params, int frame,
+               const StopCheck& stop = {});
+/// The same within `budget` (a frame's is WorkBudget(stop)); budget.used() is then the work the
+/// frame took.
+Scene evaluate(const SceneDescription& d, const ParameterSet& params, int frame,
+               WorkBudget& budget);
 
 }  // namespace rotviz::scene

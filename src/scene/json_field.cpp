@@ -25,19 +25,20 @@ std::string line_column(const std::string& text, std::size_t offset) {
 
 }  // namespace
 
-nlohmann::json parse_json_text(const std::string& text, const std::string& origin) {
-  using nlohmann::json;
+template <class Json>
+Json parse_json_text(const std::string& text, const std::string& origin, int max_depth) {
+  using json = Json;
   try {
     // Refused while parsing, before deeper values exist (see kMaxJsonDepth).
-    const json::parser_callback_t depth_limit = [&](int depth, json::parse_event_t, json&) {
-      if (depth > kMaxJsonDepth) {
-        throw SceneError(origin + ": JSON nested more than " + std::to_string(kMaxJsonDepth) +
-                         " deep");
+    const typename json::parser_callback_t depth_limit = [&](int depth,
+                                                             typename json::parse_event_t, json&) {
+      if (depth > max_depth) {
+        throw SceneError(origin + ": JSON nested more than " + std::to_string(max_depth) + " deep");
       }
       return true;
     };
     return json::parse(text, depth_limit);
-  } catch (const json::parse_error& e) {
+  } catch (const typename json::parse_error& e) {
     // nlohmann's "[json.exception...] parse error at line L, column C: WHAT": keep WHAT, which
     // ends with the text last read (it may hold ": " itself, or any bytes: SceneError keeps
     // them printable).
@@ -47,7 +48,7 @@ nlohmann::json parse_json_text(const std::string& text, const std::string& origi
     if (colon != std::string::npos) what = what.substr(colon + 2);
     throw SceneError(origin + ": malformed JSON at " + line_column(text, e.byte - (e.byte > 0)) +
                      ": " + what);
-  } catch (const json::out_of_range& e) {
+  } catch (const typename json::out_of_range& e) {
     // A number beyond the range of a double (1e999): found by fuzzing; it used to escape as an
     // uncaught exception and abort.
     const std::string what = e.what();
@@ -55,6 +56,11 @@ nlohmann::json parse_json_text(const std::string& text, const std::string& origi
                      " (numbers must lie within ±1.8e308)");
   }
 }
+
+template nlohmann::json parse_json_text<nlohmann::json>(const std::string&, const std::string&,
+                                                        int);
+template nlohmann::ordered_json parse_json_text<nlohmann::ordered_json>(const std::string&,
+                                                                        const std::string&, int);
 
 void check_keys(const nlohmann::json& j, const std::string& where,
                 std::initializer_list<const char*> allowed) {

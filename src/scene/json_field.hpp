@@ -2,6 +2,7 @@
 // Reading scene JSON with errors that name the place: "elements[2].color: …".
 #include "scene/color.hpp"
 #include "scene/expression.hpp"
+#include "scene/scene_limits.hpp"
 #include "scene/text_template.hpp"
 
 #include <nlohmann/json.hpp>
@@ -12,10 +13,14 @@
 
 namespace rotviz::scene {
 
-/// Parses JSON text. Throws SceneError naming `origin`: a syntax error with its line and column,
-/// nesting deeper than kMaxJsonDepth (refused while parsing, before the deeper values exist),
-/// a number beyond the range of a double.
-nlohmann::json parse_json_text(const std::string& text, const std::string& origin);
+/// Parses JSON text: the one JSON parser of rotviz (every reader calls it, so every parse has a
+/// depth limit). Throws SceneError naming `origin`: a syntax error with its line and column,
+/// nesting deeper than `max_depth` (refused while parsing, before the deeper values exist, so
+/// no recursion over them can run off the stack), a number beyond the range of a double.
+/// `Json` is nlohmann::json or nlohmann::ordered_json (which keeps the keys' order).
+template <class Json = nlohmann::json>
+Json parse_json_text(const std::string& text, const std::string& origin,
+                     int max_depth = kMaxJsonDepth);
 /// Throws SceneError if `j` is not an object or has a key outside `allowed`.
 void check_keys(const nlohmann::json& j, const std::string& where,
                 std::initializer_list<const char*> allowed);

@@ -3,6 +3,7 @@
 #include "scene/json_field.hpp"
 #include "scene/scene_error.hpp"
 #include "scene/timeline.hpp"
+#include "scene/work_budget.hpp"
 #include "so3/axis_angle.hpp"
 #include "so3/error.hpp"
 #include "so3/euler.hpp"
@@ -93,6 +94,7 @@ RotationSpec RotationSpec::parse(const nlohmann::json& j, const std::string& whe
     r.kind = Kind::named;
     r.track = j.get<std::string>();
     r.definition = rotations(r.track, where);
+    r.definition_size = r.definition->size();
     return r;
   }
   if (!j.is_object() || j.size() != 1) {
@@ -164,10 +166,10 @@ RotationSpec RotationSpec::parse(const nlohmann::json& j, const std::string& whe
 }
 
 std::size_t RotationSpec::size() const {
-  std::size_t n = 1;
-  for (const Expression& e : numbers) n += e.size();
-  for (const RotationSpec& f : factors) n += f.size();
-  if (definition) n += definition->size();
+  // A compose of 8 copies of a compose of 8 copies ... 16 levels deep is 8^16 rotations.
+  std::size_t n = saturating_add(1, definition_size);
+  for (const Expression& e : numbers) n = saturating_add(n, e.size());
+  for (const RotationSpec& f : factors) n = saturating_add(n, f.size());
   return n;
 }
 

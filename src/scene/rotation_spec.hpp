@@ -38,6 +38,7 @@ struct RotationSpec {
   std::vector<RotationSpec> factors;  // compose; slerp: from, to (and numbers[0] is t)
   std::string track;                  // track: the rotation track's name; named: the name
   std::shared_ptr<const RotationSpec> definition;  // named: the defined rotation
+  std::size_t definition_size = 0;  // named: definition->size(), counted once when parsed
 
   /// Reads the JSON form above; `where` names the place in the file for error messages. A name
   /// is looked up with `rotations`; without it a name is an error.
@@ -50,7 +51,10 @@ struct RotationSpec {
   /// normalized as written; compose is the Hamilton product of its factors' quaternions.
   /// The other forms are matrices, whose quaternion has no continuous sign: SceneError.
   so3::Quaternion quaternion(const Variables& vars, const ParameterSet& params) const;
-  /// Expression nodes of one evaluation, plus one per rotation: the work of evaluate().
+  /// Expression nodes of one evaluation, plus one per rotation, every use of a defined rotation
+  /// counted (saturating at the largest size_t): the work of evaluate(), not counting the
+  /// defined expressions its expressions use (the evaluation's WorkBudget counts those). Linear
+  /// in the written tree: a defined rotation's size is counted once, when it is parsed.
   std::size_t size() const;
 };
 

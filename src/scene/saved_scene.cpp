@@ -1,5 +1,7 @@
 #include "scene/saved_scene.hpp"
 
+#include "scene/json_field.hpp"
+
 #include <nlohmann/json.hpp>
 
 namespace rotviz::scene {
@@ -16,7 +18,7 @@ nlohmann::ordered_json to_json(const ParameterValue& v) {
 }  // namespace
 
 std::string with_values(const std::string& source, const ParameterSet& params) {
-  nlohmann::ordered_json j = nlohmann::ordered_json::parse(source);
+  nlohmann::ordered_json j = parse_json_text<nlohmann::ordered_json>(source, "the scene");
   if (j.contains("parameters")) {
     for (auto& p : j["parameters"]) p["default"] = to_json(params.get(p["name"].get<std::string>()));
   }

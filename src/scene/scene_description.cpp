@@ -472,7 +472,9 @@ Element parse_element(const json& j, const std::string& where, const RotationLoo
   } else if (type == "patch") {
     const FieldTable& t = patch_fields();
     t.check_keys(j, where);
-    const json theta = j.contains("theta") ? j["theta"] : json::parse(*t.field("theta").fallback);
+    const json theta = j.contains("theta")
+                           ? j["theta"]
+                           : parse_json_text(*t.field("theta").fallback, where + ".theta");
     const auto range = parse_expressions(theta, 2, where + ".theta");
     e.shape = PatchElement{t.expression(j, "center", where), t.expression(j, "pole", where),
                            t.expression(j, "radius", where), range[0],

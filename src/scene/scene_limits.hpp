@@ -42,8 +42,11 @@ constexpr int kMaxGridLines = 64;
 constexpr int kMaxGimbalFamily = 12;
 /// Primitives (arrows, spheres, tubes, rings, patches) of one frame.
 constexpr std::size_t kMaxPrimitives = 100000;
-/// Text labels of one frame.
+/// Text labels of one frame, and the longest label (bytes of its text with its {fields}
+/// filled in: one line beside a point; 1000 of them at this length draw about 9 million
+/// vertices, 180 MB).
 constexpr std::size_t kMaxLabels = 1000;
+constexpr std::size_t kMaxLabelBytes = 256;
 /// Points of all tubes of one frame together (24 bytes each: 24 MB at the limit).
 constexpr std::size_t kMaxPointsPerFrame = 1000000;
 /// Expression nodes evaluated for the samples of all trails of one frame together: a trail

@@ -3,10 +3,12 @@
 #include "scene/color.hpp"
 #include "scene/definitions.hpp"
 #include "scene/field_table.hpp"
+#include "scene/json_field.hpp"
 #include "scene/parameter.hpp"
 #include "scene/readout.hpp"
 #include "scene/rotation_spec.hpp"
 #include "scene/scene_description.hpp"
+#include "scene/scene_error.hpp"
 #include "scene/timeline.hpp"
 #include "so3/euler.hpp"
 
@@ -92,8 +94,12 @@ json field_schema(const Field& f) {
   // A $ref beside other keywords is fine in 2020-12; editors show the description.
   s["description"] = f.description;
   if (f.fallback) {
-    const json value = json::parse(*f.fallback, nullptr, false);
-    s["default"] = value.is_discarded() ? json(*f.fallback) : value;
+    // A fallback is JSON (a number, [x, y, z]) or an expression's text (kept as a string).
+    try {
+      s["default"] = parse_json_text(*f.fallback, f.key);
+    } catch (const SceneError&) {
+      s["default"] = *f.fallback;
+    }
   }
   return s;
 }

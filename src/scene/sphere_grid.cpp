@@ -49,8 +49,9 @@ SphereGridElement parse_sphere_grid(const nlohmann::json& j, const std::string& 
   g.center = t.expression(j, "center", where);
   g.radius = t.expression(j, "radius", where);
   g.pole = t.expression(j, "pole", where);
-  const nlohmann::json theta =
-      j.contains("theta") ? j["theta"] : nlohmann::json::parse(*t.field("theta").fallback);
+  const nlohmann::json theta = j.contains("theta")
+                                   ? j["theta"]
+                                   : parse_json_text(*t.field("theta").fallback, where + ".theta");
   const auto range = parse_expressions(theta, 2, where + ".theta");
   g.theta0 = range[0];
   g.theta1 = range[1];

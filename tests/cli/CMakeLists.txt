@@ -155,3 +155,13 @@ foreach(_case ${ROTVIZ_VECTOR_CASES})
             ${PROJECT_SOURCE_DIR} ${_case})
   set_tests_properties(vector.${_case} PROPERTIES ENVIRONMENT "${ROTVIZ_TEST_ENV}" TIMEOUT 120)
 endforeach()
+
+# Issue 31's crash and hang findings: a PNG record nested 100000 deep, labels at their limits,
+# scenes of endless work (the work budget), stop signals in a long evaluation: untrusted_test.py.
+foreach(_case deep_png_record_is_refused labels_at_the_limits_render endless_scenes_are_refused
+              signals_stop_a_long_evaluation signals_stop_rotviz_test_and_its_workers)
+  add_test(NAME cli.${_case}
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/untrusted_test.py $<TARGET_FILE:rotviz>
+            ${PROJECT_SOURCE_DIR} ${_case})
+  set_tests_properties(cli.${_case} PROPERTIES ENVIRONMENT "${ROTVIZ_TEST_ENV}" TIMEOUT 300)
+endforeach()

@@ -159,5 +159,22 @@ TEST(SceneLimits, TitleAndDescriptionLength) {
       R"({"name": "s", "description": ")" + std::string(kMaxTextBytes, 'd') + "\"}", "t"));
 }
 
+TEST(SceneLimits, LabelsOfOneFrame) {
+  // kMaxLabels labels of the longest text allowed (the renderer draws this: text_render_test).
+  const std::string longest = std::string(kMaxLabelBytes - 1, 'L') + "{t:.0f}";  // "0" filled in
+  const std::string label = R"({"type": "label", "at": [0, 0, 0], "text": ")" + longest + "\"}";
+  const SceneDescription d = parse_scene(scene_with(repeated(label, kMaxLabels)), "t");
+  const Scene s = evaluate(d, ParameterSet(d.parameters), 0);
+  ASSERT_EQ(s.labels.size(), kMaxLabels);
+  EXPECT_EQ(s.labels[0].text.size(), kMaxLabelBytes);
+  const std::string more = evaluate_error(scene_with(repeated(label, kMaxLabels + 1)));
+  EXPECT_TRUE(contains(more, "elements[1000]: more than 1000 labels")) << more;
+  // The length is that of the text drawn, its fields filled in.
+  const std::string filled = R"({"type": "label", "at": [0, 0, 0], "text": ")" +
+                             std::string(kMaxLabelBytes - 2, 'L') + "{t:.3f}\"}";
+  const std::string m = evaluate_error(scene_with(R"({"type": "frame"},)" + filled));
+  EXPECT_TRUE(contains(m, "elements[1]: a label of 259 bytes; the limit is 256")) << m;
+}
+
 }  // namespace
 }  // namespace rotviz::scene

@@ -95,12 +95,17 @@ int render_sequence(const LoadedScene& scene, const SequenceJob& job, InterruptS
   // 100000 frames that takes seconds: a stop signal is honoured here too). The scenes are not
   // kept but evaluated again as they are rendered: kMaxFrames of them would not fit in memory.
   for (int f : frames) {
-    if (const int signal = signals.received(); signal != 0) {
+    int signal = signals.received();
+    try {
+      if (signal == 0) scene::evaluate(scene.description, scene.params, f, signals.stop_check());
+    } catch (const scene::EvaluationStopped& e) {
+      signal = e.signal();
+    }
+    if (signal != 0) {
       std::fprintf(stderr, "rotviz: stopped by %s before the first frame; nothing was written\n",
                    signal_name(signal));
       return interrupted_status(signal);
     }
-    scene::evaluate(scene.description, scene.params, f);
   }
 
   // --- Render frame n+1 while a worker hands frame n to the sink ----------------------------
@@ -119,8 +124,15 @@ int render_sequence(const LoadedScene& scene, const SequenceJob& job, InterruptS
   for (; pass < passes && signals.received() == 0; ++pass) {
     if (pass > 0) sink->next_pass();
     for (done = 0; done < frames.size() && signals.received() == 0; ++done) {
+      scene::Scene frame;
+      try {
+        frame =
+            scene::evaluate(scene.description, scene.params, frames[done], signals.stop_check());
+      } catch (const scene::EvaluationStopped&) {
+        break;  // signals.received() holds the signal: the loops end and report it below
+      }
       Image image = writer.take_buffer();
-      renderer.render(scene::evaluate(scene.description, scene.params, frames[done]), image);
+      renderer.render(frame, image);
       writer.submit(std::move(image), frames[done]);
       progress.frame_done();
     }

@@ -13,8 +13,8 @@
 
 namespace rotviz {
 
-scene::Scene sheet_tile_scene(const LoadedScene& scene, int frame) {
-  scene::Scene tile = scene::evaluate(scene.description, scene.params, frame);
+scene::Scene sheet_tile_scene(const LoadedScene& scene, int frame, const scene::StopCheck& stop) {
+  scene::Scene tile = scene::evaluate(scene.description, scene.params, frame, stop);
   tile.title.clear();
   tile.caption.clear();
   return tile;
@@ -26,7 +26,7 @@ int render_sheet(const LoadedScene& scene, const std::vector<int>& frames,
                  InterruptSignals& signals) {
   // The band under each tile says its frame and time.
   std::vector<scene::Scene> scenes;
-  for (int f : frames) scenes.push_back(sheet_tile_scene(scene, f));
+  for (int f : frames) scenes.push_back(sheet_tile_scene(scene, f, signals.stop_check()));
 
   Progress progress(static_cast<int>(frames.size()), quiet);
   Context context;

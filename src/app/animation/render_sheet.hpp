@@ -14,7 +14,8 @@ namespace rotviz {
 
 /// Frame `frame` of the scene as a tile of a sheet or strip: without its title and caption,
 /// which would repeat in every cell.
-scene::Scene sheet_tile_scene(const LoadedScene& scene, int frame);
+scene::Scene sheet_tile_scene(const LoadedScene& scene, int frame,
+                              const scene::StopCheck& stop = {});
 
 /// Renders `frames` (each `supersample`× larger, filtered down) into the cells of `layout` and
 /// writes `out` (a .png) with `png`'s metadata. Returns the exit status: 0, or

@@ -41,7 +41,7 @@ int whole(const json& j, const char* key, const std::string& where, int lo, int 
 
 std::string to_json(const FigureRecord& r) {
   json j;
-  j["scene"] = json::parse(r.scene);
+  j["scene"] = scene::parse_json_text(r.scene, r.origin);
   j["origin"] = r.origin;
   j["set"] = r.assignments;
   j["degrees"] = r.degrees;
@@ -58,21 +58,20 @@ std::string to_json(const FigureRecord& r) {
 }
 
 FigureRecord read_figure_record(const std::string& png_path) {
-  const PngFile png = load_png(png_path);
+  return figure_record_of(load_png(png_path).text, png_path);
+}
+
+FigureRecord figure_record_of(const PngText& text, const std::string& png_path) {
   const std::string where = png_path + ": " + kFigureRecordKeyword;
-  const auto it = std::find_if(png.text.begin(), png.text.end(),
+  const auto it = std::find_if(text.begin(), text.end(),
                                [](const auto& t) { return t.first == kFigureRecordKeyword; });
-  if (it == png.text.end()) {
+  if (it == text.end()) {
     throw OutputError("'" + png_path + "' has no " + kFigureRecordKeyword +
                       " text chunk; only figures written by `rotviz render` (one frame or a "
                       "strip) carry the scene that made them");
   }
-  json j;
-  try {
-    j = json::parse(it->second);
-  } catch (const json::parse_error& e) {
-    throw scene::SceneError(where + ": malformed JSON (" + e.what() + ")");
-  }
+  // The record holds the scene one level down: the scene's own limit plus one.
+  const json j = scene::parse_json_text(it->second, where, scene::kMaxJsonDepth + 1);
   scene::check_keys(j, where,
                     {"scene", "origin", "set", "degrees", "frame", "strip", "size", "transparent",
                      "supersample", "dpi"});

@@ -1,6 +1,8 @@
 #pragma once
 // What made a figure, recorded in its PNG as an iTXt chunk, so that
 // `rotviz render --from-png FIG.png` renders the same pixels again.
+#include "output/png.hpp"
+
 #include <optional>
 #include <string>
 #include <vector>
@@ -36,5 +38,8 @@ std::string to_json(const FigureRecord& record);
 /// Reads the record from a PNG file. Throws OutputError for an unreadable PNG or one without
 /// the record, SceneError for a malformed record (naming the field).
 FigureRecord read_figure_record(const std::string& png_path);
+/// The record among the text chunks of the PNG `png_path` (read_figure_record after reading the
+/// file; the fuzz target png_record feeds it). Throws as read_figure_record.
+FigureRecord figure_record_of(const PngText& text, const std::string& png_path);
 
 }  // namespace rotviz

@@ -94,7 +94,7 @@ int run(const GalleryArguments& args) {
       const scene::SceneDescription d = scene::load_scene(name);
       const scene::ParameterSet params(d.parameters);
       const int still = scene::still_frame(d, params);
-      const scene::Scene scene = scene::evaluate(d, params, still);
+      const scene::Scene scene = scene::evaluate(d, params, still, signals.stop_check());
       renderer.render(scene, options, image);
       const std::string path = (dir / (name + ".png")).string();
       // The record of `rotviz render NAME --frame STILL --size SIZE`: --from-png renders it again.

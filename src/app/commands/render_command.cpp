@@ -180,7 +180,7 @@ std::string vector_format(const RenderArguments& args) {
 // One frame as an SVG or PDF (and with --latex, its .pdf_tex overlay): the display list of the
 // frame, its visibility from the renderer's depth at the figure's size.
 int run_vector(const RenderArguments& args, const LoadedScene& s, const RenderOptions& options,
-               const std::string& format, int frames) {
+               const std::string& format, int frames, InterruptSignals& signals) {
   if (!args.frames.empty() || !args.strip.empty() || !args.sheet.empty()) {
     throw std::invalid_argument(
         "-o " + args.out + ": a ." + format +
@@ -208,7 +208,7 @@ int run_vector(const RenderArguments& args, const LoadedScene& s, const RenderOp
   const fs::path out = args.out.empty() ? fs::path("renders") / (s.description.name + "." + format)
                                         : fs::path(args.out);
   prepare_directory(out.has_parent_path() ? out.parent_path() : fs::path("."));
-  const scene::Scene scene = scene::evaluate(s.description, s.params, f);
+  const scene::Scene scene = scene::evaluate(s.description, s.params, f, signals.stop_check());
   Progress progress(1, args.quiet);
   Context context;
   Renderer renderer(context);
@@ -245,7 +245,7 @@ int render_still(const RenderArguments& args, const LoadedScene& s, Supersampled
   }
   warn_if_unrecorded(args, s);
   const fs::path out = png_output(args, s.description.name, ".png");
-  const scene::Scene scene = scene::evaluate(s.description, s.params, f);
+  const scene::Scene scene = scene::evaluate(s.description, s.params, f, signals.stop_check());
   Image image;
   renderer.render(scene, image);
   if (const int signal = signals.received(); signal != 0) {
@@ -295,7 +295,7 @@ int run_watch(const RenderArguments& args, InterruptSignals& signals) {
     try {
       const LoadedScene s = load_scene(args.scene);
       if (!vector.empty()) {
-        run_vector(args, s, options, vector, scene::frame_count(s.description, s.params));
+        run_vector(args, s, options, vector, scene::frame_count(s.description, s.params), signals);
         return;
       }
       Progress progress(1, args.quiet);
@@ -332,7 +332,7 @@ int render(const RenderArguments& given) {
   const RenderOptions options = render_options(args);
   const int frames = scene::frame_count(s.description, s.params);
   if (const std::string vector = vector_format(args); !vector.empty()) {
-    return run_vector(args, s, options, vector, frames);
+    return run_vector(args, s, options, vector, frames, signals);
   }
   if (args.latex) {
     throw std::invalid_argument("--latex: the LaTeX overlay goes with a PDF (-o FIG.pdf --latex)");

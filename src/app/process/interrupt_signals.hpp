@@ -1,8 +1,11 @@
 #pragma once
-// SIGINT and SIGTERM as a request to stop, polled between frames, with no global state: while
-// an InterruptSignals lives they are blocked and read from a signalfd, so a long render stops
-// at a frame boundary and cleans up (complete files only, no temporaries) instead of dying
+// SIGINT and SIGTERM as a request to stop, polled between frames and, through stop_check(),
+// inside a frame's evaluation, with no global state: while an InterruptSignals lives they are
+// blocked and read from a signalfd, so a long render stops at a frame boundary or in the middle
+// of an evaluation and cleans up (complete files only, no temporaries) instead of dying
 // mid-write.
+#include "scene/work_budget.hpp"
+
 #include <csignal>
 
 namespace rotviz {
@@ -21,6 +24,11 @@ class InterruptSignals {
 
   /// The first stop signal received so far (SIGINT or SIGTERM), or 0. Never blocks.
   int received();
+  /// received() as the evaluation's StopCheck (scene::evaluate asks it every few milliseconds
+  /// of work). The InterruptSignals must outlive the evaluation.
+  scene::StopCheck stop_check() {
+    return [this] { return received(); };
+  }
   /// The signalfd, readable when a stop signal is pending: poll it beside other descriptors.
   int fd() const { return fd_; }
 

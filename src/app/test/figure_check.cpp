@@ -35,7 +35,7 @@ void remove_stale(const fs::path& path) {
 }  // namespace
 
 FigureResult check_figure(const Manifest& manifest, const FigureSpec& figure, Renderer& renderer,
-                          const fs::path& report, bool update) {
+                          const fs::path& report, bool update, const scene::StopCheck& stop) {
   const auto start = std::chrono::steady_clock::now();
   const fs::path golden_copy = report / report_image(figure, "golden");
   const fs::path result_path = report / report_image(figure, "result");
@@ -43,7 +43,7 @@ FigureResult check_figure(const Manifest& manifest, const FigureSpec& figure, Re
   FigureResult r;
   Image actual;
   try {
-    actual = render_figure(figure, load_figure(manifest, figure), renderer);
+    actual = render_figure(figure, load_figure(manifest, figure), renderer, stop);
   } catch (const ManifestError& e) {
     r.message = e.what();
   } catch (const scene::SceneError& e) {

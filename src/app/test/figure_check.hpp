@@ -5,6 +5,7 @@
 #include "app/test/figure_result.hpp"
 #include "app/test/manifest.hpp"
 #include "render/renderer.hpp"
+#include "scene/work_budget.hpp"
 
 #include <filesystem>
 
@@ -15,8 +16,10 @@ namespace rotviz {
 /// `update`, a figure that failed (beyond tolerance, size, missing or unreadable golden) gets
 /// its golden written from the result, atomically; a passing one is never touched. Errors of
 /// the figure itself (its frame cannot be evaluated) are its result; errors writing the report
-/// throw OutputError.
+/// throw OutputError. A stop (`stop`, asked while the frame is evaluated) throws
+/// scene::EvaluationStopped before anything is written.
 FigureResult check_figure(const Manifest& manifest, const FigureSpec& figure, Renderer& renderer,
-                          const std::filesystem::path& report, bool update);
+                          const std::filesystem::path& report, bool update,
+                          const scene::StopCheck& stop = {});
 
 }  // namespace rotviz

@@ -38,7 +38,8 @@ FigureScene load_figure(const Manifest& manifest, const FigureSpec& figure) {
   }
 }
 
-Image render_figure(const FigureSpec& figure, const FigureScene& s, Renderer& renderer) {
+Image render_figure(const FigureSpec& figure, const FigureScene& s, Renderer& renderer,
+                    const scene::StopCheck& stop) {
   RenderOptions options;
   options.width = figure.size.width;
   options.height = figure.size.height;
@@ -46,14 +47,15 @@ Image render_figure(const FigureSpec& figure, const FigureScene& s, Renderer& re
   SupersampledRenderer supersampled(renderer, options, figure.supersample);
   Image image;
   if (!s.strip) {
-    supersampled.render(scene::evaluate(s.scene.description, s.scene.params, s.frames[0]), image);
+    supersampled.render(scene::evaluate(s.scene.description, s.scene.params, s.frames[0], stop),
+                        image);
     return image;
   }
   const int count = static_cast<int>(s.frames.size());
   const SheetLayout layout = strip_layout(count, options.width, options.height);
   Image strip = blank_sheet(layout, options.transparent);
   for (int i = 0; i < count; ++i) {
-    supersampled.render(sheet_tile_scene(s.scene, s.frames[i]), image);
+    supersampled.render(sheet_tile_scene(s.scene, s.frames[i], stop), image);
     place_tile(strip, layout, i, image);
   }
   return strip;

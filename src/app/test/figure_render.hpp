@@ -5,6 +5,7 @@
 #include "app/commands/scene_arguments.hpp"
 #include "app/test/manifest.hpp"
 #include "render/renderer.hpp"
+#include "scene/work_budget.hpp"
 
 #include <vector>
 
@@ -23,7 +24,8 @@ struct FigureScene {
 FigureScene load_figure(const Manifest& manifest, const FigureSpec& figure);
 
 /// Renders the figure. Precondition: `renderer`'s context is current. Throws RenderError or
-/// SceneError (a frame that cannot be evaluated).
-Image render_figure(const FigureSpec& figure, const FigureScene& scene, Renderer& renderer);
+/// SceneError (a frame that cannot be evaluated), scene::EvaluationStopped when `stop` asks.
+Image render_figure(const FigureSpec& figure, const FigureScene& scene, Renderer& renderer,
+                    const scene::StopCheck& stop = {});
 
 }  // namespace rotviz

@@ -1,5 +1,7 @@
 #include "app/test/figure_result.hpp"
 
+#include "scene/json_field.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <array>
@@ -103,7 +105,7 @@ std::string to_json_line(const FigureResult& r) {
 
 FigureResult from_json_line(const std::string& line) {
   try {
-    const json j = json::parse(line);
+    const json j = scene::parse_json_text(line, "a test worker's answer");
     FigureResult r;
     const int v = j.at("verdict").get<int>();
     if (v < 0 || v >= static_cast<int>(kVerdicts.size())) throw std::runtime_error("verdict");

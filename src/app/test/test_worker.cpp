@@ -1,5 +1,6 @@
 #include "app/test/test_worker.hpp"
 
+#include "app/process/interrupt_signals.hpp"
 #include "app/test/figure_check.hpp"
 #include "render/context.hpp"
 
@@ -13,6 +14,9 @@ namespace rotviz {
 
 int run_test_worker(const std::string& manifest_path, const std::filesystem::path& report,
                     bool update) {
+  // Before the context's threads: the parent's SIGTERM stops a figure in its evaluation
+  // (EvaluationStopped, exit 143 from main) or after it, with no file half-written.
+  InterruptSignals signals;
   const Manifest manifest = read_manifest(manifest_path);
   Context context;
   Renderer renderer(context);
@@ -31,8 +35,9 @@ int run_test_worker(const std::string& manifest_path, const std::filesystem::pat
       std::fprintf(stderr, "rotviz: test worker: '%s' is not a figure's index\n", line.c_str());
       return 2;
     }
-    const FigureResult r =
-        check_figure(manifest, manifest.figures[index], renderer, report, update);
+    const FigureResult r = check_figure(manifest, manifest.figures[index], renderer, report, update,
+                                        signals.stop_check());
+    if (const int signal = signals.received(); signal != 0) return interrupted_status(signal);
     std::printf("%s\n", to_json_line(r).c_str());
     std::fflush(stdout);
   }

@@ -1,6 +1,8 @@
 #include "app/test/worker_pool.hpp"
 
 #include "output/child_process.hpp"
+#include "scene/json_field.hpp"
+#include "scene/scene_error.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -33,6 +35,28 @@ struct Shared {
   std::vector<bool> done;
   std::size_t delivered = 0;
   std::string renderer, version, startup_error;
+  std::vector<const ChildProcess*> running;  // workers with a figure: SIGTERM reaches them
+};
+
+// A worker busy with a figure, which a stop must reach (it may be in a long evaluation); it
+// leaves `running` before it is reaped, so the main thread never signals a reaped process.
+class Busy {
+ public:
+  Busy(Shared& s, const ChildProcess& child) : s_(s), child_(child) {
+    std::lock_guard<std::mutex> lock(s_.mutex);
+    s_.running.push_back(&child_);
+    if (s_.stop) child_.terminate();  // the stop came before this figure started
+  }
+  ~Busy() {
+    std::lock_guard<std::mutex> lock(s_.mutex);
+    s_.running.erase(std::find(s_.running.begin(), s_.running.end(), &child_));
+  }
+  Busy(const Busy&) = delete;
+  Busy& operator=(const Busy&) = delete;
+
+ private:
+  Shared& s_;
+  const ChildProcess& child_;
 };
 
 void deliver(Shared& s, std::size_t pos, FigureResult r) {
@@ -58,7 +82,10 @@ bool start(Shared& s, std::unique_ptr<ChildProcess>& child) {
   std::string hello;
   nlohmann::json j;
   if (child->read_line(hello)) {
-    j = nlohmann::json::parse(hello, nullptr, false);
+    try {
+      j = scene::parse_json_text(hello, "a test worker's first line");
+    } catch (const scene::SceneError&) {  // j stays null: the worker could not start
+    }
   }
   if (!j.is_object() || !j.contains("renderer") || !j["renderer"].is_string()) {
     const std::string why = how_it_ended(*child);
@@ -86,7 +113,13 @@ void serve(Shared& s) {
       const std::string request = std::to_string(s.indices[pos]) + "\n";
       std::string answer;
       FigureResult r;
-      if (child->write_stdin(request.data(), request.size()) && child->read_line(answer)) {
+      bool answered = false;
+      {
+        const Busy busy(s, *child);
+        answered = child->write_stdin(request.data(), request.size()) && child->read_line(answer);
+      }
+      if (s.stop) break;  // stopped: no more results (the worker was asked to stop)
+      if (answered) {
         r = from_json_line(answer);
       } else {
         r.verdict = Verdict::error;
@@ -118,15 +151,19 @@ PoolRun run_worker_pool(const std::vector<std::string>& worker_argv,
   for (int i = 0; i < workers; ++i) threads.emplace_back(serve, std::ref(s));
   PoolRun run;
   {
-    // The main thread watches for Ctrl-C: a stop lets each worker finish its figure.
+    // The main thread watches for Ctrl-C and SIGTERM: a stop ends every worker's figure.
     std::unique_lock<std::mutex> lock(s.mutex);
     while (s.finished < workers) {
       s.finished_cv.wait_for(lock, std::chrono::milliseconds(50));
       if (run.signal == 0) {
         lock.unlock();
         run.signal = signals.received();
-        if (run.signal != 0) s.stop = true;
         lock.lock();
+        if (run.signal != 0) {
+          // Every worker with a figure stops too: its evaluation polls SIGTERM (test_worker.cpp).
+          s.stop = true;
+          for (const ChildProcess* c : s.running) c->terminate();
+        }
       }
     }
   }

@@ -1,5 +1,7 @@
 #include "app/viewer/ui_script.hpp"
 
+#include "scene/json_field.hpp"
+#include "scene/scene_error.hpp"
 #include "scene/user_text.hpp"
 
 #include <nlohmann/json.hpp>
@@ -70,11 +72,9 @@ const std::vector<std::string>& script_keys() {
 std::vector<ScriptStep> parse_script(const std::string& json_text, const std::string& origin) {
   json j;
   try {
-    j = json::parse(json_text);
-  } catch (const json::parse_error& e) {
-    throw std::invalid_argument(printable_text(origin) + ": malformed JSON at byte " + std::to_string(e.byte));
-  } catch (const json::exception& e) {  // e.g. out_of_range: a number beyond a double (1e999)
-    throw std::invalid_argument(printable_text(origin + ": " + e.what()));
+    j = scene::parse_json_text(json_text, origin);
+  } catch (const scene::SceneError& e) {  // syntax, nesting, a number beyond a double (1e999)
+    throw std::invalid_argument(e.what());
   }
   if (!j.is_array()) throw std::invalid_argument(printable_text(origin) + ": a script is a JSON array of steps");
   if (j.size() > kMaxScriptSteps) {
