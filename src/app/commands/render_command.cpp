@@ -300,6 +300,8 @@ int run_watch(const RenderArguments& args, InterruptSignals& signals) {
       }
       Progress progress(1, args.quiet);
       render_still(args, s, *renderer, progress, signals);
+    } catch (const scene::EvaluationStopped&) {
+      // The signal stays received: watch_file ends the watch (exit 0) as after any update.
     } catch (const scene::SceneError& e) {
       std::fprintf(stderr, "rotviz: %s\n", located(e, args.scene).c_str());
     } catch (const std::invalid_argument& e) {
