@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets (build-fuzz/, clang-14, ASan + UBSan, docs/hardening.md) and
 # fuzzes one of them:
-#   tools/fuzz.sh TARGET SECONDS    TARGET: scene_json, set_assignment, convert_line, png_reader
+#   tools/fuzz.sh TARGET SECONDS    TARGET: scene_json, set_assignment, convert_line, png_reader,
+#                                   view_script, png_record, test_manifest
 # It starts from the committed corpus fuzz/corpus/TARGET/, keeps new inputs in
 # build-fuzz/corpus/TARGET/, writes crashers as build-fuzz/crash-*, and at the end merges
 # (-merge=1) into fuzz/corpus/TARGET/ only the new inputs that add coverage.
@@ -21,9 +22,10 @@ cmake --build build-fuzz -j2 --target "fuzz_$target"
 committed=fuzz/corpus/$target
 work=build-fuzz/corpus/$target
 mkdir -p "$work"
-# Scene files and PNGs need room to grow; a --set or convert line is short.
+# Scene files, PNGs, figure records and manifests need room to grow; a --set or convert line
+# is short.
 case $target in
-  scene_json | png_reader) max_len=16384 ;;
+  scene_json | png_reader | png_record | test_manifest) max_len=16384 ;;
   *) max_len=1024 ;;
 esac
 export ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1
