@@ -163,7 +163,10 @@ FigureSpec read_figure(const json& j, const std::string& where, const Common& de
              {"name", "description", "scene", "set", "degrees", "frame", "frames", "size",
               "transparent", "supersample", "tolerance", "golden"});
   FigureSpec f;
-  f.name = figure_name(scene::require(j, "name", where), where + ".name");
+  // A ManifestError, as every other missing key (scene::require's SceneError escaped
+  // read_manifest: found by fuzzing, fuzz/regressions/test_manifest/).
+  if (!j.contains("name")) throw ManifestError(where + ": missing key 'name'");
+  f.name = figure_name(j["name"], where + ".name");
   if (j.contains("description")) f.description = text(j["description"], where + ".description");
   if (!j.contains("scene")) throw ManifestError(where + ": missing key 'scene'");
   f.scene_label = text(j["scene"], where + ".scene");
