@@ -30,6 +30,7 @@ add_library(rotviz_scene STATIC
   timeline.cpp
   tum_log.cpp
   user_text.cpp
+  work_budget.cpp
 )
 file(GLOB ROTVIZ_PRESETS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/assets/scenes/*.json)
 rotviz_embed(rotviz_scene preset_sources ${ROTVIZ_PRESETS})

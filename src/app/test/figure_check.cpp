@@ -38,7 +38,7 @@ void remove_stale(const Directory& dir, const std::string& name) {
 }  // namespace
 
 FigureResult check_figure(const Manifest& manifest, const FigureSpec& figure, Renderer& renderer,
-                          const Directory& figures, bool update) {
+                          const Directory& figures, bool update, const scene::StopCheck& stop) {
   const auto start = std::chrono::steady_clock::now();
   const std::string golden_copy = report_image_name(figure, "golden");
   const std::string result_path = report_image_name(figure, "result");
@@ -46,7 +46,7 @@ FigureResult check_figure(const Manifest& manifest, const FigureSpec& figure, Re
   FigureResult r;
   Image actual;
   try {
-    actual = render_figure(figure, load_figure(manifest, figure), renderer);
+    actual = render_figure(figure, load_figure(manifest, figure), renderer, stop);
   } catch (const ManifestError& e) {
     r.message = e.what();
   } catch (const scene::SceneError& e) {

@@ -5,6 +5,7 @@
 #include "app/commands/frame_range.hpp"
 #include "output/confinement.hpp"
 #include "output/image_diff.hpp"
+#include "scene/user_text.hpp"
 
 #include <filesystem>
 #include <optional>
@@ -16,9 +17,12 @@ namespace rotviz {
 
 /// A bad manifest (or a figure that cannot be made from it): one line naming the file and the
 /// place, exit 2.
+/// The message is kept printable (scene::printable_text), whatever it quotes of the manifest, as
+/// SceneError's is: a name holding a control character is quoted with it escaped.
 class ManifestError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit ManifestError(const std::string& what)
+      : std::runtime_error(scene::printable_text(what)) {}
 };
 
 /// The most figures in one manifest.

@@ -1,5 +1,6 @@
 #include "app/test/test_worker.hpp"
 
+#include "app/process/interrupt_signals.hpp"
 #include "app/test/figure_check.hpp"
 #include "app/test/report_directory.hpp"
 #include "render/context.hpp"
@@ -15,6 +16,9 @@ namespace rotviz {
 
 int run_test_worker(const std::string& manifest_path, const std::string& report,
                     const std::vector<std::string>& allow_outside, bool update) {
+  // Before the context's threads: the parent's SIGTERM stops a figure in its evaluation
+  // (EvaluationStopped, exit 143 from main) or after it, with no file half-written.
+  InterruptSignals signals;
   const Manifest manifest = read_manifest(manifest_path, allow_outside);
   const Directory figures = open_report_figures(open_report_directory(manifest, report));
   Context context;
@@ -35,8 +39,9 @@ int run_test_worker(const std::string& manifest_path, const std::string& report,
                    scene::printable_text(line, scene::kQuotedChars).c_str());
       return 2;
     }
-    const FigureResult r =
-        check_figure(manifest, manifest.figures[index], renderer, figures, update);
+    const FigureResult r = check_figure(manifest, manifest.figures[index], renderer, figures,
+                                        update, signals.stop_check());
+    if (const int signal = signals.received(); signal != 0) return interrupted_status(signal);
     std::printf("%s\n", to_json_line(r).c_str());
     std::fflush(stdout);
   }
