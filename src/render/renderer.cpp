@@ -1,6 +1,7 @@
 #include "render/renderer.hpp"
 
 #include "render/render_error.hpp"
+#include "scene/coincidence.hpp"
 
 #include <Eigen/Geometry>
 
@@ -120,6 +121,10 @@ PixelRect screen_rect(const std::vector<const scene::Primitive*>& primitives,
 }
 
 Renderer::Renderer(Context& context) : context_(context), shader_("mesh.vert", "mesh.frag") {}
+
+void Renderer::set_depth_bias(double bias) {
+  glUniform1f(shader_.uniform("u_depth_bias"), static_cast<float>(bias));
+}
 
 double Renderer::pixel_radius(const Eigen::Vector3d& center, double radius) const {
   // Screen-space radius of a ball: r · (h / 2) · P₁₁ / depth in perspective, r · (h / 2) · P₁₁
@@ -273,12 +278,14 @@ DepthImage Renderer::render_depth(const scene::Scene& scene, const RenderOptions
   glDisable(GL_BLEND);
   glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
   const std::vector<TubeRanges> tube_ranges = stream_tubes(scene);
+  const std::vector<double> biases = scene::coincidence_biases(scene.primitives);
   for (std::size_t i = 0, t = 0; i < scene.primitives.size(); ++i) {
     const scene::Primitive& p = scene.primitives[i];
     const auto* tube = std::get_if<scene::Tube>(&p);
     const auto* sphere = std::get_if<scene::Sphere>(&p);
     const bool wanted =
         layer == DepthLayer::occluders ? sphere && sphere->occluder : color_of(p).a >= 1.0f;
+    set_depth_bias(biases[i]);
     if (tube) {
       const auto [first, count] = tube_ranges[t++].solid;
       if (wanted) draw_mesh(tubes_, Eigen::Matrix4d::Identity(), tube->color, first, count);
@@ -290,6 +297,7 @@ DepthImage Renderer::render_depth(const scene::Scene& scene, const RenderOptions
           p);
     }
   }
+  set_depth_bias(0.0);
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   out.depth.resize(static_cast<std::size_t>(out.width) * out.height);
   glPixelStorei(GL_PACK_ALIGNMENT, 4);
@@ -368,8 +376,12 @@ void Renderer::render(const scene::Scene& scene, const RenderOptions& options, I
     return (center_of(scene.primitives[a]) - eye).squaredNorm() >
            (center_of(scene.primitives[b]) - eye).squaredNorm();
   });
+  // Where primitives coincide the later one wins: its depth is biased towards the eye
+  // (scene/coincidence.hpp); 0 for every other primitive.
+  const std::vector<double> biases = scene::coincidence_biases(scene.primitives);
   auto draw_primitive = [&](std::size_t i) {
     const scene::Primitive& p = scene.primitives[i];
+    set_depth_bias(biases[i]);
     if (const auto* tube = std::get_if<scene::Tube>(&p)) {
       const auto [first, count] = tube_ranges[tube_slot[i]].solid;
       draw_mesh(tubes_, Eigen::Matrix4d::Identity(), tube->color, first, count);
@@ -394,8 +406,11 @@ void Renderer::render(const scene::Scene& scene, const RenderOptions& options, I
   if (options.static_layer && !hidden_lines) {
     std::vector<const scene::Primitive*> leading;
     for (std::size_t i : opaque) leading.push_back(&scene.primitives[i]);
-    const StaticLayerKey key{view_,           projection_,         options.width, options.height,
-                             options.samples, options.transparent, scene.lights,  scene.ambient};
+    std::vector<double> opaque_biases;
+    for (std::size_t i : opaque) opaque_biases.push_back(biases[i]);
+    const StaticLayerKey key{view_,          projection_,     options.width,
+                             options.height, options.samples, options.transparent,
+                             scene.lights,   scene.ambient,   std::move(opaque_biases)};
     first_opaque = static_layer_.prepare(key, leading, clear,
                                          [&](std::size_t k) { draw_primitive(opaque[k]); });
     glEnable(GL_SCISSOR_TEST);
@@ -441,6 +456,7 @@ void Renderer::render(const scene::Scene& scene, const RenderOptions& options, I
       const auto& tube = std::get<scene::Tube>(scene.primitives[i]);
       scene::Color faint = tube.color;
       faint.a = 0.45f;
+      set_depth_bias(biases[i]);
       for (const auto& [first, count] : tube_ranges[tube_slot[i]].dashes) {
         draw_mesh(tubes_, Eigen::Matrix4d::Identity(), faint, first, count);
       }
@@ -461,6 +477,7 @@ void Renderer::render(const scene::Scene& scene, const RenderOptions& options, I
   glDepthMask(GL_TRUE);
   glDisable(GL_BLEND);
   glDisable(GL_SCISSOR_TEST);
+  set_depth_bias(0.0);
   end_stage(RenderStage::draw);
 
   // --- Resolve into the caller's buffer -----------------------------------------------------

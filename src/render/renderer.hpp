@@ -115,6 +115,9 @@ class Renderer {
   std::vector<TubeRanges> stream_tubes(const scene::Scene& scene);
   void draw_mesh(const GpuMesh& mesh, const Eigen::Matrix4d& model, const scene::Color& color,
                  GLsizei first = 0, GLsizei count = -1);
+  /// The depth bias of the next draws (shaders/mesh.vert's u_depth_bias: camera-space distance
+  /// towards the eye, scene::coincidence_biases).
+  void set_depth_bias(double bias);
   void draw(const scene::Arrow& arrow);
   void draw(const scene::Segment& segment);
   void draw(const scene::Sphere& sphere);

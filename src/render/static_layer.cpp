@@ -56,7 +56,7 @@ std::size_t StaticLayer::common_prefix(const std::vector<scene::Primitive>& held
 bool StaticLayer::same_key(const StaticLayerKey& a, const StaticLayerKey& b) {
   if (a.view != b.view || a.projection != b.projection || a.width != b.width ||
       a.height != b.height || a.samples != b.samples || a.transparent != b.transparent ||
-      a.ambient != b.ambient || a.lights.size() != b.lights.size()) {
+      a.ambient != b.ambient || a.lights.size() != b.lights.size() || a.biases != b.biases) {
     return false;
   }
   for (std::size_t i = 0; i < a.lights.size(); ++i) {

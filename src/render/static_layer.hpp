@@ -25,6 +25,9 @@ struct StaticLayerKey {
   bool transparent = false;
   std::vector<scene::Light> lights;
   double ambient = 0.0;
+  /// The coincidence bias of each opaque primitive (scene/coincidence.hpp): it changes a
+  /// primitive's depth, and it depends on primitives outside the layer.
+  std::vector<double> biases;
 };
 
 /// Whether two primitives are equal in every field (exactly: they would be drawn alike).

@@ -1,5 +1,6 @@
 #include "vector/build_display_list.hpp"
 
+#include "scene/coincidence.hpp"
 #include "vector/shading.hpp"
 
 #include <Eigen/Geometry>
@@ -179,8 +180,10 @@ class Builder {
   }
 
   std::vector<DisplayItem> build() {
+    const std::vector<double> biases = scene::coincidence_biases(scene_.primitives);
     for (std::size_t i = 0; i < scene_.primitives.size(); ++i) {
       index_ = static_cast<int>(i);
+      bias_ = biases[i];
       std::visit([this](const auto& x) { add(x); }, scene_.primitives[i]);
     }
     std::stable_sort(keyed_.begin(), keyed_.end(),
@@ -206,7 +209,7 @@ class Builder {
   double behind_surface(const Eigen::Vector3d& front) const {
     Eigen::Vector2d at;
     if (!view_.project(front, at)) return kFar;
-    return view_.distance(front) - surface_distance(view_, opaque_, at);
+    return view_.distance(front) - bias_ - surface_distance(view_, opaque_, at);
   }
   // Whether a point whose nearest surface is `front` (moved towards the viewer by `bias`) shows.
   bool visible(const Eigen::Vector3d& front, double bias) const {
@@ -244,7 +247,7 @@ class Builder {
       s.bias = 0;
       s.side = 0;
       s.across = Eigen::Vector2d::Zero();
-      s.front_dist = view_.distance(front);
+      s.front_dist = view_.distance(front) - bias_;  // as the renderer's depth has it
       s.key = s.front_dist;
       s.cover = -1;
       s.front_of = kFar;
@@ -478,7 +481,8 @@ class Builder {
     f.outline_color = darker(a.color, a.color.a);
     f.outline_width = line_;
     // Mostly buried: painted behind what covers it, as far back as the head reaches.
-    const double key = view_.distance(0.5 * (base + apex)) + (2 * buried > facing ? head : 0);
+    const double key =
+        view_.distance(0.5 * (base + apex)) - bias_ + (2 * buried > facing ? head : 0);
     emit(f, key);
   }
 
@@ -701,6 +705,10 @@ class Builder {
   bool has_occluder_ = false;
   double line_ = 1;  // outline width in pixels: 1 at 720 lines
   int index_ = -1;
+  /// The current primitive's coincidence bias (scene/coincidence.hpp): its distances are taken
+  /// that much nearer, as the renderer's depth has them, so that where it coincides with an
+  /// earlier primitive it is painted after it.
+  double bias_ = 0.0;
   std::vector<Keyed> keyed_;
 };
 

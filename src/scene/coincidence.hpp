@@ -1,0 +1,33 @@
+#pragma once
+// Coincident primitives: two primitives that draw the same surface (tubes, segments and arrow
+// shafts of about one radius along one axis, rings on one circle). Their meshes differ by
+// tessellation only, so a depth test alone decides between them by rounding and facet phase
+// (z-fighting: alternating stripes). The one rule: the later primitive in the scene (element
+// order, then a composite element's expansion order) wins, in the PNG and in vector output
+// alike, by a depth bias towards the viewer larger than the facets' depth error
+// (docs/architecture.md, docs/vector.md).
+#include "scene/scene.hpp"
+
+#include <vector>
+
+namespace rotviz::scene {
+
+/// How far (world units, along the view ray towards the eye) each primitive of `primitives` is
+/// moved in depth: 0 when it coincides with no earlier primitive (drawn exactly as without the
+/// rule); else, over the earlier primitives i it coincides with, the largest of
+///   bias_i + max(r_i − r, 0) + 0.15 max(r_i, r)
+/// (r a curve's radius or a ring's thickness), so that it lies in front of each of them by more
+/// than the facets' depth error (0.134 r for 6 facets, the fewest render/mesh_cache.hpp draws)
+/// and than the rim of a slightly thicker earlier one.
+///
+/// Coincide: curves (Tube, Segment, an Arrow's shaft) whose radii agree within a factor 0.8
+/// (a tube 0.8 as thick can show through a 6-faceted one's facets) and whose centre lines
+/// share a stretch (a vertex or segment midpoint of one within 2% of the radius of the other's
+/// polyline, with tangents within 0.02 rad); rings with the same centre, radius and (unsigned)
+/// normal (1e-6 relative) and thicknesses within 0.8. Spheres and patches never coincide here:
+/// equal spheres have equal meshes, and a patch is lifted off its sphere by the scene
+/// (sphere-atlas). Cost: a pair of curves whose padded boxes meet costs the product of their
+/// points.
+std::vector<double> coincidence_biases(const std::vector<Primitive>& primitives);
+
+}  // namespace rotviz::scene
