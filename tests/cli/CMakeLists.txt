@@ -144,7 +144,7 @@ endforeach()
 set(ROTVIZ_VECTOR_CASES
   axis_behind_opaque_sphere interlocking_rings_hide_each_other hidden_curve_dashed_behind_occluder
   text_is_text latex_overlay_compiles vector_bad_input sphere_shading_matches_png
-  side_beside_a_tube_shows
+  side_beside_a_tube_shows coincident_later_wins
   iou_axis_angle iou_composition iou_euler_branches iou_euler_gimbal iou_euler_gimbal_family
   iou_euler_xyz_rpy iou_euler_zyz iou_exp_map_sphere iou_fixed_point_rotation
   iou_interpolation_sphere iou_no_free_lunch iou_quaternion_double_cover iou_rotating_frame

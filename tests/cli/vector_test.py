@@ -225,6 +225,79 @@ def side_beside_a_tube_shows():
               f"B's half before y = 0.3 is not above A's middle: {early[:3]}")
 
 
+def hue_counts(image, hues):
+    """How many chromatic ink pixels (classes()'s rule) of `image` have each hue of `hues` (within
+    30 degrees)."""
+    top, low = image.max(axis=2), image.min(axis=2)
+    r, g, b = image[..., 0], image[..., 1], image[..., 2]
+    spread = numpy.maximum(top - low, 1e-9)
+    hue = 60 * numpy.where(top == r, ((g - b) / spread) % 6,
+                           numpy.where(top == g, (b - r) / spread + 2, (r - g) / spread + 4))
+    chromatic = (low <= 245) & ((top - low) / numpy.maximum(top, 1) >= SATURATION)
+    return [int((chromatic & (numpy.abs((hue - h + 180) % 360 - 180) <= 30)).sum()) for h in hues]
+
+
+@case
+def coincident_later_wins():
+    """Coincident geometry by one rule (scene/coincidence.hpp): where two primitives draw the same
+    surface, the later one wins, in the PNG and in the SVG and PDF alike.
+
+    Two tubes of radius 0.05 along the same half circle (the second's points in the opposite
+    order, so its facets turn another way, as two sphere-grid charts' shared meridian), red then
+    blue; two straight tubes along one line (the second shorter), green then blue; two equal
+    arrows, red then blue. Without the rule the depth test decides by the facets' phase and
+    rounding (stripes of the first colour), or the first drawn wins (equal meshes). With it, the
+    first colour is gone (at most 0.5% of the second's pixels, at the silhouettes, where a facet
+    of the first may lie outside the second's), but for the longer tube's ends.
+    """
+    arc = [[0, math.cos(math.pi * k / 96), 0.2 + math.sin(math.pi * k / 96)] for k in range(97)]
+    with tempfile.TemporaryDirectory() as d:
+        path = scene_file(d, [
+            {"type": "tube", "radius": 0.05, "color": "#d62728", "points": arc},
+            {"type": "tube", "radius": 0.05, "color": "#1f5fd6", "points": arc[::-1]},
+            {"type": "tube", "radius": 0.05, "color": "#2ca02c",
+             "points": [[0, -1.5, -0.6], [0, 1.5, -0.6]]},
+            {"type": "tube", "radius": 0.05, "color": "#1f5fd6",
+             "points": [[0, -1.2, -0.6], [0, 1.2, -0.6]]},
+            {"type": "arrow", "radius": 0.03, "color": "#d62728",
+             "from": [0, -1.5, -1.2], "to": [0, 1.5, -1.2]},
+            {"type": "arrow", "radius": 0.03, "color": "#1f5fd6",
+             "from": [0, -1.5, -1.2], "to": [0, 1.5, -1.2]}], "coincident")
+        out = {}
+        for ext in ("png", "svg", "pdf"):
+            out[ext] = os.path.join(d, "f." + ext)
+            expect_ok("render", path, "-o", out[ext], "--size", f"{W}x{H}", "-q")
+        svg_png, pdf_png = os.path.join(d, "svg.png"), os.path.join(d, "pdf")
+        subprocess.run(["rsvg-convert", "-w", str(W), "-h", str(H), "-b", "white", out["svg"],
+                        "-o", svg_png], check=True)
+        subprocess.run(["pdftoppm", "-png", "-singlefile", "-scale-to-x", str(W), "-scale-to-y",
+                        str(H), out["pdf"], pdf_png], check=True)
+        # Screen y = H/2 - z SCALE: the arc above z = 0.2 - 0.05, the line's tubes at z = -0.6,
+        # the arrows at z = -1.2 (heads 0.078 in radius).
+        split = int(H / 2 - 0.1 * SCALE)
+        below = int(H / 2 + 0.9 * SCALE)
+        report = []
+        for label, raster in (("png", out["png"]), ("svg", svg_png), ("pdf", pdf_png + ".png")):
+            image = rgb_over_white(raster)
+            red, blue_arc = hue_counts(image[:split], (0, 220))
+            green, blue_line = hue_counts(image[split:below], (120, 220))
+            red_arrow, blue_arrow = hue_counts(image[below:], (0, 220))
+            report.append(f"{label}: arc red {red} blue {blue_arc}, line green {green} "
+                          f"blue {blue_line}, arrows red {red_arrow} blue {blue_arrow}")
+            check(blue_arc > 0 and blue_line > 0 and blue_arrow > 0,
+                  f"{label}: the later primitives are not drawn")
+            for earlier, later, what in ((red, blue_arc, "tube"), (red_arrow, blue_arrow, "arrow")):
+                check(earlier <= 0.005 * later,
+                      f"{label}: the earlier {what} shows through the later one ({earlier} "
+                      f"pixels of its colour against {later})")
+            # The green segment is longer: its ends show beyond the blue one's (0.3 each side).
+            ends = 2 * 0.3 * SCALE * 2 * 0.05 * SCALE
+            check(green <= 1.3 * ends,
+                  f"{label}: the earlier straight tube shows through the later one ({green} green "
+                  f"pixels, its two ends alone about {ends:.0f})")
+        print("; ".join(report))
+
+
 @case
 def interlocking_rings_hide_each_other():
     """Ring A (in the screen plane) and ring B through it: each hides the other once."""
