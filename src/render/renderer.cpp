@@ -406,12 +406,11 @@ void Renderer::render(const scene::Scene& scene, const RenderOptions& options, I
   if (options.static_layer && !hidden_lines) {
     std::vector<const scene::Primitive*> leading;
     for (std::size_t i : opaque) leading.push_back(&scene.primitives[i]);
-    std::vector<double> opaque_biases;
-    for (std::size_t i : opaque) opaque_biases.push_back(biases[i]);
-    const StaticLayerKey key{view_,          projection_,     options.width,
-                             options.height, options.samples, options.transparent,
-                             scene.lights,   scene.ambient,   std::move(opaque_biases)};
-    first_opaque = static_layer_.prepare(key, leading, clear,
+    std::vector<double> leading_biases;
+    for (std::size_t i : opaque) leading_biases.push_back(biases[i]);
+    const StaticLayerKey key{view_,           projection_,         options.width, options.height,
+                             options.samples, options.transparent, scene.lights,  scene.ambient};
+    first_opaque = static_layer_.prepare(key, leading, leading_biases, clear,
                                          [&](std::size_t k) { draw_primitive(opaque[k]); });
     glEnable(GL_SCISSOR_TEST);
   }

@@ -47,16 +47,21 @@ bool same_primitive(const scene::Primitive& a, const scene::Primitive& b) {
 }
 
 std::size_t StaticLayer::common_prefix(const std::vector<scene::Primitive>& held,
-                                       const std::vector<const scene::Primitive*>& opaque) {
+                                       const std::vector<double>& held_biases,
+                                       const std::vector<const scene::Primitive*>& opaque,
+                                       const std::vector<double>& biases) {
   std::size_t n = 0;
-  while (n < held.size() && n < opaque.size() && same_primitive(held[n], *opaque[n])) ++n;
+  while (n < held.size() && n < opaque.size() && held_biases[n] == biases[n] &&
+         same_primitive(held[n], *opaque[n])) {
+    ++n;
+  }
   return n;
 }
 
 bool StaticLayer::same_key(const StaticLayerKey& a, const StaticLayerKey& b) {
   if (a.view != b.view || a.projection != b.projection || a.width != b.width ||
       a.height != b.height || a.samples != b.samples || a.transparent != b.transparent ||
-      a.ambient != b.ambient || a.lights.size() != b.lights.size() || a.biases != b.biases) {
+      a.ambient != b.ambient || a.lights.size() != b.lights.size()) {
     return false;
   }
   for (std::size_t i = 0; i < a.lights.size(); ++i) {
