@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace rotviz::scene {
 namespace {
@@ -32,6 +33,7 @@ struct Surface {
   Eigen::Vector3d normal = Eigen::Vector3d::Zero();
   double radius = 0, thickness = 0;
   Eigen::AlignedBox3d box;  // the centre line's, padded by the radius
+  bool opaque = true;
 };
 
 Surface surface_of(const Primitive& p) {
@@ -58,6 +60,7 @@ Surface surface_of(const Primitive& p) {
     s.radius = r->radius;
     s.thickness = r->thickness;
   }
+  s.opaque = std::visit([](const auto& x) { return x.color.a >= 1.0f; }, p);
   for (const Eigen::Vector3d& q : s.line) s.box.extend(q);
   if (!s.box.isEmpty()) {
     s.box.min().array() -= s.radius + s.thickness;
@@ -126,13 +129,29 @@ std::vector<double> coincidence_biases(const std::vector<Primitive>& primitives)
   surfaces.reserve(primitives.size());
   for (const Primitive& p : primitives) surfaces.push_back(surface_of(p));
   std::vector<double> biases(primitives.size(), 0.0);
-  for (std::size_t j = 0; j < surfaces.size(); ++j) {
-    for (std::size_t i = 0; i < j; ++i) {
-      if (!coincide(surfaces[i], surfaces[j])) continue;
-      const double ri = surfaces[i].thickness > 0 ? surfaces[i].thickness : surfaces[i].radius;
-      const double rj = surfaces[j].thickness > 0 ? surfaces[j].thickness : surfaces[j].radius;
-      biases[j] =
-          std::max(biases[j], biases[i] + std::max(ri - rj, 0.0) + kFacetDepth * std::max(ri, rj));
+  auto radius = [](const Surface& s) { return s.thickness > 0 ? s.thickness : s.radius; };
+  // Opaque primitives first: each in front of the earlier opaque ones it coincides with.
+  // Translucent ones then: in front of the earlier translucent ones, behind every opaque one.
+  for (const bool opaque : {true, false}) {
+    for (std::size_t j = 0; j < surfaces.size(); ++j) {
+      if (surfaces[j].opaque != opaque) continue;
+      const double rj = radius(surfaces[j]);
+      double up = 0.0, down = std::numeric_limits<double>::infinity();
+      for (std::size_t i = 0; i < surfaces.size(); ++i) {
+        const bool behind_it = !opaque && surfaces[i].opaque;
+        if (i == j || (i > j && !behind_it) || (surfaces[i].opaque != opaque && !behind_it) ||
+            !coincide(surfaces[i], surfaces[j])) {
+          continue;
+        }
+        const double ri = radius(surfaces[i]);
+        const double step = kFacetDepth * std::max(ri, rj);
+        if (behind_it) {
+          down = std::min(down, biases[i] - std::max(rj - ri, 0.0) - step);
+        } else {
+          up = std::max(up, biases[i] + std::max(ri - rj, 0.0) + step);
+        }
+      }
+      biases[j] = std::min(up, down);
     }
   }
   return biases;

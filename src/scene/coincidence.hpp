@@ -13,12 +13,16 @@
 namespace rotviz::scene {
 
 /// How far (world units, along the view ray towards the eye) each primitive of `primitives` is
-/// moved in depth: 0 when it coincides with no earlier primitive (drawn exactly as without the
-/// rule); else, over the earlier primitives i it coincides with, the largest of
+/// moved in depth: 0 when it coincides with no other primitive as below (drawn exactly as
+/// without the rule). An opaque primitive lies in front of each earlier opaque one i it
+/// coincides with: the largest, over them, of
 ///   bias_i + max(r_i − r, 0) + 0.15 max(r_i, r)
-/// (r a curve's radius or a ring's thickness), so that it lies in front of each of them by more
-/// than the facets' depth error (0.134 r for 6 facets, the fewest render/mesh_cache.hpp draws)
-/// and than the rim of a slightly thicker earlier one.
+/// (r a curve's radius or a ring's thickness), more than the facets' depth error (0.134 r for 6
+/// facets, the fewest render/mesh_cache.hpp draws) and than the rim of a slightly thicker
+/// earlier one. A translucent primitive (drawn after the opaque ones, without depth writes) lies
+/// likewise in front of the earlier translucent ones, but behind every opaque one it coincides
+/// with, earlier or later, at most bias_i − max(r − r_i, 0) − 0.15 max(r_i, r): a faint copy
+/// never tints the solid it lies in (euler-gimbal-family's copies of the main gimbal's axles).
 ///
 /// Coincide: curves (Tube, Segment, an Arrow's shaft) whose radii agree within a factor 0.8
 /// (a tube 0.8 as thick can show through a 6-faceted one's facets) and whose centre lines
