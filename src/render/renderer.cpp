@@ -271,6 +271,9 @@ DepthImage Renderer::render_depth(const scene::Scene& scene, const RenderOptions
   out.width = options.width;
   out.height = options.height;
   out.view_projection = begin_frame(scene, options);
+  // Without the coincidence biases: the vector builder reads visibility from the true depth and
+  // applies the biases to its paint order (build_display_list.cpp).
+  set_depth_bias(0.0);
   glDisable(GL_SCISSOR_TEST);
   glClear(GL_DEPTH_BUFFER_BIT);
   glEnable(GL_DEPTH_TEST);
@@ -278,14 +281,12 @@ DepthImage Renderer::render_depth(const scene::Scene& scene, const RenderOptions
   glDisable(GL_BLEND);
   glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
   const std::vector<TubeRanges> tube_ranges = stream_tubes(scene);
-  const std::vector<double> biases = scene::coincidence_biases(scene.primitives);
   for (std::size_t i = 0, t = 0; i < scene.primitives.size(); ++i) {
     const scene::Primitive& p = scene.primitives[i];
     const auto* tube = std::get_if<scene::Tube>(&p);
     const auto* sphere = std::get_if<scene::Sphere>(&p);
     const bool wanted =
         layer == DepthLayer::occluders ? sphere && sphere->occluder : color_of(p).a >= 1.0f;
-    set_depth_bias(biases[i]);
     if (tube) {
       const auto [first, count] = tube_ranges[t++].solid;
       if (wanted) draw_mesh(tubes_, Eigen::Matrix4d::Identity(), tube->color, first, count);
@@ -297,7 +298,6 @@ DepthImage Renderer::render_depth(const scene::Scene& scene, const RenderOptions
           p);
     }
   }
-  set_depth_bias(0.0);
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   out.depth.resize(static_cast<std::size_t>(out.width) * out.height);
   glPixelStorei(GL_PACK_ALIGNMENT, 4);

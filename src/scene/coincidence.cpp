@@ -9,8 +9,8 @@
 namespace rotviz::scene {
 namespace {
 
-constexpr double kSameRadius =
-    1e-6;  // relative difference of centres and ring radii taken as equal
+// Centres and ring radii taken as equal: within 1e-6 relative.
+constexpr double kSameRadius = 1e-6;
 // Tube radii taken as one: the smaller at least 0.8 of the larger. A tube of n >= 6 facets lies
 // between r cos(pi / n) and r from its axis (cos 30 deg = 0.866), so a tube 0.8 as thick can
 // still show through the facets of the thicker one (the gimbal's axle, 0.017, inside its body

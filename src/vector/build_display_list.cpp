@@ -153,13 +153,14 @@ enum class Seen { solid, dashed, hidden };
 
 struct Sample {
   Eigen::Vector2d at;
-  double dist;             // of the centre point
-  double front_dist;       // of the surface point nearest the viewer
-  double key;              // the paint order's: front_dist, pushed back by `bias` when buried
-  double bias;             // how far behind the surface the PNG shows it may lie and still show
-  double radius_px;        // the curve's radius on screen
-  bool buried;             // shown, but behind a surface that the PNG shows in front of it
-  int side;                // 0, or ±1: only the side of `across` (or the opposite one) shows
+  double dist;        // of the centre point
+  double front_dist;  // of the surface point nearest the viewer
+  double key;         // the paint order's: front_dist − nearer, pushed back by `bias` when buried
+  double nearer;      // the primitive's coincidence bias: painted as if that much nearer
+  double bias;        // how far behind the surface the PNG shows it may lie and still show
+  double radius_px;   // the curve's radius on screen
+  bool buried;        // shown, but behind a surface that the PNG shows in front of it
+  int side;           // 0, or ±1: only the side of `across` (or the opposite one) shows
   Eigen::Vector2d across;  // one radius on screen, across the curve
   Seen seen;
   int cover;        // the nearest sphere whose front surface hides this sample, or −1
@@ -209,7 +210,7 @@ class Builder {
   double behind_surface(const Eigen::Vector3d& front) const {
     Eigen::Vector2d at;
     if (!view_.project(front, at)) return kFar;
-    return view_.distance(front) - bias_ - surface_distance(view_, opaque_, at);
+    return view_.distance(front) - surface_distance(view_, opaque_, at);
   }
   // Whether a point whose nearest surface is `front` (moved towards the viewer by `bias`) shows.
   bool visible(const Eigen::Vector3d& front, double bias) const {
@@ -247,8 +248,9 @@ class Builder {
       s.bias = 0;
       s.side = 0;
       s.across = Eigen::Vector2d::Zero();
-      s.front_dist = view_.distance(front) - bias_;  // as the renderer's depth has it
-      s.key = s.front_dist;
+      s.front_dist = view_.distance(front);
+      s.nearer = bias_;
+      s.key = s.front_dist - s.nearer;
       s.cover = -1;
       s.front_of = kFar;
       Eigen::Vector2d front_at;
@@ -269,7 +271,7 @@ class Builder {
       // the surface in front is painted over it.
       s.buried = front_dist > surface + 0.1 * radius + 1e-5 * front_dist;
       s.bias = bias;
-      s.key = front_dist + (s.buried ? bias : 0);
+      s.key = front_dist - s.nearer + (s.buried ? bias : 0);
       const Eigen::Vector3d across = tangent.cross(to_viewer);
       const Eigen::Vector3d side = across.normalized();
       Eigen::Vector2d side_at;
@@ -340,7 +342,7 @@ class Builder {
           s[k].cover = s[i].cover;
           s[k].buried = s[i].buried;
           s[k].side = s[i].side;
-          s[k].key = s[k].front_dist + (s[k].buried ? s[k].bias : 0);
+          s[k].key = s[k].front_dist - s[k].nearer + (s[k].buried ? s[k].bias : 0);
         }
       }
       start = i;
@@ -705,9 +707,9 @@ class Builder {
   bool has_occluder_ = false;
   double line_ = 1;  // outline width in pixels: 1 at 720 lines
   int index_ = -1;
-  /// The current primitive's coincidence bias (scene/coincidence.hpp): its distances are taken
-  /// that much nearer, as the renderer's depth has them, so that where it coincides with an
-  /// earlier primitive it is painted after it.
+  /// The current primitive's coincidence bias (scene/coincidence.hpp): its paint order's keys
+  /// are taken that much nearer, so that where it coincides with an earlier primitive it is
+  /// painted after it (visibility is read from the depth without the bias).
   double bias_ = 0.0;
   std::vector<Keyed> keyed_;
 };
