@@ -8,6 +8,7 @@
 // (docs/architecture.md, docs/vector.md).
 #include "scene/scene.hpp"
 
+#include <cstddef>
 #include <vector>
 
 namespace rotviz::scene {
@@ -30,8 +31,23 @@ namespace rotviz::scene {
 /// polyline, with tangents within 0.02 rad); rings with the same centre, radius and (unsigned)
 /// normal (1e-6 relative) and thicknesses within 0.8. Spheres and patches never coincide here:
 /// equal spheres have equal meshes, and a patch is lifted off its sphere by the scene
-/// (sphere-atlas). Cost: a pair of curves whose padded boxes meet costs the product of their
-/// points.
-std::vector<double> coincidence_biases(const std::vector<Primitive>& primitives);
+/// (sphere-atlas).
+///
+/// Work, near-linear in the primitives and their centre-line points: every curve's segments go
+/// into a uniform grid (cell the least power of 2 >= max(its mean segment length, 2 x its
+/// tolerance); one grid for each such cell side), and each vertex and segment midpoint of a
+/// curve is tested only against the segments listed in its own cell of each grid (those it can
+/// lie on), each other curve at most until it is found; rings are compared only with those of
+/// about their radius (sorted by it). A hostile scene (many segments in one cell, many rings of
+/// one radius) is bounded by a budget of tests, 64 per primitive and per centre-line point plus
+/// 2^20: past it no further pair is taken as coincident (their primitives may lack a bias:
+/// z-fighting, never a hang). `work`, when given, receives the counts.
+struct CoincidenceWork {
+  std::size_t ring_tests = 0;           // pairs of rings compared
+  std::size_t point_segment_tests = 0;  // a point against a segment (distance, then tangent)
+  bool budget_exhausted = false;
+};
+std::vector<double> coincidence_biases(const std::vector<Primitive>& primitives,
+                                       CoincidenceWork* work = nullptr);
 
 }  // namespace rotviz::scene
