@@ -289,7 +289,7 @@ std::vector<std::vector<std::size_t>> coincident_pairs(const std::vector<Surface
 }  // namespace
 
 std::vector<double> coincidence_biases(const std::vector<Primitive>& primitives,
-                                       CoincidenceWork* work) {
+                                       std::vector<bool>* beaten, CoincidenceWork* work) {
   std::vector<Surface> surfaces;
   surfaces.reserve(primitives.size());
   std::size_t items = primitives.size();
@@ -301,6 +301,7 @@ std::vector<double> coincidence_biases(const std::vector<Primitive>& primitives,
   Budget budget(kBudgetPerItem * items + kBudgetBase, work ? *work : local);
   const std::vector<std::vector<std::size_t>> with = coincident_pairs(surfaces, budget);
   std::vector<double> biases(primitives.size(), 0.0);
+  if (beaten) beaten->assign(primitives.size(), false);
   auto radius = [](const Surface& s) { return s.thickness > 0 ? s.thickness : s.radius; };
   // Opaque primitives first: each in front of the earlier opaque ones it coincides with.
   // Translucent ones then: in front of the earlier translucent ones, behind every opaque one.
@@ -316,8 +317,10 @@ std::vector<double> coincidence_biases(const std::vector<Primitive>& primitives,
         const double step = kFacetDepth * std::max(ri, rj);
         if (behind_it) {
           down = std::min(down, biases[i] - std::max(rj - ri, 0.0) - step);
+          if (beaten) (*beaten)[j] = true;
         } else {
           up = std::max(up, biases[i] + std::max(ri - rj, 0.0) + step);
+          if (beaten) (*beaten)[i] = true;
         }
       }
       biases[j] = std::min(up, down);

@@ -41,13 +41,16 @@ namespace rotviz::scene {
 /// about their radius (sorted by it). A hostile scene (many segments in one cell, many rings of
 /// one radius) is bounded by a budget of tests, 64 per primitive and per centre-line point plus
 /// 2^20: past it no further pair is taken as coincident (their primitives may lack a bias:
-/// z-fighting, never a hang). `work`, when given, receives the counts.
+/// z-fighting, never a hang). `beaten`, when given, receives for each primitive whether one it
+/// coincides with wins over it (a later one, or an opaque one over a translucent one); `work`,
+/// when given, receives the counts.
 struct CoincidenceWork {
   std::size_t ring_tests = 0;           // pairs of rings compared
   std::size_t point_segment_tests = 0;  // a point against a segment (distance, then tangent)
   bool budget_exhausted = false;
 };
 std::vector<double> coincidence_biases(const std::vector<Primitive>& primitives,
+                                       std::vector<bool>* beaten = nullptr,
                                        CoincidenceWork* work = nullptr);
 
 }  // namespace rotviz::scene

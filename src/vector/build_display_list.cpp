@@ -181,10 +181,12 @@ class Builder {
   }
 
   std::vector<DisplayItem> build() {
-    const std::vector<double> biases = scene::coincidence_biases(scene_.primitives);
+    std::vector<bool> beaten;
+    const std::vector<double> biases = scene::coincidence_biases(scene_.primitives, &beaten);
     for (std::size_t i = 0; i < scene_.primitives.size(); ++i) {
       index_ = static_cast<int>(i);
       bias_ = biases[i];
+      beaten_ = beaten[i];
       std::visit([this](const auto& x) { add(x); }, scene_.primitives[i]);
     }
     std::stable_sort(keyed_.begin(), keyed_.end(),
@@ -375,13 +377,21 @@ class Builder {
   void emit_run(const std::vector<Sample>& s, std::size_t first, std::size_t end,
                 const Polyline2& line, const scene::Color& color) {
     const int cover = s[first].cover;
+    // A piece's key: the mean of its samples'; along a coincident stretch the winner's nearest
+    // and the loser's farthest, so that the winner's piece is painted after every piece of the
+    // loser's it overlaps, wherever each curve was cut (along a steep stretch the mean of ~40 px
+    // changes by more than the bias: sphere-atlas's shared meridian). A primitive that both wins
+    // and loses (the middle of three) keeps the mean.
+    const bool wins = bias_ > 0 && !beaten_, loses = beaten_ && !(bias_ > 0);
     auto key_of = [&](std::size_t a, std::size_t b) {
-      double sum = 0, front_of = kFar;
+      double sum = 0, front_of = kFar, nearest = kFar, farthest = -kFar;
       for (std::size_t k = a; k < b; ++k) {
         sum += s[k].key;
+        nearest = std::min(nearest, s[k].key);
+        farthest = std::max(farthest, s[k].key);
         front_of = std::min(front_of, s[k].front_of);
       }
-      double key = sum / static_cast<double>(b - a);
+      double key = wins ? nearest : loses ? farthest : sum / static_cast<double>(b - a);
       if (cover >= 0) return std::max(key, spheres_[cover].key * (1 + 1e-9) + 1e-9);
       return std::min(key, front_of * (1 - 1e-9) - 1e-9);
     };
@@ -711,6 +721,8 @@ class Builder {
   /// are taken that much nearer, so that where it coincides with an earlier primitive it is
   /// painted after it (visibility is read from the depth without the bias).
   double bias_ = 0.0;
+  /// Whether a primitive it coincides with wins over the current one (scene/coincidence.hpp).
+  bool beaten_ = false;
   std::vector<Keyed> keyed_;
 };
 

@@ -114,7 +114,7 @@ TEST(CoincidenceBiases, LargeSceneIsNearLinear) {
     ps.push_back(tube(line, 0.01));
   }
   CoincidenceWork work;
-  const std::vector<double> b = coincidence_biases(ps, &work);
+  const std::vector<double> b = coincidence_biases(ps, nullptr, &work);
   EXPECT_FALSE(work.budget_exhausted);
   for (const double x : b) EXPECT_EQ(x, 0.0);
   const std::size_t items = ps.size() + points;
@@ -128,7 +128,7 @@ TEST(CoincidenceBiases, HostileSceneStopsAtTheBudget) {
   s.b = {1, 0, 0};
   const std::vector<Primitive> ps(20000, s);
   CoincidenceWork work;
-  const std::vector<double> b = coincidence_biases(ps, &work);
+  const std::vector<double> b = coincidence_biases(ps, nullptr, &work);
   EXPECT_TRUE(work.budget_exhausted);
   const std::size_t items = ps.size() * 3;  // each segment and its two points
   EXPECT_EQ(work.point_segment_tests, 64 * items + (1u << 20));
