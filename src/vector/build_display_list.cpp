@@ -356,9 +356,16 @@ class Builder {
   // of that half.
   void emit_runs(std::vector<Sample>& s, const scene::Color& color) {
     despeckle(s);
+    // A coincident curve's runs end also where the spheres it lies in front of change, so that
+    // its pieces' keys (emit_run: a winner's nearest, a loser's farthest) are not pulled in front
+    // of a sphere over more than the stretch that lies in front of it.
+    const bool coincident = bias_ != 0 || beaten_;
     std::size_t start = 0;
     for (std::size_t i = 1; i <= s.size(); ++i) {
-      if (i < s.size() && alike(s[i], s[start])) continue;
+      if (i < s.size() && alike(s[i], s[start]) &&
+          !(coincident && s[i].front_of != s[start].front_of)) {
+        continue;
+      }
       if (s[start].seen != Seen::hidden) {
         const double shift = 0.5 * s[start].side;
         auto at = [&](std::size_t k) -> Eigen::Vector2d { return s[k].at + shift * s[k].across; };
