@@ -44,6 +44,20 @@ TEST(CoincidenceBiases, LaterTubeWinsWithItsPointsReversed) {
   }
 }
 
+// The two centre lines 2e-12 apart on either side of y = 0, a boundary of every grid's cells:
+// each point lies in another cell than all of the other curve's samples, and must still find it.
+TEST(CoincidenceBiases, FoundAcrossACellBoundary) {
+  std::vector<Eigen::Vector3d> below;
+  for (int i = 0; i <= 50; ++i) below.emplace_back(0.02 * i, -1e-12, 0.0);
+  Segment above;
+  above.a = {0, 1e-12, 0};
+  above.b = {1, 1e-12, 0};
+  above.radius = 0.01;
+  const std::vector<double> b = coincidence_biases({tube(below, 0.01), above});
+  EXPECT_EQ(b[0], 0.0);
+  EXPECT_GT(b[1], 0.0);
+}
+
 TEST(CoincidenceBiases, ThreeCoincidentSegmentsStepForward) {
   Segment s;
   s.a = {0, 0, 0};
