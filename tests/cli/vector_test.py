@@ -299,6 +299,32 @@ def coincident_later_wins():
 
 
 @case
+def coincident_later_wins_steep_in_depth():
+    """The later of two coincident tubes wins in the SVG also where they run steeply in depth
+    (sphere-atlas's shared meridian): along a line at 60 degrees to the screen, the depth changes
+    across a 40-pixel piece by far more than the coincidence bias, and pieces sorted by their
+    mean key alternated (docs/vector.md). The second tube's points run the other way, so the two
+    curves are cut into pieces at different places. The earlier colour shows at most at the
+    silhouettes (0.5% of the later's pixels).
+    """
+    line = [[-1.2 + 2.4 * k / 64, -0.7 + 1.4 * k / 64, 0.4 - 0.8 * k / 64] for k in range(65)]
+    with tempfile.TemporaryDirectory() as d:
+        path = scene_file(d, [
+            {"type": "tube", "radius": 0.04, "color": "#d62728", "points": line},
+            {"type": "tube", "radius": 0.04, "color": "#1f5fd6", "points": line[::-1]}],
+            "steep")
+        svg, svg_png = os.path.join(d, "f.svg"), os.path.join(d, "svg.png")
+        expect_ok("render", path, "-o", svg, "--size", f"{W}x{H}", "-q")
+        subprocess.run(["rsvg-convert", "-w", str(W), "-h", str(H), "-b", "white", svg,
+                        "-o", svg_png], check=True)
+        red, blue = hue_counts(rgb_over_white(svg_png), (0, 220))
+        print(f"svg: red {red} blue {blue}")
+        check(blue > 0, "the later tube is not drawn")
+        check(red <= 0.005 * blue,
+              f"the earlier tube shows through the later one ({red} red pixels against {blue})")
+
+
+@case
 def interlocking_rings_hide_each_other():
     """Ring A (in the screen plane) and ring B through it: each hides the other once."""
     s2 = 1 / math.sqrt(2)
