@@ -92,6 +92,7 @@ class Budget {
   // Counts one test of a pair of rings; false once the budget is spent.
   bool ring_test() { return spend(work_.ring_tests); }
   bool point_segment_test() { return spend(work_.point_segment_tests); }
+  bool cell_lookup() { return spend(work_.cell_lookups); }
   bool exhausted() const { return work_.budget_exhausted; }
 
  private:
@@ -192,10 +193,11 @@ class SegmentGrids {
   }
 
   // Calls f(curve, segment) for every segment listed in p's cell of each grid, until f returns
-  // false.
+  // false or the budget is spent (a lookup counts: curves of many sizes make many grids).
   template <class F>
-  void near(const Eigen::Vector3d& p, F&& f) const {
+  void near(const Eigen::Vector3d& p, Budget& budget, F&& f) const {
     for (const auto& [e, grid] : grids_) {
+      if (!budget.cell_lookup()) return;
       const auto found = grid.cells.find(grid.key_of(p));
       if (found == grid.cells.end()) continue;
       for (const Entry& entry : found->second) {
@@ -247,7 +249,7 @@ std::vector<std::vector<std::size_t>> coincident_pairs(const std::vector<Surface
       const Eigen::Vector3d t = d.normalized();
       for (const Eigen::Vector3d& p :
            {line[i - 1], Eigen::Vector3d(0.5 * (line[i - 1] + line[i])), line[i]}) {
-        grids.near(p, [&](std::size_t b, std::size_t k) {
+        grids.near(p, budget, [&](std::size_t b, std::size_t k) {
           if (b == a || found[b] == a || !similar(s[a].radius, s[b].radius) ||
               !s[b].box.contains(p)) {
             return true;

@@ -34,19 +34,20 @@ namespace rotviz::scene {
 /// (sphere-atlas).
 ///
 /// Work, near-linear in the primitives and their centre-line points: every curve's segments go
-/// into a uniform grid (cell the least power of 2 >= max(its mean segment length, 2 x its
+/// into a uniform grid (cell the least power of 2 >= 4 max(its mean segment length, 2 x its
 /// tolerance); one grid for each such cell side), and each vertex and segment midpoint of a
 /// curve is tested only against the segments listed in its own cell of each grid (those it can
 /// lie on), each other curve at most until it is found; rings are compared only with those of
 /// about their radius (sorted by it). A hostile scene (many segments in one cell, many rings of
-/// one radius) is bounded by a budget of tests, 64 per primitive and per centre-line point plus
-/// 2^20: past it no further pair is taken as coincident (their primitives may lack a bias:
-/// z-fighting, never a hang). `beaten`, when given, receives for each primitive whether one it
-/// coincides with wins over it (a later one, or an opaque one over a translucent one); `work`,
-/// when given, receives the counts.
+/// one radius, curves of many sizes in many grids) is bounded by a budget of tests and cell
+/// lookups, 64 per primitive and per centre-line point plus 2^20: past it no further pair is taken
+/// as coincident (their primitives may lack a bias: z-fighting, never a hang). `beaten`, when
+/// given, receives for each primitive whether one it coincides with wins over it (a later one, or
+/// an opaque one over a translucent one); `work`, when given, receives the counts.
 struct CoincidenceWork {
   std::size_t ring_tests = 0;           // pairs of rings compared
   std::size_t point_segment_tests = 0;  // a point against a segment (distance, then tangent)
+  std::size_t cell_lookups = 0;         // a point looking up its cell in one grid
   bool budget_exhausted = false;
 };
 std::vector<double> coincidence_biases(const std::vector<Primitive>& primitives,

@@ -133,6 +133,7 @@ TEST(CoincidenceBiases, LargeSceneIsNearLinear) {
   for (const double x : b) EXPECT_EQ(x, 0.0);
   const std::size_t items = ps.size() + points;
   EXPECT_LT(work.point_segment_tests, 4 * items);
+  EXPECT_LT(work.cell_lookups, 8 * items);  // 3 a segment in each grid: here 2 grids
 }
 
 // 20,000 equal segments: every pair coincides, so the work is bounded by the budget instead.
@@ -145,7 +146,8 @@ TEST(CoincidenceBiases, HostileSceneStopsAtTheBudget) {
   const std::vector<double> b = coincidence_biases(ps, nullptr, &work);
   EXPECT_TRUE(work.budget_exhausted);
   const std::size_t items = ps.size() * 3;  // each segment and its two points
-  EXPECT_EQ(work.point_segment_tests, 64 * items + (1u << 20));
+  EXPECT_EQ(work.point_segment_tests + work.cell_lookups + work.ring_tests,
+            64 * items + (1u << 20));
   EXPECT_GT(b[1], 0.0);  // the first pairs were still ordered
 }
 
