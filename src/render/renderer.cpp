@@ -1,6 +1,7 @@
 #include "render/renderer.hpp"
 
 #include "render/render_error.hpp"
+#include "scene/coincidence.hpp"
 
 #include <Eigen/Geometry>
 
@@ -120,6 +121,10 @@ PixelRect screen_rect(const std::vector<const scene::Primitive*>& primitives,
 }
 
 Renderer::Renderer(Context& context) : context_(context), shader_("mesh.vert", "mesh.frag") {}
+
+void Renderer::set_depth_bias(double bias) {
+  glUniform1f(shader_.uniform("u_depth_bias"), static_cast<float>(bias));
+}
 
 double Renderer::pixel_radius(const Eigen::Vector3d& center, double radius) const {
   // Screen-space radius of a ball: r · (h / 2) · P₁₁ / depth in perspective, r · (h / 2) · P₁₁
@@ -267,6 +272,9 @@ DepthImage Renderer::render_depth(const scene::Scene& scene, const RenderOptions
   out.width = options.width;
   out.height = options.height;
   out.view_projection = begin_frame(scene, options);
+  // Without the coincidence biases: the vector builder reads visibility from the true depth and
+  // applies the biases to its paint order (build_display_list.cpp).
+  set_depth_bias(0.0);
   glDisable(GL_SCISSOR_TEST);
   glClear(GL_DEPTH_BUFFER_BIT);
   glEnable(GL_DEPTH_TEST);
@@ -370,8 +378,12 @@ void Renderer::render(const scene::Scene& scene, const RenderOptions& options, I
     return (center_of(scene.primitives[a]) - eye).squaredNorm() >
            (center_of(scene.primitives[b]) - eye).squaredNorm();
   });
+  // Where primitives coincide the later one wins: its depth is biased towards the eye
+  // (scene/coincidence.hpp); 0 for every other primitive.
+  const std::vector<double> biases = scene::coincidence_biases(scene.primitives);
   auto draw_primitive = [&](std::size_t i) {
     const scene::Primitive& p = scene.primitives[i];
+    set_depth_bias(biases[i]);
     if (const auto* tube = std::get_if<scene::Tube>(&p)) {
       const auto [first, count] = tube_ranges[tube_slot[i]].solid;
       draw_mesh(tubes_, Eigen::Matrix4d::Identity(), tube->color, first, count);
@@ -396,9 +408,11 @@ void Renderer::render(const scene::Scene& scene, const RenderOptions& options, I
   if (options.static_layer && !hidden_lines) {
     std::vector<const scene::Primitive*> leading;
     for (std::size_t i : opaque) leading.push_back(&scene.primitives[i]);
+    std::vector<double> leading_biases;
+    for (std::size_t i : opaque) leading_biases.push_back(biases[i]);
     const StaticLayerKey key{view_,           projection_,         options.width, options.height,
                              options.samples, options.transparent, scene.lights,  scene.ambient};
-    first_opaque = static_layer_.prepare(key, leading, clear,
+    first_opaque = static_layer_.prepare(key, leading, leading_biases, clear,
                                          [&](std::size_t k) { draw_primitive(opaque[k]); });
     glEnable(GL_SCISSOR_TEST);
   }
@@ -443,6 +457,7 @@ void Renderer::render(const scene::Scene& scene, const RenderOptions& options, I
       const auto& tube = std::get<scene::Tube>(scene.primitives[i]);
       scene::Color faint = tube.color;
       faint.a = 0.45f;
+      set_depth_bias(biases[i]);
       for (const auto& [first, count] : tube_ranges[tube_slot[i]].dashes) {
         draw_mesh(tubes_, Eigen::Matrix4d::Identity(), faint, first, count);
       }
@@ -463,6 +478,7 @@ void Renderer::render(const scene::Scene& scene, const RenderOptions& options, I
   glDepthMask(GL_TRUE);
   glDisable(GL_BLEND);
   glDisable(GL_SCISSOR_TEST);
+  set_depth_bias(0.0);
   end_stage(RenderStage::draw);
 
   // --- Resolve into the caller's buffer -----------------------------------------------------

@@ -47,9 +47,14 @@ bool same_primitive(const scene::Primitive& a, const scene::Primitive& b) {
 }
 
 std::size_t StaticLayer::common_prefix(const std::vector<scene::Primitive>& held,
-                                       const std::vector<const scene::Primitive*>& opaque) {
+                                       const std::vector<double>& held_biases,
+                                       const std::vector<const scene::Primitive*>& opaque,
+                                       const std::vector<double>& biases) {
   std::size_t n = 0;
-  while (n < held.size() && n < opaque.size() && same_primitive(held[n], *opaque[n])) ++n;
+  while (n < held.size() && n < opaque.size() && held_biases[n] == biases[n] &&
+         same_primitive(held[n], *opaque[n])) {
+    ++n;
+  }
   return n;
 }
 

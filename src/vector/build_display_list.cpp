@@ -1,5 +1,6 @@
 #include "vector/build_display_list.hpp"
 
+#include "scene/coincidence.hpp"
 #include "vector/shading.hpp"
 
 #include <Eigen/Geometry>
@@ -152,13 +153,14 @@ enum class Seen { solid, dashed, hidden };
 
 struct Sample {
   Eigen::Vector2d at;
-  double dist;             // of the centre point
-  double front_dist;       // of the surface point nearest the viewer
-  double key;              // the paint order's: front_dist, pushed back by `bias` when buried
-  double bias;             // how far behind the surface the PNG shows it may lie and still show
-  double radius_px;        // the curve's radius on screen
-  bool buried;             // shown, but behind a surface that the PNG shows in front of it
-  int side;                // 0, or ±1: only the side of `across` (or the opposite one) shows
+  double dist;        // of the centre point
+  double front_dist;  // of the surface point nearest the viewer
+  double key;         // the paint order's: front_dist − nearer, pushed back by `bias` when buried
+  double nearer;      // the primitive's coincidence bias: painted as if that much nearer
+  double bias;        // how far behind the surface the PNG shows it may lie and still show
+  double radius_px;   // the curve's radius on screen
+  bool buried;        // shown, but behind a surface that the PNG shows in front of it
+  int side;           // 0, or ±1: only the side of `across` (or the opposite one) shows
   Eigen::Vector2d across;  // one radius on screen, across the curve
   Seen seen;
   int cover;        // the nearest sphere whose front surface hides this sample, or −1
@@ -179,8 +181,12 @@ class Builder {
   }
 
   std::vector<DisplayItem> build() {
+    std::vector<bool> beaten;
+    const std::vector<double> biases = scene::coincidence_biases(scene_.primitives, &beaten);
     for (std::size_t i = 0; i < scene_.primitives.size(); ++i) {
       index_ = static_cast<int>(i);
+      bias_ = biases[i];
+      beaten_ = beaten[i];
       std::visit([this](const auto& x) { add(x); }, scene_.primitives[i]);
     }
     std::stable_sort(keyed_.begin(), keyed_.end(),
@@ -245,7 +251,8 @@ class Builder {
       s.side = 0;
       s.across = Eigen::Vector2d::Zero();
       s.front_dist = view_.distance(front);
-      s.key = s.front_dist;
+      s.nearer = bias_;
+      s.key = s.front_dist - s.nearer;
       s.cover = -1;
       s.front_of = kFar;
       Eigen::Vector2d front_at;
@@ -266,7 +273,7 @@ class Builder {
       // the surface in front is painted over it.
       s.buried = front_dist > surface + 0.1 * radius + 1e-5 * front_dist;
       s.bias = bias;
-      s.key = front_dist + (s.buried ? bias : 0);
+      s.key = front_dist - s.nearer + (s.buried ? bias : 0);
       const Eigen::Vector3d across = tangent.cross(to_viewer);
       const Eigen::Vector3d side = across.normalized();
       Eigen::Vector2d side_at;
@@ -337,7 +344,7 @@ class Builder {
           s[k].cover = s[i].cover;
           s[k].buried = s[i].buried;
           s[k].side = s[i].side;
-          s[k].key = s[k].front_dist + (s[k].buried ? s[k].bias : 0);
+          s[k].key = s[k].front_dist - s[k].nearer + (s[k].buried ? s[k].bias : 0);
         }
       }
       start = i;
@@ -349,9 +356,16 @@ class Builder {
   // of that half.
   void emit_runs(std::vector<Sample>& s, const scene::Color& color) {
     despeckle(s);
+    // A coincident curve's runs end also where the spheres it lies in front of change, so that
+    // its pieces' keys (emit_run: a winner's nearest, a loser's farthest) are not pulled in front
+    // of a sphere over more than the stretch that lies in front of it.
+    const bool coincident = bias_ != 0 || beaten_;
     std::size_t start = 0;
     for (std::size_t i = 1; i <= s.size(); ++i) {
-      if (i < s.size() && alike(s[i], s[start])) continue;
+      if (i < s.size() && alike(s[i], s[start]) &&
+          !(coincident && s[i].front_of != s[start].front_of)) {
+        continue;
+      }
       if (s[start].seen != Seen::hidden) {
         const double shift = 0.5 * s[start].side;
         auto at = [&](std::size_t k) -> Eigen::Vector2d { return s[k].at + shift * s[k].across; };
@@ -370,13 +384,21 @@ class Builder {
   void emit_run(const std::vector<Sample>& s, std::size_t first, std::size_t end,
                 const Polyline2& line, const scene::Color& color) {
     const int cover = s[first].cover;
+    // A piece's key: the mean of its samples'; along a coincident stretch the winner's nearest
+    // and the loser's farthest, so that the winner's piece is painted after every piece of the
+    // loser's it overlaps, wherever each curve was cut (along a steep stretch the mean of ~40 px
+    // changes by more than the bias: sphere-atlas's shared meridian). A primitive that both wins
+    // and loses (the middle of three) keeps the mean.
+    const bool wins = bias_ > 0 && !beaten_, loses = beaten_ && !(bias_ > 0);
     auto key_of = [&](std::size_t a, std::size_t b) {
-      double sum = 0, front_of = kFar;
+      double sum = 0, front_of = kFar, nearest = kFar, farthest = -kFar;
       for (std::size_t k = a; k < b; ++k) {
         sum += s[k].key;
+        nearest = std::min(nearest, s[k].key);
+        farthest = std::max(farthest, s[k].key);
         front_of = std::min(front_of, s[k].front_of);
       }
-      double key = sum / static_cast<double>(b - a);
+      double key = wins ? nearest : loses ? farthest : sum / static_cast<double>(b - a);
       if (cover >= 0) return std::max(key, spheres_[cover].key * (1 + 1e-9) + 1e-9);
       return std::min(key, front_of * (1 - 1e-9) - 1e-9);
     };
@@ -478,7 +500,8 @@ class Builder {
     f.outline_color = darker(a.color, a.color.a);
     f.outline_width = line_;
     // Mostly buried: painted behind what covers it, as far back as the head reaches.
-    const double key = view_.distance(0.5 * (base + apex)) + (2 * buried > facing ? head : 0);
+    const double key =
+        view_.distance(0.5 * (base + apex)) - bias_ + (2 * buried > facing ? head : 0);
     emit(f, key);
   }
 
@@ -701,6 +724,12 @@ class Builder {
   bool has_occluder_ = false;
   double line_ = 1;  // outline width in pixels: 1 at 720 lines
   int index_ = -1;
+  /// The current primitive's coincidence bias (scene/coincidence.hpp): its paint order's keys
+  /// are taken that much nearer, so that where it coincides with an earlier primitive it is
+  /// painted after it (visibility is read from the depth without the bias).
+  double bias_ = 0.0;
+  /// Whether a primitive it coincides with wins over the current one (scene/coincidence.hpp).
+  bool beaten_ = false;
   std::vector<Keyed> keyed_;
 };
 
