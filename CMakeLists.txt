@@ -45,6 +45,7 @@ include(cmake/embed.cmake)
 
 add_subdirectory(src/so3)
 add_subdirectory(src/scene)
+add_subdirectory(src/image)
 add_subdirectory(src/render)
 add_subdirectory(src/vector)
 add_subdirectory(src/output)

@@ -1,6 +1,6 @@
 #pragma once
 // Filtering a supersampled render down to its output size.
-#include "render/image.hpp"
+#include "image/image.hpp"
 
 namespace rotviz {
 

@@ -1,7 +1,7 @@
 #pragma once
 // Where the frames of an animation go: a PNG sequence or a video. FrameWriter feeds a sink from
 // its worker threads while the caller renders the next frame.
-#include "render/image.hpp"
+#include "image/image.hpp"
 
 namespace rotviz {
 

@@ -3,7 +3,7 @@
 //   tier 1: equal hashes of the decoded RGBA pixels pass;
 //   tier 2: composite both over a fixed grey, then pass if no more than `max_fraction` of the
 //           pixels differ by more than `max_channel` levels in any channel.
-#include "render/image.hpp"
+#include "image/image.hpp"
 
 #include <cstdint>
 

@@ -1,8 +1,8 @@
 #pragma once
 // PNG files: written by a small encoder over libdeflate (fast: rendered frames are mostly
 // background), read through libpng, a decoder built for untrusted input.
+#include "image/image.hpp"
 #include "output/directory.hpp"
-#include "render/image.hpp"
 
 #include <cstdio>
 #include <string>
@@ -16,8 +16,8 @@ using PngText = std::vector<std::pair<std::string, std::string>>;
 
 struct PngWriteOptions {
   int compression = 2;  // libdeflate level 1..12; measured here, 2 is faster than 1 and smaller
-  double dpi = 0;        // > 0 writes a pHYs chunk
-  PngText text;          // e.g. {"Software", "rotviz"}
+  double dpi = 0;       // > 0 writes a pHYs chunk
+  PngText text;         // e.g. {"Software", "rotviz"}
 };
 
 /// Encodes straight-alpha RGBA8 as an 8-bit RGBA PNG, or RGB when every alpha is 255 (read back

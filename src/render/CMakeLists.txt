@@ -27,4 +27,4 @@ target_include_directories(rotviz_render PUBLIC ${PROJECT_SOURCE_DIR}/src)
 # libOSMesa is opened at run time by the first Context (render/context.cpp, render/gl.hpp): only
 # its headers at build time, and libdl to open it.
 target_include_directories(rotviz_render PRIVATE ${OSMESA_INCLUDE_DIRS})
-target_link_libraries(rotviz_render PUBLIC rotviz_scene PkgConfig::IMGUI PRIVATE ${CMAKE_DL_LIBS})
+target_link_libraries(rotviz_render PUBLIC rotviz_scene rotviz_image PkgConfig::IMGUI PRIVATE ${CMAKE_DL_LIBS})

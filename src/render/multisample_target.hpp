@@ -1,8 +1,8 @@
 #pragma once
 // The off-screen multisampled colour + depth target that every frame is drawn into before it is
 // resolved into the context's default framebuffer (the caller's pixel buffer).
+#include "image/pixel_rect.hpp"
 #include "render/gl_object.hpp"
-#include "render/pixel_rect.hpp"
 
 namespace rotviz {
 

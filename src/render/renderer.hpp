@@ -1,12 +1,12 @@
 #pragma once
 // Draws a scene::Scene into an Image: the one renderer behind `render`, the tests and the
 // viewer, so the same state gives the same pixels everywhere.
+#include "image/image.hpp"
+#include "image/pixel_rect.hpp"
 #include "render/context.hpp"
 #include "render/gpu_mesh.hpp"
-#include "render/image.hpp"
 #include "render/mesh_cache.hpp"
 #include "render/multisample_target.hpp"
-#include "render/pixel_rect.hpp"
 #include "render/shader.hpp"
 #include "render/static_layer.hpp"
 #include "render/text_overlay.hpp"

@@ -5,8 +5,8 @@
 // again. The copy is sample for sample, and the moving parts are drawn over the same colour and
 // depth as when everything is drawn, so the pixels are the same (tests/render/static_layer_test
 // renders every preset's animation both ways).
+#include "image/pixel_rect.hpp"
 #include "render/multisample_target.hpp"
-#include "render/pixel_rect.hpp"
 #include "scene/scene.hpp"
 
 #include <Eigen/Core>

@@ -3,11 +3,11 @@
 // lists: labels beside their 3D anchors (screen-aligned, faded behind spheres, never
 // overlapping), the title at the top, the caption at the bottom and the readout panel at the top
 // left. Every size is a fraction of the image height, so 3840×2160 has the layout of 1280×720.
+#include "image/pixel_rect.hpp"
 #include "render/figure_text.hpp"
 #include "render/font_atlas.hpp"
 #include "render/imgui_draw.hpp"
 #include "render/label_layout.hpp"
-#include "render/pixel_rect.hpp"
 #include "render/text_markup.hpp"
 #include "scene/scene.hpp"
 

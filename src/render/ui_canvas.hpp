@@ -1,8 +1,8 @@
 #pragma once
 // Draws a Dear ImGui frame (the viewer's controls) over an image in memory, with the same GL
 // context as the figure, so what the viewer shows is the figure's own pixels plus the UI.
+#include "image/image.hpp"
 #include "render/context.hpp"
-#include "render/image.hpp"
 #include "render/imgui_draw.hpp"
 
 struct ImDrawData;

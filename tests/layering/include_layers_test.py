@@ -17,7 +17,7 @@ import sys
 
 # The layers, lowest first. A project include is "layer/...", resolved against src/.
 # vector/ (a vector back end: SVG, PDF) sits between render and output once it exists.
-LAYERS = ["so3", "scene", "render", "vector", "output", "app"]
+LAYERS = ["so3", "scene", "image", "render", "vector", "output", "app"]
 
 GL_ONLY_IN = "render"
 GL_HEADER = re.compile(r"^(GL/|GLES\d*/|EGL/|osmesa\.h$|render/gl\.hpp$)")

@@ -5,7 +5,7 @@
 // transparent, with and without text, into buffers that alternate as the sequence writer's do.
 #include "render/static_layer.hpp"
 #include "gl_suite.hpp"
-#include "render/pixel_rect.hpp"
+#include "image/pixel_rect.hpp"
 #include "render/renderer.hpp"
 #include "scene/evaluate.hpp"
 #include "scene/preset.hpp"

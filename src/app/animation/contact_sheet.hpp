@@ -2,7 +2,7 @@
 // Several frames of an animation in one PNG: the render command's --sheet (a contact sheet: a
 // grid with a caption band under each frame for its number and time) and --strip (a handout
 // strip: one row, nothing between the frames, e.g. euler-gimbal's approach to the singularity).
-#include "render/image.hpp"
+#include "image/image.hpp"
 
 #include <cstdint>
 #include <string>

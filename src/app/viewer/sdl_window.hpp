@@ -3,7 +3,7 @@
 // turns SDL's events into UiInput. Built only where libsdl2-dev was found; libSDL2 itself is
 // opened by the first window (app/viewer/sdl_library.hpp).
 #include "app/viewer/viewer.hpp"
-#include "render/image.hpp"
+#include "image/image.hpp"
 
 #include <set>
 #include <string>

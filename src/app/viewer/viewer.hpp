@@ -7,9 +7,9 @@
 // The same object serves a window (SDL2) and headless scripts: it consumes one UiInput a frame.
 #include "app/commands/frame_range.hpp"
 #include "app/commands/scene_arguments.hpp"
+#include "image/image.hpp"
 #include "render/context.hpp"
 #include "render/font_atlas.hpp"
-#include "render/image.hpp"
 #include "render/renderer.hpp"
 #include "render/ui_canvas.hpp"
 
@@ -24,7 +24,7 @@ namespace rotviz {
 
 /// The input of one frame, as a window or a script gives it.
 struct UiInput {
-  Eigen::Vector2d mouse{-1.0, -1.0};  // window pixels from the top left; negative: outside
+  Eigen::Vector2d mouse{-1.0, -1.0};        // window pixels from the top left; negative: outside
   bool buttons[3] = {false, false, false};  // left, right, middle held
   double wheel = 0.0;                       // scroll this frame, + away from the user
   bool ctrl = false;
