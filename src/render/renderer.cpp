@@ -12,6 +12,11 @@
 namespace rotviz {
 namespace {
 
+// The image height whose fonts the figure's text takes (RenderOptions::type_scale).
+int type_height(const RenderOptions& options) {
+  return std::max(1, static_cast<int>(std::lround(options.height * options.type_scale)));
+}
+
 // Model matrix placing the unit z-axis along `dir` from `origin`: columns are an orthonormal
 // basis (x, y, dir/|dir|) scaled by (sx, sy, sz).
 Eigen::Matrix4d along(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir, double sx,
@@ -200,8 +205,10 @@ Eigen::Matrix4d Renderer::begin_frame(const scene::Scene& scene, const RenderOpt
   // With a readout panel at the left or a table at the bottom, the figure is centred in the
   // rest: a lens shift of half the panel's size (x_ndc += s; perspective through P₀₂, P₁₂ as
   // w = −z_eye).
-  const double shift_x = text_.reserved_left(scene, options.height) / options.width;
-  const double shift_y = text_.reserved_bottom(scene, options.height) / options.height;
+  const double shift_x =
+      text_.reserved_left(scene, options.height, type_height(options)) / options.width;
+  const double shift_y =
+      text_.reserved_bottom(scene, options.height, type_height(options)) / options.height;
   if (projection_(3, 3) == 1.0) {
     projection_(0, 3) += shift_x;
     projection_(1, 3) += shift_y;
@@ -317,7 +324,7 @@ DepthImage Renderer::render_depth(const scene::Scene& scene, const RenderOptions
 FigureText Renderer::text_layout(const scene::Scene& scene, const RenderOptions& options) {
   check_size(options);
   const Eigen::Matrix4d view_projection = begin_frame(scene, options);
-  return text_.layout(scene, view_projection, options.width, options.height);
+  return text_.layout(scene, view_projection, options.width, options.height, type_height(options));
 }
 
 void Renderer::check_size(const RenderOptions& options) const {
@@ -498,7 +505,8 @@ void Renderer::render(const scene::Scene& scene, const RenderOptions& options, I
   }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   end_stage(RenderStage::resolve);
-  std::vector<PixelRect> text = text_.draw(scene, view_projection, options.width, options.height);
+  std::vector<PixelRect> text =
+      text_.draw(scene, view_projection, options.width, options.height, type_height(options));
   if (dirty_region) {
     drawn_layer_ = static_layer_.generation();
     drawn_bind_ = context_.binds();

@@ -35,6 +35,9 @@ struct RenderOptions {
   /// in this frame or the previous one, keeping the rest of the previous frame's resolved figure
   /// (the same pixels; false restores and resolves the whole content rectangle each frame).
   bool dirty_region = true;
+  /// The figure's type (fonts, and the text's panels and gaps) at this multiple of the sizes
+  /// for `height`: the LaTeX overlay's layout, made for the figure's width in the document.
+  double type_scale = 1.0;
 };
 
 /// The pixels that can be touched by the scene's primitives: the projection of each

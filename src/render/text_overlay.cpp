@@ -145,27 +145,27 @@ TextOverlay::TableLayout TextOverlay::table_layout(const scene::Table& table) co
   return l;
 }
 
-double TextOverlay::reserved_bottom(const scene::Scene& scene, int height) {
+double TextOverlay::reserved_bottom(const scene::Scene& scene, int height, int type_height) {
   if (scene.table.header.empty()) return 0.0;
-  prepare(scene, height);
+  prepare(scene, type_height);
   return table_layout(scene.table).size.y() + 0.03 * height;
 }
 
-double TextOverlay::reserved_left(const scene::Scene& scene, int height) {
+double TextOverlay::reserved_left(const scene::Scene& scene, int height, int type_height) {
   if (scene.readout.lines.empty()) return 0.0;
-  prepare(scene, height);
+  prepare(scene, type_height);
   return panel_size(scene.readout).x() + 0.03 * height;
 }
 
 FigureText TextOverlay::layout(const scene::Scene& scene, const Eigen::Matrix4d& view_projection,
-                               int width, int height) {
+                               int width, int height, int type_height) {
   FigureText out;
   const scene::Readout& readout = scene.readout;
   if (scene.labels.empty() && scene.title.empty() && scene.caption.empty() &&
       readout.lines.empty() && scene.table.header.empty()) {
     return out;
   }
-  prepare(scene, height);
+  prepare(scene, type_height);
   auto piece = [&out](TextKind kind, FontRole role, ImFont* f, const Eigen::Vector2d& at,
                       const std::string& text, const scene::Color& color) -> TextPiece& {
     out.pieces.push_back({kind, role, f->FontSize, f->Ascent, at, text, color});
@@ -302,8 +302,8 @@ FigureText TextOverlay::layout(const scene::Scene& scene, const Eigen::Matrix4d&
 
 std::vector<PixelRect> TextOverlay::draw(const scene::Scene& scene,
                                          const Eigen::Matrix4d& view_projection, int width,
-                                         int height) {
-  const FigureText text = layout(scene, view_projection, width, height);
+                                         int height, int type_height) {
+  const FigureText text = layout(scene, view_projection, width, height, type_height);
   if (text.pieces.empty() && text.panels.empty()) return {};
 
   ImGuiContext* const caller = ImGui::GetCurrentContext();  // the viewer's UI, if any

@@ -28,26 +28,29 @@ class TextOverlay {
   TextOverlay& operator=(const TextOverlay&) = delete;
 
   /// Where `scene`'s text goes on a `width` × `height` image, the labels at their anchors under
-  /// `view_projection`: what draw() draws (empty for a scene without text).
+  /// `view_projection`, in the fonts of an image `type_height` pixels high (`height` but for a
+  /// layout made for another scale of type: the LaTeX overlay's): what draw() draws (empty for
+  /// a scene without text).
   FigureText layout(const scene::Scene& scene, const Eigen::Matrix4d& view_projection, int width,
-                    int height);
+                    int height, int type_height);
 
   /// Draws `scene`'s text over the bound framebuffer (`width` × `height`, premultiplied), the
   /// labels at their anchors under `view_projection`. Does nothing for a scene without text.
   /// Returns the pixels it can have touched: the bounds of each panel's and each run's
   /// triangles, in GL's convention (none without text).
   std::vector<PixelRect> draw(const scene::Scene& scene, const Eigen::Matrix4d& view_projection,
-                              int width, int height);
+                              int width, int height, int type_height);
 
   /// Draws `text` centred in the bound framebuffer (`width` × `height`) in the caption font of
   /// a figure `type_height` pixels high: a contact sheet's band under a tile.
   void draw_band(const std::string& text, int width, int height, int type_height);
 
-  /// The width in pixels the readout panel takes at the left of an image `height` pixels high,
-  /// margins included (0 without a readout): the renderer centres the figure in the rest.
-  double reserved_left(const scene::Scene& scene, int height);
+  /// The width in pixels the readout panel takes at the left of an image `height` pixels high
+  /// (its type that of `type_height`), margins included (0 without a readout): the renderer
+  /// centres the figure in the rest.
+  double reserved_left(const scene::Scene& scene, int height, int type_height);
   /// The height in pixels the table takes at the bottom (0 without one), margins included.
-  double reserved_bottom(const scene::Scene& scene, int height);
+  double reserved_bottom(const scene::Scene& scene, int height, int type_height);
 
  private:
   void prepare(const scene::Scene& scene, int height);

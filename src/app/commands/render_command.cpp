@@ -50,6 +50,7 @@ struct RenderArguments {
   bool resume = false;
   bool transparent = false;
   bool latex = false;
+  std::string latex_width;  // --latex-width; empty: kLatexDefaultWidth
   bool quiet = false;
   bool watch = false;
   int supersample = 1;
@@ -200,6 +201,18 @@ std::string vector_format(const RenderArguments& args) {
   return extension == ".svg" || extension == ".pdf" ? extension.substr(1) : "";
 }
 
+// The largest type scale up to `options.type_scale`, in steps of 5%, at which the figure's text
+// fits its page (latex_text_fits), down to a quarter of it: a wide table in a figure set at
+// \linewidth takes a smaller type than the document's.
+double fitted_type_scale(Renderer& renderer, const scene::Scene& scene, RenderOptions options) {
+  const double wanted = options.type_scale;
+  while (options.type_scale > 0.25 * wanted &&
+         !latex_text_fits(renderer.text_layout(scene, options), options.width, options.height)) {
+    options.type_scale *= 0.95;
+  }
+  return options.type_scale;
+}
+
 // One frame as an SVG or PDF (and with --latex, its .pdf_tex overlay): the display list of the
 // frame, its visibility from the renderer's depth at the figure's size.
 int run_vector(const RenderArguments& args, const LoadedScene& s, const RenderOptions& options,
@@ -228,6 +241,15 @@ int run_vector(const RenderArguments& args, const LoadedScene& s, const RenderOp
     throw std::invalid_argument("--frame " + std::to_string(f) + ": the scene has frames 0.." +
                                 std::to_string(frames - 1));
   }
+  // With --latex, the text is laid out for the figure's width in the document.
+  RenderOptions laid_out = options;
+  LatexWidth document_width;
+  if (args.latex) {
+    document_width = latex_width(args.latex_width.empty() ? kLatexDefaultWidth : args.latex_width,
+                                 "--latex-width");
+    laid_out.type_scale =
+        latex_type_scale(options.width, options.height, document_width.points, "--latex-width");
+  }
   const fs::path out = args.out.empty() ? fs::path("renders") / (s.description.name + "." + format)
                                         : fs::path(args.out);
   prepare_directory(out.has_parent_path() ? out.parent_path() : fs::path("."));
@@ -235,7 +257,8 @@ int run_vector(const RenderArguments& args, const LoadedScene& s, const RenderOp
   Progress progress(1, args.quiet);
   Context context;
   Renderer renderer(context);
-  const DisplayList list = build_display_list(renderer, scene, options);
+  if (args.latex) laid_out.type_scale = fitted_type_scale(renderer, scene, laid_out);
+  const DisplayList list = build_display_list(renderer, scene, laid_out);
   if (format == "svg") {
     write_svg(out.string(), list, args.dpi);
   } else if (!args.latex) {
@@ -243,7 +266,7 @@ int run_vector(const RenderArguments& args, const LoadedScene& s, const RenderOp
   } else {
     // The overlay first: should the PDF fail, no .pdf_tex points at an old figure.
     const std::string tex = out.string() + "_tex";
-    write_latex_overlay(tex, list, out.filename().string(), args.dpi);
+    write_latex_overlay(tex, list, out.filename().string(), document_width);
     try {
       write_pdf(out.string(), list, args.dpi, false);
     } catch (...) {
@@ -468,9 +491,13 @@ Command add_render_command(CLI::App& root) {
                  "render K times wider and taller with MSAA, then filter down (1..4)")
       ->check(CLI::Range(1, kMaxSupersample))
       ->capture_default_str();
-  app.add_flag("--latex", args->latex,
-               "with -o FIG.pdf: the text as a LaTeX overlay FIG.pdf_tex (\\input it; the PDF "
-               "has no text)");
+  CLI::Option* latex = app.add_flag("--latex", args->latex,
+                                    "with -o FIG.pdf: the text as a LaTeX overlay FIG.pdf_tex "
+                                    "(\\input it; the PDF has no text)");
+  app.add_option("--latex-width", args->latex_width,
+                 "with --latex: the figure's width in the document, which the text is laid out "
+                 "for (12cm, 345pt, 0.5\\linewidth; default \\linewidth, taken as 345pt)")
+      ->needs(latex);
   app.add_option("--dpi", args->dpi,
                  "resolution: the PNG's pHYs chunk; the page size of an SVG or PDF (--size in "
                  "pixels at DPI)")
