@@ -115,6 +115,9 @@ const std::map<std::string, std::string>& text_symbols() {
       {"¿", "?`"},
       {"¡", "!`"},
       {"°", "\\ensuremath{^\\circ}"},
+      {"′", "\\ensuremath{^{\\prime}}"},
+      {"″", "\\ensuremath{^{\\prime\\prime}}"},
+      {"‴", "\\ensuremath{^{\\prime\\prime\\prime}}"},
   };
   return symbols;
 }

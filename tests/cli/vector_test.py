@@ -410,10 +410,9 @@ def latex_doc(d, name):
 
 @case
 def latex_overlay_compiles():
-    """\\input{fig.pdf_tex} compiles; labels land within 2 px (96 dpi) of the PNG's layout."""
+    """\\input{fig.pdf_tex} compiles; labels land within 0.5 bp of where the overlay puts them."""
     with tempfile.TemporaryDirectory() as d:
         expect_ok("render", "euler-zyz", "-o", os.path.join(d, "fig.pdf"), "--latex", "-q")
-        expect_ok("render", "euler-zyz", "-o", os.path.join(d, "fig.svg"), "-q")
         tex = open(os.path.join(d, "fig.pdf_tex"), encoding="utf-8").read()
         for math_label in ("$\\theta$", "$x'''$", "$\\varphi$", "$\\psi$"):
             check(math_label in tex, f"{math_label} missing from the overlay")
@@ -424,25 +423,110 @@ def latex_overlay_compiles():
         p = subprocess.run(["pdflatex", "-interaction=nonstopmode", "-halt-on-error", doc],
                            cwd=d, capture_output=True, text=True, errors="replace", timeout=120)
         check(p.returncode == 0, "pdflatex failed:\n" + p.stdout[-2000:])
-        # Label anchors in the PNG's layout (the SVG's <text>, from the same layout code) against
-        # the words pdftotext finds in the typeset page (1 bp = 96/72 px).
+        # Each label's left edge where the overlay puts it (its \\put, plus the white box's
+        # padding when it has one) against the words pdftotext finds in the typeset page:
+        # the figure is \\linewidth (20 in) wide.
         bbox = subprocess.run(["pdftotext", "-bbox", os.path.join(d, "doc.pdf"), "-"],
                               capture_output=True, text=True, check=True).stdout
-        words = [(float(m.group(1)), float(m.group(2)), m.group(3)) for m in re.finditer(
-            r'<word xMin="([\d.]+)" yMin="[\d.]+" xMax="[\d.]+" yMax="([\d.]+)">([^<]*)</word>',
+        words = [(float(m.group(1)), m.group(2)) for m in re.finditer(
+            r'<word xMin="([\d.]+)" yMin="[\d.]+" xMax="[\d.]+" yMax="[\d.]+">([^<]*)</word>',
             bbox)]
-        svg = open(os.path.join(d, "fig.svg"), encoding="utf-8").read()
-        labels = [(float(x), float(y), t) for x, y, t in re.findall(
-            r'<text xml:space="preserve" x="([\d.]+)" y="([\d.]+)" font-family="DejaVu Serif"'
-            r'[^>]*>([^<]*)</text>', svg)]
-        for name in ("θ", "φ", "ψ"):
-            want = [(x, y) for x, y, t in labels if t == name]
-            got = [(x * 96 / 72, y * 96 / 72) for x, y, t in words if t == name]
-            check(want and got, f"label {name}: layout {want}, typeset {got}")
-            x0, y0 = want[0]
-            dx = min(abs(gx - x0) for gx, _ in got)
-            print(f"{name}: left edge {dx:.2f} px from the PNG's layout")
-            check(dx <= 2, f"label {name} typeset {dx:.2f} px from where the PNG has it")
+        width_pt = 20 * 72
+        for name, math in (("θ", "\\theta"), ("φ", "\\varphi"), ("ψ", "\\psi")):
+            puts = re.findall(r"\\put\(([\d.]+),[\d.]+\)\{\\makebox\(0,0\)\[lb\]\{\\smash\{"
+                              r"[^\n]*?(?:\\fboxsep\}\{([\d.]+)\\unitlength\}[^\n]*)?"
+                              r"\$" + re.escape(math) + r"\$", tex)
+            got = [x for x, t in words if t == name]
+            check(puts and got, f"label {name}: overlay {puts}, typeset {got}")
+            for x, pad in puts:
+                want = (float(x) + float(pad or 0)) * width_pt
+                dx = min(abs(g - want) for g in got)
+                print(f"{name}: left edge {dx:.2f} pt from where the overlay puts it")
+                check(dx <= 0.5, f"label {name} typeset {dx:.2f} pt from its \\put")
+
+
+def layout_words(pdf):
+    """Per page: (page width, page height, [(xmin, ymin, xmax, ymax, text, line index)]) from
+    pdftotext -bbox-layout (points, y down from the page's top)."""
+    out = subprocess.run(["pdftotext", "-bbox-layout", pdf, "-"], capture_output=True, text=True,
+                         check=True).stdout
+    pages = []
+    for page in re.finditer(r'<page width="([\d.]+)" height="([\d.]+)">(.*?)</page>', out, re.S):
+        words, line_index = [], 0
+        for line in re.finditer(r"<line [^>]*>(.*?)</line>", page.group(3), re.S):
+            for m in re.finditer(r'<word xMin="([\d.]+)" yMin="([\d.]+)" xMax="([\d.]+)" '
+                                 r'yMax="([\d.]+)">([^<]*)</word>', line.group(1)):
+                words.append((*map(float, m.groups()[:4]), m.group(5), line_index))
+            line_index += 1
+        pages.append((float(page.group(1)), float(page.group(2)), words))
+    return pages
+
+
+def latex_fit_failures(words, box_width, box_height):
+    """What is wrong with one figure's typeset words: a word outside the figure's box (0, 0,
+    box_width, box_height) or two words of different text lines overlapping. Two boxes overlap
+    when they share more than a fifth of the smaller one's height both across and down (a
+    subscript touching its letter shares less: pdftotext's boxes are the fonts' whole ascent
+    and descent, so neighbours in a formula share a sliver)."""
+    problems = []
+    for x0, y0, x1, y1, t, _ in words:
+        if x0 < -0.5 or y0 < -0.5 or x1 > box_width + 0.5 or y1 > box_height + 0.5:
+            problems.append(f"{t!r} at ({x0:.1f}, {y0:.1f})-({x1:.1f}, {y1:.1f}) outside the "
+                            f"figure's {box_width:.1f} x {box_height:.1f} pt")
+    for i, a in enumerate(words):
+        for b in words[:i]:
+            if a[5] == b[5]:
+                continue
+            tol = 0.2 * min(a[3] - a[1], b[3] - b[1])
+            dx = min(a[2], b[2]) - max(a[0], b[0])
+            dy = min(a[3], b[3]) - max(a[1], b[1])
+            if dx > tol and dy > tol:
+                problems.append(f"{a[4]!r} and {b[4]!r} overlap by {dx:.1f} x {dy:.1f} pt")
+    return problems
+
+
+@case
+def latex_figures_fit_the_page():
+    """Every preset's --latex figure in a document at \\linewidth and at 0.5\\linewidth: it
+    compiles; from pdftotext -bbox-layout, every word lies inside the figure's box, no two words
+    of different lines overlap, and the text holds no '?' that the SVG's text does not."""
+    with tempfile.TemporaryDirectory() as d:
+        figures = ""
+        for name in PRESETS:
+            expect_ok("render", name, "-o", os.path.join(d, f"{name}.pdf"), "--latex", "-q")
+            expect_ok("render", name, "-o", os.path.join(d, f"{name}.svg"), "-q")
+            for width in ("\\linewidth", "0.5\\linewidth"):
+                figures += (f"\\def\\svgwidth{{{width}}}\\input{{{name}.pdf_tex}}\\newpage\n")
+        doc = os.path.join(d, "doc.tex")
+        # One figure a page, at the page's top-left corner; the page as wide as \linewidth.
+        with open(doc, "w") as f:
+            f.write("\\documentclass{article}\n\\usepackage{graphicx}\n\\usepackage{color}\n"
+                    "\\usepackage[paperwidth=345pt,paperheight=400pt,margin=0pt]{geometry}\n"
+                    "\\pagestyle{empty}\\parindent=0pt\\topskip=0pt\n\\begin{document}\n"
+                    + figures + "\\end{document}\n")
+        p = subprocess.run(["pdflatex", "-interaction=nonstopmode", "-halt-on-error", doc],
+                           cwd=d, capture_output=True, text=True, errors="replace", timeout=300)
+        check(p.returncode == 0, "pdflatex failed:\n" + p.stdout[-2000:])
+        pages = layout_words(os.path.join(d, "doc.pdf"))
+        check(len(pages) == 2 * len(PRESETS), f"{len(pages)} pages for {len(PRESETS)} presets")
+        failures = []
+        for k, name in enumerate(PRESETS):
+            svg = open(os.path.join(d, f"{name}.svg"), encoding="utf-8").read()
+            svg_text = "".join(re.findall(r"<text [^>]*>([^<]*)</text>", svg))
+            for j, scale in enumerate((1.0, 0.5)):
+                _, _, words = pages[2 * k + j]
+                box_width = 345 * scale
+                box_height = box_width * H / W
+                where = f"{name} at {scale:g}\\linewidth"
+                failures += [f"{where}: {m}" for m in latex_fit_failures(words, box_width,
+                                                                         box_height)]
+                marks = sum(t.count("?") for *_, t, _ in words)
+                if marks > svg_text.count("?"):
+                    failures.append(f"{where}: {marks} '?' against the SVG's "
+                                    f"{svg_text.count('?')}: "
+                                    + " ".join(t for *_, t, _ in words if "?" in t))
+            print(f"{name}: {len(pages[2 * k][2])} words")
+        check(not failures, "\n".join(failures[:40]))
 
 
 @case
