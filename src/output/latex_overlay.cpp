@@ -200,7 +200,7 @@ std::string text_char(const std::string& c, bool mono) {
     if (plain_ascii(b)) return c;
     if (whitespace_control(b)) return mono ? "\\ " : " ";
     if (b == '\\') return "\\textbackslash{}";
-    if (std::strchr("{}_%#&$", b) != nullptr) return "\\" + c;
+    if (b != 0 && std::strchr("{}_%#&$", b) != nullptr) return "\\" + c;
     if (b == '^') return "\\textasciicircum{}";
     if (b == '~') return "\\textasciitilde{}";
     if (b == '<') return "\\textless{}";
@@ -303,10 +303,10 @@ class MathWriter {
     }
     if (c.size() == 1 && b < 0x80) {
       if (b == ' ' || whitespace_control(b)) return space();
-      if (std::strchr("=+-<>,;:!?", b) != nullptr) return atom(c, Kind::other);
+      if (b != 0 && std::strchr("=+-<>,;:!?", b) != nullptr) return atom(c, Kind::other);
       if (plain_ascii(b)) return atom(c, Kind::ord);
       if (b == '|') return atom("\\vert", Kind::ord);
-      if (std::strchr("{}_%#&$", b) != nullptr) return atom("\\" + c, Kind::ord);
+      if (b != 0 && std::strchr("{}_%#&$", b) != nullptr) return atom("\\" + c, Kind::ord);
       if (b == '\\') return atom("\\backslash", Kind::ord);
       if (b == '^') return atom("\\mbox{\\textasciicircum}", Kind::ord);  // the markup's \^
       if (b == '~') return atom("\\mbox{\\textasciitilde}", Kind::ord);
