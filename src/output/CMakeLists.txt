@@ -15,6 +15,7 @@ add_library(rotviz_output STATIC
   png.cpp
   png_sequence.cpp
   svg_writer.cpp
+  text_lines.cpp
   video_writer.cpp
 )
 target_include_directories(rotviz_output PUBLIC ${PROJECT_SOURCE_DIR}/src)

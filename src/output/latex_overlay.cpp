@@ -3,6 +3,7 @@
 #include "output/atomic_file.hpp"
 #include "output/font_face.hpp"
 #include "output/output_error.hpp"
+#include "output/text_lines.hpp"
 #include "render/font_atlas.hpp"
 #include "render/label_layout.hpp"
 #include "render/text_markup.hpp"
@@ -371,20 +372,6 @@ std::string text_of(const std::string& text, bool mono) {
   return out;
 }
 
-// The lines of `text` (at "\n", "\r\n" or "\r").
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> lines(1);
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    if (text[i] == '\r' || text[i] == '\n') {
-      if (text[i] == '\r' && i + 1 < text.size() && text[i + 1] == '\n') ++i;
-      lines.emplace_back();
-    } else {
-      lines.back() += text[i];
-    }
-  }
-  return lines;
-}
-
 // Winding number of `p` about the closed polygon `contour` (non-zero: inside).
 int winding(const Polyline2& contour, const Eigen::Vector2d& p) {
   int w = 0;
@@ -479,7 +466,7 @@ bool latex_text_fits(const FigureText& text, int width, int height) {
   std::vector<Box> boxes;  // the title's and caption's lines, the panels
   for (const TextPiece& t : text.pieces) {
     if (t.kind != TextKind::title && t.kind != TextKind::caption) continue;
-    const double lines = static_cast<double>(lines_of(t.text).size());
+    const double lines = static_cast<double>(text_lines(t.text).size());
     boxes.push_back({t.top_left, {width - 2 * t.top_left.x(), lines * t.font_pixels}});
   }
   for (const TextPanel& p : text.panels) boxes.push_back(p.box);
@@ -583,7 +570,7 @@ std::string latex_overlay(const DisplayList& list, const std::string& pdf_name,
     if (t.kind == TextKind::readout || t.kind == TextKind::warning) readout.push_back(&t);
     if (t.kind == TextKind::table_header || t.kind == TextKind::table_cell) table.push_back(&t);
     if (t.kind != TextKind::title && t.kind != TextKind::caption) continue;
-    const std::vector<std::string> lines = lines_of(t.text);
+    const std::vector<std::string> lines = text_lines(t.text);
     for (std::size_t k = 0; k < lines.size(); ++k) {
       if (lines[k].empty()) continue;
       std::string text = color(t.color);
@@ -656,7 +643,7 @@ std::string latex_overlay(const DisplayList& list, const std::string& pdf_name,
     const double r = std::max(1.0, std::round(l.font_pixels / 16.0));
     const Box grown{l.box.min.array() - r, l.box.size.array() + 2 * r};
     const bool halo = crosses_ink(list, grown);
-    const std::vector<std::string> lines = lines_of(l.markup);
+    const std::vector<std::string> lines = text_lines(l.markup);
     for (std::size_t k = 0; k < lines.size(); ++k) {
       if (parse_markup(lines[k]).empty()) continue;
       std::string body = fit(l.box.size.x(), color(l.color) + latex_math(lines[k]));

@@ -4,6 +4,7 @@
 #include "output/cairo_library.hpp"
 #include "output/font_face.hpp"
 #include "output/output_error.hpp"
+#include "output/text_lines.hpp"
 
 #include <cerrno>
 #include <cstdlib>
@@ -165,17 +166,22 @@ void write_pdf(const std::string& path, const DisplayList& list, double dpi, boo
       for (const TextPiece& t : list.text.pieces) {
         cairo.set_font_face(cr, fonts.face(cairo, t.role));
         cairo.set_font_size(cr, t.font_pixels * fonts.faces.em_per_height(t.role));
-        cairo.move_to(cr, t.top_left.x(), t.top_left.y() + t.ascent);
-        if (t.halo) {  // the PNG's white halo, as the outline of the glyphs under them
-          cairo.text_path(cr, t.text.c_str());
-          cairo.set_source_rgba(cr, 1, 1, 1, 0.92 * t.color.a);
-          cairo.set_line_width(cr, 2 * t.halo_radius);
-          cairo.set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
-          cairo.stroke(cr);
-          cairo.move_to(cr, t.top_left.x(), t.top_left.y() + t.ascent);
+        const std::vector<std::string> lines = text_lines(t.text);  // line by line, as the PNG
+        for (std::size_t k = 0; k < lines.size(); ++k) {
+          const double baseline =
+              t.top_left.y() + t.ascent + static_cast<double>(k) * t.font_pixels;
+          cairo.move_to(cr, t.top_left.x(), baseline);
+          if (t.halo) {  // the PNG's white halo, as the outline of the glyphs under them
+            cairo.text_path(cr, lines[k].c_str());
+            cairo.set_source_rgba(cr, 1, 1, 1, 0.92 * t.color.a);
+            cairo.set_line_width(cr, 2 * t.halo_radius);
+            cairo.set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+            cairo.stroke(cr);
+            cairo.move_to(cr, t.top_left.x(), baseline);
+          }
+          set_color(cairo, cr, t.color);
+          cairo.show_text(cr, lines[k].c_str());
         }
-        set_color(cairo, cr, t.color);
-        cairo.show_text(cr, t.text.c_str());
       }
     }
     cairo.show_page(cr);

@@ -3,6 +3,7 @@
 #include "output/atomic_file.hpp"
 #include "output/font_face.hpp"
 #include "output/markup_text.hpp"
+#include "output/text_lines.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -113,20 +114,25 @@ std::string svg_document(const DisplayList& list, double dpi) {
   }
   for (const TextPiece& t : list.text.pieces) {
     const CssFont font = css_font(t.role);
-    out += "<text xml:space=\"preserve\" x=\"" + num(t.top_left.x()) + "\" y=\"" +
-           num(t.top_left.y() + t.ascent) + "\" font-family=\"" + font.family + "\"";
-    if (std::string(font.style) != "normal")
-      out += std::string(" font-style=\"") + font.style + "\"";
-    if (std::string(font.weight) != "normal")
-      out += std::string(" font-weight=\"") + font.weight + "\"";
-    out += " font-size=\"" + num(t.font_pixels * faces.em_per_height(t.role)) + "\" fill=\"" +
-           hex(t.color) + "\"" + opacity("fill-opacity", t.color.a);
-    if (t.halo) {
-      out += " stroke=\"#ffffff\" stroke-opacity=\"" + num(0.92 * t.color.a) +
-             "\" stroke-width=\"" + num(2 * t.halo_radius) +
-             "\" stroke-linejoin=\"round\" paint-order=\"stroke\"";
+    const std::vector<std::string> lines = text_lines(t.text);  // one <text> a line
+    for (std::size_t k = 0; k < lines.size(); ++k) {
+      if (lines[k].empty()) continue;
+      out += "<text xml:space=\"preserve\" x=\"" + num(t.top_left.x()) + "\" y=\"" +
+             num(t.top_left.y() + t.ascent + static_cast<double>(k) * t.font_pixels) +
+             "\" font-family=\"" + font.family + "\"";
+      if (std::string(font.style) != "normal")
+        out += std::string(" font-style=\"") + font.style + "\"";
+      if (std::string(font.weight) != "normal")
+        out += std::string(" font-weight=\"") + font.weight + "\"";
+      out += " font-size=\"" + num(t.font_pixels * faces.em_per_height(t.role)) + "\" fill=\"" +
+             hex(t.color) + "\"" + opacity("fill-opacity", t.color.a);
+      if (t.halo) {
+        out += " stroke=\"#ffffff\" stroke-opacity=\"" + num(0.92 * t.color.a) +
+               "\" stroke-width=\"" + num(2 * t.halo_radius) +
+               "\" stroke-linejoin=\"round\" paint-order=\"stroke\"";
+      }
+      out += ">" + markup_escape(lines[k]) + "</text>\n";
     }
-    out += ">" + markup_escape(t.text) + "</text>\n";
   }
   return out + "</g>\n</svg>\n";
 }

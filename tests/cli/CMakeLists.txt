@@ -144,7 +144,7 @@ endforeach()
 # text, the LaTeX overlay through pdflatex, bad input (tests/cli/vector_test.py).
 set(ROTVIZ_VECTOR_CASES
   axis_behind_opaque_sphere interlocking_rings_hide_each_other hidden_curve_dashed_behind_occluder
-  text_is_text latex_overlay_compiles latex_figures_fit_the_page vector_bad_input sphere_shading_matches_png
+  text_is_text two_line_label_is_two_lines latex_overlay_compiles latex_figures_fit_the_page vector_bad_input sphere_shading_matches_png
   side_beside_a_tube_shows coincident_later_wins coincident_later_wins_steep_in_depth
   iou_axis_angle iou_composition iou_euler_branches iou_euler_gimbal iou_euler_gimbal_family
   iou_euler_xyz_rpy iou_euler_zyz iou_exp_map_sphere iou_fixed_point_rotation

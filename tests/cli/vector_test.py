@@ -398,6 +398,33 @@ def text_is_text():
         check("<text" in s and "Z-Y-Z Euler angles" in s, "the SVG has no <text> title")
 
 
+
+@case
+def two_line_label_is_two_lines():
+    """A label "line1\\nline2" is two lines, a font size apart, in the SVG, the PDF and the
+    LaTeX overlay, as in the PNG (before, one line "line1 line2" in the SVG)."""
+    with tempfile.TemporaryDirectory() as d:
+        s = scene_file(d, [{"type": "frame"},
+                           {"type": "label", "at": [0, 0.5, 0], "text": "line1\nline2"}])
+        svg, pdf = os.path.join(d, "f.svg"), os.path.join(d, "f.pdf")
+        expect_ok("render", s, "-o", svg, "-q")
+        expect_ok("render", s, "-o", pdf, "-q")
+        lines = {t: (float(x), float(y)) for x, y, t in re.findall(
+            r'<text xml:space="preserve" x="([\d.]+)" y="([\d.]+)"[^>]*>(line\d)</text>',
+            open(svg, encoding="utf-8").read())}
+        check(sorted(lines) == ["line1", "line2"], f"the SVG's label lines: {lines}")
+        size = float(re.search(r'font-size="([\d.]+)"', open(svg, encoding="utf-8").read()[
+            open(svg, encoding="utf-8").read().index(">line1<") - 400:]).group(1))
+        dy = lines["line2"][1] - lines["line1"][1]
+        check(lines["line1"][0] == lines["line2"][0] and size < dy < 1.5 * size,
+              f"line2 is {dy} px under line1 (font {size} px em)")
+        text = subprocess.run(["pdftotext", "-layout", pdf, "-"], capture_output=True, text=True,
+                              check=True).stdout
+        check(re.search(r"line1 *\n *line2", text), f"the PDF's text: {text!r}")
+        expect_ok("render", s, "-o", pdf, "--latex", "-q")
+        tex = open(pdf + "_tex", encoding="utf-8").read()
+        check("$line1$" in tex and "$line2$" in tex, "the overlay misses a line")
+
 def latex_doc(d, name):
     doc = os.path.join(d, "doc.tex")
     with open(doc, "w") as f:
