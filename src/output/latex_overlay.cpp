@@ -499,6 +499,7 @@ std::string latex_text(const std::string& text) {
 std::string latex_overlay(const DisplayList& list, const std::string& pdf_name,
                           const LatexWidth& width) {
   const double w = list.width, h = list.height;
+  FontFaces faces;
   auto color = [](const scene::Color& c) {
     return "\\color[rgb]{" + num(c.r) + "," + num(c.g) + "," + num(c.b) + "}";
   };
@@ -506,7 +507,6 @@ std::string latex_overlay(const DisplayList& list, const std::string& pdf_name,
   // corner, as Inkscape writes them.
   auto length = [&](double pixels) { return num(pixels / w) + "\\unitlength"; };
   // The document's font at the em of the PNG's (whose sizes are ascender to descender).
-  FontFaces faces;
   auto font = [&](FontRole role, double pixels, double skip) {
     return "\\fontsize{" + length(pixels * faces.em_per_height(role)) + "}{" + length(skip) +
            "}\\selectfont";
@@ -528,10 +528,24 @@ std::string latex_overlay(const DisplayList& list, const std::string& pdf_name,
     return "    \\put(" + num(x / w) + "," + num((h - y) / w) + "){\\makebox(0,0)[" + align +
            "]{\\smash{" + body + "}}}%\n";
   };
+  // What the document's reader sees of the type: the caption's (or a label's) size at that width.
+  std::string type_note;
+  for (const TextPiece& t : list.text.pieces) {
+    if (t.kind != TextKind::caption && t.kind != TextKind::label) continue;
+    char note[160];
+    std::snprintf(
+        note, sizeof note, "%%%% Its %s is %.1f pt at that width (%.1f pt wanted for a caption).\n",
+        t.kind == TextKind::caption ? "caption" : "label text",
+        t.font_pixels * faces.em_per_height(t.role) * width.points / w, kLatexCaptionPoints);
+    type_note = note;
+    if (t.kind == TextKind::caption) break;
+  }
   std::string out =
       "%% Created by rotviz: \\input this file. Laid out for a figure " + width.tex +
       " wide (every size here a fraction of that);\n"
-      "%% with \\svgwidth set to another width, the whole figure, text included, is scaled to it.\n"
+      "%% with \\svgwidth set to another width, the whole figure, text included, is scaled to "
+      "it.\n" +
+      type_note +
       "\\begingroup%\n"
       "  \\makeatletter%\n"
       "  \\providecommand\\color[2][]{\\errmessage{(rotviz) Color is used for the text in this "
