@@ -116,7 +116,8 @@ std::string svg_document(const DisplayList& list, double dpi) {
     const CssFont font = css_font(t.role);
     const std::vector<std::string> lines = text_lines(t.text);  // one <text> a line
     for (std::size_t k = 0; k < lines.size(); ++k) {
-      if (lines[k].empty()) continue;
+      if (lines[k].empty() && lines.size() > 1)
+        continue;  // a lone empty run (a table's blank cell) stays an empty <text>
       out += "<text xml:space=\"preserve\" x=\"" + num(t.top_left.x()) + "\" y=\"" +
              num(t.top_left.y() + t.ascent + static_cast<double>(k) * t.font_pixels) +
              "\" font-family=\"" + font.family + "\"";
