@@ -597,58 +597,50 @@ std::string latex_overlay(const DisplayList& list, const std::string& pdf_name,
   }
 
   // The readout: one left-aligned column of monospaced lines, the first baseline and the line
-  // pitch the PNG's.
+  // pitch the PNG's, scaled down as a whole to the panel should the document's font set it wider.
   if (!readout.empty()) {
     const TextPiece& first = *readout.front();
     const double pitch = readout.size() > 1 ? readout[1]->top_left.y() - first.top_left.y()
                                             : std::round(1.25 * first.font_pixels);
     const Box panel = panel_at(first.top_left);
     const double inner = panel.size.x() - 2 * (first.top_left.x() - panel.min.x());
-    std::string body =
-        font(first.role, first.font_pixels, pitch) + "\\ttfamily\\begin{tabular}[t]{@{}l@{}}";
+    std::string rows = "\\begin{tabular}[t]{@{}l@{}}";
     for (std::size_t i = 0; i < readout.size(); ++i) {
-      if (i > 0) body += "\\\\";
-      std::string line = color(readout[i]->color);
-      if (readout[i]->kind == TextKind::warning) line += "\\bfseries ";
-      append(line, text_of(readout[i]->text, true));
-      body += fit(inner, line);
+      if (i > 0) rows += "\\\\";
+      rows += color(readout[i]->color);
+      if (readout[i]->kind == TextKind::warning) rows += "\\bfseries ";
+      append(rows, text_of(readout[i]->text, true));
     }
-    out +=
-        put(first.top_left.x(), first.top_left.y() + first.ascent, "lb", body + "\\end{tabular}");
+    out += put(first.top_left.x(), first.top_left.y() + first.ascent, "lb",
+               font(first.role, first.font_pixels, pitch) + "\\ttfamily" +
+                   fit(inner, rows + "\\end{tabular}"));
   }
 
-  // The table: the header's cells give the columns (each as wide as in the PNG, the gap
-  // included), a row a line.
+  // The table: the header's cells make the columns, a row a line, the PNG's gap (1.5 em of its
+  // font, text_overlay.cpp) between columns; centred in its panel at the PNG's first baseline,
+  // scaled down as a whole to the panel should the document's font set it wider.
   std::size_t columns = 0;
   while (columns < table.size() && table[columns]->kind == TextKind::table_header) ++columns;
   if (columns > 0) {
     const TextPiece& first = *table.front();
     const double pitch = table.size() > columns ? table[columns]->top_left.y() - first.top_left.y()
                                                 : std::round(1.4 * first.font_pixels);
-    // A column's text is as wide as its cells in the PNG: to the next column less the gap
-    // (1.5 em of the PNG's font, text_overlay.cpp), the last to the panel's padding.
     const Box panel = panel_at(first.top_left);
     const double pad = first.top_left.x() - panel.min.x();
-    const double gap = std::round(1.5 * first.font_pixels);
-    std::string body =
-        font(FontRole::caption, first.font_pixels, pitch) + "\\begin{tabular}[t]{@{}";
-    for (std::size_t c = 0; c < columns; ++c) body += "l@{}";
-    body += "}";
+    const std::string gap = "@{\\hspace{" + length(std::round(1.5 * first.font_pixels)) + "}}";
+    std::string rows = "\\begin{tabular}[t]{@{}l";
+    for (std::size_t c = 1; c < columns; ++c) rows += gap + "l";
+    rows += "@{}}";
     for (std::size_t i = 0; i < table.size(); ++i) {
       const std::size_t c = i % columns;
-      if (i > 0) body += c == 0 ? "\\\\" : "&";
-      std::string cell = color(table[i]->color);
-      if (table[i]->kind == TextKind::table_header) cell += "\\bfseries ";
-      append(cell, latex_text(table[i]->text));
-      if (c + 1 < columns) {
-        const double pitch_x = table[c + 1]->top_left.x() - table[c]->top_left.x();
-        body += "\\makebox[" + length(pitch_x) + "][l]{" + fit(pitch_x - gap, cell) + "}";
-      } else {
-        body += fit(panel.max().x() - pad - table[c]->top_left.x(), cell);
-      }
+      if (i > 0) rows += c == 0 ? "\\\\" : "&";
+      rows += color(table[i]->color);
+      if (table[i]->kind == TextKind::table_header) rows += "\\bfseries ";
+      append(rows, latex_text(table[i]->text));
     }
-    out +=
-        put(first.top_left.x(), first.top_left.y() + first.ascent, "lb", body + "\\end{tabular}");
+    out += put(panel.min.x() + 0.5 * panel.size.x(), first.top_left.y() + first.ascent, "b",
+               font(FontRole::caption, first.font_pixels, pitch) +
+                   fit(panel.size.x() - 2 * pad, rows + "\\end{tabular}"));
   }
 
   // Labels: each line of a label at its baseline in the PNG (lines a font size apart), on a

@@ -222,7 +222,8 @@ TextPiece piece_of(TextKind kind, FontRole role, const Eigen::Vector2d& at,
 }
 
 // Title and caption centred on the figure (whatever the document's font makes of their
-// width); the readout and the table one tabular each, the readout keeping its runs of spaces.
+// width); the readout and the table one tabular each, the readout keeping its runs of spaces,
+// the table centred in its panel.
 TEST(LatexOverlay, CentredTitleAndTabularBlocks) {
   DisplayList list = page_of(1000, 500);
   list.text.pieces.push_back(piece_of(TextKind::title, FontRole::title, {420, 10}, "Title"));
@@ -238,9 +239,11 @@ TEST(LatexOverlay, CentredTitleAndTabularBlocks) {
   const std::string tex = latex_overlay(list, "f.pdf", latex_width("12cm", "--w"));
   EXPECT_NE(tex.find("\\put(0.50000,0.47400){\\makebox(0,0)[b]"), std::string::npos) << tex;
   EXPECT_NE(tex.find("\\put(0.50000,0.01400){\\makebox(0,0)[b]"), std::string::npos) << tex;
-  EXPECT_EQ(count(tex, "\\begin{tabular}[t]{@{}l@{}}"), 1u) << tex;      // the readout
-  EXPECT_EQ(count(tex, "\\begin{tabular}[t]{@{}l@{}l@{}}"), 1u) << tex;  // the table
+  EXPECT_EQ(count(tex, "\\begin{tabular}[t]{@{}l@{}}"), 1u) << tex;  // the readout
+  // The table, its columns 1.5 em of the PNG's font apart.
+  EXPECT_EQ(count(tex, "\\begin{tabular}[t]{@{}l@{\\hspace{0.03000\\unitlength}}l@{}}"), 1u) << tex;
   EXPECT_NE(tex.find("a\\ \\ b"), std::string::npos) << tex;
+  EXPECT_NE(tex.find("\\put(0.50000,0.17400){\\makebox(0,0)[b]"), std::string::npos) << tex;
   EXPECT_EQ(count(tex, "\\put("), 5u) << tex;  // the PDF, title, caption, readout, table
   // Scaled text: every size is a fraction of \unitlength, and \svgwidth scales the picture.
   EXPECT_NE(tex.find("\\resizebox{\\rotvizwidth}{!}"), std::string::npos);
