@@ -242,7 +242,8 @@ const std::map<std::string, std::string>& operator_names() {
 // binary operator, punctuation or a function name, which TeX spaces itself.
 class MathWriter {
  public:
-  /// A run of text: its words of operator_names() as those, the rest character by character.
+  /// A run of text: its words of operator_names() as those, other words upright, the rest
+  /// character by character.
   void run(const std::string& text) {
     for (std::size_t i = 0; i < text.size();) {
       auto letter = [&](std::size_t k) {
@@ -256,6 +257,13 @@ class MathWriter {
         if (const auto op = operator_names().find(text.substr(i, end - i));
             op != operator_names().end()) {
           atom(op->second, Kind::op);
+          i = end;
+          continue;
+        }
+        // A word of three letters or more is a word (pitch, yaw, roll): upright, as text.
+        // Shorter runs are products of symbols (uu, Rp).
+        if (end - i >= 3) {
+          atom("\\mathrm{" + text.substr(i, end - i) + "}", Kind::ord);
           i = end;
           continue;
         }

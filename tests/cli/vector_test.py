@@ -423,7 +423,8 @@ def two_line_label_is_two_lines():
         check(re.search(r"line1 *\n *line2", text), f"the PDF's text: {text!r}")
         expect_ok("render", s, "-o", pdf, "--latex", "-q")
         tex = open(pdf + "_tex", encoding="utf-8").read()
-        check("$line1$" in tex and "$line2$" in tex, "the overlay misses a line")
+        check("$\\mathrm{line1}$" in tex and "$\\mathrm{line2}$" in tex,
+              "the overlay misses a line")
 
 def latex_doc(d, name):
     doc = os.path.join(d, "doc.tex")

@@ -115,7 +115,7 @@ TEST(LatexOverlay, EveryCharacterOfThePresetsIsMapped) {
   EXPECT_EQ(latex_text("% & _ # $ \\ { }"), "\\% \\& \\_ \\# \\$ \\textbackslash{} \\{ \\}");
   EXPECT_EQ(latex_text("\\input{x}\\write18"),
             "\\textbackslash{}input\\{x\\}\\textbackslash{}write18");
-  EXPECT_EQ(latex_math("\\\\input\\{x\\}"), "$\\backslash input\\{x\\}$");
+  EXPECT_EQ(latex_math("\\\\input\\{x\\}"), "$\\backslash\\mathrm{input}\\{x\\}$");
   EXPECT_EQ(latex_text("Tait–Bryan … —"), "Tait--Bryan \\dots{} ---");
   EXPECT_EQ(latex_text("é"), "\\'{e}");
 }
@@ -138,7 +138,9 @@ TEST(LatexOverlay, ScriptCharactersBecomeScriptsOfTheirNucleus) {
   EXPECT_EQ(latex_math("p cos φ"), "$p\\cos\\varphi$");
   EXPECT_EQ(latex_math("û p sin φ"), "$\\hat{u}\\ p\\sin\\varphi$");
   EXPECT_EQ(latex_math("Rot(z, θ)"), "$\\mathrm{Rot}(z,\\theta)$");
-  EXPECT_EQ(latex_math("cosine"), "$cosine$");  // a name only as a whole word
+  EXPECT_EQ(latex_math("cosine"), "$\\mathrm{cosine}$");             // a name only as a whole word
+  EXPECT_EQ(latex_math("pitch φ"), "$\\mathrm{pitch}\\ \\varphi$");  // a word upright
+  EXPECT_EQ(latex_math("uu Rp x1"), "$uu\\ Rp\\ x1$");               // short runs are symbols
 }
 
 TEST(LatexWidth, ParsesTexLengthsAndRefusesTheRest) {
@@ -191,8 +193,8 @@ TEST(LatexOverlay, LabelLinesAreSetApart) {
   EXPECT_NE(tex.find("\\put(0.10000,0.35000)"), std::string::npos) << tex;
   EXPECT_NE(tex.find("\\put(0.50000,0.38000)"), std::string::npos) << tex;
   EXPECT_NE(tex.find("\\put(0.50000,0.32000)"), std::string::npos) << tex;
-  EXPECT_NE(tex.find("$line1$"), std::string::npos);
-  EXPECT_NE(tex.find("$line2$"), std::string::npos);
+  EXPECT_NE(tex.find("$\\mathrm{line1}$"), std::string::npos);
+  EXPECT_NE(tex.find("$\\mathrm{line2}$"), std::string::npos);
 }
 
 // The white box behind a label only where the label's box meets the figure's ink.
