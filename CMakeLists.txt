@@ -10,12 +10,17 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# Position-independent code everywhere: the Python module (src/python) is a shared object that
+# links the same static libraries as the executable. No semantic interposition, so that GCC
+# still inlines and calls directly within each library as it does for the executable.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 option(ROTVIZ_BUILD_TESTS "Build the test suite" ON)
 option(ROTVIZ_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(ROTVIZ_FUZZ "Build the fuzz targets as libFuzzer programs (clang; see tools/fuzz.sh)" OFF)
 
-add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
+                    -fno-semantic-interposition)
 if(ROTVIZ_FUZZ)
   # Every library is instrumented for libFuzzer's coverage and checked by ASan and UBSan.
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
@@ -50,6 +55,7 @@ add_subdirectory(src/render)
 add_subdirectory(src/vector)
 add_subdirectory(src/output)
 add_subdirectory(src/app)
+add_subdirectory(src/python)
 
 # --- What was built: version and git revision, regenerated on every build -------------------
 set(ROTVIZ_BUILD_INFO ${PROJECT_BINARY_DIR}/generated/build_info.cpp)
@@ -123,7 +129,8 @@ if(SDL2_FOUND)
 endif()
 set(CPACK_DEBIAN_PACKAGE_DEPENDS
     "${ROTVIZ_OPENED_LIBRARIES}, fonts-dejavu-core, fonts-dejavu-extra")
-set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "ffmpeg")
+# ffmpeg for videos; NumPy for the Python module (rotviz imports it).
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "ffmpeg, python3-numpy")
 set(CPACK_STRIP_FILES ON)
 include(CPack)
 

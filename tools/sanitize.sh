@@ -44,5 +44,8 @@ export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 # reproducible.renders_are_what_the_binary_makes checks the repository's renders/ against the
 # binary (the gallery's stills at 1920x1080): a fact about the committed files, which the plain
 # stage establishes; the same rendering paths run under the sanitizers in gallery.* and vector.*.
+# The Python suites (python.*) load the module into Debian's uninstrumented interpreter, where an
+# instrumented shared object needs libasan preloaded into python itself; they run in the plain
+# stage, and the module's own C++ (the array conversions) runs here in PythonArrays.* (gtest).
 ctest --test-dir build-asan --output-on-failure -j2 \
-  -E '^(animation\.(gif_memory_does_not_grow_with_frames|long_sequence_stays_flat)|package\..*|docs\.first_command_leaves_a_clean_clone|reproducible\.renders_are_what_the_binary_makes)$'
+  -E '^(python\..*|animation\.(gif_memory_does_not_grow_with_frames|long_sequence_stays_flat)|package\..*|docs\.first_command_leaves_a_clean_clone|reproducible\.renders_are_what_the_binary_makes)$'

@@ -31,7 +31,8 @@ packages=(
 # and valgrind for the fuzz targets and memcheck, help2man for the man page, dpkg-dev
 # (dpkg-shlibdeps) and man-db for the package and its test, python3-pil, python3-jsonschema and
 # chromium for rotviz test's report tests, librsvg2-bin, poppler-utils and TeX Live for the
-# vector figures' tests, libxml2-utils (xmllint) for the hardening tests' XML checks.
+# vector figures' tests, libxml2-utils (xmllint) for the hardening tests' XML checks; pybind11,
+# Python's headers and pytest for the Python module (src/python) and its suites.
 if ((tests)); then
   packages+=(
     xvfb xauth
@@ -41,6 +42,7 @@ if ((tests)); then
     help2man dpkg-dev man-db
     python3-pil python3-jsonschema chromium
     librsvg2-bin poppler-utils texlive-latex-base texlive-pictures libxml2-utils
+    pybind11-dev python3-dev python3-pytest
   )
 fi
 

@@ -9,6 +9,7 @@ Fails, naming file, line and rule, when
 - a file outside src/render/ includes an OpenGL header (GL/..., an OSMesa header, or
   render/gl.hpp, the one way render/ sees GL);
 - a file other than src/render/context.cpp includes GL/osmesa.h;
+- a file of app/ includes one of python/ or the other way round (SIBLINGS);
 - a folder of src/ is not in LAYERS (a new layer must be placed in the order first).
 """
 import os
@@ -17,7 +18,10 @@ import sys
 
 # The layers, lowest first. A project include is "layer/...", resolved against src/.
 # vector/ (a vector back end: SVG, PDF) sits between render and output once it exists.
-LAYERS = ["so3", "scene", "image", "render", "vector", "output", "app"]
+LAYERS = ["so3", "scene", "image", "render", "vector", "output", "app", "python"]
+# Layers side by side at the top: neither includes the other (the command line and the Python
+# module both stand on the layers below them).
+SIBLINGS = {("python", "app"), ("app", "python")}
 
 GL_ONLY_IN = "render"
 GL_HEADER = re.compile(r"^(GL/|GLES\d*/|EGL/|osmesa\.h$|render/gl\.hpp$)")
@@ -58,7 +62,9 @@ def check_tree(src):
                 target = header.split("/")[0]
                 if kind != '"' or target not in LAYERS:
                     continue  # a system or third-party header, or a file beside this one
-                if LAYERS.index(target) > LAYERS.index(layer):
+                if (layer, target) in SIBLINGS:
+                    problems.append(f"{where}: layer '{layer}' includes its sibling '{target}'")
+                elif LAYERS.index(target) > LAYERS.index(layer):
                     problems.append(f"{where}: layer '{layer}' includes higher layer '{target}' "
                                     f"(order: {' < '.join(LAYERS)})")
     return problems, files

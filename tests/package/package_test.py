@@ -137,6 +137,14 @@ def deb_package():
         figure = os.path.join(work, "renders/rotating-frame.png")
         check(os.path.isfile(figure), f"no {figure}: {os.listdir(work)}")
         check(png_size(figure) == (320, 180), f"{figure} is {png_size(figure)}")
+        # The Python module, as Debian's python3 finds it once the package is installed.
+        site = os.path.join(root, "usr/lib/python3/dist-packages")
+        if os.path.isdir(os.path.join(BUILD, "python/rotviz")):
+            listed = run(["/usr/bin/python3", "-c", "import rotviz; print(' '.join(rotviz.presets()))"],
+                         cwd=work, env={**os.environ, "PYTHONPATH": site})
+            check("rotating-frame" in listed.split() and
+                  os.path.isdir(os.path.join(site, "rotviz")),
+                  f"import rotviz from {site} listed: {listed}")
         print(f"{debs[0]}: Depends: {depends.strip()}\n{version}")
 
 

@@ -16,8 +16,8 @@ using so3::Vector3;
 
 namespace {
 
-constexpr std::string_view kValidKinds =
-    "matrix, quat, rotvec, axis-angle, euler:SEQ (e.g. euler:ZYZ, euler:xyz)";
+// How a JSON line (or --from matrix) asks for the nearest rotation of a matrix that is none.
+constexpr std::string_view kProjectRemedy = "; add \"project\": true to use the nearest rotation";
 
 std::string num(double v) {
   char buf[32];
@@ -67,33 +67,6 @@ void only_keys(const JsonValue& obj, const std::string& what,
   }
 }
 
-Rotation from_quaternion(const so3::Quaternion& q) {
-  const so3::Quaternion c = so3::canonical(q);
-  return {c, so3::to_matrix(c)};
-}
-
-Rotation from_matrix_checked(const Matrix3& M, bool project) {
-  const so3::RotationCheck c = so3::check(M);
-  Matrix3 R;
-  if (project) {
-    if (M.isZero(0.0)) throw InputError("matrix is zero; it has no nearest rotation");
-    R = so3::project(M);
-  } else if (!c.is_rotation) {
-    throw InputError("matrix is not a rotation: ||R^T R - I||_F = " + num(c.orthogonality_error) +
-                     ", det = " + num(c.determinant) +
-                     " (needs ||R^T R - I||_F <= 1e-06 and det > 0; add \"project\": true to "
-                     "use the nearest rotation)");
-  } else {
-    R = so3::orthonormalize(M);
-  }
-  return {so3::from_matrix(R), R};
-}
-
-Rotation from_euler(const Vector3& angles, const so3::Sequence& seq) {
-  const Matrix3 R = so3::euler_to_matrix(angles, seq);
-  return {so3::from_matrix(R), R};
-}
-
 void append_vec(std::string& out, const double* v, int n) {
   out += '[';
   for (int k = 0; k < n; ++k) {
@@ -120,46 +93,11 @@ Vector3 rotvec_out(const Rotation& rot, const Options& opt) {
 }  // namespace
 
 Request parse_kinds(std::string_view list) {
-  Request req;
-  auto add = [&](Kind k) {
-    for (Kind e : req.kinds)
-      if (e == k) return;
-    req.kinds.push_back(k);
-  };
-  size_t start = 0;
-  for (;;) {
-    const size_t comma = list.find(',', start);
-    const std::string_view item = list.substr(
-        start, comma == std::string_view::npos ? std::string_view::npos : comma - start);
-    if (item == "matrix") {
-      add(Kind::Matrix);
-    } else if (item == "quat") {
-      add(Kind::Quat);
-    } else if (item == "rotvec") {
-      add(Kind::Rotvec);
-    } else if (item == "axis-angle") {
-      add(Kind::AxisAngle);
-    } else if (item.substr(0, 6) == "euler:") {
-      so3::Sequence s;
-      try {
-        s = so3::parse_sequence(item.substr(6));
-      } catch (const InputError& e) {
-        throw UsageError(std::string("--to: ") + e.what());
-      }
-      add(Kind::Euler);
-      bool seen = false;
-      for (const auto& e : req.sequences) seen = seen || e == s;
-      if (!seen) req.sequences.push_back(s);
-    } else if (item == "euler") {
-      throw UsageError("--to: \"euler\" needs a sequence, e.g. euler:ZYZ or euler:xyz");
-    } else {
-      throw UsageError("--to: unknown kind \"" + std::string(item) + "\"; valid kinds are " +
-                       std::string(kValidKinds));
-    }
-    if (comma == std::string_view::npos) break;
-    start = comma + 1;
+  try {
+    return so3::parse_kinds(list);
+  } catch (const InputError& e) {
+    throw UsageError(std::string("--to: ") + e.what());
   }
-  return req;
 }
 
 Rotation rotation_from_line(const JsonValue& line, const Options& opt) {
@@ -196,7 +134,7 @@ Rotation rotation_from_line(const JsonValue& line, const Options& opt) {
     double c[3];
     numbers(v, 3, "rotvec", c);
     const Vector3 r(to_radians(c[0], opt), to_radians(c[1], opt), to_radians(c[2], opt));
-    return from_quaternion(so3::from_rotvec_input(r));
+    return so3::rotation_from_rotvec(r);
   }
   if (found_key == "matrix") {
     if (v.type != JsonValue::Type::Array || v.items.size() != 3)
@@ -210,7 +148,7 @@ Rotation rotation_from_line(const JsonValue& line, const Options& opt) {
       numbers(v.items[r], 3, "matrix[" + std::to_string(r) + "]", row);
       for (int c = 0; c < 3; ++c) M(r, c) = row[c];
     }
-    return from_matrix_checked(M, project);
+    return so3::rotation_from_matrix(M, project, kProjectRemedy);
   }
   if (found_key == "axis_angle") {
     if (v.type != JsonValue::Type::Object)
@@ -223,7 +161,7 @@ Rotation rotation_from_line(const JsonValue& line, const Options& opt) {
     double u[3];
     numbers(*axis, 3, "axis_angle.axis", u);
     const double a = to_radians(finite(*angle, "axis_angle.angle"), opt);
-    return from_quaternion(so3::from_axis_angle_input(Vector3(u[0], u[1], u[2]), a));
+    return so3::rotation_from_axis_angle(Vector3(u[0], u[1], u[2]), a);
   }
   // euler
   if (v.type != JsonValue::Type::Object)
@@ -239,12 +177,12 @@ Rotation rotation_from_line(const JsonValue& line, const Options& opt) {
   const so3::Sequence s = so3::parse_sequence(seq->string);
   double a[3];
   numbers(*angles, 3, "euler.angles", a);
-  return from_euler(Vector3(to_radians(a[0], opt), to_radians(a[1], opt), to_radians(a[2], opt)),
-                    s);
+  return so3::rotation_from_euler(
+      Vector3(to_radians(a[0], opt), to_radians(a[1], opt), to_radians(a[2], opt)), s);
 }
 
 Rotation rotation_from_quat(const double (&c)[4]) {
-  return from_quaternion(so3::normalize({c[0], c[1], c[2], c[3]}));
+  return so3::rotation_from_quaternion({c[0], c[1], c[2], c[3]});
 }
 
 Rotation rotation_from_values(std::string_view from, const std::vector<double>& values,
@@ -263,22 +201,22 @@ Rotation rotation_from_values(std::string_view from, const std::vector<double>& 
     need(9, "r11 r12 r13 r21 r22 r23 r31 r32 r33");
     Matrix3 M;
     for (int k = 0; k < 9; ++k) M(k / 3, k % 3) = values[k];
-    return from_matrix_checked(M, false);
+    return so3::rotation_from_matrix(M, false, kProjectRemedy);
   }
   if (from == "quat") {
     need(4, "w x y z");
-    return from_quaternion(so3::normalize({values[0], values[1], values[2], values[3]}));
+    return so3::rotation_from_quaternion({values[0], values[1], values[2], values[3]});
   }
   if (from == "rotvec") {
     need(3, "x y z");
     const Vector3 r(to_radians(values[0], opt), to_radians(values[1], opt),
                     to_radians(values[2], opt));
-    return from_quaternion(so3::from_rotvec_input(r));
+    return so3::rotation_from_rotvec(r);
   }
   if (from == "axis-angle") {
     need(4, "axis x y z, then the angle");
-    return from_quaternion(so3::from_axis_angle_input(Vector3(values[0], values[1], values[2]),
-                                                      to_radians(values[3], opt)));
+    return so3::rotation_from_axis_angle(Vector3(values[0], values[1], values[2]),
+                                         to_radians(values[3], opt));
   }
   if (from.substr(0, 6) == "euler:") {
     so3::Sequence s;
@@ -288,12 +226,12 @@ Rotation rotation_from_values(std::string_view from, const std::vector<double>& 
       throw UsageError(std::string("--from: ") + e.what());
     }
     need(3, "the three angles in the order of the letters");
-    return from_euler(
+    return so3::rotation_from_euler(
         Vector3(to_radians(values[0], opt), to_radians(values[1], opt), to_radians(values[2], opt)),
         s);
   }
   throw UsageError("--from: unknown kind \"" + std::string(from) + "\"; valid kinds are " +
-                   std::string(kValidKinds));
+                   std::string(so3::kValidKinds));
 }
 
 void append_json_members(std::string& out, const Rotation& rot, const Request& req,

@@ -5,6 +5,7 @@
 #include "app/convert/convert_json.hpp"
 #include "so3/euler.hpp"
 #include "so3/quaternion.hpp"
+#include "so3/rotation_kind.hpp"
 
 #include <stdexcept>
 #include <string>
@@ -19,16 +20,13 @@ class UsageError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-enum class Kind { Matrix, Quat, Rotvec, AxisAngle, Euler };
+using so3::Kind;
+using so3::Rotation;
+/// The --to list (so3::KindList).
+using Request = so3::KindList;
 
-/// The --to list: kinds in the order given (duplicates dropped) and the Euler sequences.
-struct Request {
-  std::vector<Kind> kinds;
-  std::vector<so3::Sequence> sequences;  // for Kind::Euler, in the order given
-};
-
-/// Parse "matrix,quat,euler:ZYZ,euler:xyz". Throws UsageError naming the bad item and the
-/// valid kinds (or the 24 valid sequences).
+/// Parse the --to list "matrix,quat,euler:ZYZ,euler:xyz" (so3::parse_kinds). Throws UsageError
+/// naming the bad item and the valid kinds (or the 24 valid sequences).
 Request parse_kinds(std::string_view list);
 
 /// Unit handling and the singularity tolerance (always stored in radians).
@@ -45,13 +43,6 @@ inline double to_radians(double a, const Options& o) {
 inline double from_radians(double a, const Options& o) {
   return o.degrees ? a / so3::kPi * 180.0 : a;
 }
-
-/// A rotation in the two forms every output is computed from: a unit quaternion (w >= 0) and
-/// its orthonormal matrix.
-struct Rotation {
-  so3::Quaternion q;
-  so3::Matrix3 R;
-};
 
 /// The rotation of one JSON line (an object with exactly one of "matrix", "quat", "rotvec",
 /// "axis_angle", "euler", and optionally "id" and "project"). Throws so3::InputError with a

@@ -1,0 +1,35 @@
+# python: the package `rotviz` for Python 3 (pybind11), a thin binding of the layers below, the
+# same library the command line is built from. Built when Debian's pybind11-dev and python3-dev
+# are installed (tools/setup.sh --tests); it lands, ready to import, in
+# ${PROJECT_BINARY_DIR}/python/rotviz (PYTHONPATH=build/python).
+# The module's own C++ (no Python in it), tested by gtest in every build, the sanitizers' too.
+add_library(rotviz_python_core STATIC convert_arrays.cpp)
+target_link_libraries(rotviz_python_core PUBLIC rotviz_so3)
+
+# Debian's own Python, the one its python3-numpy (and the .deb) is for, not one earlier on PATH.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 COMPONENTS Interpreter Development.Module)
+find_package(pybind11 2.10 CONFIG)
+if(NOT Python3_FOUND OR NOT pybind11_FOUND)
+  message(STATUS "rotviz: the Python module is not built (needs pybind11-dev and python3-dev)")
+  return()
+endif()
+
+set(ROTVIZ_PYTHON_PACKAGE ${PROJECT_BINARY_DIR}/python/rotviz)
+pybind11_add_module(rotviz_python MODULE module.cpp)
+set_target_properties(rotviz_python PROPERTIES OUTPUT_NAME _rotviz
+                      LIBRARY_OUTPUT_DIRECTORY ${ROTVIZ_PYTHON_PACKAGE})
+target_link_libraries(rotviz_python PRIVATE rotviz_python_core rotviz_output)
+
+# The package's Python files beside the compiled part.
+file(GLOB ROTVIZ_PYTHON_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/rotviz/*.py
+     ${CMAKE_CURRENT_SOURCE_DIR}/rotviz/*.pyi)
+add_custom_command(TARGET rotviz_python POST_BUILD
+  COMMAND ${CMAKE_COMMAND} -E copy_if_different ${ROTVIZ_PYTHON_FILES} ${ROTVIZ_PYTHON_PACKAGE}
+  VERBATIM)
+
+# Installed where Debian's python3 finds packages (the .deb ships it: docs/python.md).
+install(TARGETS rotviz_python LIBRARY DESTINATION lib/python3/dist-packages/rotviz)
+install(FILES ${ROTVIZ_PYTHON_FILES} DESTINATION lib/python3/dist-packages/rotviz)

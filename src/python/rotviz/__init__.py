@@ -1,0 +1,90 @@
+"""rotviz: figures of 3D rotations, and the rotation math behind them, for NumPy.
+
+The compiled module ``rotviz._rotviz`` is the C++ library the ``rotviz`` command line is built
+from; this file only adapts arguments (array shapes, scipy ``Rotation`` objects) to it.
+
+Conventions (the same as the command line's): quaternions are [w, x, y, z] with w >= 0
+(``scalar_first=False`` reads and writes scipy's [x, y, z, w]); a rotation matrix maps body to
+world coordinates; Euler sequences are three letters, UPPERCASE intrinsic, lowercase extrinsic;
+angles are radians.
+"""
+import numpy as _np
+
+from ._rotviz import _convert, _row_width
+from ._rotviz import (Error, InputError, OutputError, RenderError, SceneError, describe, diff,
+                      exp, hat, load_png, log, presets, vee)
+
+__all__ = ["Error", "InputError", "OutputError", "RenderError", "SceneError", "convert",
+           "describe", "diff", "exp", "hat", "load_png", "log", "presets", "vee"]
+
+# The trailing shape of one rotation in each kind.
+_SHAPES = {"matrix": (3, 3), "quat": (4,), "rotvec": (3,), "euler": (3,)}
+
+
+def _kind_shape(kind):
+    return _SHAPES["euler" if kind.startswith("euler:") else kind]
+
+
+def _rows(values, from_):
+    """values as an (N, width) float64 array, and whether it was a single rotation."""
+    if from_ == "axis-angle":
+        if not (isinstance(values, tuple) and len(values) == 2):
+            raise InputError('from_="axis-angle" takes a pair (axes, angles): axes of shape '
+                             "(N, 3) or (3,), angles of shape (N,) or ()")
+        axes = _np.asarray(values[0], dtype=float)
+        angles = _np.asarray(values[1], dtype=float)
+        if axes.shape[-1:] != (3,) or axes.shape[:-1] != angles.shape:
+            raise InputError(f'from_="axis-angle": axes of shape {axes.shape} and angles of shape '
+                             f"{angles.shape} do not match; give (N, 3) and (N,)")
+        single = angles.ndim == 0
+        return _np.column_stack((axes.reshape(-1, 3), angles.reshape(-1))), single
+    if hasattr(values, "as_quat") and hasattr(values, "as_matrix"):
+        raise InputError("a scipy Rotation is read with from_=None (the default)")
+    _row_width(from_)  # an unknown kind raises InputError naming the valid ones
+    shape = _kind_shape(from_)
+    a = _np.asarray(values, dtype=float)
+    if a.shape[a.ndim - len(shape):] != shape or a.ndim not in (len(shape), len(shape) + 1):
+        want = "(N, " + ", ".join(map(str, shape)) + ") or " + str(shape)
+        raise InputError(f'from_="{from_}" needs an array of shape {want}, got {a.shape}')
+    return a.reshape(-1, int(_np.prod(shape))), a.ndim == len(shape)
+
+
+def convert(values, from_=None, to="quat", *, scalar_first=True, project=False):
+    """Converts rotations between the kinds of ``rotviz convert``, vectorised.
+
+    values: one rotation or N of them, as NumPy arrays (any float or int dtype, any memory order):
+      ``"quat"`` (N, 4), ``"matrix"`` (N, 3, 3), ``"rotvec"`` (N, 3), ``"euler:ZYZ"`` (N, 3)
+      (any of the 24 sequences), ``"axis-angle"`` a pair (axes (N, 3), angles (N,)); or a scipy
+      ``Rotation`` (read through its public ``as_quat``; leave ``from_`` out).
+    to: one kind, or a list of kinds (then a dict by kind). A single rotation (shape (4,),
+      (3, 3), ...) gives single results.
+    scalar_first: quaternions as [w, x, y, z] (rotviz) or, when False, [x, y, z, w] (scipy).
+    project: a matrix that is no rotation becomes the nearest one instead of an error.
+
+    The numbers are those of ``rotviz convert --to``: canonical quaternions (w >= 0), rotation
+    vectors of norm <= pi, axis-angle with the angle in [0, pi] (axis [0, 0, 0] at angle 0),
+    canonical Euler angles. Raises InputError "rotation I: ..." for the first row that is no
+    rotation. The GIL is released while the rows are converted.
+    """
+    read_scalar_first = scalar_first
+    if from_ is None:
+        if not (hasattr(values, "as_quat") and hasattr(values, "single")):
+            raise InputError("from_ is needed unless values is a scipy Rotation; give one of "
+                             "quat, matrix, rotvec, axis-angle, euler:SEQ")
+        single = bool(values.single)
+        values, from_, read_scalar_first = values.as_quat(), "quat", False
+        rows, _ = _rows(values, from_)
+    else:
+        rows, single = _rows(values, from_)
+    kinds = [to] if isinstance(to, str) else list(to)
+    arrays = _convert(rows, from_, kinds, read_scalar_first, scalar_first, project)
+    results = {kind: _shape_out(out, kind, single) for kind, out in zip(kinds, arrays)}
+    return results[to] if isinstance(to, str) else results
+
+
+def _shape_out(out, kind, single):
+    if kind == "axis-angle":
+        axes, angles = out[:, :3], out[:, 3]
+        return (axes[0], float(angles[0])) if single else (axes, angles)
+    shaped = out.reshape((-1,) + _kind_shape(kind))
+    return shaped[0] if single else shaped

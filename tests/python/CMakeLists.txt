@@ -1,0 +1,22 @@
+# The Python module's pytest suites (Debian python3-pytest), one ctest test per file, run on the
+# package as built (build/python/rotviz) and beside the command line it must agree with.
+rotviz_add_gtest(python_arrays_test SOURCES convert_arrays_test.cpp LIBS rotviz_python_core)
+
+if(NOT TARGET rotviz_python)
+  return()
+endif()
+set(ROTVIZ_PYTHON_SUITES convert math_and_scenes)
+foreach(_suite ${ROTVIZ_PYTHON_SUITES})
+  add_test(NAME python.${_suite}
+    COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider
+            ${CMAKE_CURRENT_SOURCE_DIR}/test_${_suite}.py)
+  set_tests_properties(python.${_suite} PROPERTIES
+    ENVIRONMENT "${ROTVIZ_TEST_ENV};PYTHONPATH=${PROJECT_BINARY_DIR}/python;ROTVIZ=$<TARGET_FILE:rotviz>;ROTVIZ_SOURCE=${PROJECT_SOURCE_DIR}"
+    TIMEOUT 300)
+endforeach()
+# docs/python.md's examples (">>>" lines) run as doctests and must print what the page shows.
+add_test(NAME python.docs
+  COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider --doctest-glob=python.md
+          ${PROJECT_SOURCE_DIR}/docs/python.md)
+set_tests_properties(python.docs PROPERTIES
+  ENVIRONMENT "${ROTVIZ_TEST_ENV};PYTHONPATH=${PROJECT_BINARY_DIR}/python" TIMEOUT 300)
