@@ -230,8 +230,10 @@ class SegmentGrids {
 // on its centre line (within the other's tolerance, tangents parallel), each point looking up
 // only the segments of its cells. Rings: by a sweep over them sorted by radius (equal radii lie
 // together).
+// With `inside`, instead: for each curve, the opaque curves of more than 1 / 0.8 its radius
+// that it shares a stretch of centre line with (the same test), ascending.
 std::vector<std::vector<std::size_t>> coincident_pairs(const std::vector<Surface>& s,
-                                                       Budget& budget) {
+                                                       Budget& budget, bool inside = false) {
   std::vector<std::vector<std::size_t>> with(s.size());
   SegmentGrids grids;
   std::vector<std::size_t> rings;
@@ -250,21 +252,22 @@ std::vector<std::vector<std::size_t>> coincident_pairs(const std::vector<Surface
       for (const Eigen::Vector3d& p :
            {line[i - 1], Eigen::Vector3d(0.5 * (line[i - 1] + line[i])), line[i]}) {
         grids.near(p, budget, [&](std::size_t b, std::size_t k) {
-          if (b == a || found[b] == a || !similar(s[a].radius, s[b].radius) ||
-              !s[b].box.contains(p)) {
-            return true;
-          }
+          const bool wanted = inside ? s[b].opaque && !similar(s[a].radius, s[b].radius) &&
+                                           s[a].radius < s[b].radius
+                                     : similar(s[a].radius, s[b].radius);
+          if (b == a || found[b] == a || !wanted || !s[b].box.contains(p)) return true;
           if (!budget.point_segment_test()) return false;
           if (on_segment(p, t, s[b].line[k - 1], s[b].line[k], kOnAxis * s[b].radius)) {
             found[b] = a;
             with[a].push_back(b);
-            with[b].push_back(a);
+            if (!inside) with[b].push_back(a);
           }
           return true;
         });
       }
     }
   }
+  if (inside) return with;
   std::sort(rings.begin(), rings.end(), [&](std::size_t a, std::size_t b) {
     return s[a].radius < s[b].radius || (s[a].radius == s[b].radius && a < b);
   });
@@ -329,6 +332,35 @@ std::vector<double> coincidence_biases(const std::vector<Primitive>& primitives,
     }
   }
   return biases;
+}
+
+std::vector<std::vector<Enclosure>> enclosing_curves(const std::vector<Primitive>& primitives,
+                                                     CoincidenceWork* work) {
+  std::vector<Surface> surfaces;
+  surfaces.reserve(primitives.size());
+  std::size_t items = primitives.size();
+  for (const Primitive& p : primitives) {
+    surfaces.push_back(surface_of(p));
+    items += surfaces.back().line.size();
+  }
+  CoincidenceWork local;
+  Budget budget(kBudgetPerItem * items + kBudgetBase, work ? *work : local);
+  const std::vector<std::vector<std::size_t>> inside = coincident_pairs(surfaces, budget, true);
+  std::vector<std::vector<Enclosure>> out(primitives.size());
+  for (std::size_t a = 0; a < inside.size(); ++a) {
+    for (const std::size_t b : inside[a]) {
+      Enclosure e{b, surfaces[b].radius, surfaces[b].line};
+      if (const auto* arrow = std::get_if<Arrow>(&primitives[b])) {
+        // The head as the renderer draws it (surface_of's shaft ends at its base).
+        const double length = arrow->vector.norm();
+        const double head = std::min(arrow->head_length, length / 1.5);
+        e.head_apex = arrow->origin + arrow->vector;
+        e.head_radius = arrow->head_radius * head / arrow->head_length;
+      }
+      out[a].push_back(std::move(e));
+    }
+  }
+  return out;
 }
 
 }  // namespace rotviz::scene

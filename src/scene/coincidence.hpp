@@ -54,4 +54,27 @@ std::vector<double> coincidence_biases(const std::vector<Primitive>& primitives,
                                        std::vector<bool>* beaten = nullptr,
                                        CoincidenceWork* work = nullptr);
 
+/// Enclosed curves: a curve of less than 0.8 times another's radius (so not coincident with it)
+/// along an opaque curve's centre line lies inside it (the world z axis, 0.013, inside the
+/// `rotviz new` starter's z′ shaft, 0.0192). The thicker one covers it wherever it encloses it,
+/// whatever their order: the facets of the thicker lie at least R cos(π/6) = 0.866 R from its
+/// axis, beyond the thinner's surface, so the PNG's depth test hides the thinner there by
+/// geometry, and the vector builder hides it by the same rule (a sample whose tube lies inside
+/// the other's: its centre within R − r of the other's centre line). For each primitive, the
+/// opaque curves that may enclose it: those of more than 1 / 0.8 its radius on whose centre line
+/// one of its vertices or segment midpoints lies (coincidence_biases's test and tolerance),
+/// ascending, each with its radius and centre line (an arrow's: its shaft's, and its head, the
+/// cone from the shaft's end, of `head_radius` there, to `head_apex`: it encloses the thinner
+/// curve likewise, as far as its radius there exceeds the thinner's); found with the same grids
+/// and within the same budget (`work`).
+struct Enclosure {
+  std::size_t curve = 0;  // index into `primitives`
+  double radius = 0;
+  std::vector<Eigen::Vector3d> line;
+  double head_radius = 0;  // 0: no head
+  Eigen::Vector3d head_apex = Eigen::Vector3d::Zero();
+};
+std::vector<std::vector<Enclosure>> enclosing_curves(const std::vector<Primitive>& primitives,
+                                                     CoincidenceWork* work = nullptr);
+
 }  // namespace rotviz::scene

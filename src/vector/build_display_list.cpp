@@ -16,6 +16,8 @@ namespace {
 constexpr double kTwoPi = 6.283185307179586476925286766559;
 constexpr double kFar = std::numeric_limits<double>::infinity();
 constexpr std::size_t kSpeckleSamples = static_cast<std::size_t>(2.0 / kCurveSamplePixels);
+constexpr std::size_t kEnclosureTestsPerSample = 64;
+constexpr std::size_t kFarIndex = std::numeric_limits<std::size_t>::max();
 
 // The camera's projection of world points onto the page, and back from depth to distance.
 class View {
@@ -183,6 +185,7 @@ class Builder {
   std::vector<DisplayItem> build() {
     std::vector<bool> beaten;
     const std::vector<double> biases = scene::coincidence_biases(scene_.primitives, &beaten);
+    enclosing_ = scene::enclosing_curves(scene_.primitives);
     for (std::size_t i = 0; i < scene_.primitives.size(); ++i) {
       index_ = static_cast<int>(i);
       bias_ = biases[i];
@@ -232,11 +235,65 @@ class Builder {
     return plus && minus ? 2 : plus ? 1 : minus ? -1 : 0;
   }
 
+  // Whether the tube of `radius` about `c` lies inside one of the current primitive's enclosing
+  // curves (scene/coincidence.hpp): its centre within R − r of that curve's centre line, where
+  // the PNG's thicker facets (at least 0.866 R from their axis) cover it, or inside an arrow's
+  // head: at the fraction u ∈ [0, 1] of the way from its base to its apex, within
+  // (1 − u) R_head − r of its axis. `hint` is the (curve, segment) that enclosed the last
+  // sample, tried first: along a shared line the next sample lies in the same segment or the
+  // next. Bounded by the budget of segment tests (64 per sample plus 2^20 a figure); past it the
+  // depth alone decides, as for any curve.
+  bool enclosed(const Eigen::Vector3d& c, double radius,
+                std::pair<std::size_t, std::size_t>& hint) {
+    const std::vector<scene::Enclosure>& around = enclosing_[static_cast<std::size_t>(index_)];
+    if (around.empty()) return false;
+    enclosure_budget_ += kEnclosureTestsPerSample;
+    auto inside = [&](std::size_t e, std::size_t k) {
+      const std::vector<Eigen::Vector3d>& line = around[e].line;
+      const double room = around[e].radius - radius;
+      if (k == 0 || k >= line.size() || room < 0 || enclosure_budget_ == 0) return false;
+      --enclosure_budget_;
+      const Eigen::Vector3d d = line[k] - line[k - 1];
+      const double len2 = d.squaredNorm();
+      const double u = len2 > 0 ? std::clamp((c - line[k - 1]).dot(d) / len2, 0.0, 1.0) : 0.0;
+      return (line[k - 1] + u * d - c).squaredNorm() <= room * room;
+    };
+    if (hint.first < around.size()) {
+      for (const std::size_t k : {hint.second, hint.second + 1, hint.second - 1}) {
+        if (inside(hint.first, k)) {
+          hint.second = k;
+          return true;
+        }
+      }
+    }
+    for (std::size_t e = 0; e < around.size(); ++e) {
+      const scene::Enclosure& head = around[e];
+      if (head.head_radius > 0 && head.line.size() == 2) {
+        const Eigen::Vector3d axis = head.head_apex - head.line[1];
+        const double len2 = axis.squaredNorm();
+        const double u = len2 > 0 ? (c - head.line[1]).dot(axis) / len2 : -1.0;
+        const double room = (1 - u) * head.head_radius - radius;
+        if (u >= 0 && u <= 1 && room >= 0 &&
+            (head.line[1] + u * axis - c).squaredNorm() <= room * room) {
+          return true;
+        }
+      }
+      for (std::size_t k = 1; k < around[e].line.size(); ++k) {
+        if (inside(e, k)) {
+          hint = {e, k};
+          return true;
+        }
+      }
+    }
+    return false;
+  }
+
   // --- Curves ---------------------------------------------------------------------------------
   void add_curve(const std::vector<Eigen::Vector3d>& points, double radius,
                  const scene::Color& color, bool show_hidden) {
     const bool dashes = show_hidden && has_occluder_ && color.a >= 1.0f;
     std::vector<Sample> samples;
+    std::pair<std::size_t, std::size_t> hint{kFarIndex, 0};
     auto sample = [&](const Eigen::Vector3d& c, const Eigen::Vector3d& tangent) {
       Sample s;
       // The tube's surface on the ray from the centre to the viewer: a cylinder whose axis makes
@@ -256,7 +313,7 @@ class Builder {
       s.cover = -1;
       s.front_of = kFar;
       Eigen::Vector2d front_at;
-      if (!view_.project(c, s.at) || !view_.project(front, front_at)) {
+      if (!view_.project(c, s.at) || !view_.project(front, front_at) || enclosed(c, radius, hint)) {
         s.seen = Seen::hidden;
         samples.push_back(s);
         return;
@@ -731,6 +788,10 @@ class Builder {
   /// Whether a primitive it coincides with wins over the current one (scene/coincidence.hpp).
   bool beaten_ = false;
   std::vector<Keyed> keyed_;
+  /// For each primitive, the opaque curves that may enclose it (scene/coincidence.hpp).
+  std::vector<std::vector<scene::Enclosure>> enclosing_;
+  /// Segment tests left for `enclosed`.
+  std::size_t enclosure_budget_ = std::size_t{1} << 20;
 };
 
 }  // namespace

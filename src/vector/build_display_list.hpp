@@ -16,7 +16,9 @@ inline constexpr double kCurveSamplePixels = 0.5;
 /// shafts, rings) are sampled every kCurveSamplePixels on screen; each sample's front surface
 /// point (the centre moved one radius towards the viewer) is visible where it is no farther
 /// than `opaque`'s depth at its pixel plus a bias of half a radius (the tessellated surface
-/// lies inside the true one). Hidden samples are left out, except that a show_hidden curve
+/// lies inside the true one); a sample whose tube lies inside a thicker opaque curve or arrow
+/// head along whose centre line it runs is hidden (scene::enclosing_curves: the thicker covers
+/// it, as in the PNG). Hidden samples are left out, except that a show_hidden curve
 /// behind `occluders`' depth is drawn dashed and faint, as in the PNG. Spheres, arrow heads and
 /// patches are filled silhouettes, painted back to front with the curves' pieces (a piece
 /// behind a sphere before it, one in front of it after it). `text` is laid over the figure.

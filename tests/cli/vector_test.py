@@ -324,6 +324,75 @@ def coincident_later_wins_steep_in_depth():
               f"the earlier tube shows through the later one ({red} red pixels against {blue})")
 
 
+def hue_saturation(image):
+    """Hue (degrees), saturation (max - min) / max and ink (classes()'s rule) of each pixel."""
+    top, low = image.max(axis=2), image.min(axis=2)
+    r, g, b = image[..., 0], image[..., 1], image[..., 2]
+    spread = numpy.maximum(top - low, 1e-9)
+    hue = 60 * numpy.where(top == r, ((g - b) / spread) % 6,
+                           numpy.where(top == g, (b - r) / spread + 2, (r - g) / spread + 4))
+    return hue, (top - low) / numpy.maximum(top, 1), low <= 245
+
+
+@case
+def enclosed_world_axis_stays_inside():
+    """The `rotviz new` starter: the world z axis (radius 0.013, muted #a3b7e0) runs inside the
+    body's z' shaft (0.0192, #1f5fd6) and head. Not coincident (radii 0.68 apart): the thicker
+    encloses it, in the PNG by geometry, in the vector figure by the enclosure rule
+    (scene/coincidence.hpp), whatever the depth bias. Inside the PNG's saturated z' region (eroded
+    by a pixel, away from the antialiased rim), at most 0.5% of the SVG's and PDF's pixels may be
+    the world axis's pale blue, rasterized at 1x and at 4x (the region's box alone, against the
+    1x region magnified). Before the rule: 190 of 1,140 at 1x, in stripes along the shaft."""
+    def pale_blue(image):
+        hue, sat, ink = hue_saturation(image)
+        return ink & (numpy.abs((hue - 220 + 180) % 360 - 180) <= 25) & (sat >= SATURATION) & \
+            (sat < 0.5)
+
+    with tempfile.TemporaryDirectory() as d:
+        scene = os.path.join(d, "starter.json")
+        expect_ok("new", scene)
+        png, svg, pdf = (os.path.join(d, "f." + e) for e in ("png", "svg", "pdf"))
+        for out in (png, svg, pdf):
+            expect_ok("render", scene, "-o", out, "--size", f"{W}x{H}", "-q")
+        hue, sat, ink = hue_saturation(rgb_over_white(png))
+        strong = ink & (numpy.abs((hue - 220 + 180) % 360 - 180) <= 25) & (sat >= 0.5)
+        strong &= (numpy.roll(strong, 1, 0) & numpy.roll(strong, -1, 0) &
+                   numpy.roll(strong, 1, 1) & numpy.roll(strong, -1, 1))
+        region = int(strong.sum())
+        check(region > 500, f"the PNG's z' arrow is missing ({region} pixels)")
+        ys, xs = numpy.nonzero(strong)
+        x0, y0, w, h = int(xs.min()), int(ys.min()), int(xs.max()) - int(xs.min()) + 1, \
+            int(ys.max()) - int(ys.min()) + 1
+        svg_text = open(svg, encoding="utf-8").read()
+        report = []
+        for scale in (1, 4):
+            # The box (x0, y0, w, h) of the page at `scale`: the SVG with that viewBox, the PDF
+            # cropped by pdftoppm.
+            box_svg, svg_png, pdf_png = (os.path.join(d, f"{n}{scale}") for n in ("b", "s", "p"))
+            with open(box_svg + ".svg", "w", encoding="utf-8") as f:
+                f.write(re.sub(r'width="[^"]*" height="[^"]*" viewBox="[^"]*"',
+                               f'width="{w * scale}" height="{h * scale}" '
+                               f'viewBox="{x0} {y0} {w} {h}"', svg_text, count=1))
+            subprocess.run(["rsvg-convert", "-b", "white", box_svg + ".svg", "-o", svg_png],
+                           check=True)
+            subprocess.run(["pdftoppm", "-png", "-singlefile", "-scale-to-x", str(W * scale),
+                            "-scale-to-y", str(H * scale), "-x", str(x0 * scale), "-y",
+                            str(y0 * scale), "-W", str(w * scale), "-H", str(h * scale), pdf,
+                            pdf_png], check=True)
+            inside = numpy.kron(strong[y0:y0 + h, x0:x0 + w],
+                                numpy.ones((scale, scale), dtype=bool))
+            for label, raster in (("svg", svg_png), ("pdf", pdf_png + ".png")):
+                image = rgb_over_white(raster)
+                check(image.shape[:2] == inside.shape,
+                      f"{label} at {scale}x rasterized at {image.shape[1]}x{image.shape[0]}")
+                count = int((inside & pale_blue(image)).sum())
+                report.append(f"{label} {scale}x: {count} pale of {int(inside.sum())}")
+                check(count <= 0.005 * inside.sum(),
+                      f"{label} at {scale}x: the world z axis shows through the z' arrow "
+                      f"({count} pale pixels of {int(inside.sum())})")
+        print("; ".join(report))
+
+
 @case
 def interlocking_rings_hide_each_other():
     """Ring A (in the screen plane) and ring B through it: each hides the other once."""

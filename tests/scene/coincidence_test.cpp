@@ -151,5 +151,39 @@ TEST(CoincidenceBiases, HostileSceneStopsAtTheBudget) {
   EXPECT_GT(b[1], 0.0);  // the first pairs were still ordered
 }
 
+// The `rotviz new` starter's world z axis (0.013, 1 long) inside the body z' arrow (shaft 0.0192):
+// enclosed (radii 0.68 apart, not coincident: no bias), by the arrow alone, with its head.
+TEST(EnclosingCurves, ThinAxisInsideAThickerArrow) {
+  Segment world;
+  world.a = {0, 0, 0};
+  world.b = {0, 0, 1};
+  world.radius = 0.013;
+  Arrow body;
+  body.origin = {0, 0, 0};
+  body.vector = {0, 0, 0.8};
+  body.radius = 0.0192;
+  body.head_length = 0.1;
+  body.head_radius = 0.04;
+  Arrow translucent = body;
+  translucent.color.a = 0.5f;
+  const std::vector<Primitive> ps{world, body, translucent};
+  const std::vector<std::vector<Enclosure>> e = enclosing_curves(ps);
+  ASSERT_EQ(e.size(), 3u);
+  ASSERT_EQ(e[0].size(), 1u);  // a translucent arrow encloses nothing: the axis shows through
+  EXPECT_EQ(e[0][0].curve, 1u);
+  EXPECT_EQ(e[0][0].radius, 0.0192);
+  EXPECT_TRUE(e[0][0].line.back().isApprox(Eigen::Vector3d(0, 0, 0.7)));
+  EXPECT_EQ(e[0][0].head_radius, 0.04);
+  EXPECT_TRUE(e[0][0].head_apex.isApprox(Eigen::Vector3d(0, 0, 0.8)));
+  EXPECT_TRUE(e[1].empty());  // the thicker is enclosed by none
+  EXPECT_TRUE(e[2].empty());
+  const std::vector<double> b = coincidence_biases(ps);  // the translucent copy's lies behind
+  EXPECT_EQ(b[0], 0.0);
+  EXPECT_EQ(b[1], 0.0);
+  // Of similar radii they coincide instead, and neither encloses the other.
+  world.radius = 0.017;
+  EXPECT_TRUE(enclosing_curves({world, body})[0].empty());
+}
+
 }  // namespace
 }  // namespace rotviz::scene
