@@ -18,6 +18,9 @@ constexpr double kFar = std::numeric_limits<double>::infinity();
 constexpr std::size_t kSpeckleSamples = static_cast<std::size_t>(2.0 / kCurveSamplePixels);
 constexpr std::size_t kEnclosureTestsPerSample = 64;
 constexpr std::size_t kFarIndex = std::numeric_limits<std::size_t>::max();
+// How far along a curve (in radii, and in segments) its own surface is looked for (own_surface).
+constexpr double kOwnReach = 16;
+constexpr std::size_t kOwnSegments = 64;
 
 // The camera's projection of world points onto the page, and back from depth to distance.
 class View {
@@ -167,6 +170,8 @@ struct Sample {
   Seen seen;
   int cover;        // the nearest sphere whose front surface hides this sample, or −1
   double front_of;  // the smallest key of a sphere this sample is drawn over in front of
+  bool on_page;     // its centre and front project onto the page (in front of the eye)
+  bool enclosed;    // inside a thicker curve (scene::enclosing_curves)
 };
 
 class Builder {
@@ -228,8 +233,9 @@ class Builder {
   // ±`side` alone, 2: both.
   int showing_sides(const Eigen::Vector3d& c, const Eigen::Vector3d& side, double sin_alpha,
                     const Eigen::Vector3d& to_viewer, double radius, double bias) const {
-    if (sin_alpha < 0.25) return 0;  // near end-on: the middle's test stands
-    const Eigen::Vector3d towards = 0.71 * radius / sin_alpha * to_viewer;
+    if (sin_alpha < 0.05) return 0;  // end-on: the middle's test stands
+    // Capped as the middle's front is (4 r), where a curved tube turns along the view ray.
+    const Eigen::Vector3d towards = 0.71 * radius / std::max(sin_alpha, 0.25) * to_viewer;
     const bool plus = visible(c + 0.7 * radius * side + towards, bias);
     const bool minus = visible(c - 0.7 * radius * side + towards, bias);
     return plus && minus ? 2 : plus ? 1 : minus ? -1 : 0;
@@ -288,12 +294,74 @@ class Builder {
     return false;
   }
 
+  // Whether the surface that the depth shows on the ray from `c` (on the segment ending at
+  // points[segment]) towards the viewer, at distance `surface`, is the curve's own: that point
+  // lies within 1.05 r (facets lie inside the true surface; 5% and 1e-5 of the distance for
+  // depth noise) of the centre line within kOwnReach r of arc length of c, at most kOwnSegments
+  // segments either way. Where a curved tube turns along the view ray (a ring seen nearly
+  // edge-on, at its U-turn), the ray from its centre leaves the tube only after about
+  // √(2 ρ r) (ρ the radius of curvature; 8 r for a ring of 32 r), far beyond the 4 r that
+  // `front` is capped at, so the depth there is the tube's own surface in front of `front`, and
+  // without this test the turn was hidden in splinters. Another surface within r of the centre
+  // line is where it meets this tube, so the test adds only the tube's own pixels.
+  bool own_surface(const std::vector<Eigen::Vector3d>& points, std::size_t segment,
+                   const Eigen::Vector3d& c, const Eigen::Vector3d& to_viewer, double radius,
+                   double surface) const {
+    if (!std::isfinite(surface)) return false;
+    const double d0 = view_.distance(c);
+    const double rate = d0 - view_.distance(c + to_viewer);  // distance lost per unit along it
+    if (!(rate > 1e-12)) return false;
+    const Eigen::Vector3d end = c + std::max(0.0, (d0 - surface) / rate) * to_viewer;
+    // The depth is that of the pixel's centre, up to 0.71 px from c's ray.
+    const double reach = 1.05 * radius + 1e-5 * d0 + 0.75 / view_.pixels_per_unit(d0);
+    // The ray from c to that point must stay inside the tube all the way (8 steps): the surface
+    // is where the ray leaves it, not another one met inside it (a sphere the tube enters).
+    for (int step = 1; step <= 8; ++step) {
+      if (!near_line(points, segment, c + (end - c) * (step / 8.0), radius, reach)) return false;
+    }
+    return true;
+  }
+
+  // Whether `p` lies within `reach` of the centre line `points` within kOwnReach `radius` of arc
+  // length of the segment ending at points[segment] (at most kOwnSegments segments either way; a
+  // closed curve's wrap round).
+  static bool near_line(const std::vector<Eigen::Vector3d>& points, std::size_t segment,
+                        const Eigen::Vector3d& p, double radius, double reach) {
+    auto near = [&](std::size_t k) {
+      const Eigen::Vector3d a = points[k - 1], d = points[k] - a;
+      const double len2 = d.squaredNorm();
+      const double u = len2 > 0 ? std::clamp((p - a).dot(d) / len2, 0.0, 1.0) : 0.0;
+      return (a + u * d - p).squaredNorm() <= reach * reach;
+    };
+    // Segments 1 to n, n = points.size() − 1; a closed curve's (a ring's) wrap round.
+    const std::size_t n = points.size() - 1;
+    const bool closed = (points.front() - points.back()).norm() <= 1e-9 * (1 + points[0].norm());
+    const double arc = kOwnReach * radius;
+    double back = 0, ahead = 0;
+    for (std::size_t j = 0; j < kOwnSegments && j < n && (back <= arc || ahead <= arc); ++j) {
+      const bool in_back = closed || segment > j, in_ahead = closed || segment + j <= n;
+      if (back <= arc && in_back) {
+        const std::size_t k = (segment + n - 1 - j % n) % n + 1;
+        if (near(k)) return true;
+        back += (points[k] - points[k - 1]).norm();
+      }
+      if (ahead <= arc && in_ahead) {
+        const std::size_t k = (segment - 1 + j) % n + 1;
+        if (j > 0 && near(k)) return true;
+        ahead += (points[k] - points[k - 1]).norm();
+      }
+      if (!in_back && !in_ahead) break;
+    }
+    return false;
+  }
+
   // --- Curves ---------------------------------------------------------------------------------
   void add_curve(const std::vector<Eigen::Vector3d>& points, double radius,
                  const scene::Color& color, bool show_hidden) {
     const bool dashes = show_hidden && has_occluder_ && color.a >= 1.0f;
     std::vector<Sample> samples;
     std::pair<std::size_t, std::size_t> hint{kFarIndex, 0};
+    std::size_t segment = 1;  // the sample lies on the segment ending at points[segment]
     auto sample = [&](const Eigen::Vector3d& c, const Eigen::Vector3d& tangent) {
       Sample s;
       // The tube's surface on the ray from the centre to the viewer: a cylinder whose axis makes
@@ -313,7 +381,9 @@ class Builder {
       s.cover = -1;
       s.front_of = kFar;
       Eigen::Vector2d front_at;
-      if (!view_.project(c, s.at) || !view_.project(front, front_at) || enclosed(c, radius, hint)) {
+      s.on_page = view_.project(c, s.at) && view_.project(front, front_at);
+      s.enclosed = s.on_page && enclosed(c, radius, hint);
+      if (!s.on_page || s.enclosed) {
         s.seen = Seen::hidden;
         samples.push_back(s);
         return;
@@ -329,13 +399,17 @@ class Builder {
       // same line, say); painted as far back as the bias reaches, in runs of its own, so that
       // the surface in front is painted over it.
       s.buried = front_dist > surface + 0.1 * radius + 1e-5 * front_dist;
+      // In front of `front`: a turn of the tube itself, or something else.
+      const bool own = s.buried && color.a >= 1.0f &&
+                       own_surface(points, segment, c, to_viewer, radius, surface);
+      if (own) s.buried = false;
       s.bias = bias;
       s.key = front_dist - s.nearer + (s.buried ? bias : 0);
       const Eigen::Vector3d across = tangent.cross(to_viewer);
       const Eigen::Vector3d side = across.normalized();
       Eigen::Vector2d side_at;
       if (view_.project(c + radius * side, side_at)) s.across = side_at - s.at;
-      const int sides = front_dist > surface + bias
+      const int sides = front_dist > surface + bias && !own
                             ? showing_sides(c, side, across.norm(), to_viewer, radius, bias)
                             : 2;
       // One side alone is drawn as that half of the stroke, beside what hides the middle.
@@ -368,6 +442,7 @@ class Builder {
       const Eigen::Vector3d& b = points[i];
       if ((b - a).norm() < 1e-12 * (1 + b.norm())) continue;  // a repeated point
       const Eigen::Vector3d tangent = (b - a).normalized();
+      segment = i;
       if (i == 1) sample(a, tangent);
       Eigen::Vector2d pa, pb;
       int n = 1;
@@ -378,6 +453,13 @@ class Builder {
       for (int k = 1; k <= n; ++k) sample(a + (b - a) * (static_cast<double>(k) / n), tangent);
     }
     emit_runs(samples, color);
+    // A closed curve (a ring) starts and ends at one point: its two butt ends are joined there.
+    if (samples.size() > 1 &&
+        (points.front() - points.back()).norm() <= 1e-9 * (1 + points[0].norm()) &&
+        whole(samples.front(), color) && whole(samples.back(), color)) {
+      join(samples.front().at, samples.front().radius_px,
+           std::max(sample_key(samples.front()), sample_key(samples.back())), color);
+    }
   }
 
   static bool alike(const Sample& a, const Sample& b) {
@@ -431,9 +513,67 @@ class Builder {
         for (std::size_t k = start; k < i; ++k) line.push_back(at(k));
         if (i < s.size()) line.push_back(0.5 * (at(i - 1) + at(i)));
         emit_run(s, start, i, line, color);
+        if (whole(s[start], color)) {
+          if (start > 0 && s[start - 1].seen == Seen::hidden) extend(s, start, -1, color);
+          if (i < s.size() && s[i].seen == Seen::hidden) extend(s, i - 1, +1, color);
+          // Where two runs of whole strokes meet, their butt ends are joined by a disc.
+          if (i < s.size() && whole(s[i], color)) {
+            join(0.5 * (s[i - 1].at + s[i].at), 0.5 * (s[i - 1].radius_px + s[i].radius_px),
+                 std::max(sample_key(s[i - 1]), sample_key(s[i])), color);
+          }
+        }
       }
       start = i;
     }
+  }
+
+  // Whether a sample is drawn as a whole opaque solid stroke (not dashed, not one side's half).
+  static bool whole(const Sample& s, const scene::Color& color) {
+    return s.seen == Seen::solid && s.side == 0 && color.a >= 1.0f;
+  }
+
+  // One sample's paint-order key with emit_run's clamps: behind the sphere that covers it, in
+  // front of those it is drawn over.
+  double sample_key(const Sample& s) const {
+    if (s.cover >= 0) return std::max(s.key, spheres_[s.cover].key * (1 + 1e-9) + 1e-9);
+    return std::min(s.key, s.front_of * (1 - 1e-9) - 1e-9);
+  }
+
+  // The round join of two butt ends (pieces or runs of a whole stroke) at `at`: a disc of the
+  // stroke's radius, painted as far back as the farther of the two (`key`), so that a turn
+  // sharper than the 3-pixel overlap leaves no wedge on its outer side (a ring seen edge-on).
+  void join(const Eigen::Vector2d& at, double radius, double key, const scene::Color& color) {
+    if (!(radius > 0)) return;
+    const int n = std::clamp(static_cast<int>(std::ceil(kTwoPi * radius / 2.0)), 12, 64);
+    Fill f;
+    f.contours.emplace_back();
+    for (int k = 0; k < n; ++k) {
+      const double phi = kTwoPi * k / n;
+      f.contours.back().push_back(at + radius * Eigen::Vector2d(std::cos(phi), std::sin(phi)));
+    }
+    f.color = color;
+    f.outline_width = 0;
+    emit(f, key);
+  }
+
+  // A whole run that ends where the curve passes behind something other than a sphere or a
+  // thicker curve enclosing it (an axle across a ring, say) continues one radius on screen into
+  // the hidden stretch from its sample `from`, in direction `step`, as a piece of its own
+  // painted at the hidden samples' depth
+  // (behind what hides them): its butt end then lies under that surface, and the tube's edges
+  // beside it, which the PNG shows, are filled instead of left as white wedges.
+  void extend(const std::vector<Sample>& s, std::size_t from, int step, const scene::Color& color) {
+    Polyline2 line{s[from].at};
+    double key = sample_key(s[from]), length = 0;
+    const double reach = s[from].radius_px;
+    for (std::size_t k = from + step; k < s.size() && length < reach; k += step) {
+      if (s[k].seen != Seen::hidden || s[k].cover >= 0 || !s[k].on_page || s[k].enclosed) break;
+      length += (s[k].at - line.back()).norm();
+      line.push_back(s[k].at);
+      key = std::max(key, s[k].key);
+    }
+    if (line.size() < 2) return;
+    emit(Stroke{simplify(line, 0.1), 2 * s[from].radius_px, color}, key);
   }
 
   // One run: the dashed line whole; a solid one in pieces of about 40 pixels (overlapping by 3
@@ -479,13 +619,17 @@ class Builder {
     const std::size_t kOverlap = static_cast<std::size_t>(3.0 / kCurveSamplePixels) + 1;
     const std::size_t piece =
         opaque ? static_cast<std::size_t>(40.0 / kCurveSamplePixels) : line.size();
+    double last_key = kFar;
     for (std::size_t j = 0; j + 1 < line.size(); j += piece) {
       const std::size_t stop = std::min(line.size(), j + piece + (opaque ? kOverlap : 1));
       Polyline2 part(line.begin() + static_cast<std::ptrdiff_t>(j),
                      line.begin() + static_cast<std::ptrdiff_t>(stop));
       const std::size_t a = std::clamp(first + j - offset, first, end - 1);
       const std::size_t b = std::clamp(first + stop - offset, a + 1, end);
-      emit(Stroke{simplify(part, 0.1), 2 * radius, color}, key_of(a, b));
+      const double key = key_of(a, b);
+      emit(Stroke{simplify(part, 0.1), 2 * radius, color}, key);
+      if (j > 0 && whole(s[first], color)) join(line[j], radius, std::max(key, last_key), color);
+      last_key = key;
     }
   }
 

@@ -393,6 +393,57 @@ def enclosed_world_axis_stays_inside():
         print("; ".join(report))
 
 
+def raster_box(svg, pdf, d, box, scale):
+    """The SVG's and PDF's box (x0, y0, w, h) of the page rasterized at `scale` (the SVG with that
+    viewBox, the PDF cropped by pdftoppm), as two RGB arrays."""
+    x0, y0, w, h = box
+    text = open(svg, encoding="utf-8").read()
+    box_svg, svg_png, pdf_png = (os.path.join(d, f"{n}{scale}") for n in ("box", "svgbox", "pdfbox"))
+    with open(box_svg + ".svg", "w", encoding="utf-8") as f:
+        f.write(re.sub(r'width="[^"]*" height="[^"]*" viewBox="[^"]*"',
+                       f'width="{w * scale}" height="{h * scale}" viewBox="{x0} {y0} {w} {h}"',
+                       text, count=1))
+    subprocess.run(["rsvg-convert", "-b", "white", box_svg + ".svg", "-o", svg_png], check=True)
+    subprocess.run(["pdftoppm", "-png", "-singlefile", "-scale-to-x", str(W * scale),
+                    "-scale-to-y", str(H * scale), "-x", str(x0 * scale), "-y", str(y0 * scale),
+                    "-W", str(w * scale), "-H", str(h * scale), pdf, pdf_png], check=True)
+    return rgb_over_white(svg_png), rgb_over_white(pdf_png + ".png")
+
+
+@case
+def ring_edge_on_has_no_cracks():
+    """A ring seen nearly edge-on (radius 1, thickness 0.05, its plane 10 degrees from the view
+    ray): where it turns round on screen its centre line runs almost along the view ray, and the
+    depth shows the tube's own turn in front of the sample's capped front point (4 r). Before,
+    the turn was hidden in splinters: wedges of background between pieces. Inside the PNG's ink
+    (eroded by a pixel) about each turn, at most 0.5% of the SVG's and PDF's pixels at 4x may be
+    background."""
+    tilt = math.radians(10)
+    with tempfile.TemporaryDirectory() as d:
+        path = scene_file(d, [{"type": "ring", "radius": 1, "thickness": 0.05, "color": "y",
+                               "normal": [math.sin(tilt), 0, math.cos(tilt)]}], "edge_on")
+        png, svg, pdf = (os.path.join(d, "f." + e) for e in ("png", "svg", "pdf"))
+        for out in (png, svg, pdf):
+            expect_ok("render", path, "-o", out, "--size", f"{W}x{H}", "-q")
+        ink = rgb_over_white(png).min(axis=2) <= 245
+        ink &= (numpy.roll(ink, 1, 0) & numpy.roll(ink, -1, 0) & numpy.roll(ink, 1, 1) &
+                numpy.roll(ink, -1, 1))
+        report = []
+        for side in (-1, 1):  # the two turns, at screen x = W/2 -+ SCALE
+            x0 = int(W / 2 + side * SCALE) - 40
+            box = (x0, int(H / 2) - 30, 80, 60)
+            inside = numpy.kron(ink[box[1]:box[1] + box[3], x0:x0 + box[2]],
+                                numpy.ones((4, 4), dtype=bool))
+            check(inside.sum() > 1000, f"the PNG's ring is missing about x = {x0 + 40}")
+            for label, image in zip(("svg", "pdf"), raster_box(svg, pdf, d, box, 4)):
+                gaps = int((inside & (image.min(axis=2) > 245)).sum())
+                report.append(f"{label} turn {side:+d}: {gaps} background of {int(inside.sum())}")
+                check(gaps <= 0.005 * inside.sum(),
+                      f"{label}: the ring's turn at x = {x0 + 40} has cracks ({gaps} background "
+                      f"pixels of {int(inside.sum())})")
+        print("; ".join(report))
+
+
 @case
 def interlocking_rings_hide_each_other():
     """Ring A (in the screen plane) and ring B through it: each hides the other once."""
