@@ -10,6 +10,10 @@
 namespace rotviz {
 namespace {
 
+// The height (lines) at which the labels' places are chosen, whatever the image's size: the
+// default figure's (1280x720).
+constexpr double kLayoutHeight = 720.0;
+
 ImU32 rgba(const scene::Color& c, float alpha = 1.0f) {
   return ImGui::ColorConvertFloat4ToU32(ImVec4(c.r, c.g, c.b, c.a * alpha));
 }
@@ -277,11 +281,38 @@ FigureText TextOverlay::layout(const scene::Scene& scene, const Eigen::Matrix4d&
   }
   ImFont* label_font = fonts_.font(FontRole::label);
   const double label_size = label_font->FontSize;
-  const std::vector<Box> boxes =
-      place_labels(requests, 0.25 * label_size, inner, taken,
-                   requests.empty() ? std::vector<Capsule>()
-                                    : figure_capsules(scene, view_projection, width, height,
-                                                      0.1 * label_size, 0.08 * label_size));
+  // The labels' places are chosen on the image scaled to kLayoutHeight lines, with the text
+  // measured in fonts of that size, and scaled back: every size gets the layout of 1280x720
+  // (docs/text.md). Measured at the image's own size, the text's hinted widths are not in
+  // proportion, and a label near a capsule's edge or another label took another place (axis-angle
+  // at 1920x1080: three labels moved up to 242 px at 1280 scale, onto the figure).
+  const double k = kLayoutHeight / h;  // from the image to the layout's pixels
+  const int layout_width = std::max(1, static_cast<int>(std::lround(width * k)));
+  std::vector<Box> boxes;
+  if (!requests.empty()) {
+    std::vector<std::string> label_texts;
+    for (const scene::Label* l : shown) label_texts.push_back(l->text);
+    layout_fonts_.prepare(static_cast<int>(kLayoutHeight), label_texts);
+    std::vector<LabelRequest> scaled = requests;
+    for (std::size_t i = 0; i < scaled.size(); ++i) {
+      scaled[i].anchor *= k;
+      scaled[i].away *= k;
+      scaled[i].size = lay_out(shown[i]->text, layout_fonts_).size;
+    }
+    std::vector<Box> taken_scaled = taken;
+    for (Box& b : taken_scaled) b = {b.min * k, b.size * k};
+    const Box inner_scaled{inner.min * k, inner.size * k};
+    const double layout_label = layout_fonts_.font(FontRole::label)->FontSize;
+    boxes = place_labels(
+        scaled, 0.25 * layout_label, inner_scaled, taken_scaled,
+        figure_capsules(scene, view_projection, layout_width, static_cast<int>(kLayoutHeight),
+                        0.1 * layout_label, 0.08 * layout_label));
+    // Back to the image: the same centre, the text's own size.
+    for (std::size_t i = 0; i < boxes.size(); ++i) {
+      const Eigen::Vector2d centre = (boxes[i].min + 0.5 * boxes[i].size) / k;
+      boxes[i] = {centre - 0.5 * requests[i].size, requests[i].size};
+    }
+  }
   for (std::size_t i = 0; i < boxes.size(); ++i) {
     const Eigen::Vector2d origin = boxes[i].min.array().round();
     const scene::Color color = faded(shown[i]->color, alphas[i]);

@@ -61,6 +61,8 @@ class TextOverlay {
   TableLayout table_layout(const scene::Table& table) const;
 
   FontAtlas fonts_;  // before the context, which refers to it
+  /// The fonts at kLayoutHeight, where the labels' places are chosen (layout()).
+  FontAtlas layout_fonts_;
   ImGuiContext* context_ = nullptr;
   ImguiDraw draw_;
 };

@@ -445,6 +445,39 @@ def ring_edge_on_has_no_cracks():
 
 
 @case
+def label_positions_independent_of_size():
+    """docs/text.md: a figure's text layout does not depend on --size. axis-angle's and
+    composition's SVG text at 640x360, 1920x1080 and 3840x2160, scaled to 1280x720, lies within
+    1% of the width of the 1280x720 one's, piece by piece. Before (text measured at each size's
+    hinted widths), axis-angle's labels moved up to 242 px at 1920x1080, onto the figure."""
+    def texts(path, scale):
+        found = re.findall(r'<text[^>]*? x="([-\d.]+)" y="([-\d.]+)"[^>]*>([^<]*)<',
+                           open(path, encoding="utf-8").read())
+        return [(t, float(x) * scale, float(y) * scale) for x, y, t in found]
+
+    with tempfile.TemporaryDirectory() as d:
+        report = []
+        for name in ("axis-angle", "composition"):
+            layouts = {}
+            for w, h in ((1280, 720), (640, 360), (1920, 1080), (3840, 2160)):
+                svg = os.path.join(d, f"{name}-{w}.svg")
+                expect_ok("render", name, "-o", svg, "--size", f"{w}x{h}", "-q")
+                layouts[w] = texts(svg, W / w)
+            base = layouts[1280]
+            check(len(base) > 3, f"{name}: too few text pieces in the SVG ({len(base)})")
+            for w, pieces in layouts.items():
+                check([t for t, _, _ in pieces] == [t for t, _, _ in base],
+                      f"{name} at width {w}: other text pieces than at 1280")
+                worst = max(math.hypot(x - bx, y - by)
+                            for (_, x, y), (_, bx, by) in zip(pieces, base))
+                report.append(f"{name} {w}: {worst:.1f} px")
+                check(worst <= 0.01 * W,
+                      f"{name} at width {w}: a text piece lies {worst:.1f} px (at 1280 scale) "
+                      f"from where it is at 1280x720")
+        print("; ".join(report))
+
+
+@case
 def interlocking_rings_hide_each_other():
     """Ring A (in the screen plane) and ring B through it: each hides the other once."""
     s2 = 1 / math.sqrt(2)
