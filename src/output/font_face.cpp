@@ -36,21 +36,24 @@ double FontFaces::em_per_height(FontRole role) {
 }
 
 CssFont css_font(FontRole role) {
+  constexpr const char* kSans = "'Bitstream Vera Sans', Verdana, Arial, sans-serif";
+  constexpr const char* kMono = "'Bitstream Vera Sans Mono', Menlo, Consolas, monospace";
   switch (role) {
     case FontRole::label:
     case FontRole::label_script:
-      return {"DejaVu Serif", "italic", "normal"};
+      return {"DejaVu Serif", "italic", "normal",
+              "'Bitstream Vera Serif', 'Times New Roman', serif"};
     case FontRole::title:
-      return {"DejaVu Sans", "normal", "bold"};
+      return {"DejaVu Sans", "normal", "bold", kSans};
     case FontRole::mono:
-      return {"DejaVu Sans Mono", "normal", "normal"};
+      return {"DejaVu Sans Mono", "normal", "normal", kMono};
     case FontRole::mono_bold:
-      return {"DejaVu Sans Mono", "normal", "bold"};
+      return {"DejaVu Sans Mono", "normal", "bold", kMono};
     case FontRole::caption:
     case FontRole::ui:
       break;
   }
-  return {"DejaVu Sans", "normal", "normal"};
+  return {"DejaVu Sans", "normal", "normal", kSans};
 }
 
 }  // namespace rotviz

@@ -28,11 +28,14 @@ class FontFaces {
   FT_Face faces_[kFontRoles] = {};
 };
 
-/// The CSS family, style and weight of `role`'s font (DejaVu Serif italic for labels, ...).
+/// The CSS family, style and weight of `role`'s font (DejaVu Serif italic for labels, ...), and
+/// the fallbacks after it for a reader without DejaVu (its ancestor Bitstream Vera, a common
+/// face of the same kind, the generic family), for an SVG's font-family list.
 struct CssFont {
   const char* family;
   const char* style;
   const char* weight;
+  const char* fallbacks;
 };
 CssFont css_font(FontRole role);
 

@@ -114,7 +114,8 @@ std::string svg_document(const DisplayList& list, double dpi) {
   for (const TextPiece& t : list.text.pieces) {
     const CssFont font = css_font(t.role);
     out += "<text xml:space=\"preserve\" x=\"" + num(t.top_left.x()) + "\" y=\"" +
-           num(t.top_left.y() + t.ascent) + "\" font-family=\"" + font.family + "\"";
+           num(t.top_left.y() + t.ascent) + "\" font-family=\"" + font.family + ", " +
+           font.fallbacks + "\"";
     if (std::string(font.style) != "normal")
       out += std::string(" font-style=\"") + font.style + "\"";
     if (std::string(font.weight) != "normal")

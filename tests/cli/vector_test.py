@@ -549,6 +549,17 @@ def text_is_text():
             check(word in text, f"pdftotext misses {word!r}: {text!r}")
         s = open(svg, encoding="utf-8").read()
         check("<text" in s and "Z-Y-Z Euler angles" in s, "the SVG has no <text> title")
+        # Each font-family names DejaVu first, then fallbacks ending in a generic family.
+        families = set(re.findall(r'font-family="([^"]*)"', s))
+        check(families, "the SVG's text names no font family")
+        for f in families:
+            check(f.startswith("DejaVu ") and
+                  f.rsplit(",", 1)[-1].strip() in ("serif", "sans-serif", "monospace"),
+                  f"font-family {f!r} has no fallback list ending in a generic family")
+        # A single frame's -o names every format it can be.
+        for bad in ("f.SVG", "noext"):
+            expect_one_line_error("render", "euler-zyz", "-o", os.path.join(d, bad), code=2,
+                                  contains=(".png", ".svg", ".pdf"))
 
 
 def latex_doc(d, name):
@@ -586,7 +597,7 @@ def latex_overlay_compiles():
             bbox)]
         svg = open(os.path.join(d, "fig.svg"), encoding="utf-8").read()
         labels = [(float(x), float(y), t) for x, y, t in re.findall(
-            r'<text xml:space="preserve" x="([\d.]+)" y="([\d.]+)" font-family="DejaVu Serif"'
+            r'<text xml:space="preserve" x="([\d.]+)" y="([\d.]+)" font-family="DejaVu Serif[,"]'
             r'[^>]*>([^<]*)</text>', svg)]
         for name in ("θ", "φ", "ψ"):
             want = [(x, y) for x, y, t in labels if t == name]

@@ -142,8 +142,10 @@ fs::path png_output(const RenderArguments& args, const std::string& name,
       args.out.empty() ? fs::path("renders") / (name + suffix) : fs::path(args.out);
   if (out.extension() != ".png") {
     throw std::invalid_argument("-o " + out.string() + ": " +
-                                (suffix == ".png" ? "a single frame" : "a sheet or strip") +
-                                " is written to a .png file");
+                                (suffix == ".png"
+                                     ? "a single frame is written to a .png, .svg or .pdf file"
+                                     : "a sheet or strip is written to a .png file") +
+                                " (lower case)");
   }
   prepare_directory(out.has_parent_path() ? out.parent_path() : fs::path("."));
   return out;
