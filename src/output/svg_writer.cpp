@@ -120,7 +120,7 @@ std::string svg_document(const DisplayList& list, double dpi) {
         continue;  // a lone empty run (a table's blank cell) stays an empty <text>
       out += "<text xml:space=\"preserve\" x=\"" + num(t.top_left.x()) + "\" y=\"" +
              num(t.top_left.y() + t.ascent + static_cast<double>(k) * t.font_pixels) +
-             "\" font-family=\"" + font.family + "\"";
+             "\" font-family=\"" + font.family + ", " + font.fallbacks + "\"";
       if (std::string(font.style) != "normal")
         out += std::string(" font-style=\"") + font.style + "\"";
       if (std::string(font.weight) != "normal")

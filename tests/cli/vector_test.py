@@ -324,6 +324,159 @@ def coincident_later_wins_steep_in_depth():
               f"the earlier tube shows through the later one ({red} red pixels against {blue})")
 
 
+def hue_saturation(image):
+    """Hue (degrees), saturation (max - min) / max and ink (classes()'s rule) of each pixel."""
+    top, low = image.max(axis=2), image.min(axis=2)
+    r, g, b = image[..., 0], image[..., 1], image[..., 2]
+    spread = numpy.maximum(top - low, 1e-9)
+    hue = 60 * numpy.where(top == r, ((g - b) / spread) % 6,
+                           numpy.where(top == g, (b - r) / spread + 2, (r - g) / spread + 4))
+    return hue, (top - low) / numpy.maximum(top, 1), low <= 245
+
+
+@case
+def enclosed_world_axis_stays_inside():
+    """The `rotviz new` starter: the world z axis (radius 0.013, muted #a3b7e0) runs inside the
+    body's z' shaft (0.0192, #1f5fd6) and head. Not coincident (radii 0.68 apart): the thicker
+    encloses it, in the PNG by geometry, in the vector figure by the enclosure rule
+    (scene/coincidence.hpp), whatever the depth bias. Inside the PNG's saturated z' region (eroded
+    by a pixel, away from the antialiased rim), at most 0.5% of the SVG's and PDF's pixels may be
+    the world axis's pale blue, rasterized at 1x and at 4x (the region's box alone, against the
+    1x region magnified). Before the rule: 190 of 1,140 at 1x, in stripes along the shaft."""
+    def pale_blue(image):
+        hue, sat, ink = hue_saturation(image)
+        return ink & (numpy.abs((hue - 220 + 180) % 360 - 180) <= 25) & (sat >= SATURATION) & \
+            (sat < 0.5)
+
+    with tempfile.TemporaryDirectory() as d:
+        scene = os.path.join(d, "starter.json")
+        expect_ok("new", scene)
+        png, svg, pdf = (os.path.join(d, "f." + e) for e in ("png", "svg", "pdf"))
+        for out in (png, svg, pdf):
+            expect_ok("render", scene, "-o", out, "--size", f"{W}x{H}", "-q")
+        hue, sat, ink = hue_saturation(rgb_over_white(png))
+        strong = ink & (numpy.abs((hue - 220 + 180) % 360 - 180) <= 25) & (sat >= 0.5)
+        strong &= (numpy.roll(strong, 1, 0) & numpy.roll(strong, -1, 0) &
+                   numpy.roll(strong, 1, 1) & numpy.roll(strong, -1, 1))
+        region = int(strong.sum())
+        check(region > 500, f"the PNG's z' arrow is missing ({region} pixels)")
+        ys, xs = numpy.nonzero(strong)
+        x0, y0, w, h = int(xs.min()), int(ys.min()), int(xs.max()) - int(xs.min()) + 1, \
+            int(ys.max()) - int(ys.min()) + 1
+        svg_text = open(svg, encoding="utf-8").read()
+        report = []
+        for scale in (1, 4):
+            # The box (x0, y0, w, h) of the page at `scale`: the SVG with that viewBox, the PDF
+            # cropped by pdftoppm.
+            box_svg, svg_png, pdf_png = (os.path.join(d, f"{n}{scale}") for n in ("b", "s", "p"))
+            with open(box_svg + ".svg", "w", encoding="utf-8") as f:
+                f.write(re.sub(r'width="[^"]*" height="[^"]*" viewBox="[^"]*"',
+                               f'width="{w * scale}" height="{h * scale}" '
+                               f'viewBox="{x0} {y0} {w} {h}"', svg_text, count=1))
+            subprocess.run(["rsvg-convert", "-b", "white", box_svg + ".svg", "-o", svg_png],
+                           check=True)
+            subprocess.run(["pdftoppm", "-png", "-singlefile", "-scale-to-x", str(W * scale),
+                            "-scale-to-y", str(H * scale), "-x", str(x0 * scale), "-y",
+                            str(y0 * scale), "-W", str(w * scale), "-H", str(h * scale), pdf,
+                            pdf_png], check=True)
+            inside = numpy.kron(strong[y0:y0 + h, x0:x0 + w],
+                                numpy.ones((scale, scale), dtype=bool))
+            for label, raster in (("svg", svg_png), ("pdf", pdf_png + ".png")):
+                image = rgb_over_white(raster)
+                check(image.shape[:2] == inside.shape,
+                      f"{label} at {scale}x rasterized at {image.shape[1]}x{image.shape[0]}")
+                count = int((inside & pale_blue(image)).sum())
+                report.append(f"{label} {scale}x: {count} pale of {int(inside.sum())}")
+                check(count <= 0.005 * inside.sum(),
+                      f"{label} at {scale}x: the world z axis shows through the z' arrow "
+                      f"({count} pale pixels of {int(inside.sum())})")
+        print("; ".join(report))
+
+
+def raster_box(svg, pdf, d, box, scale):
+    """The SVG's and PDF's box (x0, y0, w, h) of the page rasterized at `scale` (the SVG with that
+    viewBox, the PDF cropped by pdftoppm), as two RGB arrays."""
+    x0, y0, w, h = box
+    text = open(svg, encoding="utf-8").read()
+    box_svg, svg_png, pdf_png = (os.path.join(d, f"{n}{scale}") for n in ("box", "svgbox", "pdfbox"))
+    with open(box_svg + ".svg", "w", encoding="utf-8") as f:
+        f.write(re.sub(r'width="[^"]*" height="[^"]*" viewBox="[^"]*"',
+                       f'width="{w * scale}" height="{h * scale}" viewBox="{x0} {y0} {w} {h}"',
+                       text, count=1))
+    subprocess.run(["rsvg-convert", "-b", "white", box_svg + ".svg", "-o", svg_png], check=True)
+    subprocess.run(["pdftoppm", "-png", "-singlefile", "-scale-to-x", str(W * scale),
+                    "-scale-to-y", str(H * scale), "-x", str(x0 * scale), "-y", str(y0 * scale),
+                    "-W", str(w * scale), "-H", str(h * scale), pdf, pdf_png], check=True)
+    return rgb_over_white(svg_png), rgb_over_white(pdf_png + ".png")
+
+
+@case
+def ring_edge_on_has_no_cracks():
+    """A ring seen nearly edge-on (radius 1, thickness 0.05, its plane 10 degrees from the view
+    ray): where it turns round on screen its centre line runs almost along the view ray, and the
+    depth shows the tube's own turn in front of the sample's capped front point (4 r). Before,
+    the turn was hidden in splinters: wedges of background between pieces. Inside the PNG's ink
+    (eroded by a pixel) about each turn, at most 0.5% of the SVG's and PDF's pixels at 4x may be
+    background."""
+    tilt = math.radians(10)
+    with tempfile.TemporaryDirectory() as d:
+        path = scene_file(d, [{"type": "ring", "radius": 1, "thickness": 0.05, "color": "y",
+                               "normal": [math.sin(tilt), 0, math.cos(tilt)]}], "edge_on")
+        png, svg, pdf = (os.path.join(d, "f." + e) for e in ("png", "svg", "pdf"))
+        for out in (png, svg, pdf):
+            expect_ok("render", path, "-o", out, "--size", f"{W}x{H}", "-q")
+        ink = rgb_over_white(png).min(axis=2) <= 245
+        ink &= (numpy.roll(ink, 1, 0) & numpy.roll(ink, -1, 0) & numpy.roll(ink, 1, 1) &
+                numpy.roll(ink, -1, 1))
+        report = []
+        for side in (-1, 1):  # the two turns, at screen x = W/2 -+ SCALE
+            x0 = int(W / 2 + side * SCALE) - 40
+            box = (x0, int(H / 2) - 30, 80, 60)
+            inside = numpy.kron(ink[box[1]:box[1] + box[3], x0:x0 + box[2]],
+                                numpy.ones((4, 4), dtype=bool))
+            check(inside.sum() > 1000, f"the PNG's ring is missing about x = {x0 + 40}")
+            for label, image in zip(("svg", "pdf"), raster_box(svg, pdf, d, box, 4)):
+                gaps = int((inside & (image.min(axis=2) > 245)).sum())
+                report.append(f"{label} turn {side:+d}: {gaps} background of {int(inside.sum())}")
+                check(gaps <= 0.005 * inside.sum(),
+                      f"{label}: the ring's turn at x = {x0 + 40} has cracks ({gaps} background "
+                      f"pixels of {int(inside.sum())})")
+        print("; ".join(report))
+
+
+@case
+def label_positions_independent_of_size():
+    """docs/text.md: a figure's text layout does not depend on --size. axis-angle's and
+    composition's SVG text at 640x360, 1920x1080 and 3840x2160, scaled to 1280x720, lies within
+    1% of the width of the 1280x720 one's, piece by piece. Before (text measured at each size's
+    hinted widths), axis-angle's labels moved up to 242 px at 1920x1080, onto the figure."""
+    def texts(path, scale):
+        found = re.findall(r'<text[^>]*? x="([-\d.]+)" y="([-\d.]+)"[^>]*>([^<]*)<',
+                           open(path, encoding="utf-8").read())
+        return [(t, float(x) * scale, float(y) * scale) for x, y, t in found]
+
+    with tempfile.TemporaryDirectory() as d:
+        report = []
+        for name in ("axis-angle", "composition"):
+            layouts = {}
+            for w, h in ((1280, 720), (640, 360), (1920, 1080), (3840, 2160)):
+                svg = os.path.join(d, f"{name}-{w}.svg")
+                expect_ok("render", name, "-o", svg, "--size", f"{w}x{h}", "-q")
+                layouts[w] = texts(svg, W / w)
+            base = layouts[1280]
+            check(len(base) > 3, f"{name}: too few text pieces in the SVG ({len(base)})")
+            for w, pieces in layouts.items():
+                check([t for t, _, _ in pieces] == [t for t, _, _ in base],
+                      f"{name} at width {w}: other text pieces than at 1280")
+                worst = max(math.hypot(x - bx, y - by)
+                            for (_, x, y), (_, bx, by) in zip(pieces, base))
+                report.append(f"{name} {w}: {worst:.1f} px")
+                check(worst <= 0.01 * W,
+                      f"{name} at width {w}: a text piece lies {worst:.1f} px (at 1280 scale) "
+                      f"from where it is at 1280x720")
+        print("; ".join(report))
+
+
 @case
 def interlocking_rings_hide_each_other():
     """Ring A (in the screen plane) and ring B through it: each hides the other once."""
@@ -396,6 +549,17 @@ def text_is_text():
             check(word in text, f"pdftotext misses {word!r}: {text!r}")
         s = open(svg, encoding="utf-8").read()
         check("<text" in s and "Z-Y-Z Euler angles" in s, "the SVG has no <text> title")
+        # Each font-family names DejaVu first, then fallbacks ending in a generic family.
+        families = set(re.findall(r'font-family="([^"]*)"', s))
+        check(families, "the SVG's text names no font family")
+        for f in families:
+            check(f.startswith("DejaVu ") and
+                  f.rsplit(",", 1)[-1].strip() in ("serif", "sans-serif", "monospace"),
+                  f"font-family {f!r} has no fallback list ending in a generic family")
+        # A single frame's -o names every format it can be.
+        for bad in ("f.SVG", "noext"):
+            expect_one_line_error("render", "euler-zyz", "-o", os.path.join(d, bad), code=2,
+                                  contains=(".png", ".svg", ".pdf"))
 
 
 
