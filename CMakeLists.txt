@@ -49,6 +49,7 @@ add_subdirectory(src/image)
 add_subdirectory(src/render)
 add_subdirectory(src/vector)
 add_subdirectory(src/output)
+add_subdirectory(src/figure)
 add_subdirectory(src/app)
 
 # --- What was built: version and git revision, regenerated on every build -------------------

@@ -33,10 +33,7 @@ rotviz_fuzz_target(convert_line
 rotviz_fuzz_target(png_reader LIBS rotviz_output)
 rotviz_fuzz_target(view_script SOURCES ${PROJECT_SOURCE_DIR}/src/app/viewer/ui_script.cpp
   LIBS rotviz_scene)
-rotviz_fuzz_target(png_record SOURCES ${PROJECT_SOURCE_DIR}/src/app/commands/figure_record.cpp
-  LIBS rotviz_output rotviz_scene)
+rotviz_fuzz_target(png_record LIBS rotviz_figure)
 rotviz_fuzz_target(manifest
   SOURCES ${PROJECT_SOURCE_DIR}/src/app/test/manifest.cpp
-          ${PROJECT_SOURCE_DIR}/src/app/animation/supersample.cpp
-          ${PROJECT_SOURCE_DIR}/src/app/commands/frame_range.cpp
-  LIBS rotviz_render rotviz_output rotviz_scene)
+  LIBS rotviz_figure)

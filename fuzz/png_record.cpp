@@ -6,7 +6,7 @@
 // printable one-line message is the expected answer to a hostile record; anything else
 // escaping, a crash (a record nested 100000 deep used to overflow the stack), a hang or a
 // sanitizer finding is a bug.
-#include "app/commands/figure_record.hpp"
+#include "figure/figure_record.hpp"
 #include "output/output_error.hpp"
 #include "output/png.hpp"
 #include "scene/scene_description.hpp"

@@ -3,13 +3,10 @@ add_executable(rotviz
   # commands
   commands/describe.cpp
   commands/diff.cpp
-  commands/figure_record.cpp
-  commands/frame_range.cpp
   commands/gallery.cpp
   commands/json_location.cpp
   commands/list.cpp
   commands/new_command.cpp
-  commands/output_directory.cpp
   commands/render_command.cpp
   commands/scene_arguments.cpp
   commands/schema_command.cpp
@@ -27,12 +24,8 @@ add_executable(rotviz
   viewer/ui_script.cpp
   viewer/viewer.cpp
   # animation
-  animation/contact_sheet.cpp
-  animation/output_format.cpp
+  animation/figure_progress.cpp
   animation/progress.cpp
-  animation/render_sequence.cpp
-  animation/render_sheet.cpp
-  animation/supersample.cpp
   # test (rotviz test: manifest, workers, report)
   test/figure_check.cpp
   test/figure_render.cpp
@@ -53,8 +46,8 @@ add_executable(rotviz
   process/interrupt_signals.cpp
 )
 target_include_directories(rotviz PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(rotviz PRIVATE rotviz_so3 rotviz_scene rotviz_render rotviz_vector rotviz_output
-  CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(rotviz PRIVATE rotviz_figure rotviz_so3 rotviz_scene rotviz_render rotviz_vector
+  rotviz_output CLI11::CLI11 nlohmann_json::nlohmann_json)
 # The viewer's window needs SDL2's headers (found in ../../CMakeLists.txt); without them
 # `rotviz view` runs headless only. libSDL2 itself is opened by the first window
 # (viewer/sdl_library.cpp), so it is not linked and is declared in the package's Depends.

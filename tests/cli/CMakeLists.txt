@@ -76,13 +76,13 @@ foreach(_case render_follows_saves_in_place_and_by_rename render_error_keeps_the
   set_tests_properties(watch.${_case} PROPERTIES ENVIRONMENT "${ROTVIZ_TEST_ENV}" TIMEOUT 240)
 endforeach()
 
-# frame_range.cpp, contact_sheet.cpp, progress.cpp and json_location.cpp belong to the rotviz executable; compile them into the test too.
+# frame_range.cpp and contact_sheet.cpp are rotviz_figure's; progress.cpp and json_location.cpp
+# belong to the rotviz executable, so they are compiled into the test.
 rotviz_add_gtest(cli_parse_tests
-  SOURCES frame_range_test.cpp ${PROJECT_SOURCE_DIR}/src/app/commands/frame_range.cpp
-          contact_sheet_test.cpp ${PROJECT_SOURCE_DIR}/src/app/animation/contact_sheet.cpp
+  SOURCES frame_range_test.cpp contact_sheet_test.cpp
           progress_test.cpp ${PROJECT_SOURCE_DIR}/src/app/animation/progress.cpp
           json_location_test.cpp ${PROJECT_SOURCE_DIR}/src/app/commands/json_location.cpp
-  LIBS rotviz_render)
+  LIBS rotviz_figure)
 target_include_directories(cli_parse_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 
 # --strip: three 64x36 frames side by side give one 192x36 PNG (width and height from IHDR).

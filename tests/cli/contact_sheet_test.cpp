@@ -1,6 +1,6 @@
 // The render command's --sheet and --strip: parsing of the frame lists, the layouts and the
 // tiling of the frames.
-#include "app/animation/contact_sheet.hpp"
+#include "figure/contact_sheet.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // The render command's --size WxH and --frames A:B parsing.
-#include "app/commands/frame_range.hpp"
+#include "figure/frame_range.hpp"
 #include "render/renderer.hpp"
 
 #include <gtest/gtest.h>

@@ -16,8 +16,8 @@ import re
 import sys
 
 # The layers, lowest first. A project include is "layer/...", resolved against src/.
-# vector/ (a vector back end: SVG, PDF) sits between render and output once it exists.
-LAYERS = ["so3", "scene", "image", "render", "vector", "output", "app"]
+# figure/ (one Figure and what it becomes) sits between output and app.
+LAYERS = ["so3", "scene", "image", "render", "vector", "output", "figure", "app"]
 
 GL_ONLY_IN = "render"
 GL_HEADER = re.compile(r"^(GL/|GLES\d*/|EGL/|osmesa\.h$|render/gl\.hpp$)")

@@ -1,21 +1,13 @@
 #include "app/commands/gallery.hpp"
 
-#include "app/animation/output_format.hpp"
-#include "app/animation/render_sequence.hpp"
-#include "app/commands/figure_record.hpp"
-#include "app/commands/frame_range.hpp"
-#include "app/commands/output_directory.hpp"
+#include "app/animation/figure_progress.hpp"
 #include "app/process/interrupt_signals.hpp"
+#include "figure/figure.hpp"
+#include "figure/output_directory.hpp"
 #include "output/atomic_file.hpp"
 #include "output/markup_text.hpp"
-#include "output/pdf_writer.hpp"
-#include "output/png.hpp"
-#include "output/svg_writer.hpp"
-#include "render/context.hpp"
-#include "render/renderer.hpp"
 #include "scene/evaluate.hpp"
 #include "scene/preset.hpp"
-#include "vector/build_display_list.hpp"
 
 #include <chrono>
 #include <cstdio>
@@ -54,8 +46,8 @@ std::string index_html(const std::vector<Entry>& entries) {
       "animated presets link to their GIF and MP4.</p>\n";
   for (const Entry& e : entries) {
     h += "<figure id=\"" + e.name + "\">\n<img src=\"" + e.name + ".png\" alt=\"" +
-         markup_escape(e.title) + "\">\n<figcaption><b>" + e.name + "</b>: " + markup_escape(e.title) +
-         "<br>" + markup_escape(e.description) + "\n";
+         markup_escape(e.title) + "\">\n<figcaption><b>" + e.name +
+         "</b>: " + markup_escape(e.title) + "<br>" + markup_escape(e.description) + "\n";
     h += "<div class=\"files\">Vector: <a href=\"" + e.name + ".pdf\">PDF</a> · <a href=\"" +
          e.name + ".svg\">SVG</a></div>\n";
     if (e.animated) {
@@ -82,40 +74,26 @@ int run(const GalleryArguments& args) {
   // --- Stills, with one renderer -------------------------------------------------------------
   std::vector<Entry> entries;
   {
-    Context context;
-    Renderer renderer(context);
-    RenderOptions options;
-    options.width = size.width;
-    options.height = size.height;
-    Image image;
+    FigureContext gl;
     for (const std::string& name : scene::preset_names()) {
       if (const int signal = signals.received(); signal != 0) return interrupted_status(signal);
       const auto t0 = std::chrono::steady_clock::now();
-      const scene::SceneDescription d = scene::load_scene(name);
-      const scene::ParameterSet params(d.parameters);
-      const int still = scene::still_frame(d, params);
-      const scene::Scene scene = scene::evaluate(d, params, still, signals.stop_check());
-      renderer.render(scene, options, image);
-      const std::string path = (dir / (name + ".png")).string();
-      // The record of `rotviz render NAME --frame STILL --size SIZE`: --from-png renders it again.
-      PngWriteOptions png = still_png_options(d);
-      png.dpi = 96;
-      FigureRecord record;
-      record.scene = d.source;
-      record.origin = name;
-      record.frame = still;
-      record.size = args.size;
-      record.dpi = png.dpi;
-      png.text.emplace_back(kFigureRecordKeyword, to_json(record));
-      save_png(path, image, png);
-      // The same still as vector figures for documents (96 dpi: the PNG's size in points).
-      const DisplayList vector = build_display_list(renderer, scene, options);
-      write_pdf((dir / (name + ".pdf")).string(), vector, png.dpi, true);
-      write_svg((dir / (name + ".svg")).string(), vector, png.dpi);
-      entries.push_back(
-          {name, d.title, d.description, !args.stills_only && scene::frame_count(d, params) > 1});
+      // `rotviz render NAME --size SIZE`, recorded so that --from-png renders it again, and the
+      // same still as vector figures for documents (96 dpi: the PNG's size in points).
+      Figure figure(scene::load_scene(name));
+      figure.size = size;
+      figure.source.origin = name;
+      const int still = figure_frame(figure);
+      const scene::Scene scene = evaluate_figure(figure, signals.stop_check());
+      const fs::path png = default_output(name, OutputKind::png, std::nullopt, dir);
+      write_figure_png(png, render_image(gl.renderer, figure, scene), figure, still);
+      write_vector(gl.renderer, figure, scene,
+                   {{default_output(name, OutputKind::pdf, std::nullopt, dir), VectorFormat::pdf},
+                    {default_output(name, OutputKind::svg, std::nullopt, dir), VectorFormat::svg}});
+      entries.push_back({name, figure.scene.title, figure.scene.description,
+                         !args.stills_only && scene::frame_count(figure.scene, figure.values) > 1});
       if (!args.quiet)
-        std::fprintf(stderr, "rotviz: %s (%.2f s)\n", path.c_str(), seconds_since(t0));
+        std::fprintf(stderr, "rotviz: %s (%.2f s)\n", png.c_str(), seconds_since(t0));
     }
   }
 
@@ -124,20 +102,22 @@ int run(const GalleryArguments& args) {
     if (!e.animated) continue;
     for (VideoFormat format : {VideoFormat::gif, VideoFormat::mp4}) {
       const auto t0 = std::chrono::steady_clock::now();
-      LoadedScene s{scene::load_scene(e.name), scene::ParameterSet({})};
-      s.params = scene::ParameterSet(s.description.parameters);
-      SequenceJob job;
-      job.range = {0, scene::frame_count(s.description, s.params)};
-      job.options.width = animation.width;
-      job.options.height = animation.height;
-      job.video = format;
-      job.fps = s.description.timeline.fps;
-      job.out = (dir / (e.name + video_extension(format))).string();
-      job.quiet = true;
-      if (const int status = render_sequence(s, job, signals); status != 0) return status;
+      Figure figure(scene::load_scene(e.name));
+      figure.size = animation;
+      Sequence sequence;
+      sequence.range = {0, scene::frame_count(figure.scene, figure.values)};
+      sequence.video = format;
+      sequence.fps = figure.scene.timeline.fps;
+      sequence.out = default_output(e.name, OutputKind::video, format, dir);
+      ProgressReport report(true);
+      const Outcome outcome =
+          write_sequence(figure, sequence, signals.stop_check(), report.callbacks());
+      if (outcome.stopped) {
+        return report_stopped(*outcome.stopped, sequence.out.string(), true, report);
+      }
       if (!args.quiet) {
-        std::fprintf(stderr, "rotviz: %s (%d frames, %.2f s)\n", job.out.c_str(), job.range.end,
-                     seconds_since(t0));
+        std::fprintf(stderr, "rotviz: %s (%d frames, %.2f s)\n", sequence.out.c_str(),
+                     sequence.range.end, seconds_since(t0));
       }
     }
   }

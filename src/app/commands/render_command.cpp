@@ -1,29 +1,20 @@
 #include "app/commands/render_command.hpp"
 
-#include "app/animation/contact_sheet.hpp"
-#include "app/animation/output_format.hpp"
+#include "app/animation/figure_progress.hpp"
 #include "app/animation/progress.hpp"
-#include "app/animation/render_sequence.hpp"
-#include "app/animation/render_sheet.hpp"
-#include "app/animation/supersample.hpp"
-#include "app/commands/figure_record.hpp"
-#include "app/commands/frame_range.hpp"
-#include "app/commands/output_directory.hpp"
 #include "app/commands/scene_arguments.hpp"
 #include "app/process/file_watch.hpp"
 #include "app/process/interrupt_signals.hpp"
+#include "figure/figure.hpp"
+#include "figure/figure_record.hpp"
+#include "figure/output_directory.hpp"
+#include "figure/supersample.hpp"
 #include "output/downsample.hpp"
-#include "output/latex_overlay.hpp"
-#include "output/pdf_writer.hpp"
 #include "output/png.hpp"
-#include "output/svg_writer.hpp"
-#include "render/context.hpp"
 #include "render/render_error.hpp"
-#include "render/renderer.hpp"
 #include "scene/evaluate.hpp"
 #include "scene/scene_error.hpp"
 #include "scene/user_text.hpp"
-#include "vector/build_display_list.hpp"
 
 #include <cstdio>
 #include <filesystem>
@@ -98,92 +89,33 @@ std::string recorded_origin(const RenderArguments& args) {
   return absolute.filename().string();
 }
 
-// The record of what made a figure (one frame, or the strip or sheet when `frame` is nullopt)
-// as PNG text; empty when it is too large for a PNG reader's text limit.
-std::string record_text(const RenderArguments& args, const LoadedScene& s,
-                        std::optional<int> frame) {
-  const FigureRecord record{s.description.source,
-                            recorded_origin(args),
-                            args.scene.assignments,
-                            args.scene.degrees,
-                            frame,
-                            args.strip,
-                            args.size,
-                            args.transparent,
-                            args.supersample,
-                            args.dpi};
-  std::string text = to_json(record);
-  return text.size() + 64 > kMaxPngTextBytes ? std::string() : text;
+// The figure the arguments describe (size, supersampling and the record checked).
+Figure make_figure(const RenderArguments& args, LoadedScene s) {
+  Figure figure(std::move(s.description), std::move(s.params));
+  figure.frame = args.frame;
+  figure.size = parse_size(args.size);
+  check_supersample(figure.size, args.supersample);
+  figure.transparent = args.transparent;
+  figure.supersample = args.supersample;
+  figure.dpi = args.dpi;
+  figure.source = {recorded_origin(args), args.scene.assignments, args.scene.degrees};
+  return figure;
 }
 
-// A figure's PNG metadata: its resolution, and the record of what made it (unless too large,
-// which warn_if_unrecorded says once).
-PngWriteOptions figure_png_options(const RenderArguments& args, const LoadedScene& s,
-                                   std::optional<int> frame) {
-  PngWriteOptions png = still_png_options(s.description);
-  png.dpi = args.dpi;
-  std::string text = record_text(args, s, frame);
-  if (!text.empty()) png.text.emplace_back(kFigureRecordKeyword, std::move(text));
-  return png;
-}
-
-void warn_if_unrecorded(const RenderArguments& args, const LoadedScene& s) {
-  if (!record_text(args, s, 0).empty()) return;
+void warn_unrecorded() {
   std::fprintf(stderr,
                "rotviz: warning: the scene is too large to record in the PNG (the limit is %zu "
                "bytes), so --from-png cannot render this figure again\n",
                kMaxPngTextBytes);
 }
 
-// -o, or renders/NAME + suffix; a single PNG's directory is created.
-fs::path png_output(const RenderArguments& args, const std::string& name,
-                    const std::string& suffix) {
-  const fs::path out =
-      args.out.empty() ? fs::path("renders") / (name + suffix) : fs::path(args.out);
-  if (out.extension() != ".png") {
-    throw std::invalid_argument("-o " + out.string() + ": " +
-                                (suffix == ".png" ? "a single frame" : "a sheet or strip") +
-                                " is written to a .png file");
-  }
-  prepare_directory(out.has_parent_path() ? out.parent_path() : fs::path("."));
-  return out;
-}
-
-// --sheet LIST or --strip LIST: frames tiled into one PNG.
-int run_sheet(const RenderArguments& args, const LoadedScene& s, const RenderOptions& options,
-              int frames, InterruptSignals& signals) {
-  const bool strip = !args.strip.empty();
-  const std::string option = strip ? "--strip" : "--sheet";
-  const std::vector<int> list = parse_frame_list(option, strip ? args.strip : args.sheet, frames);
-  const int count = static_cast<int>(list.size());
-  const SheetLayout layout = strip
-                                 ? strip_layout(count, options.width, options.height)
-                                 : sheet_layout(count, args.columns, options.width, options.height);
-  check_sheet_size(layout, option);
-  const fs::path out = png_output(args, s.description.name, strip ? "-strip.png" : "-sheet.png");
-  return render_sheet(s, list, layout, options, args.supersample, out.string(),
-                      figure_png_options(args, s, std::nullopt), args.quiet, signals);
-}
-
-// --frames A:B, or any video: a PNG sequence or a video file.
-int run_sequence(const RenderArguments& args, const LoadedScene& s, const RenderOptions& options,
-                 std::optional<VideoFormat> video, int frames, InterruptSignals& signals) {
-  SequenceJob job;
-  job.range = parse_frame_range(args.frames.empty() ? ":" : args.frames, frames);
-  job.options = options;
-  job.options.transparent = options.transparent || video == VideoFormat::webm;  // overlays
-  job.video = video;
-  const std::string suffix = video ? video_extension(*video) : "";
-  job.out =
-      args.out.empty() ? (fs::path("renders") / (s.description.name + suffix)).string() : args.out;
-  job.fps = args.fps.value_or(s.description.timeline.fps);  // the scene's timeline by default
-  job.resume = args.resume;
-  job.supersample = args.supersample;
-  // Each PNG frame records what made it, as a single figure does: --from-png renders it again.
-  job.png_options = [&args, &s](int frame) { return figure_png_options(args, s, frame); };
-  job.quiet = args.quiet;
-  return render_sequence(s, job, signals);
-}
+// What `render` writes, decided by -o, --format, --frames, --strip and --sheet.
+struct RenderPlan {
+  std::string vector;                // "svg" or "pdf": one frame as a vector figure
+  std::optional<VideoFormat> video;  // a video
+  bool tiles = false;                // --strip or --sheet: one PNG of several frames
+  bool sequence = false;             // --frames or a video
+};
 
 // "svg" or "pdf" when --format or -o's extension asks for a vector figure, else empty.
 std::string vector_format(const RenderArguments& args) {
@@ -200,95 +132,168 @@ std::string vector_format(const RenderArguments& args) {
   return extension == ".svg" || extension == ".pdf" ? extension.substr(1) : "";
 }
 
-// One frame as an SVG or PDF (and with --latex, its .pdf_tex overlay): the display list of the
-// frame, its visibility from the renderer's depth at the figure's size.
-int run_vector(const RenderArguments& args, const LoadedScene& s, const RenderOptions& options,
-               const std::string& format, int frames, InterruptSignals& signals) {
-  if (!args.frames.empty() || !args.strip.empty() || !args.sheet.empty()) {
-    throw std::invalid_argument(
-        "-o " + args.out + ": a ." + format +
-        " figure holds one frame; --frames, --strip and --sheet write PNGs");
+RenderPlan plan_of(const RenderArguments& args) {
+  RenderPlan plan;
+  plan.vector = vector_format(args);
+  if (plan.vector.empty()) plan.video = choose_video_format(args.format, args.out);
+  plan.tiles = !args.strip.empty() || !args.sheet.empty();
+  plan.sequence = plan.vector.empty() && !plan.tiles && (plan.video || !args.frames.empty());
+  return plan;
+}
+
+// The options that do not go together, in the order they are checked: the first that applies is
+// the error. (CLI11's excludes/needs in add_render_command refuse the pairs that never go
+// together whatever -o says; these depend on what is written.)
+struct Conflict {
+  bool (*applies)(const RenderArguments&, const RenderPlan&);
+  std::string (*message)(const RenderArguments&, const RenderPlan&);
+};
+const Conflict kConflicts[] = {
+    {[](const RenderArguments& a, const RenderPlan& p) {
+       return !p.vector.empty() && (!a.frames.empty() || p.tiles);
+     },
+     [](const RenderArguments& a, const RenderPlan& p) {
+       return "-o " + a.out + ": a ." + p.vector +
+              " figure holds one frame; --frames, --strip and --sheet write PNGs";
+     }},
+    {[](const RenderArguments& a, const RenderPlan& p) { return a.latex && p.vector == "svg"; },
+     [](const RenderArguments&, const RenderPlan&) {
+       return std::string(
+           "--latex: the LaTeX overlay goes with a PDF (-o FIG.pdf --latex); an SVG keeps its "
+           "text as <text>");
+     }},
+    {[](const RenderArguments& a, const RenderPlan& p) { return a.latex && p.vector.empty(); },
+     [](const RenderArguments&, const RenderPlan&) {
+       return std::string("--latex: the LaTeX overlay goes with a PDF (-o FIG.pdf --latex)");
+     }},
+    {[](const RenderArguments&, const RenderPlan& p) { return p.video && p.tiles; },
+     [](const RenderArguments& a, const RenderPlan&) {
+       return std::string(a.strip.empty() ? "--sheet" : "--strip") +
+              " writes one .png, not a video";
+     }},
+    {[](const RenderArguments& a, const RenderPlan& p) { return p.video && a.frame.has_value(); },
+     [](const RenderArguments&, const RenderPlan&) {
+       return std::string(
+           "--frame: a video holds a range of frames; use --frames A:B (default: all of them)");
+     }},
+    {[](const RenderArguments& a, const RenderPlan& p) {
+       return p.vector.empty() && a.fps && !p.video;
+     },
+     [](const RenderArguments&, const RenderPlan&) {
+       return std::string("--fps applies to videos (-o NAME.mp4, .gif or .webm, or --format)");
+     }},
+    {[](const RenderArguments& a, const RenderPlan& p) {
+       return p.vector.empty() && a.resume && (p.tiles || (!p.video && a.frames.empty()));
+     },
+     [](const RenderArguments&, const RenderPlan&) {
+       return std::string("--resume applies to a PNG sequence (--frames A:B into a directory)");
+     }},
+};
+
+void check_conflicts(const RenderArguments& args, const RenderPlan& plan) {
+  for (const Conflict& c : kConflicts) {
+    if (c.applies(args, plan)) throw std::invalid_argument(c.message(args, plan));
   }
-  if (args.transparent) {
-    throw std::invalid_argument("--transparent: a ." + format +
-                                " figure has no background (the page shows through); it applies "
-                                "to PNG and video");
+}
+
+// -o, or the default path of `kind`; a single PNG's -o must be a .png.
+fs::path output_path(const RenderArguments& args, const std::string& name, OutputKind kind,
+                     std::optional<VideoFormat> video = std::nullopt) {
+  const fs::path out = args.out.empty() ? default_output(name, kind, video) : fs::path(args.out);
+  const bool png =
+      kind == OutputKind::png || kind == OutputKind::sheet || kind == OutputKind::strip;
+  if (png && out.extension() != ".png") {
+    throw std::invalid_argument("-o " + out.string() + ": " +
+                                (kind == OutputKind::png ? "a single frame" : "a sheet or strip") +
+                                " is written to a .png file");
   }
-  if (args.supersample != 1) {
-    throw std::invalid_argument("--supersample: a ." + format +
-                                " figure is resolution-free; it applies to PNG and video");
-  }
-  if (args.latex && format != "pdf") {
-    throw std::invalid_argument(
-        "--latex: the LaTeX overlay goes with a PDF (-o FIG.pdf --latex); "
-        "an SVG keeps its text as <text>");
-  }
-  const int f = args.frame ? *args.frame : scene::still_frame(s.description, s.params);
-  if (f < 0 || f >= frames) {
-    throw std::invalid_argument("--frame " + std::to_string(f) + ": the scene has frames 0.." +
-                                std::to_string(frames - 1));
-  }
-  const fs::path out = args.out.empty() ? fs::path("renders") / (s.description.name + "." + format)
-                                        : fs::path(args.out);
+  return out;
+}
+
+// --sheet LIST or --strip LIST: frames tiled into one PNG.
+int run_tiles(const RenderArguments& args, const Figure& figure, InterruptSignals& signals) {
+  Tiles tiles;
+  tiles.strip = !args.strip.empty();
+  const std::string option = tiles.strip ? "--strip" : "--sheet";
+  tiles.text = tiles.strip ? args.strip : args.sheet;
+  tiles.frames =
+      parse_frame_list(option, tiles.text, scene::frame_count(figure.scene, figure.values));
+  tiles.columns = args.columns;
+  tiles_layout(figure, tiles, option);
+  const fs::path out =
+      output_path(args, figure.scene.name, tiles.strip ? OutputKind::strip : OutputKind::sheet);
   prepare_directory(out.has_parent_path() ? out.parent_path() : fs::path("."));
-  const scene::Scene scene = scene::evaluate(s.description, s.params, f, signals.stop_check());
-  Progress progress(1, args.quiet);
-  Context context;
-  Renderer renderer(context);
-  const DisplayList list = build_display_list(renderer, scene, options);
-  if (format == "svg") {
-    write_svg(out.string(), list, args.dpi);
-  } else if (!args.latex) {
-    write_pdf(out.string(), list, args.dpi, true);
-  } else {
-    // The overlay first: should the PDF fail, no .pdf_tex points at an old figure.
-    const std::string tex = out.string() + "_tex";
-    write_latex_overlay(tex, list, out.filename().string(), args.dpi);
-    try {
-      write_pdf(out.string(), list, args.dpi, false);
-    } catch (...) {
-      fs::remove(tex);
-      throw;
-    }
+  ProgressReport report(args.quiet);
+  FigureContext gl;
+  const std::optional<Image> image =
+      render_tiles(gl.renderer, figure, tiles, signals.stop_check(), report.callbacks());
+  if (!image) {
+    report.end();
+    const int signal = signals.received();
+    std::fprintf(stderr, "rotviz: stopped by %s; %s was not written\n", signal_name(signal),
+                 out.c_str());
+    return interrupted_status(signal);
   }
+  write_tiles_png(out, *image, figure, tiles);
+  report.summary(static_cast<int>(tiles.frames.size()), out.string());
+  return 0;
+}
+
+// --frames A:B, or any video: a PNG sequence or a video file.
+int run_sequence(const RenderArguments& args, const Figure& figure,
+                 std::optional<VideoFormat> video, InterruptSignals& signals) {
+  Sequence sequence;
+  sequence.range = parse_frame_range(args.frames.empty() ? ":" : args.frames,
+                                     scene::frame_count(figure.scene, figure.values));
+  sequence.video = video;
+  sequence.out = output_path(args, figure.scene.name,
+                             video ? OutputKind::video : OutputKind::png_sequence, video);
+  sequence.fps = args.fps.value_or(figure.scene.timeline.fps);  // the scene's by default
+  sequence.resume = args.resume;
+  ProgressReport report(args.quiet);
+  const Outcome outcome =
+      write_sequence(figure, sequence, signals.stop_check(), report.callbacks());
+  if (outcome.stopped) {
+    return report_stopped(*outcome.stopped, sequence.out.string(), video.has_value(), report);
+  }
+  if (outcome.frames > 0) report.summary(outcome.frames, sequence.out.string());
+  return 0;
+}
+
+// One frame as an SVG or PDF (and with --latex, its .pdf_tex overlay).
+int run_vector(const RenderArguments& args, const Figure& figure, const std::string& format,
+               InterruptSignals& signals) {
+  const fs::path out =
+      output_path(args, figure.scene.name, format == "svg" ? OutputKind::svg : OutputKind::pdf);
+  Progress progress(1, args.quiet);
+  const VectorFormat kind = format == "svg" ? VectorFormat::svg
+                            : args.latex    ? VectorFormat::pdf_latex
+                                            : VectorFormat::pdf;
+  FigureContext gl;
+  write_vector(gl.renderer, figure, out, kind, signals.stop_check());
   progress.summary(1, out.string());
   return 0;
 }
 
-// One frame to one PNG: the still figure (or --frame) of `s` through `renderer`, written
-// atomically to -o. The one path of a single figure, for a plain render and every --watch update.
-// `progress` times it (a plain render's from before the context is made, as a whole process).
-int render_still(const RenderArguments& args, const LoadedScene& s, SupersampledRenderer& renderer,
+// One frame to one PNG: the still figure (or --frame) through `renderer`, written atomically to
+// -o. The one path of a single figure, for a plain render and every --watch update. `progress`
+// times it (a plain render's from before the context is made, as a whole process).
+int render_still(const RenderArguments& args, const Figure& figure, Renderer& renderer,
                  Progress& progress, InterruptSignals& signals) {
-  const int frames = scene::frame_count(s.description, s.params);
-  const int f = args.frame ? *args.frame : scene::still_frame(s.description, s.params);
-  if (f < 0 || f >= frames) {
-    throw std::invalid_argument("--frame " + std::to_string(f) + ": the scene has frames 0.." +
-                                std::to_string(frames - 1));
-  }
-  warn_if_unrecorded(args, s);
-  const fs::path out = png_output(args, s.description.name, ".png");
-  const scene::Scene scene = scene::evaluate(s.description, s.params, f, signals.stop_check());
-  Image image;
-  renderer.render(scene, image);
+  const int f = figure_frame(figure);
+  if (!figure_recordable(figure)) warn_unrecorded();
+  const fs::path out = output_path(args, figure.scene.name, OutputKind::png);
+  prepare_directory(out.has_parent_path() ? out.parent_path() : fs::path("."));
+  const Image image = render_image(
+      renderer, figure, scene::evaluate(figure.scene, figure.values, f, signals.stop_check()));
   if (const int signal = signals.received(); signal != 0) {
     std::fprintf(stderr, "rotviz: stopped by %s; %s was not written\n", signal_name(signal),
                  out.c_str());
     return interrupted_status(signal);
   }
-  save_png(out.string(), image, figure_png_options(args, s, f));
+  write_figure_png(out, image, figure, f);
   progress.summary(1, out.string());
   return 0;
-}
-
-RenderOptions render_options(const RenderArguments& args) {
-  const Size size = parse_size(args.size);
-  check_supersample(size, args.supersample);
-  RenderOptions options;
-  options.width = size.width;
-  options.height = size.height;
-  options.transparent = args.transparent;
-  return options;
 }
 
 // --watch: the still figure again after every save of the scene file, until SIGINT or SIGTERM
@@ -301,28 +306,26 @@ int run_watch(const RenderArguments& args, InterruptSignals& signals) {
     throw std::invalid_argument("--watch re-renders one still figure into a .png, not a video");
   }
   // A vector figure (-o FIG.svg or FIG.pdf) makes its own context at every update; a PNG keeps one.
-  const std::string vector = vector_format(args);
-  if (!args.out.empty() && vector.empty()) png_output(args, "", ".png");  // a bad -o now
-  const RenderOptions options = render_options(args);
-  FileWatch watch(file, "--watch");
-  std::optional<Context> context;
-  std::optional<Renderer> gl_renderer;
-  std::optional<SupersampledRenderer> renderer;
-  if (vector.empty()) {
-    context.emplace();
-    gl_renderer.emplace(*context);
-    renderer.emplace(*gl_renderer, options, args.supersample);
+  const RenderPlan plan = plan_of(args);
+  check_conflicts(args, plan);
+  if (!args.out.empty() && plan.vector.empty()) {  // a bad -o now, not at the first update
+    const fs::path out = output_path(args, "", OutputKind::png);
+    prepare_directory(out.has_parent_path() ? out.parent_path() : fs::path("."));
   }
+  check_supersample(parse_size(args.size), args.supersample);
+  FileWatch watch(file, "--watch");
+  std::optional<FigureContext> gl;
+  if (plan.vector.empty()) gl.emplace();
   std::fprintf(stderr, "rotviz: watching %s (Ctrl-C ends)\n", file.c_str());
   const auto update = [&] {
     try {
-      const LoadedScene s = load_scene(args.scene);
-      if (!vector.empty()) {
-        run_vector(args, s, options, vector, scene::frame_count(s.description, s.params), signals);
+      const Figure figure = make_figure(args, load_scene(args.scene));
+      if (!plan.vector.empty()) {
+        run_vector(args, figure, plan.vector, signals);
         return;
       }
       Progress progress(1, args.quiet);
-      render_still(args, s, *renderer, progress, signals);
+      render_still(args, figure, gl->renderer, progress, signals);
     } catch (const scene::EvaluationStopped&) {
       // The signal stays received: watch_file ends the watch (exit 0) as after any update.
     } catch (const scene::SceneError& e) {
@@ -353,49 +356,20 @@ int render(const RenderArguments& given) {
   if (args.scene.scene.empty()) {
     throw std::invalid_argument("render: give a PRESET or FILE.json, or --from-png FIG.png");
   }
-  const LoadedScene s = load_scene(args.scene);
-  const RenderOptions options = render_options(args);
-  const int frames = scene::frame_count(s.description, s.params);
-  if (const std::string vector = vector_format(args); !vector.empty()) {
-    return run_vector(args, s, options, vector, frames, signals);
+  const Figure figure = make_figure(args, load_scene(args.scene));
+  const RenderPlan plan = plan_of(args);
+  check_conflicts(args, plan);
+  if (!plan.vector.empty()) return run_vector(args, figure, plan.vector, signals);
+  if (plan.tiles || (plan.sequence && !plan.video)) {
+    if (!figure_recordable(figure)) warn_unrecorded();
   }
-  if (args.latex) {
-    throw std::invalid_argument("--latex: the LaTeX overlay goes with a PDF (-o FIG.pdf --latex)");
-  }
-  const std::optional<VideoFormat> video = choose_video_format(args.format, args.out);
-  const bool several = !args.strip.empty() || !args.sheet.empty();
-  if (video && several) {
-    throw std::invalid_argument(std::string(args.strip.empty() ? "--sheet" : "--strip") +
-                                " writes one .png, not a video");
-  }
-  if (video && args.frame) {
-    throw std::invalid_argument(
-        "--frame: a video holds a range of frames; use --frames A:B "
-        "(default: all of them)");
-  }
-  if (args.fps && !video) {
-    throw std::invalid_argument(
-        "--fps applies to videos (-o NAME.mp4, .gif or .webm, or --format)");
-  }
-  if (args.resume && (several || (!video && args.frames.empty()))) {
-    throw std::invalid_argument(
-        "--resume applies to a PNG sequence (--frames A:B into a directory)");
-  }
-  if (several) {
-    warn_if_unrecorded(args, s);
-    return run_sheet(args, s, options, frames, signals);
-  }
-  if (video || !args.frames.empty()) {
-    if (!video) warn_if_unrecorded(args, s);
-    return run_sequence(args, s, options, video, frames, signals);
-  }
+  if (plan.tiles) return run_tiles(args, figure, signals);
+  if (plan.sequence) return run_sequence(args, figure, plan.video, signals);
 
   // --- One frame to one PNG -----------------------------------------------------------------
   Progress progress(1, args.quiet);
-  Context context;
-  Renderer gl_renderer(context);
-  SupersampledRenderer renderer(gl_renderer, options, args.supersample);
-  return render_still(args, s, renderer, progress, signals);
+  FigureContext gl;
+  return render_still(args, figure, gl.renderer, progress, signals);
 }
 
 // A scene error found while evaluating a frame names its place by line and column too.

@@ -1,12 +1,13 @@
 #include "app/commands/view_command.hpp"
 
-#include "app/commands/frame_range.hpp"
-#include "app/commands/output_directory.hpp"
 #include "app/commands/scene_arguments.hpp"
 #include "app/process/file_watch.hpp"
 #include "app/viewer/script_runner.hpp"
 #include "app/viewer/ui_script.hpp"
 #include "app/viewer/viewer.hpp"
+#include "figure/figure.hpp"
+#include "figure/frame_range.hpp"
+#include "figure/output_directory.hpp"
 #include "output/png.hpp"
 #ifdef ROTVIZ_HAVE_SDL2
 #include "app/viewer/sdl_window.hpp"
@@ -119,12 +120,11 @@ int run(const ViewArguments& args) {
   }
   ViewerOptions options;
   options.figure = size;
-  const fs::path renders = "renders";
-  options.export_path = args.export_path.empty()
-                            ? (renders / (s.description.name + ".png")).string()
-                            : args.export_path;
+  const std::string& name = s.description.name;
+  options.export_path =
+      args.export_path.empty() ? default_output(name, OutputKind::png).string() : args.export_path;
   options.save_path =
-      args.save_path.empty() ? (renders / (s.description.name + ".json")).string() : args.save_path;
+      args.save_path.empty() ? default_output(name, OutputKind::scene).string() : args.save_path;
   if (fs::path(options.export_path).extension() != ".png") {
     throw std::invalid_argument("-o " + options.export_path + ": Export PNG writes a .png file");
   }

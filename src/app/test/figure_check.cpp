@@ -46,7 +46,7 @@ FigureResult check_figure(const Manifest& manifest, const FigureSpec& figure, Re
   FigureResult r;
   Image actual;
   try {
-    actual = render_figure(figure, load_figure(manifest, figure), renderer, stop);
+    actual = render_figure(load_figure(manifest, figure), renderer, stop);
   } catch (const ManifestError& e) {
     r.message = e.what();
   } catch (const scene::SceneError& e) {

@@ -1,8 +1,5 @@
 #include "app/test/figure_render.hpp"
 
-#include "app/animation/contact_sheet.hpp"
-#include "app/animation/render_sheet.hpp"
-#include "app/animation/supersample.hpp"
 #include "output/output_error.hpp"
 #include "scene/evaluate.hpp"
 #include "scene/scene_error.hpp"
@@ -43,27 +40,27 @@ std::string scene_file_text(const Manifest& manifest, const FigureSpec& figure) 
 
 }  // namespace
 
-FigureScene load_figure(const Manifest& manifest, const FigureSpec& figure) {
+FigureScene load_figure(const Manifest& manifest, const FigureSpec& spec) {
   const std::string where =
-      manifest.path.string() + ": figure '" + figure.name + "' (scene " + figure.scene_label + ")";
+      manifest.path.string() + ": figure '" + spec.name + "' (scene " + spec.scene_label + ")";
   try {
-    SceneArguments args{figure.scene_label, figure.assignments, figure.degrees, {}};
-    if (figure.scene_file) args.text = scene_file_text(manifest, figure);
-    FigureScene s{load_scene(args), {}, !figure.frames.empty()};
-    const int count = scene::frame_count(s.scene.description, s.scene.params);
-    if (s.strip) {
-      s.frames = parse_frame_list("frames", figure.frames, count);
-      const SheetLayout layout =
-          strip_layout(static_cast<int>(s.frames.size()), figure.size.width, figure.size.height);
-      check_sheet_size(layout, "frames");
+    SceneArguments args{spec.scene_label, spec.assignments, spec.degrees, {}};
+    if (spec.scene_file) args.text = scene_file_text(manifest, spec);
+    LoadedScene loaded = load_scene(args);
+    FigureScene s{Figure(std::move(loaded.description), std::move(loaded.params)), {}};
+    s.figure.frame = spec.frame;
+    s.figure.size = spec.size;
+    s.figure.transparent = spec.transparent;
+    s.figure.supersample = spec.supersample;
+    if (spec.frames.empty()) {
+      figure_frame(s.figure, "frame");
     } else {
-      const int f =
-          figure.frame ? *figure.frame : scene::still_frame(s.scene.description, s.scene.params);
-      if (f < 0 || f >= count) {
-        throw std::invalid_argument("frame " + std::to_string(f) + ": the scene has frames 0.." +
-                                    std::to_string(count - 1));
-      }
-      s.frames = {f};
+      Tiles strip;
+      strip.frames = parse_frame_list("frames", spec.frames,
+                                      scene::frame_count(s.figure.scene, s.figure.values));
+      strip.text = spec.frames;
+      tiles_layout(s.figure, strip, "frames");
+      s.strip = std::move(strip);
     }
     return s;
   } catch (const scene::SceneError& e) {
@@ -75,27 +72,11 @@ FigureScene load_figure(const Manifest& manifest, const FigureSpec& figure) {
   }
 }
 
-Image render_figure(const FigureSpec& figure, const FigureScene& s, Renderer& renderer,
-                    const scene::StopCheck& stop) {
-  RenderOptions options;
-  options.width = figure.size.width;
-  options.height = figure.size.height;
-  options.transparent = figure.transparent;
-  SupersampledRenderer supersampled(renderer, options, figure.supersample);
-  Image image;
-  if (!s.strip) {
-    supersampled.render(scene::evaluate(s.scene.description, s.scene.params, s.frames[0], stop),
-                        image);
-    return image;
-  }
-  const int count = static_cast<int>(s.frames.size());
-  const SheetLayout layout = strip_layout(count, options.width, options.height);
-  Image strip = blank_sheet(layout, options.transparent);
-  for (int i = 0; i < count; ++i) {
-    supersampled.render(sheet_tile_scene(s.scene, s.frames[i], stop), image);
-    place_tile(strip, layout, i, image);
-  }
-  return strip;
+Image render_figure(const FigureScene& s, Renderer& renderer, const scene::StopCheck& stop) {
+  if (!s.strip) return render_image(renderer, s.figure, stop);
+  std::optional<Image> strip = render_tiles(renderer, s.figure, *s.strip, stop);
+  if (!strip) throw scene::EvaluationStopped(stop());  // between two tiles, as inside one
+  return std::move(*strip);
 }
 
 }  // namespace rotviz

@@ -1,6 +1,6 @@
 #include "app/test/manifest.hpp"
 
-#include "app/animation/supersample.hpp"
+#include "figure/supersample.hpp"
 #include "output/downsample.hpp"
 #include "output/output_error.hpp"
 #include "scene/json_field.hpp"

@@ -2,7 +2,7 @@
 // The manifest of `rotviz test` (docs/testing.md, docs/test-manifest.schema.json): the figures
 // of a user's suite, each a scene with parameter values, a frame or a strip of frames, a size,
 // and the golden PNG it must match.
-#include "app/commands/frame_range.hpp"
+#include "figure/frame_range.hpp"
 #include "output/confinement.hpp"
 #include "output/image_diff.hpp"
 #include "scene/user_text.hpp"

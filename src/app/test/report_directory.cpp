@@ -1,6 +1,6 @@
 #include "app/test/report_directory.hpp"
 
-#include "app/commands/output_directory.hpp"
+#include "figure/output_directory.hpp"
 
 namespace rotviz {
 

@@ -1,8 +1,8 @@
 #include "app/test/suite_init.hpp"
 
-#include "app/commands/output_directory.hpp"
 #include "app/test/manifest.hpp"
 #include "app/test/suite_runner.hpp"
+#include "figure/output_directory.hpp"
 #include "output/atomic_file.hpp"
 #include "scene/preset.hpp"
 #include "scene/scene_error.hpp"

@@ -11,8 +11,8 @@
 #include <imgui.h>
 
 #include <algorithm>
-#include <cmath>
 #include <cfloat>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 
@@ -23,10 +23,11 @@ constexpr double kDegree = M_PI / 180.0;
 
 ImGuiKey key_of(const std::string& name) {
   static const std::pair<const char*, ImGuiKey> keys[] = {
-      {"Space", ImGuiKey_Space},   {"Enter", ImGuiKey_Enter}, {"Escape", ImGuiKey_Escape},
-      {"Tab", ImGuiKey_Tab},       {"Backspace", ImGuiKey_Backspace},
-      {"Left", ImGuiKey_LeftArrow}, {"Right", ImGuiKey_RightArrow},
-      {"Up", ImGuiKey_UpArrow},    {"Down", ImGuiKey_DownArrow}};
+      {"Space", ImGuiKey_Space},         {"Enter", ImGuiKey_Enter},
+      {"Escape", ImGuiKey_Escape},       {"Tab", ImGuiKey_Tab},
+      {"Backspace", ImGuiKey_Backspace}, {"Left", ImGuiKey_LeftArrow},
+      {"Right", ImGuiKey_RightArrow},    {"Up", ImGuiKey_UpArrow},
+      {"Down", ImGuiKey_DownArrow}};
   for (const auto& [n, k] : keys) {
     if (name == n) return k;
   }
@@ -34,7 +35,9 @@ ImGuiKey key_of(const std::string& name) {
 }
 
 // The visible part of an ImGui label ("name##id" shows "name").
-std::string visible(const std::string& label) { return label.substr(0, label.find("##")); }
+std::string visible(const std::string& label) {
+  return label.substr(0, label.find("##"));
+}
 
 // The viewer's own defaults: the readout on.
 void viewer_defaults(scene::ParameterSet& params) {
@@ -69,23 +72,30 @@ scene::ParameterSet carry_over(const scene::ParameterSet& now,
   return result;
 }
 
+// The figure of `scene` at the viewer's size (`rotviz render --size WxH` of the same values).
+Figure viewer_figure(LoadedScene scene, const Size& size) {
+  Figure figure(std::move(scene.description), std::move(scene.params));
+  figure.size = size;
+  return figure;
+}
+
 }  // namespace
 
 Viewer::Viewer(LoadedScene scene, ViewerOptions options)
-    : scene_(std::move(scene)),
+    : figure_(viewer_figure(std::move(scene), options.figure)),
       options_(std::move(options)),
       renderer_(context_),
       canvas_(context_) {
   // --- Defaults of the viewer: the readout on, the still figure's frame ---------------------
-  viewer_defaults(scene_.params);
-  frame_ = scene::still_frame(scene_.description, scene_.params);
+  viewer_defaults(figure_.values);
+  frame_ = scene::still_frame(figure_.scene, figure_.values);
   const int h = options_.figure.height;
   panel_width_ = std::max(360, static_cast<int>(std::lround(0.5 * h)));
   window_ = Image(options_.figure.width + panel_width_, h);
 
   // --- The UI context: no ini file, legacy key map (Dear ImGui 1.86) -------------------------
   std::vector<std::string> texts;
-  for (const scene::ParameterSpec& p : scene_.description.parameters) texts.push_back(p.name);
+  for (const scene::ParameterSpec& p : figure_.scene.parameters) texts.push_back(p.name);
   fonts_.prepare(h, texts);
   ui_ = ImGui::CreateContext(fonts_.atlas());
   ImGui::SetCurrentContext(ui_);
@@ -98,7 +108,9 @@ Viewer::Viewer(LoadedScene scene, ViewerOptions options)
   ImGui::GetStyle().ScaleAllSizes(static_cast<float>(h) / 720.0f);
 }
 
-Viewer::~Viewer() { ImGui::DestroyContext(ui_); }
+Viewer::~Viewer() {
+  ImGui::DestroyContext(ui_);
+}
 
 void Viewer::record(const std::string& label, const Eigen::Vector2d& min,
                     const Eigen::Vector2d& max) {
@@ -115,7 +127,7 @@ void Viewer::record_last_item(const std::string& label, bool frame_only) {
 
 void Viewer::set(const std::string& name, const scene::ParameterValue& value) {
   try {
-    scene_.params.set(name, value);
+    figure_.values.set(name, value);
     status_.clear();
   } catch (const scene::SceneError& e) {
     status_ = e.what();
@@ -125,7 +137,7 @@ void Viewer::set(const std::string& name, const scene::ParameterValue& value) {
 
 void Viewer::parameter_control(const scene::ParameterSpec& spec) {
   const std::string& name = spec.name;
-  const scene::ParameterValue& value = scene_.params.get(name);
+  const scene::ParameterValue& value = figure_.values.get(name);
   switch (spec.type) {
     case scene::ParameterType::boolean: {
       bool b = std::get<bool>(value);
@@ -149,7 +161,8 @@ void Viewer::parameter_control(const scene::ParameterSpec& spec) {
     }
     case scene::ParameterType::vec3: {
       const Eigen::Vector3d& v = std::get<Eigen::Vector3d>(value);
-      float f[3] = {static_cast<float>(v.x()), static_cast<float>(v.y()), static_cast<float>(v.z())};
+      float f[3] = {static_cast<float>(v.x()), static_cast<float>(v.y()),
+                    static_cast<float>(v.z())};
       if (ImGui::DragFloat3(name.c_str(), f, 0.01f)) {
         set(name, scene::ParameterValue(Eigen::Vector3d(f[0], f[1], f[2])));
       }
@@ -159,11 +172,11 @@ void Viewer::parameter_control(const scene::ParameterSpec& spec) {
     case scene::ParameterType::integer: {
       int i = static_cast<int>(std::get<double>(value));
       const bool bounded = spec.min && spec.max && *spec.max - *spec.min <= 1000;
-      const bool changed =
-          bounded ? ImGui::SliderInt(name.c_str(), &i, static_cast<int>(*spec.min),
-                                     static_cast<int>(*spec.max))
-                  : ImGui::DragInt(name.c_str(), &i, 1.0f, spec.min ? static_cast<int>(*spec.min) : 0,
-                                   spec.max ? static_cast<int>(*spec.max) : 0);
+      const bool changed = bounded ? ImGui::SliderInt(name.c_str(), &i, static_cast<int>(*spec.min),
+                                                      static_cast<int>(*spec.max))
+                                   : ImGui::DragInt(name.c_str(), &i, 1.0f,
+                                                    spec.min ? static_cast<int>(*spec.min) : 0,
+                                                    spec.max ? static_cast<int>(*spec.max) : 0);
       if (changed) set(name, scene::ParameterValue(static_cast<double>(i)));
       record_last_item(name, true);
       break;
@@ -191,12 +204,12 @@ void Viewer::panel() {
   const float h = static_cast<float>(window_.height);
   ImGui::SetNextWindowPos(ImVec2(static_cast<float>(options_.figure.width), 0.0f));
   ImGui::SetNextWindowSize(ImVec2(static_cast<float>(panel_width_), h));
-  ImGui::Begin(scene_.description.name.c_str(), nullptr,
+  ImGui::Begin(figure_.scene.name.c_str(), nullptr,
                ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
   ImGui::PushItemWidth(0.5f * static_cast<float>(panel_width_));
 
   // --- Timeline ------------------------------------------------------------------------------
-  const int frames = scene::frame_count(scene_.description, scene_.params);
+  const int frames = scene::frame_count(figure_.scene, figure_.values);
   const char* play = playing_ ? "Pause" : "Play";
   if (ImGui::Button(play)) playing_ = !playing_;
   record_last_item(play, false);
@@ -209,19 +222,19 @@ void Viewer::panel() {
 
   // --- Parameters, named as `rotviz describe` prints them ------------------------------------
   ImGui::Separator();
-  for (const scene::ParameterSpec& spec : scene_.description.parameters) parameter_control(spec);
+  for (const scene::ParameterSpec& spec : figure_.scene.parameters) parameter_control(spec);
 
   // --- Export and save -------------------------------------------------------------------------
   ImGui::Separator();
   if (ImGui::Button("Export PNG")) {
     render_figure();
-    save_png(options_.export_path, figure_);
+    save_png(options_.export_path, figure_image_);
     status_ = "exported " + options_.export_path;
   }
   record_last_item("Export PNG", false);
   ImGui::SameLine();
   if (ImGui::Button("Save scene")) {
-    const std::string json = scene::with_values(scene_.description.source, scene_.params);
+    const std::string json = scene::with_values(figure_.scene.source, figure_.values);
     write_atomically(options_.save_path,
                      [&](std::FILE* out) { std::fwrite(json.data(), 1, json.size(), out); });
     status_ = "saved " + options_.save_path;
@@ -251,47 +264,41 @@ void Viewer::orbit_camera(const UiInput& input) {
   if (input.buttons[0] && last_mouse_.x() >= 0) {
     const Eigen::Vector2d d = input.mouse - last_mouse_;
     if (d.squaredNorm() > 0) {
-      const double az = scene_.params.number("camera.azimuth") - d.x() * per_pixel;
-      const double el = std::clamp(scene_.params.number("camera.elevation") + d.y() * per_pixel,
-                                   -1.55, 1.55);
+      const double az = figure_.values.number("camera.azimuth") - d.x() * per_pixel;
+      const double el =
+          std::clamp(figure_.values.number("camera.elevation") + d.y() * per_pixel, -1.55, 1.55);
       set("camera.azimuth", scene::ParameterValue(std::remainder(az, 2 * M_PI)));
       set("camera.elevation", scene::ParameterValue(el));
     }
   }
   if (input.wheel != 0) {
-    const double d = std::clamp(scene_.params.number("camera.distance") * std::pow(0.9, input.wheel),
-                                0.1, 1000.0);
+    const double d = std::clamp(
+        figure_.values.number("camera.distance") * std::pow(0.9, input.wheel), 0.1, 1000.0);
     set("camera.distance", scene::ParameterValue(d));
   }
 }
 
 void Viewer::render_figure() {
   if (!dirty_) return;
-  const int frames = scene::frame_count(scene_.description, scene_.params);
+  const int frames = scene::frame_count(figure_.scene, figure_.values);
   frame_ = std::clamp(frame_, 0, frames - 1);
-  RenderOptions options;
-  options.width = options_.figure.width;
-  options.height = options_.figure.height;
-  renderer_.render(scene::evaluate(scene_.description, scene_.params, frame_), options, figure_);
+  figure_.frame = frame_;
+  figure_image_ = render_image(renderer_, figure_);
   dirty_ = false;
 }
 
 void Viewer::reload(LoadedScene scene) {
-  scene.params =
-      carry_over(scene_.params, scene_.description.parameters, scene.description.parameters);
+  Figure figure = viewer_figure(std::move(scene), options_.figure);
+  figure.values = carry_over(figure_.values, figure_.scene.parameters, figure.scene.parameters);
   // The frame, like a parameter: the user's (scrubbed or played to) is kept, within the new
   // timeline; the still figure's follows the file.
-  const int frames = scene::frame_count(scene.description, scene.params);
-  const bool moved = frame_ != scene::still_frame(scene_.description, scene_.params);
-  const int f = moved ? std::clamp(frame_, 0, frames - 1)
-                      : scene::still_frame(scene.description, scene.params);
-  const scene::Scene evaluated = scene::evaluate(scene.description, scene.params, f);  // may throw
-  RenderOptions options;
-  options.width = options_.figure.width;
-  options.height = options_.figure.height;
-  renderer_.render(evaluated, options, figure_);
-  scene_ = std::move(scene);
-  frame_ = f;
+  const int frames = scene::frame_count(figure.scene, figure.values);
+  const bool moved = frame_ != scene::still_frame(figure_.scene, figure_.values);
+  figure.frame =
+      moved ? std::clamp(frame_, 0, frames - 1) : scene::still_frame(figure.scene, figure.values);
+  figure_image_ = render_image(renderer_, figure);  // may throw: the last good figure stays
+  frame_ = *figure.frame;
+  figure_ = std::move(figure);
   dirty_ = false;
   reload_error_.clear();
 }
@@ -320,7 +327,7 @@ void Viewer::frame(const UiInput& input) {
   orbit_camera(input);
   if (!io.WantTextInput && ImGui::IsKeyPressed(ImGuiKey_Space, false)) playing_ = !playing_;
   if (playing_) {
-    frame_ = (frame_ + 1) % scene::frame_count(scene_.description, scene_.params);
+    frame_ = (frame_ + 1) % scene::frame_count(figure_.scene, figure_.values);
     dirty_ = true;
   }
   last_mouse_ = input.mouse;
@@ -332,7 +339,7 @@ void Viewer::frame(const UiInput& input) {
   const int fw = options_.figure.width;
   for (int y = 0; y < window_.height; ++y) {
     std::uint8_t* row = window_.rgba.data() + static_cast<std::size_t>(y) * window_.width * 4;
-    std::memcpy(row, figure_.rgba.data() + static_cast<std::size_t>(y) * fw * 4,
+    std::memcpy(row, figure_image_.rgba.data() + static_cast<std::size_t>(y) * fw * 4,
                 static_cast<std::size_t>(fw) * 4);
     for (int x = fw; x < window_.width; ++x) {  // under the panel: its own grey, opaque
       std::uint8_t* p = row + static_cast<std::size_t>(x) * 4;

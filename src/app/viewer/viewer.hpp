@@ -5,8 +5,9 @@
 // width × height pixels of the window exactly as `rotviz render --size WxH` draws them; the
 // panel is to its right. Dragging on the figure orbits the camera, scrolling zooms.
 // The same object serves a window (SDL2) and headless scripts: it consumes one UiInput a frame.
-#include "app/commands/frame_range.hpp"
 #include "app/commands/scene_arguments.hpp"
+#include "figure/figure.hpp"
+#include "figure/frame_range.hpp"
 #include "image/image.hpp"
 #include "render/context.hpp"
 #include "render/font_atlas.hpp"
@@ -84,14 +85,14 @@ class Viewer {
   void set(const std::string& name, const scene::ParameterValue& value);
   void render_figure();
 
-  LoadedScene scene_;
+  Figure figure_;  // the scene, its values and size; its frame is frame_
   ViewerOptions options_;
   Context context_;
   Renderer renderer_;
   UiCanvas canvas_;
   FontAtlas fonts_;
   ImGuiContext* ui_ = nullptr;
-  Image figure_;
+  Image figure_image_;
   Image window_;
   int panel_width_ = 0;
   int frame_ = 0;

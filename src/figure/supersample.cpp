@@ -1,4 +1,4 @@
-#include "app/animation/supersample.hpp"
+#include "figure/supersample.hpp"
 
 #include "output/downsample.hpp"
 

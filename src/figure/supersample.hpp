@@ -1,6 +1,6 @@
 #pragma once
 // --supersample K: render K× wider and taller with MSAA, then filter down (output/downsample).
-#include "app/commands/frame_range.hpp"
+#include "figure/frame_range.hpp"
 #include "render/renderer.hpp"
 
 namespace rotviz {

@@ -1,6 +1,7 @@
 #pragma once
 // What made a figure, recorded in its PNG as an iTXt chunk, so that
 // `rotviz render --from-png FIG.png` renders the same pixels again.
+#include "figure/figure.hpp"
 #include "output/png.hpp"
 
 #include <optional>
@@ -34,6 +35,15 @@ struct FigureRecord {
 /// "frame": N or "strip": "…", "size": "WxH", "transparent": …, "supersample": K, "dpi": D}.
 /// Precondition: `scene` is valid JSON (it was parsed as the scene).
 std::string to_json(const FigureRecord& record);
+
+/// The record of `figure` showing `frame` (nullopt: a sheet or strip, whose frames `strip` lists
+/// when it is a strip).
+FigureRecord figure_record(const Figure& figure, std::optional<int> frame,
+                           const std::string& strip);
+/// A figure's PNG metadata: the software, the scene's title, the resolution, and the record of
+/// what made it unless too large for a PNG reader's text limit (figure_recordable).
+PngWriteOptions figure_png_options(const Figure& figure, std::optional<int> frame,
+                                   const std::string& strip);
 
 /// Reads the record from a PNG file. Throws OutputError for an unreadable PNG or one without
 /// the record, SceneError for a malformed record (naming the field).

@@ -1,4 +1,4 @@
-#include "app/animation/output_format.hpp"
+#include "figure/output_format.hpp"
 
 #include <cstdio>
 #include <filesystem>

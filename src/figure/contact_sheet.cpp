@@ -1,6 +1,6 @@
-#include "app/animation/contact_sheet.hpp"
+#include "figure/contact_sheet.hpp"
 
-#include "app/commands/frame_range.hpp"
+#include "figure/frame_range.hpp"
 #include "render/renderer.hpp"
 
 #include <algorithm>
@@ -130,7 +130,8 @@ namespace {
 
 void copy_into(Image& sheet, int x, int y, const Image& part) {
   for (int row = 0; row < part.height; ++row) {
-    std::memcpy(sheet.pixel(x, y + row), part.pixel(0, row), static_cast<std::size_t>(part.width) * 4);
+    std::memcpy(sheet.pixel(x, y + row), part.pixel(0, row),
+                static_cast<std::size_t>(part.width) * 4);
   }
 }
 

@@ -1,4 +1,4 @@
-#include "app/commands/output_directory.hpp"
+#include "figure/output_directory.hpp"
 
 #include "output/output_error.hpp"
 

@@ -1,5 +1,6 @@
-#include "app/commands/figure_record.hpp"
+#include "figure/figure_record.hpp"
 
+#include "figure/output_directory.hpp"
 #include "output/downsample.hpp"
 #include "output/output_error.hpp"
 #include "output/png.hpp"
@@ -37,7 +38,40 @@ int whole(const json& j, const char* key, const std::string& where, int lo, int 
   return static_cast<int>(n);
 }
 
+// The record as PNG text, or empty when it is too large for a PNG reader's text limit.
+std::string record_text(const FigureRecord& record) {
+  std::string text = to_json(record);
+  return text.size() + 64 > kMaxPngTextBytes ? std::string() : text;
+}
+
 }  // namespace
+
+FigureRecord figure_record(const Figure& figure, std::optional<int> frame,
+                           const std::string& strip) {
+  return {figure.scene.source,
+          figure.source.origin,
+          figure.source.assignments,
+          figure.source.degrees,
+          frame,
+          strip,
+          std::to_string(figure.size.width) + "x" + std::to_string(figure.size.height),
+          figure.transparent,
+          figure.supersample,
+          figure.dpi};
+}
+
+PngWriteOptions figure_png_options(const Figure& figure, std::optional<int> frame,
+                                   const std::string& strip) {
+  PngWriteOptions png = still_png_options(figure.scene);
+  png.dpi = figure.dpi;
+  std::string text = record_text(figure_record(figure, frame, strip));
+  if (!text.empty()) png.text.emplace_back(kFigureRecordKeyword, std::move(text));
+  return png;
+}
+
+bool figure_recordable(const Figure& figure) {
+  return !record_text(figure_record(figure, 0, "")).empty();
+}
 
 std::string to_json(const FigureRecord& r) {
   json j;
