@@ -73,6 +73,9 @@ add_dependencies(rotviz rotviz_build_info)
 include(GNUInstallDirs)
 find_program(HELP2MAN help2man)
 set(ROTVIZ_RUN_TOOL ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0)
+# The generated files' folder, made here: Ninja creates an output's folder itself, Make does not
+# (`cmake -S . -B b && cmake --build b`, the default generator, failed without it; issue 24 item 7).
+file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/share)
 set(ROTVIZ_COMPLETION ${PROJECT_BINARY_DIR}/share/rotviz.bash-completion)
 add_custom_command(OUTPUT ${ROTVIZ_COMPLETION}
   COMMAND ${ROTVIZ_RUN_TOOL} /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/cli_reference.py

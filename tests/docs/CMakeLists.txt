@@ -31,3 +31,9 @@ add_test(NAME docs.first_command_leaves_a_clean_clone
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/first_command_test.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(docs.first_command_leaves_a_clean_clone PROPERTIES
   ENVIRONMENT "${ROTVIZ_TEST_ENV}" TIMEOUT 1800 SKIP_RETURN_CODE 77)
+
+# docs/architecture.md names only paths and environment variables that exist
+# (architecture_test.py).
+add_test(NAME docs.architecture
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/architecture_test.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs.architecture PROPERTIES TIMEOUT 60)
