@@ -130,8 +130,7 @@ namespace {
 
 void copy_into(Image& sheet, int x, int y, const Image& part) {
   for (int row = 0; row < part.height; ++row) {
-    std::memcpy(sheet.pixel(x, y + row), part.pixel(0, row),
-                static_cast<std::size_t>(part.width) * 4);
+    std::memcpy(sheet.pixel(x, y + row), part.pixel(0, row), static_cast<std::size_t>(part.width) * 4);
   }
 }
 

@@ -26,11 +26,12 @@ Size parse_size(const std::string& text) {
   if (w < 0 || h < 0) {
     throw std::invalid_argument("--size '" + text + "': expected WIDTHxHEIGHT, e.g. 1280x720");
   }
-  if (w == 0 || h == 0 || w > kMaxRenderSide || h > kMaxRenderSide || w * h > kMaxRenderPixels) {
-    throw std::invalid_argument("--size " + text + ": each side must lie in 1.." +
-                                std::to_string(kMaxRenderSide) + " and the area may not exceed " +
-                                std::to_string(kMaxRenderPixels) +
-                                " pixels (8192x8192, about 2.4 GB of frame buffers)");
+  if (w == 0 || h == 0 || w > kMaxRenderSide || h > kMaxRenderSide ||
+      w * h > kMaxRenderPixels) {
+    throw std::invalid_argument(
+        "--size " + text + ": each side must lie in 1.." + std::to_string(kMaxRenderSide) +
+        " and the area may not exceed " + std::to_string(kMaxRenderPixels) +
+        " pixels (8192x8192, about 2.4 GB of frame buffers)");
   }
   return {static_cast<int>(w), static_cast<int>(h)};
 }

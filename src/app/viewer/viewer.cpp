@@ -11,8 +11,8 @@
 #include <imgui.h>
 
 #include <algorithm>
-#include <cfloat>
 #include <cmath>
+#include <cfloat>
 #include <cstdio>
 #include <cstring>
 
@@ -23,11 +23,10 @@ constexpr double kDegree = M_PI / 180.0;
 
 ImGuiKey key_of(const std::string& name) {
   static const std::pair<const char*, ImGuiKey> keys[] = {
-      {"Space", ImGuiKey_Space},         {"Enter", ImGuiKey_Enter},
-      {"Escape", ImGuiKey_Escape},       {"Tab", ImGuiKey_Tab},
-      {"Backspace", ImGuiKey_Backspace}, {"Left", ImGuiKey_LeftArrow},
-      {"Right", ImGuiKey_RightArrow},    {"Up", ImGuiKey_UpArrow},
-      {"Down", ImGuiKey_DownArrow}};
+      {"Space", ImGuiKey_Space},   {"Enter", ImGuiKey_Enter}, {"Escape", ImGuiKey_Escape},
+      {"Tab", ImGuiKey_Tab},       {"Backspace", ImGuiKey_Backspace},
+      {"Left", ImGuiKey_LeftArrow}, {"Right", ImGuiKey_RightArrow},
+      {"Up", ImGuiKey_UpArrow},    {"Down", ImGuiKey_DownArrow}};
   for (const auto& [n, k] : keys) {
     if (name == n) return k;
   }
@@ -35,9 +34,7 @@ ImGuiKey key_of(const std::string& name) {
 }
 
 // The visible part of an ImGui label ("name##id" shows "name").
-std::string visible(const std::string& label) {
-  return label.substr(0, label.find("##"));
-}
+std::string visible(const std::string& label) { return label.substr(0, label.find("##")); }
 
 // The viewer's own defaults: the readout on.
 void viewer_defaults(scene::ParameterSet& params) {
@@ -108,9 +105,7 @@ Viewer::Viewer(LoadedScene scene, ViewerOptions options)
   ImGui::GetStyle().ScaleAllSizes(static_cast<float>(h) / 720.0f);
 }
 
-Viewer::~Viewer() {
-  ImGui::DestroyContext(ui_);
-}
+Viewer::~Viewer() { ImGui::DestroyContext(ui_); }
 
 void Viewer::record(const std::string& label, const Eigen::Vector2d& min,
                     const Eigen::Vector2d& max) {
@@ -161,8 +156,7 @@ void Viewer::parameter_control(const scene::ParameterSpec& spec) {
     }
     case scene::ParameterType::vec3: {
       const Eigen::Vector3d& v = std::get<Eigen::Vector3d>(value);
-      float f[3] = {static_cast<float>(v.x()), static_cast<float>(v.y()),
-                    static_cast<float>(v.z())};
+      float f[3] = {static_cast<float>(v.x()), static_cast<float>(v.y()), static_cast<float>(v.z())};
       if (ImGui::DragFloat3(name.c_str(), f, 0.01f)) {
         set(name, scene::ParameterValue(Eigen::Vector3d(f[0], f[1], f[2])));
       }
@@ -172,11 +166,11 @@ void Viewer::parameter_control(const scene::ParameterSpec& spec) {
     case scene::ParameterType::integer: {
       int i = static_cast<int>(std::get<double>(value));
       const bool bounded = spec.min && spec.max && *spec.max - *spec.min <= 1000;
-      const bool changed = bounded ? ImGui::SliderInt(name.c_str(), &i, static_cast<int>(*spec.min),
-                                                      static_cast<int>(*spec.max))
-                                   : ImGui::DragInt(name.c_str(), &i, 1.0f,
-                                                    spec.min ? static_cast<int>(*spec.min) : 0,
-                                                    spec.max ? static_cast<int>(*spec.max) : 0);
+      const bool changed =
+          bounded ? ImGui::SliderInt(name.c_str(), &i, static_cast<int>(*spec.min),
+                                     static_cast<int>(*spec.max))
+                  : ImGui::DragInt(name.c_str(), &i, 1.0f, spec.min ? static_cast<int>(*spec.min) : 0,
+                                   spec.max ? static_cast<int>(*spec.max) : 0);
       if (changed) set(name, scene::ParameterValue(static_cast<double>(i)));
       record_last_item(name, true);
       break;
@@ -265,15 +259,15 @@ void Viewer::orbit_camera(const UiInput& input) {
     const Eigen::Vector2d d = input.mouse - last_mouse_;
     if (d.squaredNorm() > 0) {
       const double az = figure_.values.number("camera.azimuth") - d.x() * per_pixel;
-      const double el =
-          std::clamp(figure_.values.number("camera.elevation") + d.y() * per_pixel, -1.55, 1.55);
+      const double el = std::clamp(figure_.values.number("camera.elevation") + d.y() * per_pixel,
+                                   -1.55, 1.55);
       set("camera.azimuth", scene::ParameterValue(std::remainder(az, 2 * M_PI)));
       set("camera.elevation", scene::ParameterValue(el));
     }
   }
   if (input.wheel != 0) {
-    const double d = std::clamp(
-        figure_.values.number("camera.distance") * std::pow(0.9, input.wheel), 0.1, 1000.0);
+    const double d = std::clamp(figure_.values.number("camera.distance") * std::pow(0.9, input.wheel),
+                                0.1, 1000.0);
     set("camera.distance", scene::ParameterValue(d));
   }
 }
@@ -294,8 +288,8 @@ void Viewer::reload(LoadedScene scene) {
   // timeline; the still figure's follows the file.
   const int frames = scene::frame_count(figure.scene, figure.values);
   const bool moved = frame_ != scene::still_frame(figure_.scene, figure_.values);
-  figure.frame =
-      moved ? std::clamp(frame_, 0, frames - 1) : scene::still_frame(figure.scene, figure.values);
+  figure.frame = moved ? std::clamp(frame_, 0, frames - 1)
+                       : scene::still_frame(figure.scene, figure.values);
   figure_image_ = render_image(renderer_, figure);  // may throw: the last good figure stays
   frame_ = *figure.frame;
   figure_ = std::move(figure);
