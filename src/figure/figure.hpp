@@ -100,7 +100,8 @@ struct Outcome {
 int figure_frame(const Figure& figure, const std::string& option = "--frame");
 /// The figure's frame evaluated (throws as figure_frame, and SceneError).
 scene::Scene evaluate_figure(const Figure& figure, const scene::StopCheck& stop = {});
-/// The figure in pixels (figure.size; supersampled and transparent as it says).
+/// The figure in pixels (figure.size; supersampled and transparent as it says). `renderer` is a
+/// FigureContext's (or another of a current context), here and below.
 Image render_image(Renderer& renderer, const Figure& figure, const scene::StopCheck& stop = {});
 /// `scene` (an evaluation of `figure`) in pixels.
 Image render_image(Renderer& renderer, const Figure& figure, const scene::Scene& scene);
@@ -125,7 +126,8 @@ struct VectorFile {
 /// figures (a vector figure has neither).
 void write_vector(Renderer& renderer, const Figure& figure, const std::filesystem::path& out,
                   VectorFormat format, const scene::StopCheck& stop = {});
-/// The same for `scene` (an evaluation of `figure`) into several files from one display list.
+/// The same for `scene` (an evaluation of `figure`) into several files from one display list;
+/// their folders must exist.
 void write_vector(Renderer& renderer, const Figure& figure, const scene::Scene& scene,
                   const std::vector<VectorFile>& files);
 
