@@ -62,15 +62,21 @@ if ((${#missing[@]})); then
   DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
+# A build/ keeps the generator it was made with. A new one: Ninja for the test command, CMake's
+# default generator (Unix Makefiles, what packagers and IDEs use) for the binary alone, so that
+# the first command of a fresh clone (docs.first_command_leaves_a_clean_clone, in CI) builds with
+# the default generator every time.
+generator=()
 if ((tests)); then
-  cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release "${launcher[@]}" -DROTVIZ_BUILD_TESTS=ON \
-    -DROTVIZ_BUILD_BENCHMARKS=ON
+  [[ -f build/CMakeCache.txt ]] || generator=(-G Ninja)
+  cmake -S . -B build "${generator[@]}" -DCMAKE_BUILD_TYPE=Release "${launcher[@]}" \
+    -DROTVIZ_BUILD_TESTS=ON -DROTVIZ_BUILD_BENCHMARKS=ON
   cmake --build build -j"$(nproc)"
 else
   # Tests and benchmarks stay off in a new build/ (their packages may be missing); a build/
   # that the test command configured keeps them, and only the binary is rebuilt.
   options=()
   [[ -f build/CMakeCache.txt ]] || options=(-DROTVIZ_BUILD_TESTS=OFF -DROTVIZ_BUILD_BENCHMARKS=OFF)
-  cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release "${launcher[@]}" "${options[@]}"
+  cmake -S . -B build -DCMAKE_BUILD_TYPE=Release "${launcher[@]}" "${options[@]}"
   cmake --build build -j"$(nproc)" --target rotviz
 fi

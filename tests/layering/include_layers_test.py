@@ -17,10 +17,10 @@ import re
 import sys
 
 # The layers, lowest first. A project include is "layer/...", resolved against src/.
-# vector/ (a vector back end: SVG, PDF) sits between render and output once it exists.
-LAYERS = ["so3", "scene", "image", "render", "vector", "output", "app", "python"]
-# Layers side by side at the top: neither includes the other (the command line and the Python
-# module both stand on the layers below them).
+# figure/ (one Figure and what it becomes) sits between output and app; app/ (the command line)
+# and python/ (the module) stand side by side on it.
+LAYERS = ["so3", "scene", "image", "render", "vector", "output", "figure", "app", "python"]
+# Layers side by side at the top: neither includes the other.
 SIBLINGS = {("python", "app"), ("app", "python")}
 
 GL_ONLY_IN = "render"

@@ -1,6 +1,6 @@
-#include "app/animation/contact_sheet.hpp"
+#include "figure/contact_sheet.hpp"
 
-#include "app/commands/frame_range.hpp"
+#include "figure/frame_range.hpp"
 #include "render/renderer.hpp"
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-#include "app/commands/frame_range.hpp"
+#include "figure/frame_range.hpp"
 
 #include "render/renderer.hpp"
 
