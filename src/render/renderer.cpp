@@ -126,19 +126,13 @@ void Renderer::set_depth_bias(double bias) {
   glUniform1f(shader_.uniform("u_depth_bias"), static_cast<float>(bias));
 }
 
-double Renderer::pixel_radius(const Eigen::Vector3d& center, double radius) const {
-  // Screen-space radius of a ball: r · (h / 2) · P₁₁ / depth in perspective, r · (h / 2) · P₁₁
-  // in orthographic (P₃₃ = 1, w = 1).
-  const double depth = -(view_ * center.homogeneous()).z();
-  const double w = projection_(3, 3) == 1.0 ? 1.0 : std::max(depth - radius, 1e-6);
-  return radius * 0.5 * height_ * projection_(1, 1) / w;
-}
-
 void Renderer::draw_mesh(const GpuMesh& mesh, const Eigen::Matrix4d& model,
                          const scene::Color& color, GLsizei first, GLsizei count) {
   const Eigen::Matrix4f m = model.cast<float>();
-  const Eigen::Matrix3f normal =
-      (view_.block<3, 3>(0, 0) * model.block<3, 3>(0, 0)).inverse().transpose().cast<float>();
+  const Eigen::Matrix3f normal = (camera_.view().block<3, 3>(0, 0) * model.block<3, 3>(0, 0))
+                                     .inverse()
+                                     .transpose()
+                                     .cast<float>();
   glUniformMatrix4fv(shader_.uniform("u_model"), 1, GL_FALSE, m.data());
   glUniformMatrix3fv(shader_.uniform("u_normal_matrix"), 1, GL_FALSE, normal.data());
   glUniform3f(shader_.uniform("u_base"), color.r * color.r, color.g * color.g, color.b * color.b);
@@ -194,25 +188,16 @@ void Renderer::draw(const scene::Patch& p) {
             along(p.center, p.pole, p.radius, p.radius, p.radius), p.color);
 }
 
-Eigen::Matrix4d Renderer::begin_frame(const scene::Scene& scene, const RenderOptions& options) {
-  view_ = scene.camera.view();
-  projection_ = scene.camera.projection_matrix(static_cast<double>(options.width) / options.height);
+const scene::CameraView& Renderer::begin_frame(const scene::Scene& scene,
+                                               const RenderOptions& options) {
   // With a readout panel at the left or a table at the bottom, the figure is centred in the
-  // rest: a lens shift of half the panel's size (x_ndc += s; perspective through P₀₂, P₁₂ as
-  // w = −z_eye).
-  const double shift_x = text_.reserved_left(scene, options.height) / options.width;
-  const double shift_y = text_.reserved_bottom(scene, options.height) / options.height;
-  if (projection_(3, 3) == 1.0) {
-    projection_(0, 3) += shift_x;
-    projection_(1, 3) += shift_y;
-  } else {
-    projection_(0, 2) -= shift_x;
-    projection_(1, 2) -= shift_y;
-  }
-  height_ = options.height;
+  // rest: a lens shift of half the panel's size.
+  const Eigen::Vector2d shift(text_.reserved_left(scene, options.height) / options.width,
+                              text_.reserved_bottom(scene, options.height) / options.height);
+  camera_ = scene::CameraView(scene.camera, options.width, options.height, shift);
 
-  const Eigen::Matrix4f view = view_.cast<float>();
-  const Eigen::Matrix4f projection = projection_.cast<float>();
+  const Eigen::Matrix4f view = camera_.view().cast<float>();
+  const Eigen::Matrix4f projection = camera_.projection().cast<float>();
   glUseProgram(shader_.id());
   glUniformMatrix4fv(shader_.uniform("u_view"), 1, GL_FALSE, view.data());
   glUniformMatrix4fv(shader_.uniform("u_projection"), 1, GL_FALSE, projection.data());
@@ -226,7 +211,7 @@ Eigen::Matrix4d Renderer::begin_frame(const scene::Scene& scene, const RenderOpt
   }
   glUniform1i(shader_.uniform("u_light_count"), light_count);
   glUniform1f(shader_.uniform("u_ambient"), static_cast<float>(scene.ambient));
-  return projection_ * view_;
+  return camera_;
 }
 
 std::vector<Renderer::TubeRanges> Renderer::stream_tubes(const scene::Scene& scene) {
@@ -271,7 +256,7 @@ DepthImage Renderer::render_depth(const scene::Scene& scene, const RenderOptions
   DepthImage out;
   out.width = options.width;
   out.height = options.height;
-  out.view_projection = begin_frame(scene, options);
+  out.view = begin_frame(scene, options);
   // Without the coincidence biases: the vector builder reads visibility from the true depth and
   // applies the biases to its paint order (build_display_list.cpp).
   set_depth_bias(0.0);
@@ -316,7 +301,7 @@ DepthImage Renderer::render_depth(const scene::Scene& scene, const RenderOptions
 
 FigureText Renderer::text_layout(const scene::Scene& scene, const RenderOptions& options) {
   check_size(options);
-  const Eigen::Matrix4d view_projection = begin_frame(scene, options);
+  const Eigen::Matrix4d view_projection = begin_frame(scene, options).view_projection();
   return text_.layout(scene, view_projection, options.width, options.height);
 }
 
@@ -338,7 +323,7 @@ void Renderer::render(const scene::Scene& scene, const RenderOptions& options, I
   }
   target_.ensure(options.width, options.height, options.samples);
   target_.bind();
-  const Eigen::Matrix4d view_projection = begin_frame(scene, options);
+  const Eigen::Matrix4d view_projection = begin_frame(scene, options).view_projection();
   // Clearing and resolving the multisample buffer dominate a light frame on llvmpipe; both are
   // confined to the screen rectangle that can hold geometry (outside it is background).
   const PixelRect content = content_rect(scene, view_projection, options.width, options.height);
@@ -410,8 +395,8 @@ void Renderer::render(const scene::Scene& scene, const RenderOptions& options, I
     for (std::size_t i : opaque) leading.push_back(&scene.primitives[i]);
     std::vector<double> leading_biases;
     for (std::size_t i : opaque) leading_biases.push_back(biases[i]);
-    const StaticLayerKey key{view_,           projection_,         options.width, options.height,
-                             options.samples, options.transparent, scene.lights,  scene.ambient};
+    const StaticLayerKey key{camera_.view(),  camera_.projection(), options.width, options.height,
+                             options.samples, options.transparent,  scene.lights,  scene.ambient};
     first_opaque = static_layer_.prepare(key, leading, leading_biases, clear,
                                          [&](std::size_t k) { draw_primitive(opaque[k]); });
     glEnable(GL_SCISSOR_TEST);

@@ -10,6 +10,7 @@
 #include "render/shader.hpp"
 #include "render/static_layer.hpp"
 #include "render/text_overlay.hpp"
+#include "scene/camera_view.hpp"
 #include "scene/scene.hpp"
 
 #include <cstdint>
@@ -51,14 +52,14 @@ PixelRect screen_rect(const std::vector<const scene::Primitive*>& primitives,
 /// writes them, `show_hidden` curves whole) or the occluder spheres alone.
 enum class DepthLayer { opaque, occluders };
 
-/// A depth buffer of the figure and the transform that made it: window depth in [0, 1] (1 where
-/// nothing was drawn), row 0 at the top; a world point p lands at pixel ((x_ndc + 1) / 2 · width,
-/// (1 − y_ndc) / 2 · height) with depth (z_ndc + 1) / 2, ndc = (VP p)_xyz / (VP p)_w.
+/// A depth buffer of the figure and the camera view that made it: window depth in [0, 1] (1
+/// where nothing was drawn), row 0 at the top; a world point p lands at pixel view.project(p)
+/// with depth (z_ndc + 1) / 2 (view.ndc(p)), whose distance is view.depth_distance.
 struct DepthImage {
   int width = 0;
   int height = 0;
   std::vector<float> depth;
-  Eigen::Matrix4d view_projection = Eigen::Matrix4d::Identity();
+  scene::CameraView view;
   float at(int x, int y) const { return depth[static_cast<std::size_t>(y) * width + x]; }
 };
 
@@ -112,9 +113,9 @@ class Renderer {
     std::vector<std::pair<GLsizei, GLsizei>> dashes;
   };
   void check_size(const RenderOptions& options) const;
-  /// Sets the frame's view and projection (lens-shifted beside the readout and table) and the
-  /// shader's uniforms; returns projection · view.
-  Eigen::Matrix4d begin_frame(const scene::Scene& scene, const RenderOptions& options);
+  /// Sets the frame's camera view (lens-shifted beside the readout and table) and the shader's
+  /// uniforms; returns the view.
+  const scene::CameraView& begin_frame(const scene::Scene& scene, const RenderOptions& options);
   /// Every tube of the frame (and the dashes of show_hidden ones) into tubes_, one range each.
   std::vector<TubeRanges> stream_tubes(const scene::Scene& scene);
   void draw_mesh(const GpuMesh& mesh, const Eigen::Matrix4d& model, const scene::Color& color,
@@ -139,7 +140,9 @@ class Renderer {
   MultisampleTarget target_;
   MultisampleTarget depth_target_;  // render_depth's, single-sampled
   /// The radius in pixels of a ball of `radius` at `center`, as drawn in the current frame.
-  double pixel_radius(const Eigen::Vector3d& center, double radius) const;
+  double pixel_radius(const Eigen::Vector3d& center, double radius) const {
+    return camera_.pixel_radius(center, radius);
+  }
 
   MeshCache meshes_;
   TextOverlay text_;
@@ -154,9 +157,7 @@ class Renderer {
   PixelRect previous_moving_;
   std::vector<PixelRect> previous_text_;
   std::function<void(RenderStage)> stage_observer_;
-  Eigen::Matrix4d view_ = Eigen::Matrix4d::Identity();  // of the frame being drawn
-  Eigen::Matrix4d projection_ = Eigen::Matrix4d::Identity();
-  int height_ = 1;
+  scene::CameraView camera_;  // of the frame being drawn
 };
 
 }  // namespace rotviz

@@ -1,6 +1,7 @@
 # scene: data (primitives, parameters, timeline, presets, JSON); no GL.
 add_library(rotviz_scene STATIC
   camera.cpp
+  camera_view.cpp
   coincidence.cpp
   color.cpp
   csv_log.cpp

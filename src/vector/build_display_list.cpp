@@ -1,6 +1,8 @@
 #include "vector/build_display_list.hpp"
 
+#include "scene/camera_view.hpp"
 #include "scene/coincidence.hpp"
+#include "vector/plane_geometry.hpp"
 #include "vector/shading.hpp"
 
 #include <Eigen/Geometry>
@@ -17,72 +19,9 @@ constexpr double kTwoPi = 6.283185307179586476925286766559;
 constexpr double kFar = std::numeric_limits<double>::infinity();
 constexpr std::size_t kSpeckleSamples = static_cast<std::size_t>(2.0 / kCurveSamplePixels);
 
-// The camera's projection of world points onto the page, and back from depth to distance.
-class View {
- public:
-  View(const scene::Scene& scene, const DepthImage& depth)
-      : vp_(depth.view_projection),
-        view_(scene.camera.view()),
-        // Rows 2 and 3 (depth and w) do not depend on the lens shift of a readout or table.
-        projection_(
-            scene.camera.projection_matrix(static_cast<double>(depth.width) / depth.height)),
-        perspective_(scene.camera.projection == scene::Projection::perspective),
-        eye_(scene.camera.eye()),
-        back_(view_.block<1, 3>(2, 0).transpose()),
-        width_(depth.width),
-        height_(depth.height) {}
-
-  /// The pixel position of `p`; false behind the eye (w ≤ 1e-9).
-  bool project(const Eigen::Vector3d& p, Eigen::Vector2d& at) const {
-    const Eigen::Vector4d c = vp_ * p.homogeneous();
-    if (c.w() <= 1e-9) return false;
-    at = Eigen::Vector2d((c.x() / c.w() * 0.5 + 0.5) * width_,
-                         (0.5 - c.y() / c.w() * 0.5) * height_);
-    return true;
-  }
-  /// `p` in camera space (the eye at the origin looking down −z), and a direction there and back.
-  Eigen::Vector3d camera_point(const Eigen::Vector3d& p) const {
-    return (view_ * p.homogeneous()).head<3>();
-  }
-  Eigen::Vector3d camera_direction(const Eigen::Vector3d& d) const {
-    return view_.topLeftCorner<3, 3>() * d;
-  }
-  Eigen::Vector3d world_direction(const Eigen::Vector3d& d) const {
-    return view_.topLeftCorner<3, 3>().transpose() * d;
-  }
-  /// Distance of `p` in front of the eye along the view axis: −z_eye.
-  double distance(const Eigen::Vector3d& p) const { return -(view_ * p.homogeneous()).z(); }
-  /// Unit vector from `p` towards the viewer: to the eye, or the camera's back axis.
-  Eigen::Vector3d towards_viewer(const Eigen::Vector3d& p) const {
-    return perspective_ ? Eigen::Vector3d((eye_ - p).normalized()) : back_;
-  }
-  /// The distance −z_eye of window depth `d` (kFar for the cleared 1): z_ndc = 2d − 1;
-  /// perspective z_ndc = (P₂₂ z_e + P₂₃) / (−z_e), so z_e = −P₂₃ / (z_ndc + P₂₂);
-  /// orthographic z_ndc = P₂₂ z_e + P₂₃.
-  double depth_distance(float d) const {
-    if (d >= 1.0f) return kFar;
-    const double z = 2.0 * d - 1.0;
-    return perspective_ ? projection_(2, 3) / (z + projection_(2, 2))
-                        : -(z - projection_(2, 3)) / projection_(2, 2);
-  }
-  /// Pixels per world unit at distance `dist` (half height · P₁₁ / w).
-  double pixels_per_unit(double dist) const {
-    return 0.5 * height_ * projection_(1, 1) / (perspective_ ? std::max(dist, 1e-9) : 1.0);
-  }
-  bool perspective() const { return perspective_; }
-  const Eigen::Vector3d& eye() const { return eye_; }
-  int width() const { return width_; }
-  int height() const { return height_; }
-
- private:
-  Eigen::Matrix4d vp_, view_, projection_;
-  bool perspective_;
-  Eigen::Vector3d eye_, back_;
-  int width_, height_;
-};
-
 // The distance of a depth image's surface at the pixel under `at`; kFar off the page.
-double surface_distance(const View& view, const DepthImage& depth, const Eigen::Vector2d& at) {
+double surface_distance(const scene::CameraView& view, const DepthImage& depth,
+                        const Eigen::Vector2d& at) {
   const int x = static_cast<int>(std::floor(at.x())), y = static_cast<int>(std::floor(at.y()));
   if (x < 0 || y < 0 || x >= depth.width || y >= depth.height) return kFar;
   return view.depth_distance(depth.at(x, y));
@@ -94,59 +33,12 @@ struct SphereInfo {
   double key;  // distance of the centre
 };
 
-// Whether the sphere's front surface lies between `p` and the viewer (p behind it or inside
-// it): the ray p + τ d meets |x − c| = r at a τ > 1e-6 r (label_layout's hidden_from_viewer).
-bool behind(const View& view, const Eigen::Vector3d& p, const SphereInfo& s) {
-  const Eigen::Vector3d d = view.towards_viewer(p);
-  const Eigen::Vector3d m = p - s.center;
-  const double b = d.dot(m);
-  const double c0 = m.squaredNorm() - s.radius * s.radius;
-  const double disc = b * b - c0;
-  if (disc <= 0) return false;
-  const double reach = view.perspective() ? (view.eye() - p).norm() : kFar;
-  return -b + std::sqrt(disc) > 1e-6 * s.radius && -b - std::sqrt(disc) < reach;
-}
-
 scene::Color darker(scene::Color c, double alpha_floor) {
   c.r *= 0.55f;
   c.g *= 0.55f;
   c.b *= 0.55f;
   c.a = std::max(c.a, static_cast<float>(alpha_floor));
   return c;
-}
-
-// Douglas–Peucker: the points of `p` needed to stay within `tolerance` pixels of it.
-Polyline2 simplify(const Polyline2& p, double tolerance) {
-  if (p.size() < 3) return p;
-  std::vector<char> keep(p.size(), 0);
-  keep.front() = keep.back() = 1;
-  std::vector<std::pair<std::size_t, std::size_t>> stack{{0, p.size() - 1}};
-  while (!stack.empty()) {
-    const auto [a, b] = stack.back();
-    stack.pop_back();
-    const Eigen::Vector2d d = p[b] - p[a];
-    const double len = d.norm();
-    double worst = -1;
-    std::size_t at = a;
-    for (std::size_t i = a + 1; i < b; ++i) {
-      const Eigen::Vector2d q = p[i] - p[a];
-      const double e = len < 1e-12 ? q.norm() : std::abs(d.x() * q.y() - d.y() * q.x()) / len;
-      if (e > worst) {
-        worst = e;
-        at = i;
-      }
-    }
-    if (worst > tolerance) {
-      keep[at] = 1;
-      stack.push_back({a, at});
-      stack.push_back({at, b});
-    }
-  }
-  Polyline2 out;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    if (keep[i]) out.push_back(p[i]);
-  }
-  return out;
 }
 
 enum class Seen { solid, dashed, hidden };
@@ -170,7 +62,7 @@ struct Sample {
 class Builder {
  public:
   Builder(const scene::Scene& scene, const DepthImage& opaque, const DepthImage& occluders)
-      : scene_(scene), opaque_(opaque), occluders_(occluders), view_(scene, opaque) {
+      : scene_(scene), opaque_(opaque), occluders_(occluders), view_(opaque.view) {
     line_ = std::max(0.75, opaque.height / 720.0);
     for (const scene::Primitive& p : scene.primitives) {
       if (const auto* s = std::get_if<scene::Sphere>(&p)) {
@@ -293,7 +185,7 @@ class Builder {
       double nearest = kFar;
       for (std::size_t k = 0; k < spheres_.size(); ++k) {
         const SphereInfo& sp = spheres_[k];
-        if (behind(view_, front, sp)) {
+        if (view_.sphere_hides(sp.center, sp.radius, front)) {
           if (sp.key < nearest) {
             nearest = sp.key;
             s.cover = static_cast<int>(k);
@@ -670,56 +562,10 @@ class Builder {
     return g;
   }
 
-  // The convex polygon `p` moved inwards by `d` (each edge along its normal; a vertex to the
-  // meeting point of its two moved edges, the miter d / cos(θ/2)); `p` itself when it is too
-  // small for that.
-  static Polyline2 inset_convex(const Polyline2& p, double d) {
-    const std::size_t n = p.size();
-    if (n < 3) return p;
-    double area = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-      area += p[i].x() * p[(i + 1) % n].y() - p[(i + 1) % n].x() * p[i].y();
-    }
-    const double side = area > 0 ? 1 : -1;  // inward normal of edge e is side · (−e_y, e_x)
-    Polyline2 out(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      const Eigen::Vector2d e0 = (p[i] - p[(i + n - 1) % n]).normalized();
-      const Eigen::Vector2d e1 = (p[(i + 1) % n] - p[i]).normalized();
-      const Eigen::Vector2d n0 = side * Eigen::Vector2d(-e0.y(), e0.x());
-      const Eigen::Vector2d n1 = side * Eigen::Vector2d(-e1.y(), e1.x());
-      const double c = 1 + n0.dot(n1);  // 2 cos²(θ/2)
-      if (!std::isfinite(c) || c < 0.1) return p;
-      out[i] = p[i] + d * (n0 + n1) / c;
-    }
-    return out;
-  }
-
-  static Polyline2 convex_hull(std::vector<Eigen::Vector2d> p) {
-    // Andrew's monotone chain.
-    std::sort(p.begin(), p.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-      return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
-    });
-    auto cross = [](const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-      return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
-    };
-    Polyline2 h(2 * p.size());
-    std::size_t k = 0;
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      while (k >= 2 && cross(h[k - 2], h[k - 1], p[i]) <= 0) --k;
-      h[k++] = p[i];
-    }
-    for (std::size_t i = p.size() - 1, t = k + 1; i > 0; --i) {
-      while (k >= t && cross(h[k - 2], h[k - 1], p[i - 1]) <= 0) --k;
-      h[k++] = p[i - 1];
-    }
-    h.resize(k > 1 ? k - 1 : k);
-    return h;
-  }
-
   const scene::Scene& scene_;
   const DepthImage& opaque_;
   const DepthImage& occluders_;
-  View view_;
+  scene::CameraView view_;
   std::vector<SphereInfo> spheres_;
   bool has_occluder_ = false;
   double line_ = 1;  // outline width in pixels: 1 at 720 lines
