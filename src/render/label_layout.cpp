@@ -71,8 +71,8 @@ std::vector<Box> place_labels(const std::vector<LabelRequest>& labels, double ga
   };
   for (const LabelRequest& l : labels) {
     const double n = l.away.norm();
-    const Eigen::Vector2d d = n > 1e-3 ? Eigen::Vector2d(l.away / n)
-                                       : Eigen::Vector2d(std::sqrt(0.5), -std::sqrt(0.5));
+    const Eigen::Vector2d d =
+        n > 1e-3 ? Eigen::Vector2d(l.away / n) : Eigen::Vector2d(std::sqrt(0.5), -std::sqrt(0.5));
     const double reach = gap + 0.5 * l.size.y() * kStepsClearOfFigure + l.size.norm();
     const Box first = clamp_into(box_along(l, d, gap));
     // Every box the search tries: within `reach` of the anchor, or the first one, which clamping
@@ -92,8 +92,8 @@ std::vector<Box> place_labels(const std::vector<LabelRequest>& labels, double ga
         break;
       }
       for (int step = 0; step < (of_figure ? kStepsClearOfFigure : kSteps) && !found; ++step) {
-        for (double turn : {0.0, 30.0, -30.0, 60.0, -60.0, 90.0, -90.0, 120.0, -120.0, 150.0,
-                            -150.0, 180.0}) {
+        for (double turn :
+             {0.0, 30.0, -30.0, 60.0, -60.0, 90.0, -90.0, 120.0, -120.0, 150.0, -150.0, 180.0}) {
           const double a = turn * M_PI / 180.0;
           const Eigen::Vector2d dt(std::cos(a) * d.x() - std::sin(a) * d.y(),
                                    std::sin(a) * d.x() + std::cos(a) * d.y());
@@ -112,23 +112,15 @@ std::vector<Box> place_labels(const std::vector<LabelRequest>& labels, double ga
   return placed;
 }
 
-std::vector<Capsule> figure_capsules(const scene::Scene& scene,
-                                     const Eigen::Matrix4d& view_projection, int width,
-                                     int height, double thin, double margin) {
-  // The camera's right axis (the view matrix's first row): a world length r at p covers
-  // |P(p + r right) − P(p)| pixels.
-  const Eigen::Vector3d right = scene.camera.view().block<1, 3>(0, 0).transpose();
-  auto project = [&](const Eigen::Vector3d& p, Eigen::Vector2d& out) {
-    const Eigen::Vector4d c = view_projection * p.homogeneous();
-    if (!c.allFinite() || c.w() <= 1e-9) return false;  // not a number, or behind the eye
-    out = Eigen::Vector2d((c.x() / c.w() * 0.5 + 0.5) * width, (0.5 - c.y() / c.w() * 0.5) * height);
-    return true;
-  };
+std::vector<Capsule> figure_capsules(const scene::Scene& scene, const scene::CameraView& view,
+                                     double thin, double margin) {
+  // A world length r at p covers |P(p + r right) − P(p)| pixels.
+  const Eigen::Vector3d right = view.right();
   std::vector<Capsule> out;
   auto add = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b, double r) {
     Eigen::Vector2d pa, pb, ea, eb;
-    if (!project(a, pa) || !project(b, pb) || !project(a + r * right, ea) ||
-        !project(b + r * right, eb)) {
+    if (!view.project(a, pa) || !view.project(b, pb) || !view.project(a + r * right, ea) ||
+        !view.project(b + r * right, eb)) {
       return;
     }
     const double radius = std::max((ea - pa).norm(), (eb - pb).norm());  // the nearer end's
@@ -175,27 +167,11 @@ std::vector<Capsule> figure_capsules(const scene::Scene& scene,
   return out;
 }
 
-bool hidden_from_viewer(const Eigen::Vector3d& point, const scene::Scene& scene) {
-  const Eigen::Matrix4d view = scene.camera.view();
-  const bool perspective = scene.camera.projection == scene::Projection::perspective;
-  const Eigen::Vector3d eye = scene.camera.eye();
-  // Towards the viewer: to the eye, or the camera's back axis (the view matrix's third row).
-  const Eigen::Vector3d d = perspective ? Eigen::Vector3d((eye - point).normalized())
-                                        : Eigen::Vector3d(view.block<1, 3>(2, 0).transpose());
-  const double reach = perspective ? (eye - point).norm() : 1e300;
+bool hidden_from_viewer(const Eigen::Vector3d& point, const scene::Scene& scene,
+                        const scene::CameraView& view) {
   for (const scene::Primitive& p : scene.primitives) {
     const auto* s = std::get_if<scene::Sphere>(&p);
-    if (!s || !s->occluder) continue;
-    // |point + τ d − c|² = r²: τ² + 2 b τ + c0 = 0 with b = d·(point − c), c0 = |point − c|² − r².
-    const Eigen::Vector3d m = point - s->center;
-    const double b = d.dot(m);
-    const double c0 = m.squaredNorm() - s->radius * s->radius;
-    const double disc = b * b - c0;
-    if (disc <= 0) continue;
-    const double far = -b + std::sqrt(disc);
-    // Hidden when the far crossing lies ahead by more than a hair (1e-6 of the radius), so a
-    // point on the surface facing the viewer is not hidden by its own sphere.
-    if (far > 1e-6 * s->radius && -b - std::sqrt(disc) < reach) return true;
+    if (s && s->occluder && view.sphere_hides(s->center, s->radius, point)) return true;
   }
   return false;
 }

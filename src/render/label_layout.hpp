@@ -2,6 +2,7 @@
 // Where figure text goes, in pixels (x right, y down from the top-left corner), free of GL and
 // fonts so it can be tested alone: labels beside their anchors without overlapping each other
 // or the title, caption and readout, and kept inside the image.
+#include "scene/camera_view.hpp"
 #include "scene/scene.hpp"
 
 #include <Eigen/Core>
@@ -47,24 +48,23 @@ std::vector<Box> place_labels(const std::vector<LabelRequest>& labels, double ga
                               const Box& bounds, const std::vector<Box>& taken,
                               const std::vector<Capsule>& figure = {});
 
-/// The opaque primitives of `scene` as capsules on a width × height screen through
-/// `view_projection` (world to clip): arrows (shaft and head), segments, spheres, tubes and rings
-/// sampled every 7.5°, each widened by `margin` pixels. Left out, as labels may sit over them:
-/// translucent primitives (alpha < 1: an occluder sphere, a chart's patch), lines thinner than
-/// `thin` pixels in radius (guides and axes, which the labels' halo covers), and anything behind
-/// the eye. Opaque tubes of more than kMaxTubeCapsules segments in all are followed by chords over
-/// every k-th point; a figure of more than kMaxFigureCapsules capsules in all gives none (its labels
-/// are then placed clear of the text only), so that placing kMaxLabels labels stays bounded work.
+/// The opaque primitives of `scene` as capsules on `view`'s image: arrows (shaft and head),
+/// segments, spheres, tubes and rings sampled every 7.5°, each widened by `margin` pixels. Left
+/// out, as labels may sit over them: translucent primitives (alpha < 1: an occluder sphere, a
+/// chart's patch), lines thinner than `thin` pixels in radius (guides and axes, which the labels'
+/// halo covers), and anything behind the eye. Opaque tubes of more than kMaxTubeCapsules segments
+/// in all are followed by chords over every k-th point; a figure of more than kMaxFigureCapsules
+/// capsules in all gives none (its labels are then placed clear of the text only), so that placing
+/// kMaxLabels labels stays bounded work.
 inline constexpr std::size_t kMaxTubeCapsules = 20000;
 inline constexpr std::size_t kMaxFigureCapsules = 40000;
-std::vector<Capsule> figure_capsules(const scene::Scene& scene,
-                                     const Eigen::Matrix4d& view_projection, int width,
-                                     int height, double thin, double margin);
+std::vector<Capsule> figure_capsules(const scene::Scene& scene, const scene::CameraView& view,
+                                     double thin, double margin);
 
-/// Whether an occluder sphere (the hidden-line convention's, scene::Sphere::occluder) lies
-/// between the viewer and `point`: crossed by the ray from `point` towards the eye
-/// (perspective) or along the view direction (orthographic). A point on the sphere's surface
-/// facing the viewer is not hidden.
-bool hidden_from_viewer(const Eigen::Vector3d& point, const scene::Scene& scene);
+/// Whether an occluder sphere of `scene` (the hidden-line convention's, scene::Sphere::occluder)
+/// lies between the viewer of `view` and `point` (scene::CameraView::sphere_hides). A point on
+/// the sphere's surface facing the viewer is not hidden.
+bool hidden_from_viewer(const Eigen::Vector3d& point, const scene::Scene& scene,
+                        const scene::CameraView& view);
 
 }  // namespace rotviz

@@ -83,28 +83,29 @@ const scene::Color& color_of(const scene::Primitive& p) {
 
 }  // namespace
 
-PixelRect content_rect(const scene::Scene& scene, const Eigen::Matrix4d& view_projection, int width,
-                       int height) {
+PixelRect content_rect(const scene::Scene& scene, const scene::CameraView& view) {
   std::vector<const scene::Primitive*> all;
   all.reserve(scene.primitives.size());
   for (const scene::Primitive& p : scene.primitives) all.push_back(&p);
-  return screen_rect(all, view_projection, width, height);
+  return screen_rect(all, view);
 }
 
 PixelRect screen_rect(const std::vector<const scene::Primitive*>& primitives,
-                      const Eigen::Matrix4d& view_projection, int width, int height) {
+                      const scene::CameraView& view) {
+  const int width = view.width(), height = view.height();
   const PixelRect full{0, 0, width, height};
   double x0 = width, y0 = height, x1 = 0, y1 = 0;
   for (const scene::Primitive* p : primitives) {
     const Eigen::AlignedBox3d box = bounds_of(*p);
     if (box.isEmpty()) continue;
     for (int corner = 0; corner < 8; ++corner) {
-      const Eigen::Vector4d c =
-          view_projection *
-          box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(corner)).homogeneous();
-      if (c.w() <= 1e-9) return full;  // behind the eye: no finite bound, so draw everything
-      const double x = (c.x() / c.w() * 0.5 + 0.5) * width;
-      const double y = (c.y() / c.w() * 0.5 + 0.5) * height;
+      Eigen::Vector3d ndc;
+      // Behind the eye (or not a number): no finite bound, so draw everything.
+      if (!view.ndc(box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(corner)), ndc)) {
+        return full;
+      }
+      const double x = (ndc.x() * 0.5 + 0.5) * width;
+      const double y = (ndc.y() * 0.5 + 0.5) * height;  // GL's rows: 0 at the bottom
       x0 = std::min(x0, x);
       x1 = std::max(x1, x);
       y0 = std::min(y0, y);
@@ -301,8 +302,7 @@ DepthImage Renderer::render_depth(const scene::Scene& scene, const RenderOptions
 
 FigureText Renderer::text_layout(const scene::Scene& scene, const RenderOptions& options) {
   check_size(options);
-  const Eigen::Matrix4d view_projection = begin_frame(scene, options).view_projection();
-  return text_.layout(scene, view_projection, options.width, options.height);
+  return text_.layout(scene, begin_frame(scene, options));
 }
 
 void Renderer::check_size(const RenderOptions& options) const {
@@ -323,10 +323,10 @@ void Renderer::render(const scene::Scene& scene, const RenderOptions& options, I
   }
   target_.ensure(options.width, options.height, options.samples);
   target_.bind();
-  const Eigen::Matrix4d view_projection = begin_frame(scene, options).view_projection();
+  const scene::CameraView& view = begin_frame(scene, options);
   // Clearing and resolving the multisample buffer dominate a light frame on llvmpipe; both are
   // confined to the screen rectangle that can hold geometry (outside it is background).
-  const PixelRect content = content_rect(scene, view_projection, options.width, options.height);
+  const PixelRect content = content_rect(scene, view);
   // Premultiplied transparent black (made straight after readback), or white.
   const float clear[4] = {options.transparent ? 0.0f : 1.0f, options.transparent ? 0.0f : 1.0f,
                           options.transparent ? 0.0f : 1.0f, options.transparent ? 0.0f : 1.0f};
@@ -421,7 +421,7 @@ void Renderer::render(const scene::Scene& scene, const RenderOptions& options, I
     }
     for (std::size_t i : hidden_curves) rest.push_back(&scene.primitives[i]);
     for (std::size_t i : translucent) rest.push_back(&scene.primitives[i]);
-    moving = screen_rect(rest, view_projection, options.width, options.height);
+    moving = screen_rect(rest, view);
     glDisable(GL_SCISSOR_TEST);  // a blit is scissored too; the copy's rectangle is explicit
     static_layer_.copy_to(target_, previous_held ? previous_moving_ : whole);
     glEnable(GL_SCISSOR_TEST);
@@ -483,7 +483,7 @@ void Renderer::render(const scene::Scene& scene, const RenderOptions& options, I
   }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   end_stage(RenderStage::resolve);
-  std::vector<PixelRect> text = text_.draw(scene, view_projection, options.width, options.height);
+  std::vector<PixelRect> text = text_.draw(scene, view);
   if (dirty_region) {
     drawn_layer_ = static_layer_.generation();
     drawn_bind_ = context_.binds();

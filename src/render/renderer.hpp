@@ -38,15 +38,15 @@ struct RenderOptions {
   bool dirty_region = true;
 };
 
-/// The pixels that can be touched by the scene's primitives: the projection of each
-/// primitive's world-space bounding box, with a 2-pixel margin for antialiasing. The whole
-/// image when any box reaches behind the eye. Conservative: it never clips a primitive.
-PixelRect content_rect(const scene::Scene& scene, const Eigen::Matrix4d& view_projection, int width,
-                       int height);
+/// The pixels of `view`'s image that can be touched by the scene's primitives, in GL's rows (0
+/// at the bottom): the projection of each primitive's world-space bounding box, with a 2-pixel
+/// margin for antialiasing. The whole image when any box reaches behind the eye. Conservative:
+/// it never clips a primitive.
+PixelRect content_rect(const scene::Scene& scene, const scene::CameraView& view);
 
 /// The pixels that can be touched by `primitives`, as content_rect for the whole scene.
 PixelRect screen_rect(const std::vector<const scene::Primitive*>& primitives,
-                      const Eigen::Matrix4d& view_projection, int width, int height);
+                      const scene::CameraView& view);
 
 /// Which primitives a depth image holds: the opaque ones (alpha 1, as the figure's opaque pass
 /// writes them, `show_hidden` curves whole) or the occluder spheres alone.

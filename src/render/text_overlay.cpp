@@ -157,8 +157,8 @@ double TextOverlay::reserved_left(const scene::Scene& scene, int height) {
   return panel_size(scene.readout).x() + 0.03 * height;
 }
 
-FigureText TextOverlay::layout(const scene::Scene& scene, const Eigen::Matrix4d& view_projection,
-                               int width, int height) {
+FigureText TextOverlay::layout(const scene::Scene& scene, const scene::CameraView& view) {
+  const int width = view.width(), height = view.height();
   FigureText out;
   const scene::Readout& readout = scene.readout;
   if (scene.labels.empty() && scene.title.empty() && scene.caption.empty() &&
@@ -258,30 +258,23 @@ FigureText TextOverlay::layout(const scene::Scene& scene, const Eigen::Matrix4d&
   std::vector<LabelText> texts_of;
   std::vector<LabelRequest> requests;
   std::vector<float> alphas;
-  auto project = [&](const Eigen::Vector3d& p, Eigen::Vector2d& at) {
-    const Eigen::Vector4d c = view_projection * p.homogeneous();
-    if (c.w() <= 1e-9) return false;  // behind the eye
-    at = Eigen::Vector2d((c.x() / c.w() * 0.5 + 0.5) * width, (0.5 - c.y() / c.w() * 0.5) * h);
-    return true;
-  };
   std::vector<const scene::Label*> shown;
   for (const scene::Label& l : scene.labels) {
     Eigen::Vector2d a, b;
-    if (!project(l.anchor, a)) continue;
+    if (!view.project(l.anchor, a)) continue;
     Eigen::Vector2d away = Eigen::Vector2d::Zero();
-    if (l.away.norm() > 0 && project(l.anchor + 0.1 * l.away.normalized(), b)) away = b - a;
+    if (l.away.norm() > 0 && view.project(l.anchor + 0.1 * l.away.normalized(), b)) away = b - a;
     texts_of.push_back(lay_out(l.text, fonts_));
     requests.push_back({a, away, texts_of.back().size});
-    alphas.push_back(hidden_from_viewer(l.anchor, scene) ? 0.35f : 1.0f);
+    alphas.push_back(hidden_from_viewer(l.anchor, scene, view) ? 0.35f : 1.0f);
     shown.push_back(&l);
   }
   ImFont* label_font = fonts_.font(FontRole::label);
   const double label_size = label_font->FontSize;
-  const std::vector<Box> boxes =
-      place_labels(requests, 0.25 * label_size, inner, taken,
-                   requests.empty() ? std::vector<Capsule>()
-                                    : figure_capsules(scene, view_projection, width, height,
-                                                      0.1 * label_size, 0.08 * label_size));
+  const std::vector<Box> boxes = place_labels(
+      requests, 0.25 * label_size, inner, taken,
+      requests.empty() ? std::vector<Capsule>()
+                       : figure_capsules(scene, view, 0.1 * label_size, 0.08 * label_size));
   for (std::size_t i = 0; i < boxes.size(); ++i) {
     const Eigen::Vector2d origin = boxes[i].min.array().round();
     const scene::Color color = faded(shown[i]->color, alphas[i]);
@@ -300,10 +293,9 @@ FigureText TextOverlay::layout(const scene::Scene& scene, const Eigen::Matrix4d&
   return out;
 }
 
-std::vector<PixelRect> TextOverlay::draw(const scene::Scene& scene,
-                                         const Eigen::Matrix4d& view_projection, int width,
-                                         int height) {
-  const FigureText text = layout(scene, view_projection, width, height);
+std::vector<PixelRect> TextOverlay::draw(const scene::Scene& scene, const scene::CameraView& view) {
+  const int width = view.width(), height = view.height();
+  const FigureText text = layout(scene, view);
   if (text.pieces.empty() && text.panels.empty()) return {};
 
   ImGuiContext* const caller = ImGui::GetCurrentContext();  // the viewer's UI, if any

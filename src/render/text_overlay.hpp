@@ -9,6 +9,7 @@
 #include "render/imgui_draw.hpp"
 #include "render/label_layout.hpp"
 #include "render/text_markup.hpp"
+#include "scene/camera_view.hpp"
 #include "scene/scene.hpp"
 
 #include <Eigen/Core>
@@ -27,17 +28,15 @@ class TextOverlay {
   TextOverlay(const TextOverlay&) = delete;
   TextOverlay& operator=(const TextOverlay&) = delete;
 
-  /// Where `scene`'s text goes on a `width` × `height` image, the labels at their anchors under
-  /// `view_projection`: what draw() draws (empty for a scene without text).
-  FigureText layout(const scene::Scene& scene, const Eigen::Matrix4d& view_projection, int width,
-                    int height);
+  /// Where `scene`'s text goes on `view`'s image, the labels at their anchors' projections:
+  /// what draw() draws (empty for a scene without text).
+  FigureText layout(const scene::Scene& scene, const scene::CameraView& view);
 
-  /// Draws `scene`'s text over the bound framebuffer (`width` × `height`, premultiplied), the
-  /// labels at their anchors under `view_projection`. Does nothing for a scene without text.
+  /// Draws `scene`'s text over the bound framebuffer (`view`'s image size, premultiplied), the
+  /// labels at their anchors' projections. Does nothing for a scene without text.
   /// Returns the pixels it can have touched: the bounds of each panel's and each run's
   /// triangles, in GL's convention (none without text).
-  std::vector<PixelRect> draw(const scene::Scene& scene, const Eigen::Matrix4d& view_projection,
-                              int width, int height);
+  std::vector<PixelRect> draw(const scene::Scene& scene, const scene::CameraView& view);
 
   /// Draws `text` centred in the bound framebuffer (`width` × `height`) in the caption font of
   /// a figure `type_height` pixels high: a contact sheet's band under a tile.

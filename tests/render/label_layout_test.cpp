@@ -137,6 +137,11 @@ TEST(PlaceLabels, CrowdedAnchorStillYieldsDisjointBoxes) {
 
 // --- hidden_from_viewer -----------------------------------------------------------------------
 
+// Whether an occluder of `s` hides `p` from its camera (the image size plays no part).
+bool hidden_from_viewer(const Eigen::Vector3d& p, const scene::Scene& s) {
+  return rotviz::hidden_from_viewer(p, s, scene::CameraView(s.camera, 640, 360));
+}
+
 // Eye on +x at distance 5 looking at the origin; a unit occluder sphere at the origin.
 scene::Scene sphere_scene(scene::Projection projection, bool occluder = true) {
   scene::Scene s;
@@ -235,8 +240,7 @@ TEST(FigureCapsules, OpaqueAndThickOnly) {
   thin.points = {Eigen::Vector3d(0, 0, -1), Eigen::Vector3d(0, 0, 1)};
   thin.radius = 0.001;
   s.primitives.push_back(thin);
-  const Eigen::Matrix4d vp = s.camera.projection_matrix(1.0) * s.camera.view();
-  const std::vector<Capsule> c = figure_capsules(s, vp, 400, 400, 1.0, 2.0);
+  const std::vector<Capsule> c = figure_capsules(s, scene::CameraView(s.camera, 400, 400), 1.0, 2.0);
   ASSERT_EQ(c.size(), 2u) << "shaft and head of the arrow only";
   EXPECT_GT(c[0].radius, 2.0 + 1.0);  // the shaft's pixel radius plus the margin
   EXPECT_NEAR((c[0].a - c[1].b).norm(), (c[0].a - c[0].b).norm() + (c[1].a - c[1].b).norm(), 1e-9);
@@ -251,11 +255,11 @@ TEST(FigureCapsules, LongTubesAreBounded) {
   const int n = 100001;
   for (int i = 0; i < n; ++i) tube.points.emplace_back(0, -1 + 2.0 * i / (n - 1), 0.1 * std::sin(i * 0.01));
   s.primitives.push_back(tube);
-  const Eigen::Matrix4d vp = s.camera.projection_matrix(1.0) * s.camera.view();
-  const std::vector<Capsule> c = figure_capsules(s, vp, 400, 400, 1.0, 2.0);
+  const std::vector<Capsule> c = figure_capsules(s, scene::CameraView(s.camera, 400, 400), 1.0, 2.0);
   EXPECT_LE(c.size(), kMaxTubeCapsules);
   EXPECT_GT(c.size(), kMaxTubeCapsules / 2);
   Eigen::Vector2d first, last;
+  const Eigen::Matrix4d vp = s.camera.projection_matrix(1.0) * s.camera.view();
   const Eigen::Vector4d a = vp * tube.points.front().homogeneous(), b = vp * tube.points.back().homogeneous();
   first = Eigen::Vector2d((a.x() / a.w() * 0.5 + 0.5) * 400, (0.5 - a.y() / a.w() * 0.5) * 400);
   last = Eigen::Vector2d((b.x() / b.w() * 0.5 + 0.5) * 400, (0.5 - b.y() / b.w() * 0.5) * 400);
@@ -271,12 +275,12 @@ TEST(FigureCapsules, TooManyGiveNone) {
   ring.normal = Eigen::Vector3d::UnitX();
   ring.radius = 0.5;
   ring.thickness = 0.05;
-  const Eigen::Matrix4d vp = s.camera.projection_matrix(1.0) * s.camera.view();
+  const scene::CameraView view(s.camera, 400, 400);
   const std::size_t rings = kMaxFigureCapsules / 48;
   for (std::size_t i = 0; i < rings; ++i) s.primitives.push_back(ring);
-  EXPECT_EQ(figure_capsules(s, vp, 400, 400, 1.0, 2.0).size(), rings * 48);
+  EXPECT_EQ(figure_capsules(s, view, 1.0, 2.0).size(), rings * 48);
   s.primitives.push_back(ring);
-  EXPECT_TRUE(figure_capsules(s, vp, 400, 400, 1.0, 2.0).empty());
+  EXPECT_TRUE(figure_capsules(s, view, 1.0, 2.0).empty());
 }
 
 }  // namespace

@@ -135,10 +135,8 @@ TEST_F(StaticLayerRotatingFrame, DirtyRegionIsTheMovingParts) {
     renderer.render(s, options, image);
     const PixelRect moving = renderer.moving_rect();
     // No readout panel here, so no lens shift: the camera's own projection.
-    const Eigen::Matrix4d view_projection =
-        s.camera.projection_matrix(static_cast<double>(options.width) / options.height) *
-        s.camera.view();
-    const PixelRect content = content_rect(s, view_projection, options.width, options.height);
+    const PixelRect content =
+        content_rect(s, scene::CameraView(s.camera, options.width, options.height));
     EXPECT_GT(moving.width * moving.height, 0);
     EXPECT_LT(moving.width * moving.height, content.width * content.height / 2) << "frame " << f;
     EXPECT_GE(moving.x, content.x);
