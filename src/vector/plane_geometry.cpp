@@ -10,6 +10,8 @@ Polyline2 convex_hull(std::vector<Eigen::Vector2d> p) {
   std::sort(p.begin(), p.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
     return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
   });
+  p.erase(std::unique(p.begin(), p.end()), p.end());
+  if (p.size() < 2) return p;  // the chains below need two points
   // (a − o) × (b − o): positive when o → a → b turns counter-clockwise (y up).
   auto cross = [](const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
     return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());

@@ -11,15 +11,16 @@ namespace rotviz {
 /// The convex hull of `points` (Andrew's monotone chain, A. M. Andrew, Inf. Process. Lett. 9,
 /// 1979): its vertices counter-clockwise in a y-up frame (clockwise on the page), starting at
 /// the lowest x (then lowest y); collinear points and repeats left out. Fewer than three
-/// distinct points give those points.
+/// distinct points give those points once each (collinear ones: the two ends).
 Polyline2 convex_hull(std::vector<Eigen::Vector2d> points);
 
 /// The convex polygon `p` (either winding) moved inwards by `d`: each edge along its inward
 /// normal, a vertex to the meeting point of its two moved edges, p_i + d (n₀ + n₁) / (1 + n₀·n₁)
-/// (the miter d / cos(θ/2) along the bisector). `p` itself when it has fewer than 3 vertices or
-/// a vertex is too sharp for that (1 + n₀·n₁ = 2 cos²(θ/2) < 0.1: an interior angle under about
-/// 26°, whose miter would reach beyond 4.5 d) or degenerate (a repeated vertex: no normal).
-/// Precondition: d is small against the polygon (an inset past its inradius folds it over).
+/// (n₀, n₁ the unit inward normals of the edges before and after it; the vertex moves
+/// d / sin(α/2) along the bisector of its interior angle α). `p` itself when it has fewer than 3
+/// vertices, when a vertex is too sharp (1 + n₀·n₁ = 1 − cos α < 0.1: α under acos 0.9 ≈ 25.8°,
+/// a miter beyond about 4.5 d) or when a coordinate is not finite. Precondition: d is small
+/// against the polygon (an inset past its inradius folds it over).
 Polyline2 inset_convex(const Polyline2& p, double d);
 
 /// Douglas–Peucker (D. H. Douglas, T. K. Peucker, Cartographica 10, 1973): the points of `p`
