@@ -1,5 +1,6 @@
 #include "render/font_atlas.hpp"
 
+#include "render/gl_object.hpp"
 #include "render/render_error.hpp"
 
 #include <imgui_freetype.h>
@@ -56,6 +57,10 @@ float font_pixels(FontRole role, int height) {
                   std::round(kFontFraction[static_cast<int>(role)] * static_cast<float>(height)));
 }
 
+struct FontAtlas::Texture {
+  GlTexture gl = make_texture();
+};
+
 FontAtlas::FontAtlas() : atlas_(std::make_unique<ImFontAtlas>()) {}
 FontAtlas::~FontAtlas() = default;
 
@@ -64,7 +69,7 @@ void FontAtlas::prepare(int height, const std::vector<std::string>& texts) {
   for (const std::string& t : texts) add_code_points(t, wanted);
   wanted.insert(0x2212);  // the readout's minus sign
   wanted.insert(0x2032);  // primes from label markup
-  if (height == height_ && wanted.size() == glyphs_.size() && texture_.id() != 0) return;
+  if (height == height_ && wanted.size() == glyphs_.size() && texture_) return;
   glyphs_ = std::move(wanted);
   height_ = height;
   build();
@@ -100,8 +105,8 @@ void FontAtlas::build() {
   atlas_->GetTexDataAsAlpha8(&pixels, &width, &rows);
   if (pixels == nullptr) throw RenderError("the font atlas could not be built");
 
-  if (texture_.id() == 0) texture_ = make_texture();
-  glBindTexture(GL_TEXTURE_2D, texture_.id());
+  if (!texture_) texture_ = std::make_unique<Texture>();
+  glBindTexture(GL_TEXTURE_2D, texture_->gl.id());
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
@@ -109,7 +114,7 @@ void FontAtlas::build() {
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, width, rows, 0, GL_RED, GL_UNSIGNED_BYTE, pixels);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-  atlas_->SetTexID(reinterpret_cast<ImTextureID>(static_cast<std::uintptr_t>(texture_.id())));
+  atlas_->SetTexID(reinterpret_cast<ImTextureID>(static_cast<std::uintptr_t>(texture_->gl.id())));
   atlas_->ClearTexData();  // the GL texture holds it now
 }
 

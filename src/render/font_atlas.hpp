@@ -5,8 +5,6 @@
 // Fonts: DejaVu Serif Italic for labels (the look of TeX's math italic), DejaVu Sans for
 // captions, its bold for titles, DejaVu Sans Mono for the readout (Debian fonts-dejavu-core and
 // fonts-dejavu-extra, from their fixed system paths; nothing in a scene names a font file).
-#include "render/gl_object.hpp"
-
 #include <imgui.h>
 
 #include <memory>
@@ -50,7 +48,8 @@ class FontAtlas {
   ImVector<ImWchar> ranges_;  // must outlive the build
   std::set<ImWchar> glyphs_;  // beyond Latin-1
   int height_ = 0;
-  GlTexture texture_;
+  struct Texture;  // the atlas's GL texture (font_atlas.cpp); null until the first build
+  std::unique_ptr<Texture> texture_;
 };
 
 }  // namespace rotviz

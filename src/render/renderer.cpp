@@ -1,6 +1,12 @@
 #include "render/renderer.hpp"
 
+#include "render/gpu_mesh.hpp"
+#include "render/mesh_cache.hpp"
+#include "render/multisample_target.hpp"
 #include "render/render_error.hpp"
+#include "render/shader.hpp"
+#include "render/static_layer.hpp"
+#include "render/text_overlay.hpp"
 #include "scene/coincidence.hpp"
 
 #include <Eigen/Geometry>
@@ -121,14 +127,75 @@ PixelRect screen_rect(const std::vector<const scene::Primitive*>& primitives,
   return {left, bottom, right - left, top - bottom};
 }
 
-Renderer::Renderer(Context& context) : context_(context), shader_("mesh.vert", "mesh.frag") {}
+struct Renderer::Impl {
+  explicit Impl(Context& context);
+  void render(const scene::Scene& scene, const RenderOptions& options, Image& out);
+  DepthImage render_depth(const scene::Scene& scene, const RenderOptions& options,
+                          DepthLayer layer);
+  FigureText text_layout(const scene::Scene& scene, const RenderOptions& options);
+  void render_band(const std::string& text, const RenderOptions& options, int type_height,
+                   Image& out);
 
-void Renderer::set_depth_bias(double bias) {
+  struct TubeRanges {
+    std::pair<GLsizei, GLsizei> solid;  // first index, count
+    std::vector<std::pair<GLsizei, GLsizei>> dashes;
+  };
+  void check_size(const RenderOptions& options) const;
+  /// Sets the frame's camera view (lens-shifted beside the readout and table) and the shader's
+  /// uniforms; returns the view.
+  const scene::CameraView& begin_frame(const scene::Scene& scene, const RenderOptions& options);
+  /// Every tube of the frame (and the dashes of show_hidden ones) into tubes_, one range each.
+  std::vector<TubeRanges> stream_tubes(const scene::Scene& scene);
+  void draw_mesh(const GpuMesh& mesh, const Eigen::Matrix4d& model, const scene::Color& color,
+                 GLsizei first = 0, GLsizei count = -1);
+  /// The depth bias of the next draws (shaders/mesh.vert's u_depth_bias: camera-space distance
+  /// towards the eye, scene::coincidence_biases).
+  void set_depth_bias(double bias);
+  void draw(const scene::Arrow& arrow);
+  void draw(const scene::Segment& segment);
+  void draw(const scene::Sphere& sphere);
+  void draw(const scene::Ring& ring);
+  void draw(const scene::Patch& patch);
+  /// With a stage observer: completes `stage`'s GL work and reports it. The multisample target
+  /// is bound during the glFinish so that OSMesa does not copy the default framebuffer into the
+  /// Image yet (it does so at a finish with the default framebuffer bound: the read-back stage).
+  void end_stage(RenderStage stage);
+  /// Premultiplied → straight alpha in place, as PNG expects.
+  static void unpremultiply(Image& image);
+
+  Context& context_;
+  Shader shader_;
+  MultisampleTarget target_;
+  MultisampleTarget depth_target_;  // render_depth's, single-sampled
+  /// The radius in pixels of a ball of `radius` at `center`, as drawn in the current frame.
+  double pixel_radius(const Eigen::Vector3d& center, double radius) const {
+    return camera_.pixel_radius(center, radius);
+  }
+
+  MeshCache meshes_;
+  TextOverlay text_;
+  GpuMesh tubes_;             // every tube of the frame, streamed in one buffer
+  StaticLayer static_layer_;  // the parts that have not changed since the previous frame
+  std::size_t static_primitives_ = 0;
+  std::size_t indices_drawn_ = 0;
+  /// The layer generation and Context::binds() of the last frame drawn with the dirty region (0:
+  /// none, or drawn without it), and the rectangles of that frame's moving primitives and text.
+  std::uint64_t drawn_layer_ = 0;
+  std::uint64_t drawn_bind_ = 0;
+  PixelRect previous_moving_;
+  std::vector<PixelRect> previous_text_;
+  std::function<void(RenderStage)> stage_observer_;
+  scene::CameraView camera_;  // of the frame being drawn
+};
+
+Renderer::Impl::Impl(Context& context) : context_(context), shader_("mesh.vert", "mesh.frag") {}
+
+void Renderer::Impl::set_depth_bias(double bias) {
   glUniform1f(shader_.uniform("u_depth_bias"), static_cast<float>(bias));
 }
 
-void Renderer::draw_mesh(const GpuMesh& mesh, const Eigen::Matrix4d& model,
-                         const scene::Color& color, GLsizei first, GLsizei count) {
+void Renderer::Impl::draw_mesh(const GpuMesh& mesh, const Eigen::Matrix4d& model,
+                               const scene::Color& color, GLsizei first, GLsizei count) {
   const Eigen::Matrix4f m = model.cast<float>();
   const Eigen::Matrix3f normal = (camera_.view().block<3, 3>(0, 0) * model.block<3, 3>(0, 0))
                                      .inverse()
@@ -141,7 +208,7 @@ void Renderer::draw_mesh(const GpuMesh& mesh, const Eigen::Matrix4d& model,
   indices_drawn_ += static_cast<std::size_t>(mesh.draw(first, count));
 }
 
-void Renderer::draw(const scene::Arrow& a) {
+void Renderer::Impl::draw(const scene::Arrow& a) {
   const double length = a.vector.norm();
   if (length < 1e-9) return;
   const Eigen::Vector3d dir = a.vector / length;
@@ -158,7 +225,7 @@ void Renderer::draw(const scene::Arrow& a) {
             along(base, dir, head_radius, head_radius, head), a.color);
 }
 
-void Renderer::draw(const scene::Segment& s) {
+void Renderer::Impl::draw(const scene::Segment& s) {
   const Eigen::Vector3d d = s.b - s.a;
   if (d.norm() < 1e-9) return;
   const int segments =
@@ -166,14 +233,14 @@ void Renderer::draw(const scene::Segment& s) {
   draw_mesh(meshes_.cylinder(segments), along(s.a, d, s.radius, s.radius, d.norm()), s.color);
 }
 
-void Renderer::draw(const scene::Sphere& s) {
+void Renderer::Impl::draw(const scene::Sphere& s) {
   Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
   m.block<3, 3>(0, 0) *= s.radius;
   m.block<3, 1>(0, 3) = s.center;
   draw_mesh(meshes_.sphere(segments_for(pixel_radius(s.center, s.radius))), m, s.color);
 }
 
-void Renderer::draw(const scene::Ring& r) {
+void Renderer::Impl::draw(const scene::Ring& r) {
   // Around the ring, segments for the ring's own radius (its silhouette is that circle); around
   // the tube, for the tube's thickness.
   const double ring_px = pixel_radius(r.center, r.radius);
@@ -183,14 +250,14 @@ void Renderer::draw(const scene::Ring& r) {
             along(r.center, r.normal, r.radius, r.radius, r.radius), r.color);
 }
 
-void Renderer::draw(const scene::Patch& p) {
+void Renderer::Impl::draw(const scene::Patch& p) {
   const int segments = segments_for(pixel_radius(p.center, p.radius));
   draw_mesh(meshes_.band(p.theta0, p.theta1, segments),
             along(p.center, p.pole, p.radius, p.radius, p.radius), p.color);
 }
 
-const scene::CameraView& Renderer::begin_frame(const scene::Scene& scene,
-                                               const RenderOptions& options) {
+const scene::CameraView& Renderer::Impl::begin_frame(const scene::Scene& scene,
+                                                     const RenderOptions& options) {
   // With a readout panel at the left or a table at the bottom, the figure is centred in the
   // rest: a lens shift of half the panel's size.
   const Eigen::Vector2d shift(text_.reserved_left(scene, options.height) / options.width,
@@ -215,7 +282,7 @@ const scene::CameraView& Renderer::begin_frame(const scene::Scene& scene,
   return camera_;
 }
 
-std::vector<Renderer::TubeRanges> Renderer::stream_tubes(const scene::Scene& scene) {
+std::vector<Renderer::Impl::TubeRanges> Renderer::Impl::stream_tubes(const scene::Scene& scene) {
   // Each tube is a range of indices; a show_hidden tube also has the ranges of its dashes.
   Mesh tube_mesh;
   auto append = [&tube_mesh](const Mesh& m) {
@@ -248,8 +315,8 @@ std::vector<Renderer::TubeRanges> Renderer::stream_tubes(const scene::Scene& sce
   return tube_ranges;
 }
 
-DepthImage Renderer::render_depth(const scene::Scene& scene, const RenderOptions& options,
-                                  DepthLayer layer) {
+DepthImage Renderer::Impl::render_depth(const scene::Scene& scene, const RenderOptions& options,
+                                        DepthLayer layer) {
   check_size(options);
   indices_drawn_ = 0;
   depth_target_.ensure(options.width, options.height, 0);  // one sample: the exact depth
@@ -300,12 +367,12 @@ DepthImage Renderer::render_depth(const scene::Scene& scene, const RenderOptions
   return out;
 }
 
-FigureText Renderer::text_layout(const scene::Scene& scene, const RenderOptions& options) {
+FigureText Renderer::Impl::text_layout(const scene::Scene& scene, const RenderOptions& options) {
   check_size(options);
   return text_.layout(scene, begin_frame(scene, options));
 }
 
-void Renderer::check_size(const RenderOptions& options) const {
+void Renderer::Impl::check_size(const RenderOptions& options) const {
   const int limit = std::min(context_.max_size(), kMaxRenderSide);
   if (options.width < 1 || options.height < 1 || options.width > limit || options.height > limit ||
       static_cast<long>(options.width) * options.height > kMaxRenderPixels) {
@@ -315,7 +382,7 @@ void Renderer::check_size(const RenderOptions& options) const {
   }
 }
 
-void Renderer::render(const scene::Scene& scene, const RenderOptions& options, Image& out) {
+void Renderer::Impl::render(const scene::Scene& scene, const RenderOptions& options, Image& out) {
   check_size(options);
   indices_drawn_ = 0;
   if (out.width != options.width || out.height != options.height) {
@@ -499,7 +566,7 @@ void Renderer::render(const scene::Scene& scene, const RenderOptions& options, I
   if (stage_observer_) stage_observer_(RenderStage::read_back);
 }
 
-void Renderer::end_stage(RenderStage stage) {
+void Renderer::Impl::end_stage(RenderStage stage) {
   if (!stage_observer_) return;
   GLint bound = 0;
   glGetIntegerv(GL_FRAMEBUFFER_BINDING, &bound);
@@ -509,7 +576,7 @@ void Renderer::end_stage(RenderStage stage) {
   stage_observer_(stage);
 }
 
-void Renderer::unpremultiply(Image& image) {
+void Renderer::Impl::unpremultiply(Image& image) {
   for (std::size_t i = 0; i < image.rgba.size(); i += 4) {
     const unsigned a = image.rgba[i + 3];
     if (a == 0 || a == 255) continue;
@@ -520,8 +587,8 @@ void Renderer::unpremultiply(Image& image) {
   }
 }
 
-void Renderer::render_band(const std::string& text, const RenderOptions& options, int type_height,
-                           Image& out) {
+void Renderer::Impl::render_band(const std::string& text, const RenderOptions& options,
+                                 int type_height, Image& out) {
   if (out.width != options.width || out.height != options.height) {
     out = Image(options.width, options.height);
   }
@@ -537,6 +604,41 @@ void Renderer::render_band(const std::string& text, const RenderOptions& options
   text_.draw_band(text, options.width, options.height, type_height);
   glFinish();
   if (options.transparent) unpremultiply(out);
+}
+
+Renderer::Renderer(Context& context) : impl_(std::make_unique<Impl>(context)) {}
+Renderer::~Renderer() = default;
+
+void Renderer::render(const scene::Scene& scene, const RenderOptions& options, Image& out) {
+  impl_->render(scene, options, out);
+}
+
+void Renderer::set_stage_observer(std::function<void(RenderStage)> observer) {
+  impl_->stage_observer_ = std::move(observer);
+}
+
+std::size_t Renderer::static_primitives() const {
+  return impl_->static_primitives_;
+}
+std::size_t Renderer::indices_drawn() const {
+  return impl_->indices_drawn_;
+}
+PixelRect Renderer::moving_rect() const {
+  return impl_->previous_moving_;
+}
+
+DepthImage Renderer::render_depth(const scene::Scene& scene, const RenderOptions& options,
+                                  DepthLayer layer) {
+  return impl_->render_depth(scene, options, layer);
+}
+
+FigureText Renderer::text_layout(const scene::Scene& scene, const RenderOptions& options) {
+  return impl_->text_layout(scene, options);
+}
+
+void Renderer::render_band(const std::string& text, const RenderOptions& options, int type_height,
+                           Image& out) {
+  impl_->render_band(text, options, type_height, out);
 }
 
 }  // namespace rotviz

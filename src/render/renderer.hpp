@@ -4,17 +4,14 @@
 #include "image/image.hpp"
 #include "image/pixel_rect.hpp"
 #include "render/context.hpp"
-#include "render/gpu_mesh.hpp"
-#include "render/mesh_cache.hpp"
-#include "render/multisample_target.hpp"
-#include "render/shader.hpp"
-#include "render/static_layer.hpp"
-#include "render/text_overlay.hpp"
+#include "render/figure_text.hpp"
 #include "scene/camera_view.hpp"
 #include "scene/scene.hpp"
 
-#include <cstdint>
+#include <cstddef>
 #include <functional>
+#include <memory>
+#include <string>
 #include <vector>
 
 namespace rotviz {
@@ -72,6 +69,9 @@ class Renderer {
  public:
   /// Precondition: `context` is current and outlives the renderer.
   explicit Renderer(Context& context);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
 
   /// Renders `scene` into `out` (resized as needed). Throws RenderError for a size beyond the
   /// driver's limits.
@@ -80,19 +80,17 @@ class Renderer {
   /// For a measurement of each stage (bench/frame_stages): render() then finishes the GL work of
   /// each stage before calling `observer` with it, which costs a little (an empty observer, the
   /// default, adds nothing). The pixels are the same either way.
-  void set_stage_observer(std::function<void(RenderStage)> observer) {
-    stage_observer_ = std::move(observer);
-  }
+  void set_stage_observer(std::function<void(RenderStage)> observer);
 
   /// How many primitives the last render() copied from its static layer instead of drawing.
-  std::size_t static_primitives() const { return static_primitives_; }
+  std::size_t static_primitives() const;
   /// How many triangle indices the last render() (or render_depth()) drew (the static layer's
   /// copied primitives not counted, the text not included): a deterministic measure of a frame's
   /// work, for the tests that a long sequence does no more work per frame as it goes on.
-  std::size_t indices_drawn() const { return indices_drawn_; }
+  std::size_t indices_drawn() const;
   /// The screen rectangle of the moving primitives of the last render() when it drew with the
   /// dirty region (RenderOptions::dirty_region); empty when it did not.
-  PixelRect moving_rect() const { return previous_moving_; }
+  PixelRect moving_rect() const;
 
   /// The depth of `layer` of `scene` at options' size, drawn with the meshes render() uses (so
   /// equal to the figure's depth there), one sample a pixel. Throws RenderError as render().
@@ -108,56 +106,8 @@ class Renderer {
                    Image& out);
 
  private:
-  struct TubeRanges {
-    std::pair<GLsizei, GLsizei> solid;  // first index, count
-    std::vector<std::pair<GLsizei, GLsizei>> dashes;
-  };
-  void check_size(const RenderOptions& options) const;
-  /// Sets the frame's camera view (lens-shifted beside the readout and table) and the shader's
-  /// uniforms; returns the view.
-  const scene::CameraView& begin_frame(const scene::Scene& scene, const RenderOptions& options);
-  /// Every tube of the frame (and the dashes of show_hidden ones) into tubes_, one range each.
-  std::vector<TubeRanges> stream_tubes(const scene::Scene& scene);
-  void draw_mesh(const GpuMesh& mesh, const Eigen::Matrix4d& model, const scene::Color& color,
-                 GLsizei first = 0, GLsizei count = -1);
-  /// The depth bias of the next draws (shaders/mesh.vert's u_depth_bias: camera-space distance
-  /// towards the eye, scene::coincidence_biases).
-  void set_depth_bias(double bias);
-  void draw(const scene::Arrow& arrow);
-  void draw(const scene::Segment& segment);
-  void draw(const scene::Sphere& sphere);
-  void draw(const scene::Ring& ring);
-  void draw(const scene::Patch& patch);
-  /// With a stage observer: completes `stage`'s GL work and reports it. The multisample target
-  /// is bound during the glFinish so that OSMesa does not copy the default framebuffer into the
-  /// Image yet (it does so at a finish with the default framebuffer bound: the read-back stage).
-  void end_stage(RenderStage stage);
-  /// Premultiplied → straight alpha in place, as PNG expects.
-  static void unpremultiply(Image& image);
-
-  Context& context_;
-  Shader shader_;
-  MultisampleTarget target_;
-  MultisampleTarget depth_target_;  // render_depth's, single-sampled
-  /// The radius in pixels of a ball of `radius` at `center`, as drawn in the current frame.
-  double pixel_radius(const Eigen::Vector3d& center, double radius) const {
-    return camera_.pixel_radius(center, radius);
-  }
-
-  MeshCache meshes_;
-  TextOverlay text_;
-  GpuMesh tubes_;             // every tube of the frame, streamed in one buffer
-  StaticLayer static_layer_;  // the parts that have not changed since the previous frame
-  std::size_t static_primitives_ = 0;
-  std::size_t indices_drawn_ = 0;
-  /// The layer generation and Context::binds() of the last frame drawn with the dirty region (0:
-  /// none, or drawn without it), and the rectangles of that frame's moving primitives and text.
-  std::uint64_t drawn_layer_ = 0;
-  std::uint64_t drawn_bind_ = 0;
-  PixelRect previous_moving_;
-  std::vector<PixelRect> previous_text_;
-  std::function<void(RenderStage)> stage_observer_;
-  scene::CameraView camera_;  // of the frame being drawn
+  struct Impl;  // the GL side: shaders, targets, meshes, the text overlay (renderer.cpp)
+  std::unique_ptr<Impl> impl_;
 };
 
 }  // namespace rotviz

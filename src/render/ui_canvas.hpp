@@ -3,7 +3,8 @@
 // context as the figure, so what the viewer shows is the figure's own pixels plus the UI.
 #include "image/image.hpp"
 #include "render/context.hpp"
-#include "render/imgui_draw.hpp"
+
+#include <memory>
 
 struct ImDrawData;
 
@@ -12,7 +13,10 @@ namespace rotviz {
 class UiCanvas {
  public:
   /// Precondition: `context` is current and outlives the canvas.
-  explicit UiCanvas(Context& context) : context_(context) {}
+  explicit UiCanvas(Context& context);
+  ~UiCanvas();
+  UiCanvas(const UiCanvas&) = delete;
+  UiCanvas& operator=(const UiCanvas&) = delete;
 
   /// Blends `data` over `image` (opaque RGBA8, row 0 at the top). The image is drawn first as
   /// a picture: OSMesa renders into its own buffer and copies it out, it never reads ours.
@@ -20,8 +24,8 @@ class UiCanvas {
 
  private:
   Context& context_;
-  ImguiDraw draw_;
-  GlTexture picture_ = make_texture();
+  struct Gpu;  // the draw lists' renderer and the picture's texture (ui_canvas.cpp)
+  std::unique_ptr<Gpu> gpu_;
 };
 
 }  // namespace rotviz

@@ -1,26 +1,36 @@
 #!/usr/bin/python3
-"""The source tree's layering, read from its #include lines (issue 17, item 5).
+"""The source tree's layering, read from its #include lines (issue 17, item 5; issue 24, item 2).
 
 Usage: include_layers_test.py SOURCE_DIR
 
 Fails, naming file, line and rule, when
 - a file of a lower layer includes a header of a higher one (LAYERS below, lowest first; a file
   may include its own layer and any lower one);
-- a file outside src/render/ includes an OpenGL header (GL/..., an OSMesa header, or
-  render/gl.hpp, the one way render/ sees GL);
+- a file outside src/render/ reaches an OpenGL header (GL_HEADER: GL/..., an OSMesa header,
+  render/gl.hpp, or a third-party header that includes GL), directly or through any chain of
+  project headers: every quoted include that names a file of src/ ("layer/...", or a path
+  relative to the including file) is followed, and the chain is printed;
 - a file other than src/render/context.cpp includes GL/osmesa.h;
 - a folder of src/ is not in LAYERS (a new layer must be placed in the order first).
+
+System and third-party headers (<...>, or quoted ones that name no file of src/) are not read:
+the ones known to include GL are named in GL_HEADER. include_layers_selftest.py plants includes
+in a copy of the tree and checks that each is caught.
 """
+import collections
 import os
 import re
 import sys
 
 # The layers, lowest first. A project include is "layer/...", resolved against src/.
-# vector/ (a vector back end: SVG, PDF) sits between render and output once it exists.
 LAYERS = ["so3", "scene", "image", "render", "vector", "output", "app"]
 
 GL_ONLY_IN = "render"
-GL_HEADER = re.compile(r"^(GL/|GLES\d*/|EGL/|osmesa\.h$|render/gl\.hpp$)")
+# GL itself, OSMesa, render's one way to GL, and the third-party headers that include GL
+# (SDL's GL headers, GLFW, the GL loaders, Dear ImGui's OpenGL backends).
+GL_HEADER = re.compile(
+    r"^(GL/|GLES\d*/|EGL/|KHR/|osmesa\.h$|render/gl\.hpp$|SDL2?/SDL_opengl|SDL_opengl|GLFW/"
+    r"|glad/|epoxy/|imgui_impl_opengl)")
 OSMESA_HEADER = "GL/osmesa.h"
 OSMESA_ONLY_IN = "render/context.cpp"
 
@@ -36,23 +46,73 @@ def includes(path):
                 yield number, m.group(1), m.group(2)
 
 
+def spelled(kind, header):
+    return f"{kind}{header}{'>' if kind == '<' else kind}"
+
+
+class Tree:
+    """The files of src/ and their includes, each file read once."""
+
+    def __init__(self, src):
+        self.src = os.path.realpath(src)
+        self._includes = {}
+
+    def rel(self, path):
+        return os.path.relpath(path, self.src).replace(os.sep, "/")
+
+    def includes_of(self, rel):
+        if rel not in self._includes:
+            self._includes[rel] = list(includes(os.path.join(self.src, rel)))
+        return self._includes[rel]
+
+    def resolve(self, rel, kind, header):
+        """The file of src/ that a quoted include of `rel` names (beside it first, as the
+        compiler looks, then against src/), or None."""
+        if kind != '"':
+            return None
+        for base in (os.path.dirname(os.path.join(self.src, rel)), self.src):
+            path = os.path.realpath(os.path.join(base, header))
+            if path.startswith(self.src + os.sep) and os.path.isfile(path):
+                return self.rel(path)
+        return None
+
+    def gl_chain(self, rel):
+        """The shortest chain of includes from `rel` to a GL header, as a list of (file, line,
+        spelled include), or None when `rel` reaches none (breadth first over src/'s files)."""
+        came_from = {rel: None}  # file -> (the file that includes it, line, spelled include)
+        queue = collections.deque([rel])
+        while queue:
+            current = queue.popleft()
+            for number, kind, header in self.includes_of(current):
+                if GL_HEADER.search(header):
+                    chain = [(current, number, spelled(kind, header))]
+                    while came_from[current] is not None:
+                        current, line, inc = came_from[current]
+                        chain.insert(0, (current, line, inc))
+                    return chain
+            for number, kind, header in self.includes_of(current):
+                target = self.resolve(current, kind, header)
+                if target is not None and target not in came_from:
+                    came_from[target] = (current, number, spelled(kind, header))
+                    queue.append(target)
+        return None
+
+
 def check_tree(src):
     problems, files = [], 0
-    for folder, _, names in sorted(os.walk(src)):
+    tree = Tree(src)
+    for folder, _, names in sorted(os.walk(tree.src)):
         for name in sorted(names):
             if not name.endswith(SOURCE):
                 continue
-            path = os.path.join(folder, name)
-            rel = os.path.relpath(path, src).replace(os.sep, "/")
+            rel = tree.rel(os.path.join(folder, name))
             layer = rel.split("/")[0]
             files += 1
             if layer not in LAYERS:
                 problems.append(f"src/{rel}: folder '{layer}' is not a layer (LAYERS: {LAYERS})")
                 continue
-            for number, kind, header in includes(path):
-                where = f"src/{rel}:{number}: #include {kind}{header}{'>' if kind == '<' else kind}"
-                if GL_HEADER.search(header) and layer != GL_ONLY_IN:
-                    problems.append(f"{where}: GL header outside src/{GL_ONLY_IN}/")
+            for number, kind, header in tree.includes_of(rel):
+                where = f"src/{rel}:{number}: #include {spelled(kind, header)}"
                 if header == OSMESA_HEADER and rel != OSMESA_ONLY_IN:
                     problems.append(f"{where}: only src/{OSMESA_ONLY_IN} includes {OSMESA_HEADER}")
                 target = header.split("/")[0]
@@ -61,6 +121,12 @@ def check_tree(src):
                 if LAYERS.index(target) > LAYERS.index(layer):
                     problems.append(f"{where}: layer '{layer}' includes higher layer '{target}' "
                                     f"(order: {' < '.join(LAYERS)})")
+            if layer != GL_ONLY_IN:
+                chain = tree.gl_chain(rel)
+                if chain is not None:
+                    path = " -> ".join(f"src/{f}:{n}: {inc}" for f, n, inc in chain)
+                    problems.append(f"src/{rel}: reaches a GL header outside src/{GL_ONLY_IN}/: "
+                                    f"{path}")
     return problems, files
 
 
