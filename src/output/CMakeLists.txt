@@ -1,18 +1,28 @@
 # output: PNG files and sequences, videos through ffmpeg, image comparison, atomic writes (no GL).
-add_library(rotviz_output STATIC
+
+# PNG files, image comparison and downsampling, and the atomic writes beneath them need image/
+# alone: a library of their own, with nothing of render/ or vector/ (no GL, Dear ImGui or
+# FreeType), for whatever compares or writes pixels without drawing them
+# (tests/output/image_files_tests links it alone).
+add_library(rotviz_image_files STATIC
   atomic_file.cpp
-  confinement.cpp
   directory.cpp
+  downsample.cpp
+  image_diff.cpp
+  png.cpp
+)
+target_include_directories(rotviz_image_files PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(rotviz_image_files PUBLIC rotviz_image PNG::PNG PkgConfig::DEFLATE)
+
+add_library(rotviz_output STATIC
+  confinement.cpp
   cairo_library.cpp
   child_process.cpp
-  downsample.cpp
   font_face.cpp
-  image_diff.cpp
   latex_overlay.cpp
   markup_text.cpp
   pdf_writer.cpp
   frame_writer.cpp
-  png.cpp
   png_sequence.cpp
   svg_writer.cpp
   video_writer.cpp
@@ -25,5 +35,5 @@ target_include_directories(rotviz_output PUBLIC ${PROJECT_SOURCE_DIR}/src)
 pkg_check_modules(CAIRO REQUIRED cairo cairo-pdf cairo-ft)
 pkg_check_modules(FREETYPE REQUIRED IMPORTED_TARGET freetype2)
 target_include_directories(rotviz_output PRIVATE ${CAIRO_INCLUDE_DIRS})
-target_link_libraries(rotviz_output PUBLIC PNG::PNG PkgConfig::DEFLATE Threads::Threads
+target_link_libraries(rotviz_output PUBLIC rotviz_image_files Threads::Threads
   rotviz_vector PRIVATE PkgConfig::FREETYPE)
