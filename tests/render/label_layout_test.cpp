@@ -240,7 +240,8 @@ TEST(FigureCapsules, OpaqueAndThickOnly) {
   thin.points = {Eigen::Vector3d(0, 0, -1), Eigen::Vector3d(0, 0, 1)};
   thin.radius = 0.001;
   s.primitives.push_back(thin);
-  const std::vector<Capsule> c = figure_capsules(s, scene::CameraView(s.camera, 400, 400), 1.0, 2.0);
+  const std::vector<Capsule> c =
+      figure_capsules(s, scene::CameraView(s.camera, 400, 400), 1.0, 2.0);
   ASSERT_EQ(c.size(), 2u) << "shaft and head of the arrow only";
   EXPECT_GT(c[0].radius, 2.0 + 1.0);  // the shaft's pixel radius plus the margin
   EXPECT_NEAR((c[0].a - c[1].b).norm(), (c[0].a - c[0].b).norm() + (c[1].a - c[1].b).norm(), 1e-9);
@@ -255,7 +256,8 @@ TEST(FigureCapsules, LongTubesAreBounded) {
   const int n = 100001;
   for (int i = 0; i < n; ++i) tube.points.emplace_back(0, -1 + 2.0 * i / (n - 1), 0.1 * std::sin(i * 0.01));
   s.primitives.push_back(tube);
-  const std::vector<Capsule> c = figure_capsules(s, scene::CameraView(s.camera, 400, 400), 1.0, 2.0);
+  const std::vector<Capsule> c =
+      figure_capsules(s, scene::CameraView(s.camera, 400, 400), 1.0, 2.0);
   EXPECT_LE(c.size(), kMaxTubeCapsules);
   EXPECT_GT(c.size(), kMaxTubeCapsules / 2);
   Eigen::Vector2d first, last;
