@@ -1,6 +1,12 @@
 #include "render/renderer.hpp"
 
+#include "render/gpu_mesh.hpp"
+#include "render/mesh_cache.hpp"
+#include "render/multisample_target.hpp"
 #include "render/render_error.hpp"
+#include "render/shader.hpp"
+#include "render/static_layer.hpp"
+#include "render/text_overlay.hpp"
 #include "scene/coincidence.hpp"
 
 #include <Eigen/Geometry>
@@ -88,28 +94,29 @@ const scene::Color& color_of(const scene::Primitive& p) {
 
 }  // namespace
 
-PixelRect content_rect(const scene::Scene& scene, const Eigen::Matrix4d& view_projection, int width,
-                       int height) {
+PixelRect content_rect(const scene::Scene& scene, const scene::CameraView& view) {
   std::vector<const scene::Primitive*> all;
   all.reserve(scene.primitives.size());
   for (const scene::Primitive& p : scene.primitives) all.push_back(&p);
-  return screen_rect(all, view_projection, width, height);
+  return screen_rect(all, view);
 }
 
 PixelRect screen_rect(const std::vector<const scene::Primitive*>& primitives,
-                      const Eigen::Matrix4d& view_projection, int width, int height) {
+                      const scene::CameraView& view) {
+  const int width = view.width(), height = view.height();
   const PixelRect full{0, 0, width, height};
   double x0 = width, y0 = height, x1 = 0, y1 = 0;
   for (const scene::Primitive* p : primitives) {
     const Eigen::AlignedBox3d box = bounds_of(*p);
     if (box.isEmpty()) continue;
     for (int corner = 0; corner < 8; ++corner) {
-      const Eigen::Vector4d c =
-          view_projection *
-          box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(corner)).homogeneous();
-      if (c.w() <= 1e-9) return full;  // behind the eye: no finite bound, so draw everything
-      const double x = (c.x() / c.w() * 0.5 + 0.5) * width;
-      const double y = (c.y() / c.w() * 0.5 + 0.5) * height;
+      Eigen::Vector3d ndc;
+      // Behind the eye (or not a number): no finite bound, so draw everything.
+      if (!view.ndc(box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(corner)), ndc)) {
+        return full;
+      }
+      const double x = (ndc.x() * 0.5 + 0.5) * width;
+      const double y = (ndc.y() * 0.5 + 0.5) * height;  // GL's rows: 0 at the bottom
       x0 = std::min(x0, x);
       x1 = std::max(x1, x);
       y0 = std::min(y0, y);
@@ -125,25 +132,80 @@ PixelRect screen_rect(const std::vector<const scene::Primitive*>& primitives,
   return {left, bottom, right - left, top - bottom};
 }
 
-Renderer::Renderer(Context& context) : context_(context), shader_("mesh.vert", "mesh.frag") {}
+struct Renderer::Impl {
+  explicit Impl(Context& context);
+  void render(const scene::Scene& scene, const RenderOptions& options, Image& out);
+  DepthImage render_depth(const scene::Scene& scene, const RenderOptions& options,
+                          DepthLayer layer);
+  FigureText text_layout(const scene::Scene& scene, const RenderOptions& options);
+  void render_band(const std::string& text, const RenderOptions& options, int type_height,
+                   Image& out);
 
-void Renderer::set_depth_bias(double bias) {
+  struct TubeRanges {
+    std::pair<GLsizei, GLsizei> solid;  // first index, count
+    std::vector<std::pair<GLsizei, GLsizei>> dashes;
+  };
+  void check_size(const RenderOptions& options) const;
+  /// Sets the frame's camera view (lens-shifted beside the readout and table) and the shader's
+  /// uniforms; returns the view.
+  const scene::CameraView& begin_frame(const scene::Scene& scene, const RenderOptions& options);
+  /// Every tube of the frame (and the dashes of show_hidden ones) into tubes_, one range each.
+  std::vector<TubeRanges> stream_tubes(const scene::Scene& scene);
+  void draw_mesh(const GpuMesh& mesh, const Eigen::Matrix4d& model, const scene::Color& color,
+                 GLsizei first = 0, GLsizei count = -1);
+  /// The depth bias of the next draws (shaders/mesh.vert's u_depth_bias: camera-space distance
+  /// towards the eye, scene::coincidence_biases).
+  void set_depth_bias(double bias);
+  void draw(const scene::Arrow& arrow);
+  void draw(const scene::Segment& segment);
+  void draw(const scene::Sphere& sphere);
+  void draw(const scene::Ring& ring);
+  void draw(const scene::Patch& patch);
+  /// With a stage observer: completes `stage`'s GL work and reports it. The multisample target
+  /// is bound during the glFinish so that OSMesa does not copy the default framebuffer into the
+  /// Image yet (it does so at a finish with the default framebuffer bound: the read-back stage).
+  void end_stage(RenderStage stage);
+  /// Premultiplied → straight alpha in place, as PNG expects.
+  static void unpremultiply(Image& image);
+
+  Context& context_;
+  Shader shader_;
+  MultisampleTarget target_;
+  MultisampleTarget depth_target_;  // render_depth's, single-sampled
+  /// The radius in pixels of a ball of `radius` at `center`, as drawn in the current frame.
+  double pixel_radius(const Eigen::Vector3d& center, double radius) const {
+    return camera_.pixel_radius(center, radius);
+  }
+
+  MeshCache meshes_;
+  TextOverlay text_;
+  GpuMesh tubes_;             // every tube of the frame, streamed in one buffer
+  StaticLayer static_layer_;  // the parts that have not changed since the previous frame
+  std::size_t static_primitives_ = 0;
+  std::size_t indices_drawn_ = 0;
+  /// The layer generation and Context::binds() of the last frame drawn with the dirty region (0:
+  /// none, or drawn without it), and the rectangles of that frame's moving primitives and text.
+  std::uint64_t drawn_layer_ = 0;
+  std::uint64_t drawn_bind_ = 0;
+  PixelRect previous_moving_;
+  std::vector<PixelRect> previous_text_;
+  std::function<void(RenderStage)> stage_observer_;
+  scene::CameraView camera_;  // of the frame being drawn
+};
+
+Renderer::Impl::Impl(Context& context) : context_(context), shader_("mesh.vert", "mesh.frag") {}
+
+void Renderer::Impl::set_depth_bias(double bias) {
   glUniform1f(shader_.uniform("u_depth_bias"), static_cast<float>(bias));
 }
 
-double Renderer::pixel_radius(const Eigen::Vector3d& center, double radius) const {
-  // Screen-space radius of a ball: r · (h / 2) · P₁₁ / depth in perspective, r · (h / 2) · P₁₁
-  // in orthographic (P₃₃ = 1, w = 1).
-  const double depth = -(view_ * center.homogeneous()).z();
-  const double w = projection_(3, 3) == 1.0 ? 1.0 : std::max(depth - radius, 1e-6);
-  return radius * 0.5 * height_ * projection_(1, 1) / w;
-}
-
-void Renderer::draw_mesh(const GpuMesh& mesh, const Eigen::Matrix4d& model,
-                         const scene::Color& color, GLsizei first, GLsizei count) {
+void Renderer::Impl::draw_mesh(const GpuMesh& mesh, const Eigen::Matrix4d& model,
+                               const scene::Color& color, GLsizei first, GLsizei count) {
   const Eigen::Matrix4f m = model.cast<float>();
-  const Eigen::Matrix3f normal =
-      (view_.block<3, 3>(0, 0) * model.block<3, 3>(0, 0)).inverse().transpose().cast<float>();
+  const Eigen::Matrix3f normal = (camera_.view().block<3, 3>(0, 0) * model.block<3, 3>(0, 0))
+                                     .inverse()
+                                     .transpose()
+                                     .cast<float>();
   glUniformMatrix4fv(shader_.uniform("u_model"), 1, GL_FALSE, m.data());
   glUniformMatrix3fv(shader_.uniform("u_normal_matrix"), 1, GL_FALSE, normal.data());
   glUniform3f(shader_.uniform("u_base"), color.r * color.r, color.g * color.g, color.b * color.b);
@@ -151,7 +213,7 @@ void Renderer::draw_mesh(const GpuMesh& mesh, const Eigen::Matrix4d& model,
   indices_drawn_ += static_cast<std::size_t>(mesh.draw(first, count));
 }
 
-void Renderer::draw(const scene::Arrow& a) {
+void Renderer::Impl::draw(const scene::Arrow& a) {
   const double length = a.vector.norm();
   if (length < 1e-9) return;
   const Eigen::Vector3d dir = a.vector / length;
@@ -168,7 +230,7 @@ void Renderer::draw(const scene::Arrow& a) {
             along(base, dir, head_radius, head_radius, head), a.color);
 }
 
-void Renderer::draw(const scene::Segment& s) {
+void Renderer::Impl::draw(const scene::Segment& s) {
   const Eigen::Vector3d d = s.b - s.a;
   if (d.norm() < 1e-9) return;
   const int segments =
@@ -176,14 +238,14 @@ void Renderer::draw(const scene::Segment& s) {
   draw_mesh(meshes_.cylinder(segments), along(s.a, d, s.radius, s.radius, d.norm()), s.color);
 }
 
-void Renderer::draw(const scene::Sphere& s) {
+void Renderer::Impl::draw(const scene::Sphere& s) {
   Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
   m.block<3, 3>(0, 0) *= s.radius;
   m.block<3, 1>(0, 3) = s.center;
   draw_mesh(meshes_.sphere(segments_for(pixel_radius(s.center, s.radius))), m, s.color);
 }
 
-void Renderer::draw(const scene::Ring& r) {
+void Renderer::Impl::draw(const scene::Ring& r) {
   // Around the ring, segments for the ring's own radius (its silhouette is that circle); around
   // the tube, for the tube's thickness.
   const double ring_px = pixel_radius(r.center, r.radius);
@@ -193,33 +255,23 @@ void Renderer::draw(const scene::Ring& r) {
             along(r.center, r.normal, r.radius, r.radius, r.radius), r.color);
 }
 
-void Renderer::draw(const scene::Patch& p) {
+void Renderer::Impl::draw(const scene::Patch& p) {
   const int segments = segments_for(pixel_radius(p.center, p.radius));
   draw_mesh(meshes_.band(p.theta0, p.theta1, segments),
             along(p.center, p.pole, p.radius, p.radius, p.radius), p.color);
 }
 
-Eigen::Matrix4d Renderer::begin_frame(const scene::Scene& scene, const RenderOptions& options) {
-  view_ = scene.camera.view();
-  projection_ = scene.camera.projection_matrix(static_cast<double>(options.width) / options.height);
+const scene::CameraView& Renderer::Impl::begin_frame(const scene::Scene& scene,
+                                                     const RenderOptions& options) {
   // With a readout panel at the left or a table at the bottom, the figure is centred in the
-  // rest: a lens shift of half the panel's size (x_ndc += s; perspective through P₀₂, P₁₂ as
-  // w = −z_eye).
-  const double shift_x =
-      text_.reserved_left(scene, options.height, type_height(options)) / options.width;
-  const double shift_y =
-      text_.reserved_bottom(scene, options.height, type_height(options)) / options.height;
-  if (projection_(3, 3) == 1.0) {
-    projection_(0, 3) += shift_x;
-    projection_(1, 3) += shift_y;
-  } else {
-    projection_(0, 2) -= shift_x;
-    projection_(1, 2) -= shift_y;
-  }
-  height_ = options.height;
+  // rest: a lens shift of half the panel's size.
+  const Eigen::Vector2d shift(
+      text_.reserved_left(scene, options.height, type_height(options)) / options.width,
+      text_.reserved_bottom(scene, options.height, type_height(options)) / options.height);
+  camera_ = scene::CameraView(scene.camera, options.width, options.height, shift);
 
-  const Eigen::Matrix4f view = view_.cast<float>();
-  const Eigen::Matrix4f projection = projection_.cast<float>();
+  const Eigen::Matrix4f view = camera_.view().cast<float>();
+  const Eigen::Matrix4f projection = camera_.projection().cast<float>();
   glUseProgram(shader_.id());
   glUniformMatrix4fv(shader_.uniform("u_view"), 1, GL_FALSE, view.data());
   glUniformMatrix4fv(shader_.uniform("u_projection"), 1, GL_FALSE, projection.data());
@@ -233,10 +285,10 @@ Eigen::Matrix4d Renderer::begin_frame(const scene::Scene& scene, const RenderOpt
   }
   glUniform1i(shader_.uniform("u_light_count"), light_count);
   glUniform1f(shader_.uniform("u_ambient"), static_cast<float>(scene.ambient));
-  return projection_ * view_;
+  return camera_;
 }
 
-std::vector<Renderer::TubeRanges> Renderer::stream_tubes(const scene::Scene& scene) {
+std::vector<Renderer::Impl::TubeRanges> Renderer::Impl::stream_tubes(const scene::Scene& scene) {
   // Each tube is a range of indices; a show_hidden tube also has the ranges of its dashes.
   Mesh tube_mesh;
   auto append = [&tube_mesh](const Mesh& m) {
@@ -269,8 +321,8 @@ std::vector<Renderer::TubeRanges> Renderer::stream_tubes(const scene::Scene& sce
   return tube_ranges;
 }
 
-DepthImage Renderer::render_depth(const scene::Scene& scene, const RenderOptions& options,
-                                  DepthLayer layer) {
+DepthImage Renderer::Impl::render_depth(const scene::Scene& scene, const RenderOptions& options,
+                                        DepthLayer layer) {
   check_size(options);
   indices_drawn_ = 0;
   depth_target_.ensure(options.width, options.height, 0);  // one sample: the exact depth
@@ -278,7 +330,7 @@ DepthImage Renderer::render_depth(const scene::Scene& scene, const RenderOptions
   DepthImage out;
   out.width = options.width;
   out.height = options.height;
-  out.view_projection = begin_frame(scene, options);
+  out.view = begin_frame(scene, options);
   // Without the coincidence biases: the vector builder reads visibility from the true depth and
   // applies the biases to its paint order (build_display_list.cpp).
   set_depth_bias(0.0);
@@ -321,13 +373,12 @@ DepthImage Renderer::render_depth(const scene::Scene& scene, const RenderOptions
   return out;
 }
 
-FigureText Renderer::text_layout(const scene::Scene& scene, const RenderOptions& options) {
+FigureText Renderer::Impl::text_layout(const scene::Scene& scene, const RenderOptions& options) {
   check_size(options);
-  const Eigen::Matrix4d view_projection = begin_frame(scene, options);
-  return text_.layout(scene, view_projection, options.width, options.height, type_height(options));
+  return text_.layout(scene, begin_frame(scene, options), type_height(options));
 }
 
-void Renderer::check_size(const RenderOptions& options) const {
+void Renderer::Impl::check_size(const RenderOptions& options) const {
   const int limit = std::min(context_.max_size(), kMaxRenderSide);
   if (options.width < 1 || options.height < 1 || options.width > limit || options.height > limit ||
       static_cast<long>(options.width) * options.height > kMaxRenderPixels) {
@@ -337,7 +388,7 @@ void Renderer::check_size(const RenderOptions& options) const {
   }
 }
 
-void Renderer::render(const scene::Scene& scene, const RenderOptions& options, Image& out) {
+void Renderer::Impl::render(const scene::Scene& scene, const RenderOptions& options, Image& out) {
   check_size(options);
   indices_drawn_ = 0;
   if (out.width != options.width || out.height != options.height) {
@@ -345,10 +396,10 @@ void Renderer::render(const scene::Scene& scene, const RenderOptions& options, I
   }
   target_.ensure(options.width, options.height, options.samples);
   target_.bind();
-  const Eigen::Matrix4d view_projection = begin_frame(scene, options);
+  const scene::CameraView& view = begin_frame(scene, options);
   // Clearing and resolving the multisample buffer dominate a light frame on llvmpipe; both are
   // confined to the screen rectangle that can hold geometry (outside it is background).
-  const PixelRect content = content_rect(scene, view_projection, options.width, options.height);
+  const PixelRect content = content_rect(scene, view);
   // Premultiplied transparent black (made straight after readback), or white.
   const float clear[4] = {options.transparent ? 0.0f : 1.0f, options.transparent ? 0.0f : 1.0f,
                           options.transparent ? 0.0f : 1.0f, options.transparent ? 0.0f : 1.0f};
@@ -417,8 +468,8 @@ void Renderer::render(const scene::Scene& scene, const RenderOptions& options, I
     for (std::size_t i : opaque) leading.push_back(&scene.primitives[i]);
     std::vector<double> leading_biases;
     for (std::size_t i : opaque) leading_biases.push_back(biases[i]);
-    const StaticLayerKey key{view_,           projection_,         options.width, options.height,
-                             options.samples, options.transparent, scene.lights,  scene.ambient};
+    const StaticLayerKey key{camera_.view(),  camera_.projection(), options.width, options.height,
+                             options.samples, options.transparent,  scene.lights,  scene.ambient};
     first_opaque = static_layer_.prepare(key, leading, leading_biases, clear,
                                          [&](std::size_t k) { draw_primitive(opaque[k]); });
     glEnable(GL_SCISSOR_TEST);
@@ -443,7 +494,7 @@ void Renderer::render(const scene::Scene& scene, const RenderOptions& options, I
     }
     for (std::size_t i : hidden_curves) rest.push_back(&scene.primitives[i]);
     for (std::size_t i : translucent) rest.push_back(&scene.primitives[i]);
-    moving = screen_rect(rest, view_projection, options.width, options.height);
+    moving = screen_rect(rest, view);
     glDisable(GL_SCISSOR_TEST);  // a blit is scissored too; the copy's rectangle is explicit
     static_layer_.copy_to(target_, previous_held ? previous_moving_ : whole);
     glEnable(GL_SCISSOR_TEST);
@@ -505,8 +556,7 @@ void Renderer::render(const scene::Scene& scene, const RenderOptions& options, I
   }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   end_stage(RenderStage::resolve);
-  std::vector<PixelRect> text =
-      text_.draw(scene, view_projection, options.width, options.height, type_height(options));
+  std::vector<PixelRect> text = text_.draw(scene, view, type_height(options));
   if (dirty_region) {
     drawn_layer_ = static_layer_.generation();
     drawn_bind_ = context_.binds();
@@ -522,7 +572,7 @@ void Renderer::render(const scene::Scene& scene, const RenderOptions& options, I
   if (stage_observer_) stage_observer_(RenderStage::read_back);
 }
 
-void Renderer::end_stage(RenderStage stage) {
+void Renderer::Impl::end_stage(RenderStage stage) {
   if (!stage_observer_) return;
   GLint bound = 0;
   glGetIntegerv(GL_FRAMEBUFFER_BINDING, &bound);
@@ -532,7 +582,7 @@ void Renderer::end_stage(RenderStage stage) {
   stage_observer_(stage);
 }
 
-void Renderer::unpremultiply(Image& image) {
+void Renderer::Impl::unpremultiply(Image& image) {
   for (std::size_t i = 0; i < image.rgba.size(); i += 4) {
     const unsigned a = image.rgba[i + 3];
     if (a == 0 || a == 255) continue;
@@ -543,8 +593,8 @@ void Renderer::unpremultiply(Image& image) {
   }
 }
 
-void Renderer::render_band(const std::string& text, const RenderOptions& options, int type_height,
-                           Image& out) {
+void Renderer::Impl::render_band(const std::string& text, const RenderOptions& options,
+                                 int type_height, Image& out) {
   if (out.width != options.width || out.height != options.height) {
     out = Image(options.width, options.height);
   }
@@ -560,6 +610,41 @@ void Renderer::render_band(const std::string& text, const RenderOptions& options
   text_.draw_band(text, options.width, options.height, type_height);
   glFinish();
   if (options.transparent) unpremultiply(out);
+}
+
+Renderer::Renderer(Context& context) : impl_(std::make_unique<Impl>(context)) {}
+Renderer::~Renderer() = default;
+
+void Renderer::render(const scene::Scene& scene, const RenderOptions& options, Image& out) {
+  impl_->render(scene, options, out);
+}
+
+void Renderer::set_stage_observer(std::function<void(RenderStage)> observer) {
+  impl_->stage_observer_ = std::move(observer);
+}
+
+std::size_t Renderer::static_primitives() const {
+  return impl_->static_primitives_;
+}
+std::size_t Renderer::indices_drawn() const {
+  return impl_->indices_drawn_;
+}
+PixelRect Renderer::moving_rect() const {
+  return impl_->previous_moving_;
+}
+
+DepthImage Renderer::render_depth(const scene::Scene& scene, const RenderOptions& options,
+                                  DepthLayer layer) {
+  return impl_->render_depth(scene, options, layer);
+}
+
+FigureText Renderer::text_layout(const scene::Scene& scene, const RenderOptions& options) {
+  return impl_->text_layout(scene, options);
+}
+
+void Renderer::render_band(const std::string& text, const RenderOptions& options, int type_height,
+                           Image& out) {
+  impl_->render_band(text, options, type_height, out);
 }
 
 }  // namespace rotviz
