@@ -5,6 +5,7 @@ add_library(rotviz_scene STATIC
   color.cpp
   csv_log.cpp
   definitions.cpp
+  did_you_mean.cpp
   euroc_log.cpp
   evaluate.cpp
   expression.cpp

@@ -1,5 +1,6 @@
 #include "scene/definitions.hpp"
 
+#include "scene/did_you_mean.hpp"
 #include "scene/json_field.hpp"
 #include "scene/scene_error.hpp"
 

@@ -1,12 +1,14 @@
 #include "scene/evaluate.hpp"
 
+#include "scene/did_you_mean.hpp"
 #include "scene/frame_style.hpp"
 #include "scene/gimbal.hpp"
 #include "scene/orbit.hpp"
 #include "scene/readout.hpp"
-#include "scene/sphere_grid.hpp"
 #include "scene/scene_error.hpp"
+#include "scene/sphere_grid.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace rotviz::scene {
@@ -239,26 +241,64 @@ Value camera_value(const Variables& vars, const char* name) {
   return *v;
 }
 
+// The start of the paths of `d`'s errors: its file, or its name for a description built in code.
+const std::string& origin_of(const SceneDescription& d) {
+  return d.origin.empty() ? d.name : d.origin;
+}
+
+// The names an expression of `d` may read at a frame (did_you_mean.hpp's bound picks among them).
+std::vector<std::string> names_in_scope(const SceneDescription& d, const ParameterSet& params) {
+  std::vector<std::string> names = {"t", "frame", "frames", "time", "pi", "tau", "deg"};
+  for (const ParameterSpec& p : params.specs()) names.push_back(p.name);
+  for (const auto& entry : d.definitions.expressions) names.push_back(entry.first);
+  return names;
+}
+
+// `e` placed at `where`, an unknown name with the close names of the scene.
+SceneError placed_error(const std::string& where, const SceneError& e, const SceneDescription& d,
+                        const ParameterSet& params) {
+  if (const auto* unknown = dynamic_cast<const UnknownName*>(&e)) {
+    return placed(where, SceneError(std::string(e.what()) +
+                                    did_you_mean(unknown->name(), names_in_scope(d, params))));
+  }
+  return placed(where, e);
+}
+
 }  // namespace
 
 int frame_count(const SceneDescription& d, const ParameterSet& params) {
   const Variables vars = [&](const std::string& n) { return params.variable(n); };
-  if (d.timeline.duration) {
-    const double seconds = d.timeline.duration->scalar(vars);
-    const double n = std::round(seconds * d.timeline.fps) + (d.timeline.loop ? 0 : 1);
-    if (!(seconds > 0 && n >= 1 && n <= kMaxFrames)) {
-      throw SceneError(d.name + ": the duration must be positive and give 1.." +
-                       std::to_string(kMaxFrames) + " frames at " + std::to_string(d.timeline.fps) +
-                       " fps, got " + std::to_string(seconds) + " s");
+  const std::string key = d.timeline.duration ? "duration" : "frames";
+  const std::string where = origin_of(d) + ".timeline." + key;
+  try {
+    if (d.timeline.duration) {
+      const double seconds = d.timeline.duration->scalar(vars);
+      const double n = std::round(seconds * d.timeline.fps) + (d.timeline.loop ? 0 : 1);
+      if (!(seconds > 0 && n >= 1 && n <= kMaxFrames)) {
+        throw SceneError(where + ": the duration must be positive and give 1.." +
+                         std::to_string(kMaxFrames) + " frames at " +
+                         std::to_string(d.timeline.fps) + " fps, got " + std::to_string(seconds) +
+                         " s");
+      }
+      return static_cast<int>(n);
+    }
+    const double n = d.timeline.frames.scalar(vars);
+    if (!(n >= 1 && n <= kMaxFrames) || n != std::floor(n)) {
+      throw SceneError(where + ": the frame count must be a whole number in [1, " +
+                       std::to_string(kMaxFrames) + "], got " + std::to_string(n));
     }
     return static_cast<int>(n);
+  } catch (const UnknownName& e) {
+    // The frame's own variables exist only once the frame count is known.
+    static const std::vector<std::string> per_frame = {"t", "frame", "frames", "time"};
+    if (std::find(per_frame.begin(), per_frame.end(), e.name()) == per_frame.end()) {
+      throw placed_error(where, e, d, params);
+    }
+    throw placed(where, SceneError(std::string(e.what()) + ": '" + e.name() +
+                                   "' is a variable of each frame, and \"" + key +
+                                   "\" decides how many frames there are, so it is read before "
+                                   "any frame: use parameters and numbers here"));
   }
-  const double n = d.timeline.frames.scalar(vars);
-  if (!(n >= 1 && n <= kMaxFrames) || n != std::floor(n)) {
-    throw SceneError(d.name + ": the frame count must be a whole number in [1, " +
-                     std::to_string(kMaxFrames) + "], got " + std::to_string(n));
-  }
-  return static_cast<int>(n);
 }
 
 double time_of(const SceneDescription& d, int frame, int frames) {
@@ -284,7 +324,7 @@ Scene evaluate(const SceneDescription& d, const ParameterSet& params, int frame,
                WorkBudget& budget) {
   const int frames = frame_count(d, params);
   if (frame < 0 || frame >= frames) {
-    throw SceneError(d.name + ": frame " + std::to_string(frame) + " is outside 0.." +
+    throw SceneError(origin_of(d) + ": frame " + std::to_string(frame) + " is outside 0.." +
                      std::to_string(frames - 1));
   }
   const TrackValues tracks(d.timeline, params);
@@ -317,7 +357,7 @@ Scene evaluate(const SceneDescription& d, const ParameterSet& params, int frame,
       if (e.visible.scalar(build.variables()) == 0.0) continue;
       std::visit(build, e.shape);
     } catch (const SceneError& err) {
-      throw SceneError(e.where + ": " + err.what());
+      throw placed_error(e.where, err, d, params);
     }
   }
   if (switched_on(params, "title", true)) {
@@ -326,7 +366,7 @@ Scene evaluate(const SceneDescription& d, const ParameterSet& params, int frame,
     try {
       s.caption = d.caption.format(build.variables(), params);
     } catch (const SceneError& err) {
-      throw SceneError(d.name + ".caption: " + err.what());
+      throw placed_error(origin_of(d) + ".caption", err, d, params);
     }
   }
   if (d.readout && switched_on(params, "readout", false)) {
@@ -335,7 +375,7 @@ Scene evaluate(const SceneDescription& d, const ParameterSet& params, int frame,
       s.readout = make_readout(d.readout->rotation.evaluate(build.variables(), params),
                                resolve_sequence(d.readout->sequence, params));
     } catch (const SceneError& err) {
-      throw SceneError(d.name + ".readout: " + err.what());
+      throw placed_error(origin_of(d) + ".readout", err, d, params);
     }
   }
   return s;

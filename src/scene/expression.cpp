@@ -1,5 +1,7 @@
 #include "scene/expression.hpp"
 
+#include "scene/did_you_mean.hpp"
+
 #include "scene/scene_error.hpp"
 #include "scene/scene_limits.hpp"
 
@@ -18,6 +20,7 @@ struct Expression::Node {
   double number = 0.0;
   std::string name;  // variable or function name
   std::string ops;   // binary: ops[i] joins children[i] and children[i + 1]; one of + - * / ^
+  std::size_t at = 0;  // name, call: the byte of the text where the name begins
   std::vector<std::shared_ptr<const Node>> children;
 };
 
@@ -152,6 +155,7 @@ class Parser {
       }
       auto n = std::make_shared<Node>();
       n->name = s_.substr(start, pos_ - start);
+      n->at = start;
       if (accept('(')) {
         n->kind = Node::Kind::call;
         if (!accept(')')) {
@@ -176,6 +180,12 @@ class Parser {
   throw SceneError("expression '" + text + "': " + what);
 }
 
+// An error of the value as a whole: "WHERE: expression 'TEXT': WHAT", or without the place.
+[[noreturn]] void value_error(const std::string& where, const std::string& text,
+                              const std::string& what) {
+  throw SceneError((where.empty() ? "" : where + ": ") + "expression '" + text + "': " + what);
+}
+
 class Evaluator {
  public:
   Evaluator(const std::string& text, const Variables& vars) : text_(text), vars_(vars) {}
@@ -190,7 +200,7 @@ class Evaluator {
         return Value::of(v);
       }
       case Node::Kind::name:
-        return lookup(n.name);
+        return lookup(n);
       case Node::Kind::negate: {
         Value v = eval(*n.children[0]);
         v.scalar = -v.scalar;
@@ -209,12 +219,15 @@ class Evaluator {
   }
 
  private:
-  Value lookup(const std::string& name) const {
+  Value lookup(const Node& n) const {
+    const std::string& name = n.name;
     if (name == "pi") return Value::of(M_PI);
     if (name == "tau") return Value::of(2 * M_PI);
     if (name == "deg") return Value::of(M_PI / 180.0);
     if (auto v = vars_ ? vars_(name) : std::nullopt) return *v;
-    type_error(text_, "unknown name '" + name + "'");
+    throw UnknownName("expression '" + text_ + "', column " + std::to_string(n.at + 1) +
+                          ": unknown name '" + name + "'",
+                      name);
   }
 
   double scalar(const Node& n, const char* role) const {
@@ -308,7 +321,12 @@ class Evaluator {
     if (f == "x") { want(1); return Value::of(vec(0).x()); }
     if (f == "y") { want(1); return Value::of(vec(0).y()); }
     if (f == "z") { want(1); return Value::of(vec(0).z()); }
-    type_error(text_, "unknown function '" + f + "'");
+    static const std::vector<std::string> functions = {
+        "sin",   "cos",   "tan",       "asin", "acos",  "atan", "sqrt",       "abs",
+        "floor", "atan2", "min",       "max",  "clamp", "lerp", "smoothstep", "norm",
+        "dot",   "cross", "normalize", "vec",  "x",     "y",    "z"};
+    throw SceneError("expression '" + text_ + "', column " + std::to_string(n.at + 1) +
+                     ": unknown function '" + f + "'" + did_you_mean(f, functions));
   }
 
   const std::string& text_;
@@ -362,30 +380,44 @@ Expression Expression::constant(const Eigen::Vector3d& value) {
   return e;
 }
 
+Expression Expression::placed(const std::string& where) const {
+  Expression e = *this;
+  e.where_ = where;
+  return e;
+}
+
 Value Expression::evaluate(const Variables& variables) const {
-  const Value v = Evaluator(text_, variables).eval(*root_);
-  const bool finite = v.is_vector ? v.vector.allFinite() : std::isfinite(v.scalar);
-  if (!finite) type_error(text_, "the result is not a finite number");
-  return v;
+  try {
+    const Value v = Evaluator(text_, variables).eval(*root_);
+    const bool finite = v.is_vector ? v.vector.allFinite() : std::isfinite(v.scalar);
+    if (!finite) type_error(text_, "the result is not a finite number");
+    return v;
+  } catch (const UnknownName& e) {
+    if (where_.empty()) throw;
+    throw UnknownName(scene::placed(where_, e).what(), e.name());
+  } catch (const SceneError& e) {
+    if (where_.empty()) throw;
+    throw scene::placed(where_, e);
+  }
 }
 
 double Expression::scalar(const Variables& variables) const {
   const Value v = evaluate(variables);
-  if (v.is_vector) type_error(text_, "expected a number, got a vector");
+  if (v.is_vector) value_error(where_, text_, "expected a number, got a vector");
   return v.scalar;
 }
 
 Eigen::Vector3d Expression::vector(const Variables& variables) const {
   const Value v = evaluate(variables);
-  if (!v.is_vector) type_error(text_, "expected a vector [x, y, z], got a number");
+  if (!v.is_vector) value_error(where_, text_, "expected a vector [x, y, z], got a number");
   return v.vector;
 }
 
 int Expression::count(const Variables& variables, const char* what, int lo, int hi) const {
   const double n = std::round(scalar(variables));
   if (!(n >= lo && n <= hi)) {
-    throw SceneError(std::string(what) + " must lie in [" + std::to_string(lo) + ", " +
-                     std::to_string(hi) + "]");
+    throw SceneError((where_.empty() ? "" : where_ + ": ") + what + " must lie in [" +
+                     std::to_string(lo) + ", " + std::to_string(hi) + "]");
   }
   return static_cast<int>(n);
 }

@@ -12,6 +12,8 @@
 // Constants: pi, tau, deg (= π/180, so `30 * deg` is 30° in radians).
 // Functions: sin cos tan asin acos atan atan2 sqrt abs floor min max clamp lerp smoothstep
 //            norm dot cross normalize vec, and x y z (a vector's components).
+#include "scene/scene_error.hpp"
+
 #include <Eigen/Core>
 
 #include <functional>
@@ -35,6 +37,18 @@ struct Value {
 /// Looks a name up; returns nothing for an unknown name.
 using Variables = std::function<std::optional<Value>(const std::string& name)>;
 
+/// An evaluation read a name that no variable, parameter or definition has; name() is that
+/// name, for suggestions and explanations by the caller who knows the names in scope.
+class UnknownName : public SceneError {
+ public:
+  UnknownName(const std::string& what, std::string name)
+      : SceneError(what), name_(std::move(name)) {}
+  const std::string& name() const { return name_; }
+
+ private:
+  std::string name_;
+};
+
 class Expression {
  public:
   /// Parses `text`; throws SceneError naming the column and what was expected.
@@ -51,6 +65,9 @@ class Expression {
   /// The names this expression reads (for checking a scene against its parameters).
   std::vector<std::string> names() const;
   const std::string& text() const { return text_; }
+  /// This expression read from the place `where` (a JSON path, "FILE.elements[2].to"): its
+  /// evaluation errors then begin with that place.
+  Expression placed(const std::string& where) const;
   /// The number of nodes of the parsed tree: the work of one evaluation.
   std::size_t size() const { return size_; }
 
@@ -59,6 +76,7 @@ class Expression {
  private:
   std::shared_ptr<const Node> root_;
   std::string text_;
+  std::string where_;
   std::size_t size_ = 1;
 };
 

@@ -1,8 +1,13 @@
 #pragma once
 // The fields of one JSON object of the scene format (an element type, the camera block, a
-// timeline track, …): key, kind, default, range and description. The parsers read their keys,
-// required fields and defaults from these tables, and `rotviz schema` writes the same tables as
-// a JSON Schema (scene_schema.hpp), so the format and its schema cannot drift apart.
+// timeline track, …): key, kind, default, range, lengths, allowed words and description. These
+// tables are the one statement of the format: FieldTable::check enforces every one of them
+// (keys, JSON types, required fields, words, patterns, lengths, counts, ranges of numbers written
+// as numbers, the rules across fields) before a parser reads the object, the parsers take their
+// defaults from them, and `rotviz schema` writes the same tables as a JSON Schema
+// (scene_schema.hpp), so the format, its schema and its error messages cannot drift apart. What
+// a parser still checks itself is what no table states: the value of an expression once
+// evaluated, a name's meaning, a rule between a value and another object.
 #include "scene/color.hpp"
 #include "scene/expression.hpp"
 #include "scene/text_template.hpp"
@@ -55,6 +60,7 @@ struct Field {
   std::size_t count = 0, limit = 0;
   std::vector<std::string> words;
   std::string pattern;  ///< text: an ECMA-262 regular expression the string matches
+  std::string pattern_words;  ///< what `pattern` allows, in words, for the error message
   std::string ref;
   FieldKind item = FieldKind::any;  ///< keys: the kind of each key's value
 
@@ -66,7 +72,7 @@ struct Field {
   Field one_of(std::vector<std::string> words) const;
   Field refers(std::string ref) const;
   Field of(FieldKind item) const;
-  Field matching(std::string pattern) const;
+  Field matching(std::string pattern, std::string words) const;
 };
 
 /// The fields of one object; `name` is its $defs entry in the schema.
@@ -83,14 +89,34 @@ struct FieldTable {
 
   /// The field `key`; asserts that the table has it (a parser asking for another is a bug).
   const Field& field(const std::string& key) const;
-  /// Throws SceneError if `j` is not an object or has a key the table does not list (the
-  /// message lists the allowed keys in table order).
-  void check_keys(const nlohmann::json& j, const std::string& where) const;
+  /// Throws SceneError, naming the place ("WHERE.key: …"), if `j` breaks the table: not an
+  /// object, a key the table does not list (with did-you-mean, then the allowed keys in table
+  /// order), a required field missing, a value of the wrong JSON type for its kind, a word not
+  /// among `words`, a text outside its lengths or `pattern`, a list of the wrong length, a
+  /// number written as a number outside [minimum, maximum], or a rule across fields broken.
+  void check(const nlohmann::json& j, const std::string& where) const;
+  /// The keys, in table order.
+  std::vector<std::string> keys() const;
   /// The expression `key`: a required field must be present; an optional one takes its default.
   Expression expression(const nlohmann::json& j, const std::string& key,
                         const std::string& where) const;
   /// The colour `key`, or its default colour name.
   Color color(const nlohmann::json& j, const std::string& key, const std::string& where) const;
+  /// The readers below take values `check` has passed: they read, they do not check again.
+  /// The string `key` (a text or a word), or its default ("" without one).
+  std::string string(const nlohmann::json& j, const std::string& key) const;
+  /// The flag `key`, or its default (false without one).
+  bool flag(const nlohmann::json& j, const std::string& key) const;
+  /// The text `key` with {expression} fields, or an empty text.
+  TextTemplate text(const nlohmann::json& j, const std::string& key,
+                    const std::string& where) const;
+  /// The texts `key` (exactly out.size() of them, by the table), when present; absent leaves
+  /// `out` as it is.
+  void texts(const nlohmann::json& j, const std::string& key, std::vector<TextTemplate>& out,
+             const std::string& where) const;
+  /// The list `key` of expressions (scalars, vectors), or its default (JSON text).
+  std::vector<Expression> expressions(const nlohmann::json& j, const std::string& key,
+                                      const std::string& where) const;
 };
 
 /// The element tables prefix every element's fields with these two.

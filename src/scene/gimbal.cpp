@@ -172,13 +172,8 @@ const FieldTable& gimbal_fields() {
 GimbalElement parse_gimbal(const nlohmann::json& j, const std::string& where,
                            const RotationLookup& rotations) {
   const FieldTable& t = gimbal_fields();
-  t.check_keys(j, where);
   GimbalElement g;
-  const nlohmann::json& seq = require(j, "sequence", where);
-  if (!seq.is_string()) {
-    throw SceneError(where + ".sequence: expected a sequence string such as \"ZYZ\"");
-  }
-  g.sequence = seq.get<std::string>();
+  g.sequence = t.string(j, "sequence");
   if (g.sequence.empty() || g.sequence[0] != '$') {
     try {
       so3::parse_sequence(g.sequence);
@@ -186,21 +181,11 @@ GimbalElement parse_gimbal(const nlohmann::json& j, const std::string& where,
       throw SceneError(where + ".sequence: " + e.what());
     }
   }
-  const bool has_angles = j.contains("angles"), has_rotation = j.contains("rotation");
-  if (has_angles == has_rotation) {
-    throw SceneError(where + ": a gimbal needs exactly one of \"angles\" and \"rotation\"");
+  if (j.contains("angles")) g.angles = t.expressions(j, "angles", where);
+  if (j.contains("rotation")) {
+    g.rotation = RotationSpec::parse(j["rotation"], where + ".rotation", rotations);
   }
-  if (has_angles) g.angles = parse_expressions(j["angles"], 3, where + ".angles");
-  if (has_rotation) g.rotation = RotationSpec::parse(j["rotation"], where + ".rotation", rotations);
-  if (j.contains("branch")) {
-    if (!has_rotation) throw SceneError(where + ".branch: only with \"rotation\"");
-    const nlohmann::json& b = j["branch"];
-    const std::string branch = b.is_string() ? b.get<std::string>() : "";
-    if (branch != "canonical" && branch != "alternate") {
-      throw SceneError(where + ".branch: expected \"canonical\" or \"alternate\"");
-    }
-    g.alternate = branch == "alternate";
-  }
+  g.alternate = t.string(j, "branch") == "alternate";
   g.origin = t.expression(j, "origin", where);
   g.scale = t.expression(j, "scale", where);
   g.frame = t.expression(j, "frame", where);

@@ -56,8 +56,9 @@ struct GimbalElement {
   Expression labels = Expression::constant(1.0);
 };
 
-/// Reads the JSON form above. Unknown keys, a bad sequence string, both or neither of "angles"
-/// and "rotation", and "branch" without "rotation" are SceneErrors naming `where`.
+/// Reads the JSON form above. Precondition: `j` passed gimbal_fields().check (keys, types, one
+/// of "angles" and "rotation", "branch" only with "rotation"). A sequence string that names no
+/// Euler sequence is a SceneError naming `where`.
 GimbalElement parse_gimbal(const nlohmann::json& j, const std::string& where,
                            const RotationLookup& rotations = {});
 /// The gimbal element's fields (table "gimbal").

@@ -1,5 +1,6 @@
 #include "scene/json_field.hpp"
 
+#include "scene/did_you_mean.hpp"
 #include "scene/scene_error.hpp"
 #include "scene/scene_limits.hpp"
 
@@ -77,11 +78,18 @@ void check_keys(const nlohmann::json& j, const std::string& where,
     const bool known =
         std::any_of(allowed.begin(), allowed.end(), [&](const char* a) { return item.key() == a; });
     if (!known) {
-      std::string list;
-      for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
-      throw SceneError(where + ": unknown key '" + item.key() + "' (allowed: " + list + ")");
+      throw SceneError(
+          where + ": " +
+          unknown_key(item.key(), std::vector<std::string>(allowed.begin(), allowed.end())));
     }
   }
+}
+
+std::string unknown_key(const std::string& key, const std::vector<std::string>& allowed) {
+  std::string list;
+  for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
+  return "unknown key '" + printable_text(key, kQuotedChars) + "'" + did_you_mean(key, allowed) +
+         " (allowed: " + list + ")";
 }
 
 const nlohmann::json& require(const nlohmann::json& j, const char* key, const std::string& where) {
@@ -92,8 +100,8 @@ const nlohmann::json& require(const nlohmann::json& j, const char* key, const st
 
 Expression parse_expression(const nlohmann::json& j, const std::string& where) {
   try {
-    if (j.is_number()) return Expression::constant(j.get<double>());
-    if (j.is_string()) return Expression::parse(j.get<std::string>());
+    if (j.is_number()) return Expression::constant(j.get<double>()).placed(where);
+    if (j.is_string()) return Expression::parse(j.get<std::string>()).placed(where);
     if (j.is_array() && j.size() == 3) {
       std::string text = "[";
       for (std::size_t i = 0; i < 3; ++i) {
@@ -106,7 +114,7 @@ Expression parse_expression(const nlohmann::json& j, const std::string& where) {
         }
         text += i < 2 ? ", " : "]";
       }
-      return Expression::parse(text);
+      return Expression::parse(text).placed(where);
     }
   } catch (const SceneError& e) {
     throw SceneError(where + ": " + e.what());
@@ -132,7 +140,7 @@ std::vector<Expression> parse_expressions(const nlohmann::json& j, std::size_t c
 Expression expression_or(const nlohmann::json& j, const char* key, const char* fallback,
                          const std::string& where) {
   const auto it = j.find(key);
-  if (it == j.end()) return Expression::parse(fallback);
+  if (it == j.end()) return Expression::parse(fallback).placed(where + "." + key);
   return parse_expression(*it, where + "." + key);
 }
 
@@ -142,7 +150,7 @@ double constant_scalar(const nlohmann::json& j, const char* key, const char* fal
   try {
     return e.scalar(nullptr);
   } catch (const SceneError& err) {
-    throw SceneError(where + "." + key + ": " + err.what());
+    throw placed(where + "." + key, err);
   }
 }
 
@@ -158,22 +166,6 @@ Color parse_color_field(const nlohmann::json& j, const std::string& where) {
 Color color_or(const nlohmann::json& j, const char* key, const char* fallback,
                const std::string& where) {
   return j.contains(key) ? parse_color_field(j[key], where + "." + key) : parse_color(fallback);
-}
-
-void parse_texts(const nlohmann::json& j, const char* key, std::vector<TextTemplate>& out,
-                 const char* what, const std::string& where) {
-  const auto it = j.find(key);
-  if (it == j.end()) return;
-  const std::string here = where + "." + key;
-  if (!it->is_array() || it->size() != out.size() ||
-      !std::all_of(it->begin(), it->end(), [](const nlohmann::json& t) { return t.is_string(); })) {
-    static const char* const words[] = {"no", "one", "two", "three", "four", "five"};
-    const std::string count = out.size() < 6 ? words[out.size()] : std::to_string(out.size());
-    throw SceneError(here + ": expected " + count + " strings, for " + what);
-  }
-  for (std::size_t i = 0; i < out.size(); ++i) {
-    out[i] = TextTemplate::parse((*it)[i].get<std::string>(), here + "[" + std::to_string(i) + "]");
-  }
 }
 
 }  // namespace rotviz::scene

@@ -26,6 +26,8 @@ void check_keys(const nlohmann::json& j, const std::string& where,
                 std::initializer_list<const char*> allowed);
 void check_keys(const nlohmann::json& j, const std::string& where,
                 const std::vector<const char*>& allowed);
+/// "unknown key 'K' (did you mean …?) (allowed: …)" (did_you_mean.hpp's bound), for messages.
+std::string unknown_key(const std::string& key, const std::vector<std::string>& allowed);
 /// The member `key`; throws SceneError if it is missing.
 const nlohmann::json& require(const nlohmann::json& j, const char* key, const std::string& where);
 /// A number, an expression string, or [x, y, z] of numbers or expression strings.
@@ -33,10 +35,6 @@ Expression parse_expression(const nlohmann::json& j, const std::string& where);
 /// An array of exactly `count` numbers or expression strings.
 std::vector<Expression> parse_expressions(const nlohmann::json& j, std::size_t count,
                                           const std::string& where);
-/// `j[key]`, when present, as exactly `out.size()` texts with {expression} fields, for `what`
-/// (e.g. "the x, y and z arrows"); absent leaves `out` as it is.
-void parse_texts(const nlohmann::json& j, const char* key, std::vector<TextTemplate>& out,
-                 const char* what, const std::string& where);
 /// `j[key]` as an expression, or `fallback` (itself an expression text) when absent.
 Expression expression_or(const nlohmann::json& j, const char* key, const char* fallback,
                          const std::string& where);

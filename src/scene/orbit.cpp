@@ -57,7 +57,6 @@ const FieldTable& orbit_fields() {
 
 OrbitElement parse_orbit(const nlohmann::json& j, const std::string& where) {
   const FieldTable& t = orbit_fields();
-  t.check_keys(j, where);
   OrbitElement o;
   o.axis = t.expression(j, "axis", where);
   o.point = t.expression(j, "point", where);
@@ -70,7 +69,7 @@ OrbitElement parse_orbit(const nlohmann::json& j, const std::string& where) {
   o.radius = t.expression(j, "radius", where);
   o.color = t.color(j, "color", where);
   o.marker_color = t.color(j, "marker_color", where);
-  parse_texts(j, "labels", o.labels, "p and R p", where);
+  t.texts(j, "labels", o.labels, where);
   return o;
 }
 

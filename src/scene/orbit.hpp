@@ -34,7 +34,8 @@ struct OrbitElement {
 };
 
 /// Reads {"type": "orbit", "axis", "angle", "point", "from", "to", "samples", "ticks",
-/// "arrows", "radius", "color", "marker_color", "labels"}; throws SceneError.
+/// "arrows", "radius", "color", "marker_color", "labels"}. Precondition: `j`
+/// passed orbit_fields().check; throws SceneError for a malformed expression or text.
 OrbitElement parse_orbit(const nlohmann::json& j, const std::string& where);
 /// The orbit element's fields (table "orbit").
 const FieldTable& orbit_fields();

@@ -1,5 +1,6 @@
 #include "scene/parameter.hpp"
 
+#include "scene/did_you_mean.hpp"
 #include "scene/scene_error.hpp"
 
 #include <algorithm>
@@ -14,21 +15,6 @@ std::string number_text(double v) {
   s.precision(6);
   s << v;
   return s.str();
-}
-
-std::size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = up;
-    }
-  }
-  return row[b.size()];
 }
 
 std::string join(const std::vector<std::string>& items) {
@@ -83,9 +69,10 @@ void check_value(const ParameterSpec& spec, const ParameterValue& value) {
         throw SceneError(where + " takes a whole number, not " + number_text(*d));
       }
       if ((spec.min && *d < *spec.min) || (spec.max && *d > *spec.max)) {
-        throw SceneError(where + " = " + number_text(*d) + " is outside its range [" +
-                         (spec.min ? number_text(*spec.min) : "-inf") + ", " +
-                         (spec.max ? number_text(*spec.max) : "inf") + "]");
+        // An angle in radians and degrees, as `rotviz describe` shows it.
+        throw SceneError(where + " = " + format_value(spec, *d) + " is outside its range [" +
+                         (spec.min ? format_value(spec, *spec.min) : "-inf") + ", " +
+                         (spec.max ? format_value(spec, *spec.max) : "inf") + "]");
       }
       return;
     }
@@ -205,20 +192,6 @@ std::optional<Value> ParameterSet::variable(const std::string& name) const {
   if (const auto* b = std::get_if<bool>(&it->second)) return Value::of(*b ? 1.0 : 0.0);
   if (const auto* v = std::get_if<Eigen::Vector3d>(&it->second)) return Value::of(*v);
   return std::nullopt;  // choices are text, read by the fields that take them
-}
-
-std::vector<std::string> suggestions(const std::string& name,
-                                     const std::vector<std::string>& candidates) {
-  std::vector<std::pair<std::size_t, std::string>> scored;
-  for (const std::string& c : candidates) {
-    const std::size_t d = edit_distance(name, c);
-    const bool prefix = c.rfind(name, 0) == 0 && !name.empty();
-    if (d <= 3 || prefix) scored.emplace_back(prefix ? 0 : d, c);
-  }
-  std::stable_sort(scored.begin(), scored.end());
-  std::vector<std::string> out;
-  for (std::size_t i = 0; i < scored.size() && i < 3; ++i) out.push_back(scored[i].second);
-  return out;
 }
 
 }  // namespace rotviz::scene

@@ -64,8 +64,4 @@ class ParameterSet {
   std::map<std::string, ParameterValue> values_;
 };
 
-/// The names in `candidates` closest to `name` (edit distance ≤ 3), best first, at most 3.
-std::vector<std::string> suggestions(const std::string& name,
-                                     const std::vector<std::string>& candidates);
-
 }  // namespace rotviz::scene

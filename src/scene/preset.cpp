@@ -1,5 +1,6 @@
 #include "scene/preset.hpp"
 
+#include "scene/did_you_mean.hpp"
 #include "scene/embedded_file.hpp"
 #include "scene/scene_error.hpp"
 

@@ -90,7 +90,6 @@ const FieldTable& quaternion_path_fields() {
 QuaternionPathElement parse_quaternion_path(const nlohmann::json& j, const std::string& where,
                                             const RotationLookup& rotations) {
   const FieldTable& t = quaternion_path_fields();
-  t.check_keys(j, where);
   QuaternionPathElement e;
   e.rotation = RotationSpec::parse(require(j, "rotation", where), where + ".rotation", rotations);
   e.pole = t.expression(j, "pole", where);
@@ -102,7 +101,7 @@ QuaternionPathElement parse_quaternion_path(const nlohmann::json& j, const std::
   e.thickness = t.expression(j, "thickness", where);
   e.color = t.color(j, "color", where);
   e.antipode_color = t.color(j, "antipode_color", where);
-  parse_texts(j, "labels", e.labels, "q and −q", where);
+  t.texts(j, "labels", e.labels, where);
   return e;
 }
 

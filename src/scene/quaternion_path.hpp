@@ -38,7 +38,8 @@ struct QuaternionPathElement {
 };
 
 /// Reads {"type": "quaternion_path", "rotation", "pole", "center", "radius", "from", "to",
-/// "samples", "thickness", "color", "antipode_color", "labels"}; throws SceneError.
+/// "samples", "thickness", "color", "antipode_color", "labels"}. Precondition: `j`
+/// passed quaternion_path_fields().check; throws SceneError for a malformed expression or text.
 QuaternionPathElement parse_quaternion_path(const nlohmann::json& j, const std::string& where,
                                             const RotationLookup& rotations = {});
 /// The quaternion_path element's fields (table "quaternion_path").

@@ -55,7 +55,7 @@ const FieldTable& readout_fields() {
 
 ReadoutSpec parse_readout(const nlohmann::json& j, const std::string& where,
                           const RotationLookup& rotations) {
-  readout_fields().check_keys(j, where);
+  readout_fields().check(j, where);
   ReadoutSpec r;
   r.rotation = RotationSpec::parse(require(j, "rotation", where), where + ".rotation", rotations);
   if (j.contains("sequence")) {

@@ -110,14 +110,14 @@ RotationSpec RotationSpec::parse(const nlohmann::json& j, const std::string& whe
   } else if (key == "axis_angle") {
     r.kind = Kind::axis_angle;
     const FieldTable& t = axis_angle_fields();
-    t.check_keys(value, here);
+    t.check(value, here);
     r.numbers = {t.expression(value, "axis", here), t.expression(value, "angle", here)};
   } else if (key == "quat") {
     r.kind = Kind::quat;
     r.numbers = parse_expressions(value, 4, here);
   } else if (key == "euler") {
     r.kind = Kind::euler;
-    euler_fields().check_keys(value, here);
+    euler_fields().check(value, here);
     const nlohmann::json& seq = require(value, "seq", here);
     if (!seq.is_string())
       throw SceneError(here + ".seq: expected a sequence string such as \"ZYZ\"");
@@ -148,7 +148,7 @@ RotationSpec RotationSpec::parse(const nlohmann::json& j, const std::string& whe
   } else if (key == "slerp") {
     r.kind = Kind::slerp;
     const FieldTable& t = slerp_fields();
-    t.check_keys(value, here);
+    t.check(value, here);
     r.factors = {parse(require(value, "from", here), here + ".from", rotations),
                  parse(require(value, "to", here), here + ".to", rotations)};
     r.numbers = {t.expression(value, "t", here)};

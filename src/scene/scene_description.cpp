@@ -1,6 +1,7 @@
 #include "scene/scene_description.hpp"
 
 #include "scene/definitions.hpp"
+#include "scene/did_you_mean.hpp"
 #include "scene/json_field.hpp"
 #include "scene/scene_error.hpp"
 #include "scene/scene_limits.hpp"
@@ -17,11 +18,14 @@ namespace rotviz::scene {
 const FieldTable& scene_fields() {
   static const FieldTable t{
       "scene",
-      "a rotviz scene: parameters, a timeline, a camera and the elements drawn (docs/scene-format.md)",
+      "a rotviz scene: parameters, a timeline, a camera and the elements drawn "
+      "(docs/scene-format.md)",
       {Field("name", FieldKind::text,
              "the scene's name, also the default output file renders/NAME.png")
            .sized(1, kMaxNameLength)
-           .matching("^[A-Za-z0-9_-][A-Za-z0-9_.-]*$")
+           .matching("^[A-Za-z0-9_-][A-Za-z0-9_.-]*$",
+                     "1 to " + std::to_string(kMaxNameLength) +
+                         " of the characters A-Z a-z 0-9 - _ ., not starting with '.'")
            .needed(),
        Field("title", FieldKind::text, "drawn at the top of the figure").sized(0, kMaxTextBytes),
        Field("caption", FieldKind::text,
@@ -34,15 +38,13 @@ const FieldTable& scene_fields() {
        Field("readout", FieldKind::object,
              "a rotation shown in all five coordinate systems (adds the parameter `readout`)")
            .refers("readout"),
-       Field("table", FieldKind::object, "a table of text drawn beside the figure")
-           .refers("table"),
+       Field("table", FieldKind::object, "a table of text drawn beside the figure").refers("table"),
        Field("labels", FieldKind::flag, "draw the text labels of axes, vectors, points and angles")
            .defaults("true"),
        Field("show_title", FieldKind::flag,
              "draw the scene's title at the top and its caption at the bottom")
            .defaults("true"),
-       Field("timeline", FieldKind::object, "frames, rate and keyframed tracks")
-           .refers("timeline"),
+       Field("timeline", FieldKind::object, "frames, rate and keyframed tracks").refers("timeline"),
        Field("camera", FieldKind::object,
              "the defaults of the camera parameters camera.projection, camera.azimuth, …")
            .refers("camera"),
@@ -129,86 +131,29 @@ namespace {
 
 using nlohmann::json;
 
-std::string string_field(const json& j, const char* key, const std::string& where,
-                         const std::string& fallback) {
-  const auto it = j.find(key);
-  if (it == j.end()) return fallback;
-  if (!it->is_string()) throw SceneError(where + "." + key + ": expected a string");
-  return it->get<std::string>();
+std::string join(const std::vector<std::string>& items) {
+  std::string out;
+  for (const std::string& s : items) out += (out.empty() ? "" : ", ") + s;
+  return out;
 }
 
-// A title or description: bounded, since the title is copied into every PNG written.
-std::string bounded_text(const json& j, const char* key, const std::string& where) {
-  std::string text = string_field(j, key, where, "");
-  if (text.size() > kMaxTextBytes) {
-    throw SceneError(where + "." + key + ": " + std::to_string(text.size()) +
-                     " bytes; the limit is " + std::to_string(kMaxTextBytes));
-  }
-  return text;
+// A message about a value, preceded by the value as the file wrote it when that was an
+// expression ("'400 * deg': parameter 'a' = 6.98132 (400°) is outside …"), so the reader sees
+// the units they used.
+std::string as_written(const json& value, const std::string& message) {
+  if (!value.is_string()) return message;
+  return "'" + printable_text(value.get<std::string>(), kQuotedChars) + "': " + message;
 }
 
-// The scene's name names the default output file renders/NAME.png, so it must be a plain file
-// name: no '/', no "..", nothing hidden.
-std::string scene_name(const json& j, const std::string& origin) {
-  const std::string name = string_field(j, "name", origin, "");
-  if (name.empty()) throw SceneError(origin + ": a scene needs a \"name\"");
-  const bool plain = std::all_of(name.begin(), name.end(), [](char c) {
-    return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.';
-  });
-  if (!plain || name.size() > kMaxNameLength || name[0] == '.') {
-    throw SceneError(origin + ".name: '" + printable_text(name, kMaxNameLength) +
-                     "' is not allowed (1 to " + std::to_string(kMaxNameLength) +
-                     " of the characters A-Z a-z 0-9 - _ ., not starting with '.')");
-  }
-  return name;
-}
-
-// A list member of at most `limit` entries; an empty list when absent.
-const json& bounded_list(const json& j, const char* key, std::size_t limit,
-                         const std::string& where) {
-  static const json empty = json::array();
-  const auto it = j.find(key);
-  if (it == j.end()) return empty;
-  if (!it->is_array()) throw SceneError(where + "." + key + ": expected a list");
-  if (it->size() > limit) {
-    throw SceneError(where + "." + key + ": " + std::to_string(it->size()) +
-                     " entries; the limit is " + std::to_string(limit));
-  }
-  return *it;
-}
 Eigen::Vector3d constant_vector(const Expression& e, const std::string& where) {
   try {
     return e.vector(nullptr);
   } catch (const SceneError& err) {
-    throw SceneError(where + ": " + err.what());
+    throw placed(where, err);
   }
 }
 
-// An optional text with {expression} fields, empty when absent.
-TextTemplate text_field(const nlohmann::json& j, const char* key, const std::string& where) {
-  const auto it = j.find(key);
-  if (it == j.end()) return {};
-  if (!it->is_string()) throw SceneError(where + "." + key + ": expected a string");
-  return TextTemplate::parse(it->get<std::string>(), where + "." + key);
-}
-
-// An optional boolean member, false when absent.
-bool flag(const json& j, const char* key, const std::string& where) {
-  const auto it = j.find(key);
-  if (it == j.end()) return false;
-  if (!it->is_boolean()) throw SceneError(where + "." + key + ": expected true or false");
-  return it->get<bool>();
-}
-
-ParameterType parse_type(const std::string& s, const std::string& where) {
-  std::string allowed;
-  for (ParameterType t : parameter_types()) {
-    if (s == to_string(t)) return t;
-    allowed += std::string(allowed.empty() ? "" : ", ") + to_string(t);
-  }
-  throw SceneError(where + ".type: unknown type '" + s + "' (allowed: " + allowed + ")");
-}
-
+// A parameter's "default", read as its "type" says.
 ParameterValue json_value(const ParameterSpec& spec, const json& j, const std::string& where) {
   try {
     switch (spec.type) {
@@ -224,34 +169,46 @@ ParameterValue json_value(const ParameterSpec& spec, const json& j, const std::s
         return parse_expression(j, where).scalar(nullptr);
     }
   } catch (const SceneError& e) {
+    if (std::string(e.what()).rfind(where, 0) == 0) throw;
+    throw SceneError(where + ": " + e.what());
+  }
+}
+
+// A constant bound or default of a parameter, kept with the text the file wrote for messages.
+double parameter_constant(const json& j, const std::string& where) {
+  try {
+    return parse_expression(j, where).scalar(nullptr);
+  } catch (const SceneError& e) {
+    if (std::string(e.what()).rfind(where, 0) == 0) throw;
     throw SceneError(where + ": " + e.what());
   }
 }
 
 ParameterSpec parse_parameter(const json& j, const std::string& where) {
   const FieldTable& t = parameter_fields();
-  t.check_keys(j, where);
+  t.check(j, where);
   ParameterSpec p;
-  p.name = string_field(j, "name", where, "");
-  if (p.name.empty()) throw SceneError(where + ": a parameter needs a non-empty \"name\"");
-  const std::string here = where + " ('" + p.name + "')";
-  p.type = parse_type(string_field(j, "type", here, ""), here);
-  p.description = string_field(j, "description", here, "");
-  if (j.contains("min")) p.min = parse_expression(j["min"], here + ".min").scalar(nullptr);
-  if (j.contains("max")) p.max = parse_expression(j["max"], here + ".max").scalar(nullptr);
+  p.name = t.string(j, "name");
+  p.type =
+      *std::find_if(parameter_types().begin(), parameter_types().end(),
+                    [&](ParameterType type) { return t.string(j, "type") == to_string(type); });
+  p.description = t.string(j, "description");
+  if (j.contains("min")) p.min = parameter_constant(j["min"], where + ".min");
+  if (j.contains("max")) p.max = parameter_constant(j["max"], where + ".max");
   if (j.contains("choices")) {
-    const json& choices = bounded_list(j, "choices", t.field("choices").limit, here);
-    if (choices.empty()) throw SceneError(here + ".choices: expected a non-empty list of strings");
-    for (const json& c : choices) {
-      if (!c.is_string()) throw SceneError(here + ".choices: expected strings");
-      p.choices.push_back(c.get<std::string>());
-    }
+    for (const json& c : j["choices"]) p.choices.push_back(c.get<std::string>());
   }
+  // A rule between two fields' values that the table does not state (the schema does).
   if (p.type == ParameterType::choice && p.choices.empty()) {
-    throw SceneError(here + ": a choice parameter needs \"choices\"");
+    throw SceneError(where + ": a choice parameter needs \"choices\"");
   }
-  p.default_value = json_value(p, require(j, "default", here), here + ".default");
-  check_value(p, p.default_value);
+  const std::string here = where + ".default";
+  p.default_value = json_value(p, j["default"], here);
+  try {
+    check_value(p, p.default_value);
+  } catch (const SceneError& e) {
+    throw SceneError(here + ": " + as_written(j["default"], e.what()));
+  }
   return p;
 }
 
@@ -380,187 +337,203 @@ const FieldTable& label_fields() {
   return t;
 }
 
-// An optional boolean field of a table: its default when absent.
-bool table_flag(const FieldTable& t, const json& j, const char* key, const std::string& where) {
-  return j.contains(key) ? flag(j, key, where) : t.field(key).fallback == std::string("true");
+using Shape = decltype(Element::shape);
+
+// One element type: its table, and the reader of an object that passed the table's check.
+struct ElementType {
+  const FieldTable& (*fields)();
+  Shape (*parse)(const FieldTable& t, const json& j, const std::string& where,
+                 const RotationLookup& rotations);
+};
+
+const std::vector<ElementType>& element_types() {
+  static const std::vector<ElementType> types = {
+      {frame_fields,
+       [](const FieldTable& t, const json& j, const std::string& where,
+          const RotationLookup& rotations) -> Shape {
+         FrameElement f;
+         t.texts(j, "labels", f.labels, where);
+         if (j.contains("rotation")) {
+           f.rotation = RotationSpec::parse(j["rotation"], where + ".rotation", rotations);
+         }
+         f.origin = t.expression(j, "origin", where);
+         f.scale = t.expression(j, "scale", where);
+         f.world = t.string(j, "style") == "world";
+         return f;
+       }},
+      {arrow_fields,
+       [](const FieldTable& t, const json& j, const std::string& where,
+          const RotationLookup&) -> Shape {
+         return ArrowElement{t.expression(j, "from", where), t.expression(j, "to", where),
+                             t.expression(j, "radius", where), t.color(j, "color", where),
+                             t.text(j, "label", where)};
+       }},
+      {axis_fields,
+       [](const FieldTable& t, const json& j, const std::string& where,
+          const RotationLookup&) -> Shape {
+         return AxisElement{t.expression(j, "direction", where), t.expression(j, "through", where),
+                            t.expression(j, "length", where), t.color(j, "color", where),
+                            t.text(j, "label", where)};
+       }},
+      {sphere_fields,
+       [](const FieldTable& t, const json& j, const std::string& where,
+          const RotationLookup&) -> Shape {
+         return SphereElement{t.expression(j, "center", where), t.expression(j, "radius", where),
+                              t.color(j, "color", where), t.flag(j, "occluder"),
+                              t.text(j, "label", where)};
+       }},
+      {tube_fields,
+       [](const FieldTable& t, const json& j, const std::string& where,
+          const RotationLookup&) -> Shape {
+         TubeElement tube;
+         tube.hidden = t.flag(j, "hidden");
+         tube.points = t.expressions(j, "points", where);
+         tube.radius = t.expression(j, "radius", where);
+         tube.color = t.color(j, "color", where);
+         return tube;
+       }},
+      {trail_fields,
+       [](const FieldTable& t, const json& j, const std::string& where,
+          const RotationLookup& rotations) -> Shape {
+         TrailElement trail;
+         trail.label = t.text(j, "label", where);
+         trail.hidden = t.flag(j, "hidden");
+         trail.rotation = RotationSpec::parse(j["rotation"], where + ".rotation", rotations);
+         trail.point = t.expression(j, "point", where);
+         trail.from = t.expression(j, "from", where);
+         trail.to = t.expression(j, "to", where);
+         trail.samples = t.expression(j, "samples", where);
+         trail.radius = t.expression(j, "radius", where);
+         trail.color = t.color(j, "color", where);
+         return trail;
+       }},
+      {ring_fields,
+       [](const FieldTable& t, const json& j, const std::string& where,
+          const RotationLookup&) -> Shape {
+         return RingElement{t.expression(j, "center", where), t.expression(j, "normal", where),
+                            t.expression(j, "radius", where), t.expression(j, "thickness", where),
+                            t.color(j, "color", where),       t.text(j, "label", where)};
+       }},
+      {gimbal_fields,
+       [](const FieldTable&, const json& j, const std::string& where,
+          const RotationLookup& rotations) -> Shape { return parse_gimbal(j, where, rotations); }},
+      {sphere_grid_fields,
+       [](const FieldTable&, const json& j, const std::string& where,
+          const RotationLookup&) -> Shape { return parse_sphere_grid(j, where); }},
+      {orbit_fields,
+       [](const FieldTable&, const json& j, const std::string& where,
+          const RotationLookup&) -> Shape { return parse_orbit(j, where); }},
+      {patch_fields,
+       [](const FieldTable& t, const json& j, const std::string& where,
+          const RotationLookup&) -> Shape {
+         const std::vector<Expression> range = t.expressions(j, "theta", where);
+         return PatchElement{t.expression(j, "center", where),
+                             t.expression(j, "pole", where),
+                             t.expression(j, "radius", where),
+                             range[0],
+                             range[1],
+                             t.color(j, "color", where)};
+       }},
+      {quaternion_path_fields,
+       [](const FieldTable&, const json& j, const std::string& where,
+          const RotationLookup& rotations) -> Shape {
+         return parse_quaternion_path(j, where, rotations);
+       }},
+      {label_fields,
+       [](const FieldTable& t, const json& j, const std::string& where,
+          const RotationLookup&) -> Shape {
+         return LabelElement{t.expression(j, "at", where), t.expression(j, "away", where),
+                             t.text(j, "text", where), t.color(j, "color", where)};
+       }},
+  };
+  return types;
 }
 
+// An element: its "type" chooses the table that checks it and the reader that reads it.
 Element parse_element(const json& j, const std::string& where, const RotationLookup& rotations) {
+  if (!j.is_object()) throw SceneError(where + ": expected an object");
+  std::vector<std::string> names;
+  for (const ElementType& type : element_types()) names.push_back(type.fields().name);
+  const auto it = j.find("type");
+  if (it == j.end()) {
+    throw SceneError(where + ": missing key 'type' (one of " + join(names) + ")");
+  }
+  const std::string type = it->is_string() ? it->get<std::string>() : it->dump();
+  const auto chosen = std::find(names.begin(), names.end(), type);
+  if (!it->is_string() || chosen == names.end()) {
+    throw SceneError(where + ".type: unknown element type '" + printable_text(type, kQuotedChars) +
+                     "'" + did_you_mean(type, names) + " (allowed: " + join(names) + ")");
+  }
+  const ElementType& kind = element_types()[static_cast<std::size_t>(chosen - names.begin())];
+  const FieldTable& t = kind.fields();
+  t.check(j, where);
   Element e;
   e.where = where;
-  const std::string type = string_field(j, "type", where, "");
-  if (j.contains("visible")) e.visible = parse_expression(j["visible"], where + ".visible");
-  if (type == "frame") {
-    const FieldTable& t = frame_fields();
-    t.check_keys(j, where);
-    FrameElement f;
-    parse_texts(j, "labels", f.labels, "the x, y and z arrows", where);
-    if (j.contains("rotation")) {
-      f.rotation = RotationSpec::parse(j["rotation"], where + ".rotation", rotations);
-    }
-    f.origin = t.expression(j, "origin", where);
-    f.scale = t.expression(j, "scale", where);
-    const std::string style = string_field(j, "style", where, *t.field("style").fallback);
-    if (style != "body" && style != "world") {
-      throw SceneError(where + ".style: expected \"body\" or \"world\", got '" + style + "'");
-    }
-    f.world = style == "world";
-    e.shape = f;
-  } else if (type == "arrow") {
-    const FieldTable& t = arrow_fields();
-    t.check_keys(j, where);
-    e.shape = ArrowElement{t.expression(j, "from", where), t.expression(j, "to", where),
-                           t.expression(j, "radius", where), t.color(j, "color", where),
-                           text_field(j, "label", where)};
-  } else if (type == "axis") {
-    const FieldTable& t = axis_fields();
-    t.check_keys(j, where);
-    e.shape = AxisElement{t.expression(j, "direction", where), t.expression(j, "through", where),
-                          t.expression(j, "length", where), t.color(j, "color", where),
-                          text_field(j, "label", where)};
-  } else if (type == "sphere") {
-    const FieldTable& t = sphere_fields();
-    t.check_keys(j, where);
-    e.shape = SphereElement{t.expression(j, "center", where), t.expression(j, "radius", where),
-                            t.color(j, "color", where), table_flag(t, j, "occluder", where),
-                            text_field(j, "label", where)};
-  } else if (type == "tube") {
-    const FieldTable& t = tube_fields();
-    t.check_keys(j, where);
-    TubeElement tube;
-    tube.hidden = table_flag(t, j, "hidden", where);
-    require(j, "points", where);
-    const json& pts = bounded_list(j, "points", t.field("points").limit, where);
-    if (pts.size() < t.field("points").count) {
-      throw SceneError(where + ".points: expected at least 2 points");
-    }
-    for (std::size_t i = 0; i < pts.size(); ++i) {
-      tube.points.push_back(parse_expression(pts[i], where + ".points[" + std::to_string(i) + "]"));
-    }
-    tube.radius = t.expression(j, "radius", where);
-    tube.color = t.color(j, "color", where);
-    e.shape = tube;
-  } else if (type == "trail") {
-    const FieldTable& t = trail_fields();
-    t.check_keys(j, where);
-    TrailElement trail;
-    trail.label = text_field(j, "label", where);
-    trail.hidden = table_flag(t, j, "hidden", where);
-    trail.rotation =
-        RotationSpec::parse(require(j, "rotation", where), where + ".rotation", rotations);
-    trail.point = t.expression(j, "point", where);
-    trail.from = t.expression(j, "from", where);
-    trail.to = t.expression(j, "to", where);
-    trail.samples = t.expression(j, "samples", where);
-    trail.radius = t.expression(j, "radius", where);
-    trail.color = t.color(j, "color", where);
-    e.shape = trail;
-  } else if (type == "ring") {
-    const FieldTable& t = ring_fields();
-    t.check_keys(j, where);
-    e.shape = RingElement{t.expression(j, "center", where),    t.expression(j, "normal", where),
-                          t.expression(j, "radius", where),    t.expression(j, "thickness", where),
-                          t.color(j, "color", where),          text_field(j, "label", where)};
-  } else if (type == "gimbal") {
-    e.shape = parse_gimbal(j, where, rotations);
-  } else if (type == "sphere_grid") {
-    e.shape = parse_sphere_grid(j, where);
-  } else if (type == "orbit") {
-    e.shape = parse_orbit(j, where);
-  } else if (type == "quaternion_path") {
-    e.shape = parse_quaternion_path(j, where, rotations);
-  } else if (type == "patch") {
-    const FieldTable& t = patch_fields();
-    t.check_keys(j, where);
-    const json theta = j.contains("theta")
-                           ? j["theta"]
-                           : parse_json_text(*t.field("theta").fallback, where + ".theta");
-    const auto range = parse_expressions(theta, 2, where + ".theta");
-    e.shape = PatchElement{t.expression(j, "center", where), t.expression(j, "pole", where),
-                           t.expression(j, "radius", where), range[0],
-                           range[1],                        t.color(j, "color", where)};
-  } else if (type == "label") {
-    const FieldTable& t = label_fields();
-    t.check_keys(j, where);
-    if (!j.contains("text")) throw SceneError(where + ": a label needs \"text\"");
-    e.shape = LabelElement{t.expression(j, "at", where), t.expression(j, "away", where),
-                           text_field(j, "text", where), t.color(j, "color", where)};
-  } else {
-    std::string types;
-    for (const FieldTable* t : element_tables()) types += (types.empty() ? "" : ", ") + t->name;
-    throw SceneError(where + ".type: unknown element type '" + type + "' (allowed: " + types +
-                     ")");
-  }
+  e.visible = t.expression(j, "visible", where);
+  e.shape = kind.parse(t, j, where, rotations);
   return e;
 }
 
-// {"columns": [..], "rows": [[..], ..]}: strings, every row as long as the header.
+// {"columns": [..], "rows": [[..], ..]}: strings (by the table), every row as long as the header.
 Table parse_table(const json& j, const std::string& where) {
-  table_fields().check_keys(j, where);
-  auto strings = [&](const json& a, const std::string& here) {
-    if (!a.is_array() || a.empty() || a.size() > kMaxTableCells) {
-      throw SceneError(here + ": expected 1 to " + std::to_string(kMaxTableCells) + " strings");
-    }
+  table_fields().check(j, where);
+  const auto strings = [](const json& a) {
     std::vector<std::string> out;
-    for (const json& c : a) {
-      if (!c.is_string()) throw SceneError(here + ": expected strings");
-      out.push_back(c.get<std::string>());
-    }
+    for (const json& c : a) out.push_back(c.get<std::string>());
     return out;
   };
   Table t;
-  t.header = strings(require(j, "columns", where), where + ".columns");
-  const json& rows = require(j, "rows", where);
-  if (!rows.is_array() || rows.size() > kMaxTableCells) {
-    throw SceneError(where + ".rows: expected at most " + std::to_string(kMaxTableCells) + " rows");
-  }
+  t.header = strings(j["columns"]);
+  const json& rows = j["rows"];
   for (std::size_t i = 0; i < rows.size(); ++i) {
-    const std::string here = where + ".rows[" + std::to_string(i) + "]";
-    t.rows.push_back(strings(rows[i], here));
+    t.rows.push_back(strings(rows[i]));
     if (t.rows.back().size() != t.header.size()) {
-      throw SceneError(here + ": " + std::to_string(t.rows.back().size()) + " cells for " +
+      throw SceneError(where + ".rows[" + std::to_string(i) +
+                       "]: " + std::to_string(t.rows.back().size()) + " cells for " +
                        std::to_string(t.header.size()) + " columns");
     }
   }
   return t;
 }
 
-// A parameter every scene has; a scene may not declare one of the same name.
-void add_reserved(SceneDescription& d, ParameterSpec p, const char* hint) {
+// A parameter every scene has; a scene may not declare one of the same name. `where` is the
+// place of the value that set its default, for a default outside its range.
+void add_reserved(SceneDescription& d, ParameterSpec p, const char* hint, const std::string& where,
+                  const json* written = nullptr) {
   for (const ParameterSpec& q : d.parameters) {
     if (q.name == p.name) {
-      throw SceneError(d.name + ": parameter '" + p.name + "' is reserved (" + hint + ")");
+      throw SceneError(where + ": parameter '" + p.name + "' is reserved (" + hint + ")");
     }
   }
-  check_value(p, p.default_value);
+  try {
+    check_value(p, p.default_value);
+  } catch (const SceneError& e) {
+    throw SceneError(where + ": " + (written ? as_written(*written, e.what()) : e.what()));
+  }
   d.parameters.push_back(std::move(p));
 }
 
 // The camera block's values become the defaults of the standard camera parameters.
-void parse_camera(const json& j, SceneDescription& d) {
-  const std::string where = d.name + ": camera";
+void parse_camera(const json& j, const std::string& origin, SceneDescription& d) {
+  const std::string where = origin + ".camera";
   const FieldTable& t = camera_fields();
-  if (!j.is_null()) t.check_keys(j, where);
+  if (!j.is_null()) t.check(j, where);
   const json empty = json::object();
   const json& c = j.is_null() ? empty : j;
-  const std::string projection =
-      string_field(c, "projection", where, *t.field("projection").fallback);
-  auto constant = [&](const char* key) {
-    return constant_scalar(c, key, t.field(key).fallback->c_str(), where);
-  };
-  auto range = [&](const char* key) {
-    return std::make_pair(t.field(key).minimum, t.field(key).maximum);
-  };
-  auto add = [&](ParameterSpec p) {
-    add_reserved(d, std::move(p), "every scene has it; set its default in \"camera\"");
-  };
   // Each standard camera parameter: the table's description, range and default.
   auto parameter = [&](const char* key, ParameterType type, ParameterValue value) {
     const Field& f = t.field(key);
-    add({std::string("camera.") + key, type, std::move(value), f.description, range(key).first,
-         range(key).second, f.words});
+    const auto it = c.find(key);
+    add_reserved(d,
+                 {std::string("camera.") + key, type, std::move(value), f.description, f.minimum,
+                  f.maximum, f.words},
+                 "every scene has it; set its default in \"camera\"",
+                 it == c.end() ? where : where + "." + key, it == c.end() ? nullptr : &*it);
   };
-  parameter("projection", ParameterType::choice, projection);
+  auto constant = [&](const char* key) {
+    return constant_scalar(c, key, t.field(key).fallback->c_str(), where);
+  };
+  parameter("projection", ParameterType::choice, t.string(c, "projection"));
   parameter("azimuth", ParameterType::angle, constant("azimuth"));
   parameter("elevation", ParameterType::angle, constant("elevation"));
   parameter("distance", ParameterType::number, constant("distance"));
@@ -572,10 +545,9 @@ void parse_camera(const json& j, SceneDescription& d) {
 }  // namespace
 
 std::vector<const FieldTable*> element_tables() {
-  return {&frame_fields(),       &arrow_fields(),  &axis_fields(),  &sphere_fields(),
-          &tube_fields(),        &trail_fields(),  &ring_fields(),  &gimbal_fields(),
-          &sphere_grid_fields(), &orbit_fields(),  &patch_fields(), &quaternion_path_fields(),
-          &label_fields()};
+  std::vector<const FieldTable*> out;
+  for (const ElementType& type : element_types()) out.push_back(&type.fields());
+  return out;
 }
 
 std::vector<const FieldTable*> object_tables() {
@@ -592,62 +564,75 @@ SceneDescription parse_scene(const std::string& json_text, const std::string& or
   }
   const json j = parse_json_text(json_text, origin);
   const FieldTable& fields = scene_fields();
-  fields.check_keys(j, origin);
-  string_field(j, "$schema", origin, "");  // for editors; any address is accepted
+  fields.check(j, origin);  // "$schema" is for editors: any address is accepted
   SceneDescription d;
+  d.origin = origin;
   d.source = json_text;
-  d.name = scene_name(j, origin);
-  d.title = bounded_text(j, "title", origin);
-  d.caption = text_field(j, "caption", origin);
+  d.name = fields.string(j, "name");
+  d.title = fields.string(j, "title");
+  d.caption = fields.text(j, "caption", origin);
   if (j.contains("table")) d.table = parse_table(j["table"], origin + ".table");
-  d.description = bounded_text(j, "description", origin);
+  d.description = fields.string(j, "description");
 
   std::set<std::string> names;
-  const json& parameters =
-      bounded_list(j, "parameters", fields.field("parameters").limit, origin);
+  const json parameters = j.value("parameters", json::array());
   for (std::size_t i = 0; i < parameters.size(); ++i) {
-    ParameterSpec p =
-        parse_parameter(parameters[i], origin + ".parameters[" + std::to_string(i) + "]");
+    const std::string where = origin + ".parameters[" + std::to_string(i) + "]";
+    ParameterSpec p = parse_parameter(parameters[i], where);
     if (!names.insert(p.name).second) {
-      throw SceneError(origin + ": parameter '" + p.name + "' is declared twice");
+      throw SceneError(where + ".name: parameter '" + p.name + "' is declared twice");
     }
     d.parameters.push_back(std::move(p));
   }
-  parse_camera(j.value("camera", json()), d);
-  add_reserved(d, {"labels", ParameterType::boolean, table_flag(fields, j, "labels", origin),
-                   fields.field("labels").description, {}, {}, {}},
-               "every scene has it");
-  add_reserved(d, {"title", ParameterType::boolean, table_flag(fields, j, "show_title", origin),
-                   fields.field("show_title").description, {}, {}, {}},
-               "every scene has it");
+  parse_camera(j.value("camera", json()), origin, d);
+  add_reserved(d,
+               {"labels",
+                ParameterType::boolean,
+                fields.flag(j, "labels"),
+                fields.field("labels").description,
+                {},
+                {},
+                {}},
+               "every scene has it", origin + ".parameters");
+  add_reserved(d,
+               {"title",
+                ParameterType::boolean,
+                fields.flag(j, "show_title"),
+                fields.field("show_title").description,
+                {},
+                {},
+                {}},
+               "every scene has it", origin + ".parameters");
   if (j.contains("define")) {
     d.definitions = parse_definitions(j["define"], origin + ".define", d.parameters);
   }
   const RotationLookup rotations = d.definitions.lookup();
   if (j.contains("readout")) {
     d.readout = parse_readout(j["readout"], origin + ".readout", rotations);
-    add_reserved(d, {"readout", ParameterType::boolean, d.readout->show,
-                     "draw the rotation in all five coordinate systems (matrix, Euler angles, "
-                     "axis-angle, rotation vector, quaternion)", {}, {}, {}},
-                 "a scene with a \"readout\" block has it");
+    add_reserved(d,
+                 {"readout",
+                  ParameterType::boolean,
+                  d.readout->show,
+                  "draw the rotation in all five coordinate systems (matrix, Euler angles, "
+                  "axis-angle, rotation vector, quaternion)",
+                  {},
+                  {},
+                  {}},
+                 "a scene with a \"readout\" block has it", origin + ".parameters");
   }
 
   if (j.contains("timeline")) {
     d.timeline = parse_timeline(j["timeline"], origin + ".timeline", d.parameters);
   }
   if (j.contains("lights")) {
-    if (!j["lights"].is_array() || j["lights"].size() > fields.field("lights").limit) {
-      throw SceneError(origin + ".lights: expected a list of at most 4 lights");
-    }
     for (std::size_t i = 0; i < j["lights"].size(); ++i) {
       const std::string where = origin + ".lights[" + std::to_string(i) + "]";
       const json& l = j["lights"][i];
       const FieldTable& light = light_fields();
-      light.check_keys(l, where);
-      d.lights.push_back({constant_vector(parse_expression(require(l, "direction", where), where),
-                                          where + ".direction"),
-                          constant_scalar(l, "intensity", light.field("intensity").fallback->c_str(),
-                                          where)});
+      light.check(l, where);
+      d.lights.push_back(
+          {constant_vector(light.expression(l, "direction", where), where + ".direction"),
+           constant_scalar(l, "intensity", light.field("intensity").fallback->c_str(), where)});
     }
   } else {
     // Key light from the upper left, a soft fill from the right, a little light from the front.
@@ -656,7 +641,7 @@ SceneDescription parse_scene(const std::string& json_text, const std::string& or
   if (j.contains("ambient")) {
     d.ambient = constant_scalar(j, "ambient", fields.field("ambient").fallback->c_str(), origin);
   }
-  const json& elements = bounded_list(j, "elements", fields.field("elements").limit, origin);
+  const json elements = j.value("elements", json::array());
   for (std::size_t i = 0; i < elements.size(); ++i) {
     d.elements.push_back(
         parse_element(elements[i], origin + ".elements[" + std::to_string(i) + "]", rotations));

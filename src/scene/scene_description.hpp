@@ -141,6 +141,7 @@ struct SceneDescription {
   std::vector<Element> elements;
   Definitions definitions;  // "define": names the elements, caption and readout use
   std::string source;  // the JSON text it was read from (recorded in rendered PNGs)
+  std::string origin;  // the file (or preset) it was read from: the start of its errors' paths
 };
 
 /// A table has at most this many columns and rows.

@@ -44,15 +44,11 @@ const FieldTable& sphere_grid_fields() {
 
 SphereGridElement parse_sphere_grid(const nlohmann::json& j, const std::string& where) {
   const FieldTable& t = sphere_grid_fields();
-  t.check_keys(j, where);
   SphereGridElement g;
   g.center = t.expression(j, "center", where);
   g.radius = t.expression(j, "radius", where);
   g.pole = t.expression(j, "pole", where);
-  const nlohmann::json theta = j.contains("theta")
-                                   ? j["theta"]
-                                   : parse_json_text(*t.field("theta").fallback, where + ".theta");
-  const auto range = parse_expressions(theta, 2, where + ".theta");
+  const std::vector<Expression> range = t.expressions(j, "theta", where);
   g.theta0 = range[0];
   g.theta1 = range[1];
   g.latitudes = t.expression(j, "latitudes", where);

@@ -29,7 +29,8 @@ struct SphereGridElement {
 };
 
 /// Reads {"type": "sphere_grid", "center", "radius", "pole", "theta": [θ0, θ1], "latitudes",
-/// "longitudes", "line_radius", "color", "equator_color", "pole_color"}; throws SceneError.
+/// "longitudes", "line_radius", "color", "equator_color", "pole_color"}. Precondition: `j`
+/// passed sphere_grid_fields().check; throws SceneError for a malformed expression or text.
 SphereGridElement parse_sphere_grid(const nlohmann::json& j, const std::string& where);
 /// The sphere_grid element's fields (table "sphere_grid").
 const FieldTable& sphere_grid_fields();

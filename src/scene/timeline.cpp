@@ -1,5 +1,6 @@
 #include "scene/timeline.hpp"
 
+#include "scene/did_you_mean.hpp"
 #include "scene/json_field.hpp"
 #include "scene/scene_error.hpp"
 #include "scene/scene_limits.hpp"
@@ -67,7 +68,8 @@ std::vector<double> parse_key_times(const json& track, const std::string& where,
     try {
       s = parse_expression(k[0], here + "[0]").scalar(nullptr);
     } catch (const SceneError& e) {
-      throw SceneError(here + "[0]: a key time is a constant number of seconds: " + e.what());
+      throw SceneError(here + "[0]: a key time is a constant number of seconds: " +
+                       message_after(here + "[0]", e));
     }
     if (!times.empty() && !(s > times.back())) {
       throw SceneError(here + ": key times must increase strictly (" + text(s) + " s after " +
@@ -81,7 +83,7 @@ std::vector<double> parse_key_times(const json& track, const std::string& where,
 
 ParameterTrack parse_parameter_track(const json& t, const std::string& where,
                                      const std::vector<ParameterSpec>& parameters) {
-  parameter_track_fields().check_keys(t, where);
+  parameter_track_fields().check(t, where);
   ParameterTrack track;
   track.where = where;
   if (t.contains("camera")) {
@@ -148,7 +150,7 @@ ParameterTrack parse_parameter_track(const json& t, const std::string& where,
 
 RotationTrack parse_rotation_track(const json& t, const std::string& where) {
   const FieldTable& fields = rotation_track_fields();
-  fields.check_keys(t, where);
+  fields.check(t, where);
   RotationTrack track;
   track.where = where;
   track.name = string_member(t, "rotation", where);
@@ -310,20 +312,18 @@ const FieldTable& rotation_track_fields() {
 Timeline parse_timeline(const json& t, const std::string& where,
                         const std::vector<ParameterSpec>& parameters) {
   const FieldTable& fields = timeline_fields();
-  fields.check_keys(t, where);
+  fields.check(t, where);
   Timeline tl;
-  if (t.contains("frames") && t.contains("duration")) {
-    throw SceneError(where + ": give \"frames\" or \"duration\", not both");
-  }
   tl.frames = fields.expression(t, "frames", where);
   if (t.contains("duration")) tl.duration = parse_expression(t["duration"], where + ".duration");
   tl.fps = constant_scalar(t, "fps", fields.field("fps").fallback->c_str(), where);
-  if (!(tl.fps > 0 && tl.fps <= 240))
-    throw SceneError(where + ".fps: expected a number in (0, 240]");
-  if (t.contains("loop") && !t["loop"].is_boolean()) {
-    throw SceneError(where + ".loop: expected true or false");
+  // The table's range holds for a number written as one; an expression's value is checked here.
+  const Field& fps = fields.field("fps");
+  if (!(tl.fps > *fps.minimum && tl.fps <= *fps.maximum)) {
+    throw SceneError(where + ".fps: '" + t["fps"].get<std::string>() + "' is " +
+                     std::to_string(tl.fps) + ", outside (0, 240]");
   }
-  tl.loop = t.value("loop", false);
+  tl.loop = fields.flag(t, "loop");
   tl.still = fields.expression(t, "still", where);
   if (!t.contains("tracks")) return tl;
   const json& tracks = t["tracks"];
@@ -368,7 +368,7 @@ TrackValues::TrackValues(const Timeline& timeline, const ParameterSet& params) {
         check_value(*spec, as_parameter_value(track.type, v));
         keys.values.push_back(v);
       } catch (const SceneError& e) {
-        throw SceneError(index(track.where, "keys", i) + "[1]: " + e.what());
+        throw placed(index(track.where, "keys", i) + "[1]", e);
       }
     }
     parameters_.emplace(track.parameter, std::move(keys));
@@ -387,7 +387,7 @@ TrackValues::TrackValues(const Timeline& timeline, const ParameterSet& params) {
                                                     spec.numbers[2].scalar(vars))
                                   : so3::matrix_to_euler(keys.matrices.back(), seq).canonical);
       } catch (const SceneError& e) {
-        throw SceneError(index(track.where, "keys", i) + "[1]: " + e.what());
+        throw placed(index(track.where, "keys", i) + "[1]", e);
       }
     }
     for (std::size_t i = 0;

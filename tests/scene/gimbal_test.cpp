@@ -379,11 +379,11 @@ TEST(Gimbal, BadValuesAreOneLineSceneErrors) {
             std::string::npos);
   EXPECT_NE(parse_error(R"("sequence": "ZYZ", "angles": [0, 0, 0], "colour": "x")").find("colour"),
             std::string::npos);
-  EXPECT_NE(parse_error(R"("sequence": "ZYZ")").find("exactly one of"), std::string::npos);
+  EXPECT_NE(parse_error(R"("sequence": "ZYZ")").find("needs one of"), std::string::npos);
   EXPECT_NE(parse_error(R"("sequence": "ZYZ", "angles": [0, 0])").find("elements[0].angles"),
             std::string::npos);
   EXPECT_NE(parse_error(R"("sequence": "ZYZ", "angles": [0, 0, 0], "branch": "alternate")")
-                .find("only with"),
+                .find("\"branch\" needs \"rotation\""),
             std::string::npos);
   EXPECT_NE(parse_error(R"("sequence": 3, "angles": [0, 0, 0])").find("expected a sequence"),
             std::string::npos);

@@ -1,7 +1,8 @@
 // Typed scene parameters: parsing of `--set name=value` values, ranges, suggestions.
-#include "scene/scene_error_of.hpp"
 #include "scene/parameter.hpp"
+#include "scene/did_you_mean.hpp"
 #include "scene/scene_error.hpp"
+#include "scene/scene_error_of.hpp"
 #include "so3/eigen_matchers.hpp"
 
 #include <gtest/gtest.h>

@@ -199,9 +199,9 @@ TEST(SceneJson, ParameterErrors) {
                                    {"name": "a", "type": "number", "default": 2})"));
   EXPECT_TRUE(contains(m, "parameter 'a' is declared twice")) << m;
   m = error_of(param(R"({"name": "a", "type": "float", "default": 1})"));
-  EXPECT_TRUE(contains(m, "unknown type 'float'")) << m;
+  EXPECT_TRUE(contains(m, "unknown value 'float'")) << m;
   EXPECT_TRUE(
-      contains(error_of(param(R"({"type": "number", "default": 1})")), "non-empty \"name\""));
+      contains(error_of(param(R"({"type": "number", "default": 1})")), "expected at least 1 character"));
   EXPECT_TRUE(
       contains(error_of(param(R"({"name": "a", "type": "number"})")), "missing key 'default'"));
   EXPECT_TRUE(
@@ -369,7 +369,7 @@ TEST(SceneElements, Tube) {
   EXPECT_EIGEN_NEAR(t.points[2], Eigen::Vector3d(2, 2, 0), 0);
   EXPECT_DOUBLE_EQ(t.radius, 0.03);
   EXPECT_TRUE(contains(error_of(with_element(R"({"type": "tube", "points": [[0, 0, 0]]})")),
-                       "at least 2 points"));
+                       "expected 2 to 20000 points"));
   EXPECT_TRUE(contains(error_of(with_element(R"({"type": "tube"})")), "missing key 'points'"));
   // A number where a point belongs is caught when the tube is evaluated, naming the element.
   try {

@@ -202,7 +202,7 @@ TEST(ElementLabels, OrbitLabelsBesidePAndRp) {
                     R"({"type": "orbit", "axis": [0, 0, 1], "point": [1, 0, 0], "labels": ["p"]})"),
                 "o.json");
   });
-  EXPECT_TRUE(contains(e, "labels: expected two strings")) << e;
+  EXPECT_TRUE(contains(e, "labels: expected exactly 2 strings")) << e;
 }
 
 TEST(ElementLabels, GimbalLabelsNameTheRingsAndTheBodyAxes) {
@@ -274,7 +274,7 @@ TEST(ElementLabels, UnknownKeysAreStillErrors) {
   }
   const std::string e = error_of(
       [] { parse_scene(with_elements(R"({"type": "frame", "labels": ["x", "y"]})"), "k.json"); });
-  EXPECT_TRUE(contains(e, "labels: expected three strings")) << e;
+  EXPECT_TRUE(contains(e, "labels: expected exactly 3 strings")) << e;
 }
 
 // `singular + away * d` is a middle angle at distance d from the singularity for every sequence.

@@ -238,7 +238,7 @@ TEST(TimelineErrors, BadTracksNameThePlace) {
   EXPECT_TRUE(contains(error(R"([{"parameter": "a", "keys": [[0, 0, 1]]}])"),
                        "tracks[0].keys[0]: expected [seconds, value]"));
   EXPECT_TRUE(contains(error(R"([{"parameter": "a", "keys": []}])"),
-                       "tracks[0].keys: expected a non-empty"));
+                       "tracks[0].keys: expected 1 to "));
   EXPECT_TRUE(contains(error(R"([{"parameter": "a"}])"), "tracks[0]: missing key 'keys'"));
   EXPECT_TRUE(contains(error(R"([{"parameter": "b", "keys": [[0, 0]]}])"),
                        "tracks[0].parameter: unknown parameter 'b' (did you mean a"));
@@ -282,7 +282,7 @@ TEST(TimelineErrors, BadTracksNameThePlace) {
           R"([{"rotation": "r", "interpolation": "step", "ease": true, "keys": [[0, "identity"]]}])"),
       "tracks[0].ease: a step track does not move"));
   EXPECT_TRUE(contains(error(R"([{"rotation": "", "keys": [[0, "identity"]]}])"),
-                       "tracks[0].rotation: expected a non-empty string"));
+                       "tracks[0].rotation: expected at least 1 character"));
 }
 
 TEST(TimelineErrors, BadKeyValuesNameTheKeyWhenEvaluated) {

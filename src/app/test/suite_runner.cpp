@@ -10,6 +10,7 @@
 #include "app/test/suite_run.hpp"
 #include "app/test/worker_pool.hpp"
 #include "output/atomic_file.hpp"
+#include "scene/did_you_mean.hpp"
 #include "scene/parameter.hpp"
 #include "scene/user_text.hpp"
 
