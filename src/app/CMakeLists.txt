@@ -1,5 +1,6 @@
 add_executable(rotviz
   main.cpp
+  error_report.cpp
   # commands
   commands/describe.cpp
   commands/diff.cpp

@@ -1,11 +1,8 @@
 // rotviz: figures and animations of 3D rotations, rendered off-screen.
 #include "app/command.hpp"
-#include "app/convert/convert.hpp"
 #include "app/commands/describe.hpp"
 #include "app/commands/diff.hpp"
 #include "app/commands/gallery.hpp"
-#include "app/process/huge_pages.hpp"
-#include "app/process/interrupt_signals.hpp"
 #include "app/commands/list.hpp"
 #include "app/commands/new_command.hpp"
 #include "app/commands/render_command.hpp"
@@ -13,14 +10,15 @@
 #include "app/commands/test_command.hpp"
 #include "app/commands/version.hpp"
 #include "app/commands/view_command.hpp"
-#include "output/output_error.hpp"
-#include "render/render_error.hpp"
-#include "scene/scene_error.hpp"
+#include "app/convert/convert.hpp"
+#include "app/error_report.hpp"
+#include "app/process/huge_pages.hpp"
+#include "app/process/interrupt_signals.hpp"
 #include "scene/user_text.hpp"
-#include "so3/error.hpp"
+#include "scene/work_budget.hpp"
 
 #include <cstdio>
-#include <stdexcept>
+#include <exception>
 #include <vector>
 
 int main(int argc, char** argv) {
@@ -49,7 +47,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     std::fprintf(stderr, "rotviz: %s (see --help)\n",
                  rotviz::scene::printable_text(e.what()).c_str());
-    return 2;
+    return rotviz::kErrorStatus;
   }
 
   // --- Run the chosen subcommand; a user's or the environment's failure is one line ----------
@@ -61,23 +59,9 @@ int main(int argc, char** argv) {
       // SIGINT or SIGTERM during an evaluation: the unwinding removed every temporary.
       std::fprintf(stderr, "rotviz: stopped by %s\n", rotviz::signal_name(e.signal()));
       return rotviz::interrupted_status(e.signal());
-    } catch (const rotviz::scene::SceneError& e) {
-      std::fprintf(stderr, "rotviz: %s\n", rotviz::scene::printable_text(e.what()).c_str());
-    } catch (const rotviz::RenderError& e) {
-      std::fprintf(stderr, "rotviz: render error: %s\n",
-                   rotviz::scene::printable_text(e.what()).c_str());
-    } catch (const rotviz::OutputError& e) {
-      std::fprintf(stderr, "rotviz: %s\n", rotviz::scene::printable_text(e.what()).c_str());
-    } catch (const rotviz::so3::InputError& e) {
-      std::fprintf(stderr, "rotviz: %s\n", rotviz::scene::printable_text(e.what()).c_str());
-    } catch (const std::invalid_argument& e) {
-      std::fprintf(stderr, "rotviz: %s\n", rotviz::scene::printable_text(e.what()).c_str());
-    } catch (const std::runtime_error& e) {
-      std::fprintf(stderr, "rotviz: %s\n", rotviz::scene::printable_text(e.what()).c_str());
-    } catch (const std::bad_alloc&) {
-      std::fprintf(stderr, "rotviz: out of memory\n");
+    } catch (const std::exception& e) {  // rotviz::Error of any kind, std::bad_alloc, the rest
+      return rotviz::report_error(e);
     }
-    return 2;
   }
-  return 2;
+  return rotviz::kErrorStatus;
 }

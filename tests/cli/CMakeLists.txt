@@ -120,6 +120,7 @@ set(ROTVIZ_TEST_COMMAND_CASES
   bad_manifests_are_one_line_and_write_nothing figures_equal_render_and_strip
   init_starts_a_working_suite reports_stay_valid_whatever_the_text
   a_dead_worker_is_one_error_and_is_replaced report_opens_in_chromium
+  report_fits_1400_and_390_pixels corrupt_golden_is_reported_as_corrupt
   schema_accepts_the_manifests_and_rejects_bad_ones project_goldens)
 foreach(_case ${ROTVIZ_TEST_COMMAND_CASES})
   add_test(NAME test_command.${_case}
@@ -127,6 +128,15 @@ foreach(_case ${ROTVIZ_TEST_COMMAND_CASES})
             ${PROJECT_SOURCE_DIR} ${_case}
     WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
   set_tests_properties(test_command.${_case} PROPERTIES ENVIRONMENT "${ROTVIZ_TEST_ENV}" TIMEOUT 600)
+endforeach()
+
+# Every error points at its place (issue 29): a table of broken scenes and manifests, each
+# message checked whole (tests/cli/error_places_test.py).
+foreach(_case broken_scenes_name_their_place broken_manifests_name_their_place)
+  add_test(NAME errors.${_case}
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/error_places_test.py $<TARGET_FILE:rotviz>
+            ${PROJECT_SOURCE_DIR} ${_case})
+  set_tests_properties(errors.${_case} PROPERTIES ENVIRONMENT "${ROTVIZ_TEST_ENV}" TIMEOUT 300)
 endforeach()
 
 # Authoring scene files (issue 16): `rotviz schema` against python3-jsonschema, the broken-scene

@@ -1,6 +1,7 @@
 // The render command's --sheet and --strip: parsing of the frame lists, the layouts and the
 // tiling of the frames.
 #include "app/animation/contact_sheet.hpp"
+#include "app/usage_error.hpp"
 
 #include <gtest/gtest.h>
 
@@ -31,20 +32,20 @@ TEST(ContactSheet, ParsesARangeWithAStep) {
 TEST(ContactSheet, RefusesBadLists) {
   for (const char* bad : {"", ",", "1,", ",1", "1,,2", "a", "1.5", "-1", " 1", "1;2", "99999999999",
                           "0:10:0", "0:10:x", "0:10:-2", "5:2:1", "0:11:1", "0:10:2:3"}) {
-    EXPECT_THROW(parse(bad, 10), std::invalid_argument) << bad;
+    EXPECT_THROW(parse(bad, 10), UsageError) << bad;
   }
   try {
     parse_frame_list("--strip", "0,10", 10);
     FAIL();
-  } catch (const std::invalid_argument& e) {
+  } catch (const UsageError& e) {
     EXPECT_STREQ(e.what(), "--strip 0,10: frame 10 is outside 0..9");
   }
   std::string many = "0";
   for (int i = 1; i <= kMaxSheetFrames; ++i) many += ",0";
-  EXPECT_THROW(parse(many, 1), std::invalid_argument);
+  EXPECT_THROW(parse(many, 1), UsageError);
   EXPECT_EQ(parse("0:" + std::to_string(kMaxSheetFrames), 1000).size(),
             static_cast<std::size_t>(kMaxSheetFrames));
-  EXPECT_THROW(parse("0:" + std::to_string(kMaxSheetFrames + 1), 1000), std::invalid_argument);
+  EXPECT_THROW(parse("0:" + std::to_string(kMaxSheetFrames + 1), 1000), UsageError);
 }
 
 Image tile(int i, int w, int h) {
@@ -99,12 +100,12 @@ TEST(ContactSheet, GridHasCaptionBandsAndLines) {
 
 TEST(ContactSheet, RefusesOversizedSheets) {
   EXPECT_NO_THROW(check_sheet_size(sheet_layout(16, 4, 640, 360), "--sheet"));
-  EXPECT_THROW(check_sheet_size(sheet_layout(30, 30, 640, 360), "--sheet"), std::invalid_argument);
-  EXPECT_THROW(check_sheet_size(strip_layout(30, 640, 360), "--strip"), std::invalid_argument);
+  EXPECT_THROW(check_sheet_size(sheet_layout(30, 30, 640, 360), "--sheet"), UsageError);
+  EXPECT_THROW(check_sheet_size(strip_layout(30, 640, 360), "--strip"), UsageError);
   try {
     check_sheet_size(sheet_layout(200, 0, 1280, 720), "--sheet");
     FAIL();
-  } catch (const std::invalid_argument& e) {
+  } catch (const UsageError& e) {
     EXPECT_NE(std::string(e.what()).find("--sheet: 200 frames of 1280x720"), std::string::npos)
         << e.what();
   }

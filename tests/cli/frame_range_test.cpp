@@ -1,5 +1,6 @@
 // The render command's --size WxH and --frames A:B parsing.
 #include "app/commands/frame_range.hpp"
+#include "app/usage_error.hpp"
 #include "render/renderer.hpp"
 
 #include <gtest/gtest.h>
@@ -13,7 +14,7 @@ namespace {
 std::string size_error(const std::string& text) {
   try {
     parse_size(text);
-  } catch (const std::invalid_argument& e) {
+  } catch (const UsageError& e) {
     return e.what();
   }
   ADD_FAILURE() << "no error for --size " << text;
@@ -23,7 +24,7 @@ std::string size_error(const std::string& text) {
 std::string range_error(const std::string& text, int frames) {
   try {
     parse_frame_range(text, frames);
-  } catch (const std::invalid_argument& e) {
+  } catch (const UsageError& e) {
     return e.what();
   }
   ADD_FAILURE() << "no error for --frames " << text;

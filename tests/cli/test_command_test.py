@@ -144,7 +144,7 @@ def mutation_fails_exactly_one_figure_and_update_fixes_it():
             summary = json.load(f)
         check((summary["passed"], summary["failed"]) == (4, 1), f"summary counts {summary}")
         html = open(os.path.join(report, "index.html")).read()
-        rows = re.findall(r'<tr class="(\w+)" id="figure-([^"]+)"', html)
+        rows = re.findall(r'<section class="row (\w+)" id="figure-([^"]+)"', html)
         check(rows[0] == ("fail", "gimbal-singular") and len(rows) == 5, f"rows {rows}")
 
         # --update writes that golden alone, says why, and the suite passes again.
@@ -422,6 +422,104 @@ def report_opens_in_chromium():
         check(ys["gimbal-singular.golden"] < ys["frame-still.result"], f"the failure is not first: {found}")
         xs = [found["gimbal-singular." + k][0] for k in ("golden", "result", "diff")]
         check(xs == sorted(xs), f"not golden | result | difference: {found}")
+
+
+# The page's layout as Chromium lays it out: a copy of the report with a script that writes,
+# into the title, the page's scroll width, each image's box and the flip's effect.
+LAYOUT_PROBE = """<script>
+const box = e => { const r = e.getBoundingClientRect(); return [r.left, r.top, r.width, r.height]; };
+const row = document.querySelector('section.row.fail');
+const shown = sel => getComputedStyle(row.querySelector(sel)).visibility;
+const before = [shown('.stack > a.result'), shown('.stack > a.golden')];
+const images = Array.from(row.querySelectorAll('.images > figure')).map(box);
+const stats = box(row.querySelector('.stats'));
+row.querySelector('input[type=checkbox]').click();
+const after = [shown('.stack > a.result'), shown('.stack > a.golden')];
+document.title = JSON.stringify({scroll: document.documentElement.scrollWidth, images, stats,
+  before, after, viewport: !!document.querySelector('meta[name=viewport]'),
+  links: Array.from(row.querySelectorAll('.images a')).map(a => a.getAttribute('href'))});
+</script>"""
+
+
+def chromium(d, url, width, extra):
+    p = subprocess.run(
+        ["/usr/bin/chromium", "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic",
+         "--no-first-run", "--disable-background-networking", "--disable-component-update",
+         "--disable-sync", "--force-device-scale-factor=1", "--hide-scrollbars",
+         "--user-data-dir=" + os.path.join(d, f"profile-{width}-{len(extra)}"),
+         f"--window-size={width},1000", *extra, url],
+        capture_output=True, text=True, timeout=120)
+    check(p.returncode == 0, f"chromium: {p.returncode} {p.stderr[-2000:]}")
+    return p.stdout
+
+
+@case
+def report_fits_1400_and_390_pixels():
+    """The report at a desktop's 1400 px and a phone's 390 px (issue 29): no horizontal
+    scrolling, the failing row's images side by side at 1400 and stacked full width at 390,
+    every image a link to itself, the flip showing the golden in the result's place. The two
+    screenshots are kept in the working directory (report-1400.png, report-390.png) to look at."""
+    with tempfile.TemporaryDirectory() as d:
+        manifest = {"defaults": {"size": "640x360"}, "figures": FIVE["figures"][:3]}
+        for figure in manifest["figures"]:
+            figure.pop("size", None)
+        path = make_suite(d, manifest)
+        manifest["figures"][2] = dict(manifest["figures"][2], set={"sequence": "ZYZ", "labels": False})
+        write_manifest(d, manifest)
+        report = os.path.join(d, "rotviz-report")
+        expect_exit(1, path)
+        index = os.path.join(report, "index.html")
+        html = open(index, encoding="utf-8").read()
+        probe = os.path.join(report, "probe.html")
+        with open(probe, "w", encoding="utf-8") as f:
+            f.write(html.replace("</body>", LAYOUT_PROBE + "</body>"))
+        for width in (1400, 390):
+            shot = os.path.abspath(f"report-{width}.png")
+            chromium(d, "file://" + index, width, ["--screenshot=" + shot])
+            check(os.path.exists(shot), f"no screenshot {shot}")
+            print(f"screenshot at {width} px: {shot}")
+            dom = chromium(d, "file://" + probe, width, ["--dump-dom"])
+            title = re.search(r"<title>(.*?)</title>", dom, re.S)
+            check(title is not None, "no title in the dumped DOM")
+            layout = json.loads(title.group(1).replace("&amp;", "&").replace("&quot;", '"'))
+            check(layout["viewport"], "no viewport meta tag")
+            check(layout["scroll"] <= width, f"at {width} px the page is {layout['scroll']} px wide")
+            images, stats = layout["images"], layout["stats"]
+            check(len(images) == 3, f"{len(images)} images in the failing row")
+            check(stats[0] + stats[2] <= width, f"at {width} px the statistics end at "
+                                                f"{stats[0] + stats[2]}")
+            if width == 1400:
+                check(len({round(y) for _, y, _, _ in images}) == 1, f"not in one row: {images}")
+                check(all(w >= 200 for _, _, w, _ in images), f"images too small: {images}")
+            else:
+                ys = [y for _, y, _, _ in images]
+                check(ys == sorted(ys) and len(set(ys)) == 3, f"not stacked: {images}")
+                check(all(w >= 0.8 * (width - 20) for _, _, w, _ in images), f"not full width: {images}")
+            check(layout["before"] == ["visible", "hidden"] and layout["after"] == ["hidden", "visible"],
+                  f"the flip: before {layout['before']}, after {layout['after']}")
+            name = manifest["figures"][2]["name"]
+            for kind in ("golden", "result", "diff"):
+                check(f"figures/{name}.{kind}.png" in layout["links"],
+                      f"no link to figures/{name}.{kind}.png: {layout['links']}")
+
+
+@case
+def corrupt_golden_is_reported_as_corrupt():
+    with tempfile.TemporaryDirectory() as d:
+        manifest = {"defaults": {"size": SIZE}, "figures": FIVE["figures"][:1]}
+        path = make_suite(d, manifest)
+        golden = os.path.join(d, manifest["figures"][0].get("golden", "goldens/" +
+                                                            manifest["figures"][0]["name"] + ".png"))
+        with open(golden, "rb") as f:
+            data = f.read()
+        with open(golden, "wb") as f:
+            f.write(data[:len(data) // 2])  # truncated
+        out, _ = expect_exit(1, path)
+        name = manifest["figures"][0]["name"]
+        check("is corrupt" in out and f"--update --only {name}" in out, "the line:\n" + out)
+        html = open(os.path.join(d, "rotviz-report", "index.html"), encoding="utf-8").read()
+        check("corrupt golden" in html and "no golden" not in html, "the report's golden cell")
+        check(f"--update --only {name}" in html, "the report's hint")
 
 
 # --- The JSON Schema ------------------------------------------------------------------------

@@ -1,6 +1,7 @@
 #include "app/animation/contact_sheet.hpp"
 
 #include "app/commands/frame_range.hpp"
+#include "app/usage_error.hpp"
 #include "render/renderer.hpp"
 
 #include <algorithm>
@@ -21,12 +22,12 @@ std::vector<int> parse_range(const std::string& what, const std::string& option,
   const std::size_t second = text.find(':', text.find(':') + 1);
   const std::string step_text = second == std::string::npos ? "1" : text.substr(second + 1);
   if (!whole_number(step_text) || std::stol(step_text) == 0) {
-    throw std::invalid_argument(what + "STEP must be a whole number ≥ 1, as in 0:120:10");
+    throw UsageError(what + "STEP must be a whole number ≥ 1, as in 0:120:10");
   }
   const FrameRange range = parse_frame_range(text.substr(0, second), frames, option);
   const long step = std::stol(step_text);
   if ((range.end - range.begin + step - 1) / step > kMaxSheetFrames) {
-    throw std::invalid_argument(what + "at most " + std::to_string(kMaxSheetFrames) + " frames");
+    throw UsageError(what + "at most " + std::to_string(kMaxSheetFrames) + " frames");
   }
   std::vector<int> out;
   for (long f = range.begin; f < range.end; f += step) out.push_back(static_cast<int>(f));
@@ -45,18 +46,17 @@ std::vector<int> parse_frame_list(const std::string& option, const std::string& 
     const std::string item =
         text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
     if (!whole_number(item)) {
-      throw std::invalid_argument(what +
-                                  "expected frame numbers separated by commas, e.g. 0,60,120, "
-                                  "or a range A:B:STEP");
+      throw UsageError(what +
+                       "expected frame numbers separated by commas, e.g. 0,60,120, "
+                       "or a range A:B:STEP");
     }
     const int f = std::stoi(item);
     if (f >= frames) {
-      throw std::invalid_argument(what + "frame " + item + " is outside 0.." +
-                                  std::to_string(frames - 1));
+      throw UsageError(what + "frame " + item + " is outside 0.." + std::to_string(frames - 1));
     }
     out.push_back(f);
     if (static_cast<int>(out.size()) > kMaxSheetFrames) {
-      throw std::invalid_argument(what + "at most " + std::to_string(kMaxSheetFrames) + " frames");
+      throw UsageError(what + "at most " + std::to_string(kMaxSheetFrames) + " frames");
     }
     if (comma == std::string::npos) break;
     start = comma + 1;
@@ -95,11 +95,11 @@ void check_sheet_size(const SheetLayout& l, const std::string& option) {
   // No overflow: at most kMaxSheetFrames cells of at most kMaxRenderSide pixels a side.
   const long long w = l.width, h = l.height;
   if (w > kMaxSheetSide || h > kMaxSheetSide || w * h > kMaxRenderPixels) {
-    throw std::invalid_argument(
-        option + ": " + std::to_string(l.count) + " frames of " + std::to_string(l.tile_width) +
-        "x" + std::to_string(l.tile_height) + " make a " + std::to_string(w) + "x" +
-        std::to_string(h) + " image; at most " + std::to_string(kMaxSheetSide) + " per side and " +
-        std::to_string(kMaxRenderPixels) + " pixels (use a smaller --size)");
+    throw UsageError(option + ": " + std::to_string(l.count) + " frames of " +
+                     std::to_string(l.tile_width) + "x" + std::to_string(l.tile_height) +
+                     " make a " + std::to_string(w) + "x" + std::to_string(h) + " image; at most " +
+                     std::to_string(kMaxSheetSide) + " per side and " +
+                     std::to_string(kMaxRenderPixels) + " pixels (use a smaller --size)");
   }
 }
 

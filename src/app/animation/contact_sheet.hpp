@@ -18,7 +18,7 @@ constexpr int kMaxSheetSide = 16384;
 /// The frames of `option` (e.g. "--sheet"): "F1,F2,..." (whole numbers in [0, frames), repeats
 /// allowed, in the order given) or a range "A:B:STEP" (A, A+STEP, ... below B; "A:B" steps by
 /// 1; A and B may be left out as for --frames). 1..kMaxSheetFrames frames. Throws
-/// std::invalid_argument with a one-line message naming `option`.
+/// UsageError with a one-line message naming `option`.
 std::vector<int> parse_frame_list(const std::string& option, const std::string& text, int frames);
 
 /// Where each frame goes: cells in row-major order, each a tile with a caption band under it
@@ -45,7 +45,7 @@ SheetLayout strip_layout(int count, int tile_width, int tile_height);
 /// A contact sheet with `columns` columns (0: ceil(sqrt(count))), a caption band of a tenth of
 /// the tile height (16..48 pixels), 1-pixel grid lines.
 SheetLayout sheet_layout(int count, int columns, int tile_width, int tile_height);
-/// Throws std::invalid_argument naming `option` if the layout is wider or taller than
+/// Throws UsageError naming `option` if the layout is wider or taller than
 /// kMaxSheetSide or larger than the renderer's pixel limit.
 void check_sheet_size(const SheetLayout& layout, const std::string& option);
 

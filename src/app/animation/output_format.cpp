@@ -1,4 +1,5 @@
 #include "app/animation/output_format.hpp"
+#include "app/usage_error.hpp"
 
 #include <cstdio>
 #include <filesystem>
@@ -29,24 +30,24 @@ std::optional<VideoFormat> choose_video_format(const std::string& format, const 
   if (format.empty()) return by_extension;
   const std::optional<VideoFormat> chosen = video_format_named(format);
   if (!chosen && format != "png") {
-    throw std::invalid_argument("--format " + format + ": expected png, mp4, gif or webm");
+    throw UsageError("--format " + format + ": expected png, mp4, gif or webm");
   }
   if ((by_extension || extension == ".png") && by_extension != chosen) {
-    throw std::invalid_argument("--format " + format + " contradicts -o " + out +
-                                "; give one of them, or make them agree");
+    throw UsageError("--format " + format + " contradicts -o " + out +
+                     "; give one of them, or make them agree");
   }
   return chosen;
 }
 
 void check_video_options(VideoFormat format, int width, int height, bool transparent, double fps) {
   if (format == VideoFormat::mp4 && transparent) {
-    throw std::invalid_argument(
+    throw UsageError(
         "--transparent: an MP4 (H.264, yuv420p) has no alpha channel; write a .webm (VP9 with "
         "alpha) or a PNG sequence for a transparent animation");
   }
   if (format == VideoFormat::mp4 && (width % 2 != 0 || height % 2 != 0)) {
-    throw std::invalid_argument("--size " + std::to_string(width) + "x" + std::to_string(height) +
-                                ": an MP4 (H.264, yuv420p) needs an even width and height");
+    throw UsageError("--size " + std::to_string(width) + "x" + std::to_string(height) +
+                     ": an MP4 (H.264, yuv420p) needs an even width and height");
   }
   if (!(fps >= kMinVideoFps && fps <= kMaxVideoFps)) {
     char text[160];
@@ -54,7 +55,7 @@ void check_video_options(VideoFormat format, int width, int height, bool transpa
                   "--fps %g (or the scene's timeline.fps): a video's frames per second must lie "
                   "in [%g, %g]",
                   fps, kMinVideoFps, kMaxVideoFps);
-    throw std::invalid_argument(text);
+    throw UsageError(text);
   }
 }
 

@@ -9,7 +9,7 @@
 namespace rotviz {
 
 /// `format`: "", "png", "mp4", "gif" or "webm". Empty: from `out`'s extension (.mp4, .gif,
-/// .webm; anything else is PNG). Nullopt for PNG. Throws std::invalid_argument for an unknown
+/// .webm; anything else is PNG). Nullopt for PNG. Throws UsageError for an unknown
 /// --format, or one that contradicts a known extension of `out`.
 std::optional<VideoFormat> choose_video_format(const std::string& format, const std::string& out);
 
@@ -24,7 +24,7 @@ constexpr double kMaxVideoFps = 240;
 
 /// Checks what a video format allows: MP4 has no alpha (`transparent` is refused) and needs an
 /// even width and height (H.264 with yuv420p halves the chroma); `fps` in [kMinVideoFps,
-/// kMaxVideoFps]. Throws std::invalid_argument with a one-line message.
+/// kMaxVideoFps]. Throws UsageError with a one-line message.
 
 void check_video_options(VideoFormat format, int width, int height, bool transparent, double fps);
 

@@ -4,6 +4,7 @@
 #include "app/animation/progress.hpp"
 #include "app/animation/supersample.hpp"
 #include "app/commands/output_directory.hpp"
+#include "app/usage_error.hpp"
 #include "output/atomic_file.hpp"
 #include "output/frame_writer.hpp"
 #include "output/png_sequence.hpp"
@@ -31,18 +32,18 @@ void prepare_output(const SequenceJob& job) {
     check_video_options(*job.video, job.options.width, job.options.height, job.options.transparent,
                         job.fps);
     if (job.resume) {
-      throw std::invalid_argument(
+      throw UsageError(
           "--resume: a video cannot be resumed (its frames are not separate files); render a PNG "
           "sequence (--frames into a directory) or shards, as docs/animations.md shows");
     }
     prepare_directory(out.has_parent_path() ? out.parent_path() : fs::path("."));
     if (fs::is_directory(out)) {
-      throw std::invalid_argument("-o " + job.out + ": is a directory, not a video file");
+      throw UsageError("-o " + job.out + ": is a directory, not a video file");
     }
   } else {
     if (out.extension() == ".png") {
-      throw std::invalid_argument(
-          "-o " + job.out + ": --frames writes a directory of frame_NNNNN.png files, not one .png");
+      throw UsageError("-o " + job.out +
+                       ": --frames writes a directory of frame_NNNNN.png files, not one .png");
     }
     prepare_directory(out);
   }

@@ -28,7 +28,7 @@ struct SequenceJob {
 
 /// Checks the job (before anything is rendered), renders it and returns the exit status: 0, or
 /// interrupted_status(signal) after a stop (the PNG frames written are complete; a video is not
-/// written at all). Throws for bad options (std::invalid_argument) and output failures
+/// written at all). Throws for bad options (UsageError) and output failures
 /// (OutputError).
 int render_sequence(const LoadedScene& scene, const SequenceJob& job, InterruptSignals& signals);
 

@@ -1,5 +1,6 @@
 #include "app/animation/supersample.hpp"
 
+#include "app/usage_error.hpp"
 #include "output/downsample.hpp"
 
 #include <stdexcept>
@@ -9,16 +10,16 @@ namespace rotviz {
 
 void check_supersample(const Size& size, int k) {
   if (k < 1 || k > kMaxSupersample) {
-    throw std::invalid_argument("--supersample " + std::to_string(k) + ": expected 1.." +
-                                std::to_string(kMaxSupersample));
+    throw UsageError("--supersample " + std::to_string(k) + ": expected 1.." +
+                     std::to_string(kMaxSupersample));
   }
   const long w = static_cast<long>(size.width) * k, h = static_cast<long>(size.height) * k;
   if (w > kMaxRenderSide || h > kMaxRenderSide || w * h > kMaxRenderPixels) {
-    throw std::invalid_argument(
-        "--supersample " + std::to_string(k) + " at " + std::to_string(size.width) + "x" +
-        std::to_string(size.height) + " renders " + std::to_string(w) + "x" + std::to_string(h) +
-        " pixels; each side may be at most " + std::to_string(kMaxRenderSide) +
-        " and the area at most 8192x8192: use a smaller --size or factor");
+    throw UsageError("--supersample " + std::to_string(k) + " at " + std::to_string(size.width) +
+                     "x" + std::to_string(size.height) + " renders " + std::to_string(w) + "x" +
+                     std::to_string(h) + " pixels; each side may be at most " +
+                     std::to_string(kMaxRenderSide) +
+                     " and the area at most 8192x8192: use a smaller --size or factor");
   }
 }
 

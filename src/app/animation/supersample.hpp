@@ -5,7 +5,7 @@
 
 namespace rotviz {
 
-/// Throws std::invalid_argument when K is outside 1..kMaxSupersample or K × size exceeds the
+/// Throws UsageError when K is outside 1..kMaxSupersample or K × size exceeds the
 /// renderer's limits (each side ≤ kMaxRenderSide, area ≤ kMaxRenderPixels).
 void check_supersample(const Size& size, int k);
 

@@ -9,7 +9,7 @@ struct Size {
   int height = 0;
 };
 
-/// "1280x720" → {1280, 720}. Throws std::invalid_argument with a one-line message for
+/// "1280x720" → {1280, 720}. Throws UsageError with a one-line message for
 /// anything else, for a zero side, or beyond the renderer's limits.
 Size parse_size(const std::string& text);
 
@@ -19,7 +19,7 @@ struct FrameRange {
 };
 
 /// "A:B" (half-open), "A:" (to the end), ":B", ":" (all). Checked against `frames`.
-/// Throws std::invalid_argument, naming `option`, for a malformed or empty range or one outside
+/// Throws UsageError, naming `option`, for a malformed or empty range or one outside
 /// [0, frames].
 FrameRange parse_frame_range(const std::string& text, int frames,
                              const std::string& option = "--frames");

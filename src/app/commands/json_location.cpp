@@ -1,7 +1,9 @@
 #include "app/commands/json_location.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cstddef>
+#include <cstdlib>
 #include <string_view>
 
 namespace rotviz {
@@ -88,33 +90,38 @@ class Scanner {
   std::size_t i_ = 0;
 };
 
-}  // namespace
-
-std::string json_location(const std::string& text, const std::string& path) {
+// The byte where the value at `path` begins in `text`, or npos.
+std::size_t value_offset(const std::string& text, const std::string& path) {
   Scanner s(text);
   for (std::size_t p = 0; p < path.size();) {
     if (path[p] == '.') {
       const std::size_t end = path.find_first_of(".[", p + 1);
       const std::string key = path.substr(p + 1, end == std::string::npos ? end : end - p - 1);
-      if (key.empty() || !s.member(key)) return "";
+      if (key.empty() || !s.member(key)) return std::string::npos;
       p = end == std::string::npos ? path.size() : end;
     } else if (path[p] == '[') {
       const std::size_t end = path.find(']', p);
-      if (end == std::string::npos || end == p + 1) return "";
+      if (end == std::string::npos || end == p + 1) return std::string::npos;
       std::size_t index = 0;
       for (std::size_t k = p + 1; k < end; ++k) {
-        if (!std::isdigit(static_cast<unsigned char>(path[k])) || index > 1000000) return "";
+        if (!std::isdigit(static_cast<unsigned char>(path[k])) || index > 1000000) {
+          return std::string::npos;
+        }
         index = index * 10 + static_cast<std::size_t>(path[k] - '0');
       }
-      if (!s.element(index)) return "";
+      if (!s.element(index)) return std::string::npos;
       p = end + 1;
     } else {
-      return "";
+      return std::string::npos;
     }
   }
   s.skip_space();
+  return s.at();
+}
+
+std::string line_column(const std::string& text, std::size_t offset) {
   std::size_t line = 1, column = 1;
-  for (std::size_t k = 0; k < s.at() && k < text.size(); ++k) {
+  for (std::size_t k = 0; k < offset && k < text.size(); ++k) {
     if (text[k] == '\n') {
       ++line;
       column = 1;
@@ -123,6 +130,35 @@ std::string json_location(const std::string& text, const std::string& path) {
     }
   }
   return "line " + std::to_string(line) + ", column " + std::to_string(column);
+}
+
+// Inside the value at `offset`, the byte of the token an "expression 'E', column C: …" message
+// names: E's first occurrence on the value's line (a string, or a component of [x, y, z]),
+// plus C - 1 (C one past E's end, as "expected a number" after "1 +", is E's closing quote);
+// `offset` itself when the message names no column or E is not found as written
+// (escapes in the JSON string).
+std::size_t token_offset(const std::string& text, std::size_t offset, const std::string& message) {
+  const std::string opening = "expression '";
+  const std::size_t e = message.find(opening);
+  if (e == std::string::npos) return offset;
+  const std::size_t close = message.find("', column ", e + opening.size());
+  if (close == std::string::npos) return offset;
+  const std::string expression = message.substr(e + opening.size(), close - e - opening.size());
+  const std::size_t column = std::strtoul(message.c_str() + close + 10, nullptr, 10);
+  const std::size_t line_end = std::min(text.find('\n', offset), text.size());
+  const std::size_t found = text.find(expression, offset);
+  if (expression.empty() || column == 0 || found == std::string::npos ||
+      found + expression.size() > line_end || column > expression.size() + 1) {
+    return offset;
+  }
+  return found + column - 1;
+}
+
+}  // namespace
+
+std::string json_location(const std::string& text, const std::string& path) {
+  const std::size_t offset = value_offset(text, path);
+  return offset == std::string::npos ? "" : line_column(text, offset);
 }
 
 std::string with_location(const std::string& message, const std::string& origin,
@@ -141,8 +177,9 @@ std::string with_location(const std::string& message, const std::string& origin,
     }
   }
   if (path.empty()) return message;
-  const std::string where = json_location(text, path);
-  if (where.empty()) return message;
+  const std::size_t offset = value_offset(text, path);
+  if (offset == std::string::npos) return message;
+  const std::string where = line_column(text, token_offset(text, offset, message));
   return message.substr(0, colon) + " (" + where + ")" + message.substr(colon);
 }
 

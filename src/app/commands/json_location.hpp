@@ -13,7 +13,8 @@ std::string json_location(const std::string& text, const std::string& path);
 /// `message` with the line and column of its place added after the path, when it begins with
 /// `origin` and a path into `text` ("a.json.elements[0].style (line 14, column 16): ..."), or
 /// names an unknown key ("a.json (line 1, column 23): unknown key 'nmae' ..."); otherwise
-/// `message` unchanged.
+/// `message` unchanged. A message about an expression ("expression 'E', column C: …") points at
+/// that column of E where the file wrote it: the name or token at fault, not the value's start.
 std::string with_location(const std::string& message, const std::string& origin,
                           const std::string& text);
 

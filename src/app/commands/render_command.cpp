@@ -1,5 +1,7 @@
 #include "app/commands/render_command.hpp"
 
+#include "app/error_report.hpp"
+
 #include "app/animation/contact_sheet.hpp"
 #include "app/animation/output_format.hpp"
 #include "app/animation/progress.hpp"
@@ -325,14 +327,8 @@ int run_watch(const RenderArguments& args, InterruptSignals& signals) {
       render_still(args, s, *renderer, progress, signals);
     } catch (const scene::EvaluationStopped&) {
       // The signal stays received: watch_file ends the watch (exit 0) as after any update.
-    } catch (const scene::SceneError& e) {
-      std::fprintf(stderr, "rotviz: %s\n", scene::printable_text(located(e, args.scene)).c_str());
-    } catch (const std::invalid_argument& e) {
-      std::fprintf(stderr, "rotviz: %s\n", scene::printable_text(e.what()).c_str());
-    } catch (const RenderError& e) {
-      std::fprintf(stderr, "rotviz: render error: %s\n", scene::printable_text(e.what()).c_str());
-    } catch (const std::runtime_error& e) {  // OutputError, so3::InputError
-      std::fprintf(stderr, "rotviz: %s\n", scene::printable_text(e.what()).c_str());
+    } catch (const std::exception& e) {  // the line main would print, and watching goes on
+      report_error(e, &args.scene);
     }
   };
   const auto removed = [&] {

@@ -3,6 +3,7 @@
 #include "app/test/suite_init.hpp"
 #include "app/test/suite_runner.hpp"
 #include "app/test/test_worker.hpp"
+#include "app/usage_error.hpp"
 
 #include <memory>
 #include <stdexcept>
@@ -28,7 +29,7 @@ int run(const TestArguments& args) {
                        : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   if (!args.init.empty()) {
     if (args.update || !args.only.empty() || !args.report.empty()) {
-      throw std::invalid_argument("test --init DIR [SCENE.json...] takes only -j");
+      throw UsageError("test --init DIR [SCENE.json...] takes only -j");
     }
     return init_suite(args.init, args.paths, jobs);
   }
@@ -36,11 +37,11 @@ int run(const TestArguments& args) {
     return s.size() > 5 && s.compare(s.size() - 5, 5, ".json") == 0;
   };
   if (args.paths.empty() && !args.only.empty() && json(args.only.back())) {
-    throw std::invalid_argument("test: --only takes every name after it, so '" + args.only.back() +
-                                "' was read as a figure's name: give MANIFEST.json first");
+    throw UsageError("test: --only takes every name after it, so '" + args.only.back() +
+                     "' was read as a figure's name: give MANIFEST.json first");
   }
   if (args.paths.size() != 1) {
-    throw std::invalid_argument(
+    throw UsageError(
         "test: give one MANIFEST.json (or --init DIR to start a suite); see `rotviz test --help`");
   }
   if (args.worker) {

@@ -3,7 +3,9 @@
 #include "app/commands/frame_range.hpp"
 #include "app/commands/output_directory.hpp"
 #include "app/commands/scene_arguments.hpp"
+#include "app/error_report.hpp"
 #include "app/process/file_watch.hpp"
+#include "app/usage_error.hpp"
 #include "app/viewer/script_runner.hpp"
 #include "app/viewer/ui_script.hpp"
 #include "app/viewer/viewer.hpp"
@@ -46,10 +48,8 @@ constexpr std::uintmax_t kMaxScriptBytes = 1u << 20;
 std::string read_script(const std::string& path) {
   std::error_code ec;
   const std::uintmax_t size = fs::file_size(path, ec);
-  if (ec)
-    throw std::invalid_argument("--script " + path + ": cannot read it (" + ec.message() + ")");
-  if (size > kMaxScriptBytes)
-    throw std::invalid_argument("--script " + path + ": larger than 1 MiB");
+  if (ec) throw UsageError("--script " + path + ": cannot read it (" + ec.message() + ")");
+  if (size > kMaxScriptBytes) throw UsageError("--script " + path + ": larger than 1 MiB");
   std::ifstream in(path, std::ios::binary);
   std::ostringstream text;
   text << in.rdbuf();
@@ -78,15 +78,9 @@ void reload(Viewer& viewer, const SceneArguments& args) {
     const double ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
     std::fprintf(stderr, "rotviz: reloaded %s in %.0f ms (CPU %.0f ms)\n", args.scene.c_str(), ms,
                  process_cpu_ms() - cpu_start);
-  } catch (const scene::SceneError& e) {  // loading, or evaluating the frame shown
-    const std::string message = located(e, file);
-    viewer.show_reload_error(message);
-    std::fprintf(stderr, "rotviz: %s (showing the last good figure)\n",
-                 scene::printable_text(message).c_str());
-  } catch (const std::runtime_error& e) {  // so3::InputError, RenderError
-    viewer.show_reload_error(e.what());
-    std::fprintf(stderr, "rotviz: %s (showing the last good figure)\n",
-                 scene::printable_text(e.what()).c_str());
+  } catch (const std::exception& e) {  // loading, or evaluating the frame shown
+    viewer.show_reload_error(error_message(e, &file));
+    report_error(e, &file, " (showing the last good figure)");
   }
 }
 
@@ -107,14 +101,14 @@ int run(const ViewArguments& args) {
   std::vector<ScriptStep> steps;
   if (!args.script.empty()) steps = parse_script(read_script(args.script), args.script);
   if (args.headless && args.script.empty() && args.screenshot.empty()) {
-    throw std::invalid_argument("--headless needs --script STEPS.json or --screenshot PATH.png");
+    throw UsageError("--headless needs --script STEPS.json or --screenshot PATH.png");
   }
   if (!args.screenshot.empty()) steps.push_back(ScreenshotStep{args.screenshot});
   if (args.watch) check_watchable(args.scene.scene);
   for (std::size_t i = 0; i < steps.size() && !args.watch; ++i) {
     if (std::holds_alternative<WaitReloadStep>(steps[i])) {
-      throw std::invalid_argument("--script " + args.script + ": step " + std::to_string(i + 1) +
-                                  " waits for a reload; add --watch (and give a FILE.json)");
+      throw UsageError("--script " + args.script + ": step " + std::to_string(i + 1) +
+                       " waits for a reload; add --watch (and give a FILE.json)");
     }
   }
   ViewerOptions options;
@@ -126,10 +120,10 @@ int run(const ViewArguments& args) {
   options.save_path =
       args.save_path.empty() ? (renders / (s.description.name + ".json")).string() : args.save_path;
   if (fs::path(options.export_path).extension() != ".png") {
-    throw std::invalid_argument("-o " + options.export_path + ": Export PNG writes a .png file");
+    throw UsageError("-o " + options.export_path + ": Export PNG writes a .png file");
   }
   if (fs::path(options.save_path).extension() != ".json") {
-    throw std::invalid_argument("--save-scene " + options.save_path + ": a scene is a .json file");
+    throw UsageError("--save-scene " + options.save_path + ": a scene is a .json file");
   }
   for (const std::string& p : {options.export_path, options.save_path}) {
     const fs::path parent = fs::path(p).parent_path();
@@ -172,7 +166,7 @@ int run(const ViewArguments& args) {
   }
   return 0;
 #else
-  throw std::invalid_argument(
+  throw UsageError(
       "this rotviz was built without a window library (libsdl2-dev was missing): use --headless");
 #endif
 }

@@ -1,4 +1,6 @@
 #include "app/process/file_watch.hpp"
+#include "app/usage_error.hpp"
+#include "output/output_error.hpp"
 
 #include <poll.h>
 #include <sys/inotify.h>
@@ -30,8 +32,8 @@ FileWatch::FileWatch(const std::string& path, const std::string& option) : path_
   if (fd_ < 0 || inotify_add_watch(fd_, directory.c_str(), kWritten | kRemoved) < 0) {
     const int err = errno;
     if (fd_ >= 0) close(fd_);
-    throw std::invalid_argument(option + " " + path + ": cannot watch its directory " + directory +
-                                " (" + std::strerror(err) + ")");
+    throw UsageError(option + " " + path + ": cannot watch its directory " + directory + " (" +
+                     std::strerror(err) + ")");
   }
 }
 
@@ -74,21 +76,20 @@ FileChange FileWatch::wait(int timeout_ms, InterruptSignals* signals) {
     const int ready = poll(fds, signals ? 2 : 1, left);
     if (ready == 0) return FileChange::none;
     if (ready < 0 && errno != EINTR) {
-      throw std::runtime_error(std::string("watching ") + path_ +
-                               ": poll: " + std::strerror(errno));
+      throw OutputError(std::string("watching ") + path_ + ": poll: " + std::strerror(errno));
     }
   }
 }
 
 void check_watchable(const std::string& scene) {
-  if (scene.empty()) throw std::invalid_argument("--watch needs a scene FILE.json to watch");
+  if (scene.empty()) throw UsageError("--watch needs a scene FILE.json to watch");
   std::error_code ec;
   if (std::filesystem::is_regular_file(scene, ec)) return;
   const bool json = scene.size() > 5 && scene.compare(scene.size() - 5, 5, ".json") == 0;
-  throw std::invalid_argument("--watch " + scene + ": " +
-                              (json ? "no such file (--watch follows a scene file that exists)"
-                                    : "not a scene file; --watch follows a FILE.json as it is "
-                                      "edited, a preset never changes"));
+  throw UsageError("--watch " + scene + ": " +
+                   (json ? "no such file (--watch follows a scene file that exists)"
+                         : "not a scene file; --watch follows a FILE.json as it is "
+                           "edited, a preset never changes"));
 }
 
 int watch_file(FileWatch& watch, InterruptSignals& signals, const std::function<void()>& update,

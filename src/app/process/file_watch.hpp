@@ -18,7 +18,7 @@ enum class FileChange { none, written, removed, stopped };
 
 class FileWatch {
  public:
-  /// Watches `path`. Throws std::invalid_argument naming the option when its directory cannot
+  /// Watches `path`. Throws UsageError naming the option when its directory cannot
   /// be watched (it does not exist, is unreadable, or inotify's limits are reached).
   FileWatch(const std::string& path, const std::string& option);
   ~FileWatch();
@@ -40,7 +40,7 @@ class FileWatch {
 };
 
 /// Checks the scene argument of --watch: an existing scene file, not a preset's name. Throws
-/// std::invalid_argument saying which.
+/// UsageError saying which.
 void check_watchable(const std::string& scene);
 
 /// The watch loop of `render --watch`: calls `update` once, then after every write of the file

@@ -3,6 +3,7 @@
 #include "app/animation/contact_sheet.hpp"
 #include "app/animation/render_sheet.hpp"
 #include "app/animation/supersample.hpp"
+#include "app/usage_error.hpp"
 #include "output/output_error.hpp"
 #include "scene/evaluate.hpp"
 #include "scene/scene_error.hpp"
@@ -60,15 +61,15 @@ FigureScene load_figure(const Manifest& manifest, const FigureSpec& figure) {
       const int f =
           figure.frame ? *figure.frame : scene::still_frame(s.scene.description, s.scene.params);
       if (f < 0 || f >= count) {
-        throw std::invalid_argument("frame " + std::to_string(f) + ": the scene has frames 0.." +
-                                    std::to_string(count - 1));
+        throw UsageError("frame " + std::to_string(f) + ": the scene has frames 0.." +
+                         std::to_string(count - 1));
       }
       s.frames = {f};
     }
     return s;
   } catch (const scene::SceneError& e) {
     throw ManifestError(where + ": " + e.what());
-  } catch (const std::invalid_argument& e) {
+  } catch (const UsageError& e) {
     throw ManifestError(where + ": " + e.what());
   } catch (const OutputError& e) {
     throw ManifestError(where + ": " + e.what());

@@ -74,7 +74,9 @@ std::string explain(const FigureResult& r, const FigureSpec& f, const Manifest& 
       return "no golden " + f.golden_label + "; create it with `rotviz test " + m.path.string() +
              " --update --only " + f.name + "` and look at it before committing it";
     case Verdict::unreadable_golden:
-      return "the golden cannot be read: " + r.message;
+      return "the golden " + f.golden_label + " is corrupt (" + r.message +
+             "); if the result is right, rewrite it with `rotviz test " + m.path.string() +
+             " --update --only " + f.name + "` and look at it before committing it";
     case Verdict::error:
       return r.message;
   }

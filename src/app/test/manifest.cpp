@@ -1,5 +1,7 @@
 #include "app/test/manifest.hpp"
 
+#include "app/usage_error.hpp"
+
 #include "app/animation/supersample.hpp"
 #include "output/downsample.hpp"
 #include "output/output_error.hpp"
@@ -135,7 +137,15 @@ struct Common {
 void read_common(const json& j, const std::string& where, Common& c) {
   if (j.contains("set")) read_set(j["set"], where + ".set", c.set);
   if (j.contains("degrees")) c.degrees = boolean(j["degrees"], where + ".degrees");
-  if (j.contains("size")) c.size = text(j["size"], where + ".size");
+  if (j.contains("size")) {
+    const json& size = j["size"];
+    if (!size.is_string()) {
+      throw ManifestError(where +
+                          ".size: expected a string \"WIDTHxHEIGHT\", e.g. \"640x360\", got " +
+                          (size.is_number() ? size.dump() : std::string(size.type_name())));
+    }
+    c.size = size.get<std::string>();
+  }
   if (j.contains("transparent")) c.transparent = boolean(j["transparent"], where + ".transparent");
   if (j.contains("supersample")) {
     c.supersample =
@@ -182,12 +192,12 @@ FigureSpec read_figure(const json& j, const std::string& where, const Common& de
   f.degrees = c.degrees;
   try {
     f.size = parse_size(c.size);
-  } catch (const std::invalid_argument& e) {
+  } catch (const UsageError& e) {
     throw ManifestError(where + ".size: " + e.what());
   }
   try {
     check_supersample(f.size, c.supersample);
-  } catch (const std::invalid_argument& e) {
+  } catch (const UsageError& e) {
     throw ManifestError(where + ".supersample: " + e.what());
   }
   f.transparent = c.transparent;

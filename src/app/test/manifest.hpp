@@ -6,6 +6,7 @@
 #include "output/confinement.hpp"
 #include "output/image_diff.hpp"
 #include "scene/user_text.hpp"
+#include "so3/error.hpp"
 
 #include <filesystem>
 #include <optional>
@@ -19,10 +20,10 @@ namespace rotviz {
 /// place, exit 2.
 /// The message is kept printable (scene::printable_text), whatever it quotes of the manifest, as
 /// SceneError's is: a name holding a control character is quoted with it escaped.
-class ManifestError : public std::runtime_error {
+class ManifestError : public Error {
  public:
   explicit ManifestError(const std::string& what)
-      : std::runtime_error(scene::printable_text(what)) {}
+      : Error(ErrorKind::scene, scene::printable_text(what)) {}
 };
 
 /// The most figures in one manifest.

@@ -1,5 +1,6 @@
 #include "app/viewer/script_runner.hpp"
 
+#include "app/usage_error.hpp"
 #include "output/png.hpp"
 
 #include <cmath>
@@ -51,8 +52,8 @@ class Hand {
       if (w.label == label) return 0.5 * (w.min + w.max);
       if (!w.label.empty()) seen += (seen.empty() ? "" : ", ") + ("'" + w.label + "'");
     }
-    throw std::invalid_argument("script step " + std::to_string(step) + " (" + what +
-                                "): no control labelled '" + label + "' on screen; visible: " + seen);
+    throw UsageError("script step " + std::to_string(step) + " (" + what +
+                     "): no control labelled '" + label + "' on screen; visible: " + seen);
   }
 
  private:
@@ -101,10 +102,10 @@ struct Player {
   void operator()(const ScreenshotStep& s) const { save_png(s.path, viewer.pixels()); }
   void operator()(const WaitReloadStep& s) const {
     const std::string where = "script step " + std::to_string(n) + " (wait_reload)";
-    if (!wait_reload) throw std::invalid_argument(where + ": the viewer watches no file (--watch)");
+    if (!wait_reload) throw UsageError(where + ": the viewer watches no file (--watch)");
     if (!wait_reload(s.timeout_ms)) {
-      throw std::invalid_argument(where + ": the scene file was not saved within " +
-                                  std::to_string(s.timeout_ms) + " ms");
+      throw UsageError(where + ": the scene file was not saved within " +
+                       std::to_string(s.timeout_ms) + " ms");
     }
     hand.frame();  // the panel of the new scene, or the error under the last good figure
   }

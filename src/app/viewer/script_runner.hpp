@@ -14,7 +14,7 @@ namespace rotviz {
 using ReloadWait = std::function<bool(int timeout_ms)>;
 
 /// Runs `steps` on `viewer`, calling `present` after every frame (a window shows it). Throws
-/// std::invalid_argument naming the step for a label that is not on screen (listing the
+/// UsageError naming the step for a label that is not on screen (listing the
 /// visible ones) or a wait_reload that timed out or has no `wait_reload` to call, OutputError
 /// for a screenshot that cannot be written.
 void run_script(const std::vector<ScriptStep>& steps, Viewer& viewer,

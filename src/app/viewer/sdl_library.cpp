@@ -1,4 +1,5 @@
 #include "app/viewer/sdl_library.hpp"
+#include "output/output_error.hpp"
 
 #include "render/shared_library.hpp"
 
@@ -22,7 +23,7 @@ SdlLibrary load_sdl() {
   ROTVIZ_SDL_FUNCTIONS(ROTVIZ_SDL_LOAD)
 #undef ROTVIZ_SDL_LOAD
   if (const std::string failure = library.failure(); !failure.empty()) {
-    throw std::runtime_error(failure + kPackage);
+    throw OutputError(failure + kPackage);
   }
   return api;
 }

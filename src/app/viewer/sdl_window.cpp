@@ -1,4 +1,5 @@
 #include "app/viewer/sdl_window.hpp"
+#include "output/output_error.hpp"
 
 #include "app/viewer/sdl_library.hpp"
 
@@ -44,12 +45,12 @@ SdlWindow::SdlWindow(const std::string& title, int width, int height) : sdl_(sdl
     return value == nullptr || *value == '\0';
   };
   if (unset("DISPLAY") && unset("WAYLAND_DISPLAY")) {
-    throw std::runtime_error(
+    throw OutputError(
         "cannot open a window: no display (DISPLAY and WAYLAND_DISPLAY are unset; use --headless)");
   }
   if (sdl_.Init(SDL_INIT_VIDEO) != 0) {
-    throw std::runtime_error(std::string("cannot open a window: ") + sdl_.GetError() +
-                             " (use --headless without a display)");
+    throw OutputError(std::string("cannot open a window: ") + sdl_.GetError() +
+                      " (use --headless without a display)");
   }
   // When no display opens SDL falls back to a video driver that shows nothing (offscreen, dummy):
   // the viewer would wait for events that never come.
@@ -57,15 +58,15 @@ SdlWindow::SdlWindow(const std::string& title, int width, int height) : sdl_(sdl
   const std::string name = driver != nullptr ? driver : "none";
   if (name == "offscreen" || name == "dummy" || name == "none") {
     sdl_.Quit();
-    throw std::runtime_error("cannot open a window: no display (SDL's video driver is '" + name +
-                             "'; set DISPLAY, or use --headless)");
+    throw OutputError("cannot open a window: no display (SDL's video driver is '" + name +
+                      "'; set DISPLAY, or use --headless)");
   }
   window_ = sdl_.CreateWindow(title.c_str(), SDL_WINDOWPOS_CENTERED, SDL_WINDOWPOS_CENTERED, width,
                               height, 0);
   if (window_ == nullptr) {
     const std::string error = sdl_.GetError();
     sdl_.Quit();
-    throw std::runtime_error("cannot open a window: " + error);
+    throw OutputError("cannot open a window: " + error);
   }
   sdl_.StartTextInput();
 }

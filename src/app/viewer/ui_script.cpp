@@ -1,5 +1,6 @@
 #include "app/viewer/ui_script.hpp"
 
+#include "app/usage_error.hpp"
 #include "scene/json_field.hpp"
 #include "scene/scene_error.hpp"
 #include "scene/user_text.hpp"
@@ -25,7 +26,7 @@ struct StepReader {
 
   // The message quotes the script's own text (keys, names): kept printable (issue 18).
   [[noreturn]] void fail(const std::string& what) const {
-    throw std::invalid_argument(printable_text(where + ": " + what));
+    throw UsageError(printable_text(where + ": " + what));
   }
   std::string text(const char* key) const {
     const auto it = j.find(key);
@@ -74,11 +75,13 @@ std::vector<ScriptStep> parse_script(const std::string& json_text, const std::st
   try {
     j = scene::parse_json_text(json_text, origin);
   } catch (const scene::SceneError& e) {  // syntax, nesting, a number beyond a double (1e999)
-    throw std::invalid_argument(e.what());
+    throw UsageError(e.what());
   }
-  if (!j.is_array()) throw std::invalid_argument(printable_text(origin) + ": a script is a JSON array of steps");
+  if (!j.is_array())
+    throw UsageError(printable_text(origin) + ": a script is a JSON array of steps");
   if (j.size() > kMaxScriptSteps) {
-    throw std::invalid_argument(printable_text(origin) + ": more than " + std::to_string(kMaxScriptSteps) + " steps");
+    throw UsageError(printable_text(origin) + ": more than " + std::to_string(kMaxScriptSteps) +
+                     " steps");
   }
   std::vector<ScriptStep> steps;
   for (std::size_t i = 0; i < j.size(); ++i) {

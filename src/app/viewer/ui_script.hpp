@@ -41,7 +41,7 @@ inline constexpr int kMaxScriptFrames = 100000;
 /// The longest wait of one {"wait_reload"} step: ten minutes.
 inline constexpr int kMaxReloadWaitMs = 600000;
 
-/// Parses a script. Throws std::invalid_argument "ORIGIN: step N: what is wrong (allowed ...)".
+/// Parses a script. Throws UsageError "ORIGIN: step N: what is wrong (allowed ...)".
 std::vector<ScriptStep> parse_script(const std::string& json_text, const std::string& origin);
 
 }  // namespace rotviz

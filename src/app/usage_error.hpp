@@ -1,0 +1,15 @@
+#pragma once
+// A command line that cannot be run: an option's value out of range, options that do not go
+// together, an output path of the wrong kind.
+#include "so3/error.hpp"
+
+#include <string>
+
+namespace rotviz {
+
+class UsageError : public Error {
+ public:
+  explicit UsageError(const std::string& what) : Error(ErrorKind::usage, what) {}
+};
+
+}  // namespace rotviz
