@@ -4,7 +4,8 @@
 //
 // The bound: a candidate is suggested when its Levenshtein distance (insertions, deletions and
 // substitutions, each 1; a swap of two letters is 2) to the name is at most 3, or when the name
-// is a prefix of it; the closest come first (a prefix counts as 0), at most 3 of them.
+// is a prefix of it; the closest come first (a prefix counts as 0; ties in alphabetical order),
+// at most 3 of them.
 #include <cstddef>
 #include <string>
 #include <vector>

@@ -46,7 +46,7 @@ void check_list(const json& v, const std::string& here, std::size_t lo, std::siz
                             : lo == 0  ? "at most " + std::to_string(hi) + " "
                                        : std::to_string(lo) + " to " + std::to_string(hi) + " ";
   if (!v.is_array()) throw SceneError(here + ": expected a list of " + range + what);
-  if (hi > 0 && v.size() > hi) {
+  if (hi > 0 && v.size() > hi && lo != hi) {
     throw SceneError(here + ": " + std::to_string(v.size()) + " entries; the limit is " +
                      std::to_string(hi));
   }

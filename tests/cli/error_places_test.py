@@ -6,12 +6,14 @@ Usage: error_places_test.py ROTVIZ SOURCE_DIR CASE   (one ctest test per CASE; `
 
 Each case is a file's text, the command run on it (from the file's folder, so the message names
 it as written) and the one line expected, with
-- {at:X} the line and column where the text X begins in the file, {after:X} where the value
-  after X begins (the JSON value of a key written as X), computed here from the file's text;
-- {keys:DEF} the keys of the $defs entry DEF of `rotviz schema` (the scene's own with DEF
-  "scene"), in order: the field tables the parser and the schema share;
+- ({at:X}) the line and column where the text X begins in the file, ({after:X}) where the
+  text after X begins (spaces skipped: the JSON value of a key written as X), computed here
+  from the file's text (X may hold braces: it ends at the first "})");
+- {keys:DEF} the keys of a field table in table order (KEYS), checked to be those of the
+  $defs entry DEF of `rotviz schema` (the scene's own with DEF "scene");
 - {dym:NAME|CANDIDATES} the suggestions that docs/scene-format.md ("Suggestions") promises:
-  Levenshtein distance at most 3, or NAME a prefix, closest first, at most 3, computed here.
+  Levenshtein distance at most 3, or NAME a prefix, closest first (ties in alphabetical order),
+  at most 3, computed here.
 """
 import json
 import os
@@ -54,7 +56,7 @@ def dym(name, candidates):
         d = levenshtein(name, c)
         if d <= 3 or prefix:
             scored.append((0 if prefix else d, c))
-    scored.sort(key=lambda s: s[0])  # stable, as the binary's
+    scored.sort()  # by distance, then by name
     close = [c for _, c in scored[:3]]
     return f" (did you mean {', '.join(close)}?)" if close else ""
 
@@ -77,12 +79,15 @@ def expand(expected, text, defs):
                     i += 1
             return line_column(text, i)
         if kind == "keys":
-            return ", ".join(defs[arg]["properties"] if arg != "scene" else defs["scene"]["properties"])
+            check(set(KEYS[arg].split(", ")) == set(defs[arg]["properties"]),
+                  f"the keys of {arg} are not the schema's: {sorted(defs[arg]['properties'])}")
+            return KEYS[arg]
         if kind == "dym":
             name, candidates = arg.split("|", 1)
             return dym(name, candidates.split(",") if candidates else [])
         raise AssertionError(kind)
-    return re.sub(r"\{(at|after|keys|dym):([^{}]*)\}", at, expected)
+    expected = re.sub(r"\{(at|after):(.*?)\}(?=\))", at, expected)
+    return re.sub(r"\{(keys|dym):([^{}]*)\}", at, expected)
 
 
 def S(**top):
@@ -112,10 +117,18 @@ def in_scope(*parameters):
     return ",".join(["t", "frame", "frames", "time", "pi", "tau", "deg", *parameters, *STANDARD])
 
 
-TOP = "name,title,caption,description,parameters,readout,table,labels,show_title,timeline,camera,lights,ambient,elements,define,$schema"
+KEYS = {  # the field tables' keys in table order (what "allowed:" lists)
+    "parameter": "name, type, default, description, min, max, choices",
+    "camera": "projection, azimuth, elevation, distance, fov, target",
+    "timeline": "frames, duration, fps, loop, still, tracks",
+    "element.frame": "type, visible, rotation, origin, scale, style, labels",
+}
+KEYS["scene"] = ("name, title, caption, description, parameters, readout, table, labels, show_title, "
+                 "timeline, camera, lights, ambient, elements, define, $schema")
+TOP = KEYS["scene"].replace(", ", ",")
 NAME_RULE = "1 to 64 of the characters A-Z a-z 0-9 - _ ., not starting with '.'"
-COLOURS = ("use #rrggbb, #rrggbbaa or one of x, y, z, x-muted, y-muted, z-muted, axis, trail-x, "
-           "trail-y, trail-z, warning, neutral, point")
+COLOURS = ("use #rrggbb, #rrggbbaa or one of x, y, z, x-muted, y-muted, z-muted, trail-x, "
+           "trail-y, trail-z, axis, warning, neutral, point")
 
 # name: (file text, command, the message after "rotviz: ")
 SCENES = {
@@ -143,7 +156,7 @@ SCENES = {
     "schema_not_a_string": (S(**{"$schema": 5}), "describe",
                             "b.json.$schema ({after:\"$schema\":}): expected a string"),
     "ambient_bad_expression": (S(ambient="1 +"), "describe",
-                               "b.json.ambient ({at:\" }\n}): expression '1 +', column 4: expected a number, a name or '('"),
+                               "b.json.ambient ({after:\"ambient\": \"1 +}): expression '1 +', column 4: expected a number, a name or '('"),
     "ambient_unknown_name": (S(ambient="0.5 * glow"), "describe",
                              "b.json.ambient ({at:glow}): expression '0.5 * glow', column 7: unknown name 'glow'"),
     "parameters_not_a_list": (S(parameters={}), "describe",
@@ -174,7 +187,7 @@ SCENES = {
         "describe",
         "b.json.parameters[0].default ({after:\"default\":}): '400 * deg': parameter 'alpha' = 6.98132 (400°) is outside its range [-6.28319 (-360°), 6.28319 (360°)]"),
     "min_bad_expression": (S(parameters=[{**P, "min": "1 +"}]), "describe",
-                           "b.json.parameters[0].min ({at:\"}]}): expression '1 +', column 4: expected a number, a name or '('"),
+                           "b.json.parameters[0].min ({after:\"min\": \"1 +}): expression '1 +', column 4: expected a number, a name or '('"),
     "parameter_declared_twice": (S(parameters=[P, P]), "describe",
                                  "b.json.parameters[1].name ({at:\"alpha\", \"type\": \"angle\", \"default\": 0}]}): parameter 'alpha' is declared twice"),
     "parameter_reserved": (S(parameters=[{"name": "labels", "type": "boolean", "default": True}]), "describe",
@@ -190,7 +203,7 @@ SCENES = {
     "camera_elevation_degrees_out_of_range": (S(camera={"elevation": "100 * deg"}), "describe",
                                               "b.json.camera.elevation ({after:\"elevation\":}): '100 * deg': parameter 'camera.elevation' = 1.74533 (100°) is outside its range [-1.55 (-88.8085°), 1.55 (88.8085°)]"),
     "camera_distance_bad_expression": (S(camera={"distance": "6.5 +"}), "describe",
-                                       "b.json.camera.distance ({at:\"}\n}): expression '6.5 +', column 6: expected a number, a name or '('"),
+                                       "b.json.camera.distance ({after:\"distance\": \"6.5 +}): expression '6.5 +', column 6: expected a number, a name or '('"),
     "camera_distance_expression_out_of_range": (S(camera={"distance": "0.01 * 2"}), "describe",
                                                 "b.json.camera.distance ({after:\"distance\":}): '0.01 * 2': parameter 'camera.distance' = 0.02 is outside its range [0.1, 1000]"),
     "camera_target_of_two": (S(camera={"target": [1, 0]}), "describe",
@@ -240,7 +253,7 @@ SCENES = {
     "vector_component_boolean": (E(type="arrow", to=[1, True, 0]), "describe",
                                  "b.json.elements[0].to[1] ({at:true}): expected a number or an expression string"),
     "vector_bad_expression": (E(type="arrow", to="[1, 0 0]"), "describe",
-                              "b.json.elements[0].to ({at:0]}): expression '[1, 0 0]', column 7: expected ']'"),
+                              "b.json.elements[0].to ({at:0]}): expression '[1, 0 0]', column 7: expected ','"),
     "sphere_occluder_not_boolean": (E(type="sphere", occluder="yes"), "describe",
                                     "b.json.elements[0].occluder ({after:\"occluder\":}): expected true or false"),
     "tube_of_one_point": (E(type="tube", points=[[0, 0, 0]]), "describe",

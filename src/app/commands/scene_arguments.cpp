@@ -1,6 +1,7 @@
 #include "app/commands/scene_arguments.hpp"
 
 #include "app/commands/json_location.hpp"
+#include "scene/evaluate.hpp"
 #include "scene/preset.hpp"
 #include "scene/scene_error.hpp"
 #include "scene/scene_limits.hpp"
@@ -46,6 +47,9 @@ LoadedScene load_scene(const SceneArguments& args) {
                        scene::ParameterSet({})};
     loaded.params = scene::ParameterSet(loaded.description.parameters);
     for (const std::string& a : args.assignments) loaded.params.set(a, args.degrees);
+    // Every command needs the frame count: a timeline that cannot give one fails here, located,
+    // before anything is printed or rendered.
+    scene::frame_count(loaded.description, loaded.params);
     return loaded;
   } catch (const scene::SceneError& e) {
     const std::string message = located(e, args);
