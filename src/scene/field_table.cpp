@@ -50,7 +50,7 @@ void check_list(const json& v, const std::string& here, std::size_t lo, std::siz
     throw SceneError(here + ": " + std::to_string(v.size()) + " entries; the limit is " +
                      std::to_string(hi));
   }
-  if (v.size() < lo || (lo == hi && v.size() != lo)) {
+  if (v.size() < lo || (lo == hi && hi > 0 && v.size() != lo)) {
     throw SceneError(here + ": expected " + range + what + ", got " + std::to_string(v.size()));
   }
   for (std::size_t i = 0; i < v.size(); ++i) item(v[i], here + "[" + std::to_string(i) + "]");
@@ -94,17 +94,21 @@ void check_range(const Field& f, double x, const std::string& here) {
 void check_text(const Field& f, const json& v, const std::string& here) {
   check_string(v, here);
   const std::string& s = v.get_ref<const std::string&>();
-  if (f.limit > 0 && s.size() > f.limit) {
+  const bool too_long = f.limit > 0 && s.size() > f.limit;
+  if (!f.pattern.empty() &&
+      (too_long || s.size() < f.count ||
+       !std::regex_search(s, std::regex(f.pattern, std::regex::ECMAScript)))) {
+    // A name: the rule in words covers its length too, and the reader sees what was written.
+    throw SceneError(here + ": '" + printable_text(s, kQuotedChars) + "' is not allowed (" +
+                     f.pattern_words + ")");
+  }
+  if (too_long) {
     throw SceneError(here + ": " + std::to_string(s.size()) + " bytes; the limit is " +
                      std::to_string(f.limit));
   }
   if (s.size() < f.count) {
     throw SceneError(here + ": expected at least " + std::to_string(f.count) +
                      (f.count == 1 ? " character" : " characters"));
-  }
-  if (!f.pattern.empty() && !std::regex_search(s, std::regex(f.pattern, std::regex::ECMAScript))) {
-    throw SceneError(here + ": '" + printable_text(s, kQuotedChars) + "' is not allowed (" +
-                     f.pattern_words + ")");
   }
 }
 
