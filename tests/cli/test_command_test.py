@@ -435,10 +435,17 @@ const images = Array.from(row.querySelectorAll('.images > figure')).map(box);
 const stats = box(row.querySelector('.stats'));
 row.querySelector('input[type=checkbox]').click();
 const after = [shown('.stack > a.result'), shown('.stack > a.golden')];
-document.title = JSON.stringify({scroll: document.documentElement.scrollWidth, images, stats,
-  before, after, viewport: !!document.querySelector('meta[name=viewport]'),
+const layout = JSON.stringify({scroll: document.documentElement.scrollWidth, images, stats,
+  before, after, viewport: !!document.querySelector('meta[name=viewport]'), width: innerWidth,
   links: Array.from(row.querySelectorAll('.images a')).map(a => a.getAttribute('href'))});
+if (parent !== window) parent.postMessage(layout, '*'); else document.title = layout;
 </script>"""
+
+# Headless Chromium lays out no window narrower than 500 px: a phone's width is an iframe of
+# that width (its own viewport, so the page's media queries see 390 px).
+FRAME = """<!DOCTYPE html><html><head><title>-</title></head><body style="margin: 0">
+<iframe src="{src}" style="border: 0; width: {width}px; height: 3000px"></iframe>
+<script>addEventListener('message', e => {{ document.title = e.data; }});</script></body></html>"""
 
 
 def chromium(d, url, width, extra):
@@ -474,15 +481,26 @@ def report_fits_1400_and_390_pixels():
         with open(probe, "w", encoding="utf-8") as f:
             f.write(html.replace("</body>", LAYOUT_PROBE + "</body>"))
         for width in (1400, 390):
+            page, probed = index, probe
+            if width < 500:
+                page, probed = (os.path.join(report, f"frame-{name}.html") for name in ("index", "probe"))
+                for framed, src in ((page, "index.html"), (probed, "probe.html")):
+                    with open(framed, "w", encoding="utf-8") as f:
+                        f.write(FRAME.format(src=src, width=width))
             shot = os.path.abspath(f"report-{width}.png")
-            chromium(d, "file://" + index, width, ["--screenshot=" + shot])
+            chromium(d, "file://" + page, max(width, 500), ["--screenshot=" + shot])
             check(os.path.exists(shot), f"no screenshot {shot}")
+            if width < 500:
+                from PIL import Image
+                Image.open(shot).crop((0, 0, width, 1000)).save(shot)
             print(f"screenshot at {width} px: {shot}")
-            dom = chromium(d, "file://" + probe, width, ["--dump-dom"])
+            dom = chromium(d, "file://" + probed, max(width, 500),
+                           ["--dump-dom", "--virtual-time-budget=10000"])
             title = re.search(r"<title>(.*?)</title>", dom, re.S)
             check(title is not None, "no title in the dumped DOM")
             layout = json.loads(title.group(1).replace("&amp;", "&").replace("&quot;", '"'))
             check(layout["viewport"], "no viewport meta tag")
+            check(layout["width"] == width, f"laid out {layout['width']} px wide, not {width}")
             check(layout["scroll"] <= width, f"at {width} px the page is {layout['scroll']} px wide")
             images, stats = layout["images"], layout["stats"]
             check(len(images) == 3, f"{len(images)} images in the failing row")

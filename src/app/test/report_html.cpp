@@ -71,8 +71,9 @@ std::string row(const SuiteRun& run, std::size_t i) {
     // The flip: a checkbox (no script) that shows the golden in the result's place.
     const std::string flip =
         r.golden_image && r.diff.same_size
-            ? "<input type=\"checkbox\" id=\"flip-" + f.name + "\"><label for=\"flip-" + f.name +
-                  "\">flip to golden</label><div class=\"stack\">" + result + golden + "</div>"
+            ? "<div class=\"flip\"><input type=\"checkbox\" id=\"flip-" + f.name +
+                  "\"><label for=\"flip-" + f.name + "\">flip to golden</label><div class=\"stack\">" +
+                  result + golden + "</div></div>"
             : result;
     h += panel("Result", flip);
   } else {
@@ -113,7 +114,11 @@ std::string report_html(const SuiteRun& run) {
       "figure { margin: 0; flex: 1 1 0; min-width: 0; } figcaption { font-size: 85%; color: #555; "
       "}\n"
       "img { max-width: 100%; height: auto; background: #808080; display: block; }\n"
-      ".stack { display: grid; } .stack > a { grid-area: 1 / 1; }\n"
+      ".images a { display: block; max-width: 100%; }\n"
+      ".flip { display: grid; grid-template-columns: auto minmax(0, 1fr); align-items: center; }\n"
+      ".flip > .stack { grid-column: 1 / -1; grid-row: 1; }\n"
+      ".stack { display: grid; grid-template-columns: minmax(0, 1fr); }\n"
+      ".stack > a { grid-area: 1 / 1; }\n"
       ".stack > a.golden { visibility: hidden; }\n"
       "input:checked ~ .stack > a.golden { visibility: visible; }\n"
       "input:checked ~ .stack > a.result { visibility: hidden; }\n"
@@ -123,8 +128,9 @@ std::string report_html(const SuiteRun& run) {
       ".updated .status { color: #9a6700; } .none { color: #888; }\n"
       "#failures:target .row.pass { display: none; }\n"
       ".filter a { margin-right: 1em; }\n"
-      "@media (max-width: 800px) { body { margin: .6em; } .row { grid-template-columns: 1fr; } "
-      ".images { flex-direction: column; } }\n"
+      "@media (max-width: 800px) { body { margin: .6em; } "
+      ".row { grid-template-columns: minmax(0, 1fr); } "
+      ".images { flex-direction: column; } .images > figure { flex: none; width: 100%; } }\n"
       "</style>\n</head>\n<body>\n<h1>rotviz test: " +
       markup_escape(run.manifest->path.string()) + "</h1>\n";
   const int total = static_cast<int>(run.results.size());
