@@ -174,6 +174,11 @@ def render_error_keeps_the_output():
         # first element's "style" in scene()'s layout).
         w.wait_line(r"^rotviz: " + re.escape(path) +
                     r"\.elements\[0\]\.style \(line 30, column 13\): .*'wrold'")
+        # One reporter: the watch prints the very line `rotviz render` prints for that file.
+        watched = [l for l in w.lines if "'wrold'" in l][0].strip()
+        rc, _, err = cli_test.run("render", path, "-o", os.path.join(d, "other.png"))
+        check(rc == 2 and err.strip() == watched,
+              f"render and render --watch differ:\n  {err.strip()}\n  {watched}")
         # A scene that loads but cannot be evaluated (a zero axis at tilt = 0): the element's
         # path, line and column too.
         write_by_rename(path, scene(30).replace('"[tilt, 0, 1]"', '"[tilt, 0, tilt]"'))
