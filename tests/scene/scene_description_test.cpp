@@ -200,8 +200,8 @@ TEST(SceneJson, ParameterErrors) {
   EXPECT_TRUE(contains(m, "parameter 'a' is declared twice")) << m;
   m = error_of(param(R"({"name": "a", "type": "float", "default": 1})"));
   EXPECT_TRUE(contains(m, "unknown value 'float'")) << m;
-  EXPECT_TRUE(
-      contains(error_of(param(R"({"type": "number", "default": 1})")), "expected at least 1 character"));
+  EXPECT_TRUE(contains(error_of(param(R"({"type": "number", "default": 1})")),
+                       "expected at least 1 character"));
   EXPECT_TRUE(
       contains(error_of(param(R"({"name": "a", "type": "number"})")), "missing key 'default'"));
   EXPECT_TRUE(

@@ -237,8 +237,8 @@ TEST(TimelineErrors, BadTracksNameThePlace) {
                        "tracks[0].keys[1][0]: a key time is a constant number of seconds"));
   EXPECT_TRUE(contains(error(R"([{"parameter": "a", "keys": [[0, 0, 1]]}])"),
                        "tracks[0].keys[0]: expected [seconds, value]"));
-  EXPECT_TRUE(contains(error(R"([{"parameter": "a", "keys": []}])"),
-                       "tracks[0].keys: expected 1 to "));
+  EXPECT_TRUE(
+      contains(error(R"([{"parameter": "a", "keys": []}])"), "tracks[0].keys: expected 1 to "));
   EXPECT_TRUE(contains(error(R"([{"parameter": "a"}])"), "tracks[0]: missing key 'keys'"));
   EXPECT_TRUE(contains(error(R"([{"parameter": "b", "keys": [[0, 0]]}])"),
                        "tracks[0].parameter: unknown parameter 'b' (did you mean a"));

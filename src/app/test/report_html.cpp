@@ -69,12 +69,12 @@ std::string row(const SuiteRun& run, std::size_t i) {
     const std::string result =
         img(report_image(f, "result"), r.width, r.height, "result of " + f.name, "result");
     // The flip: a checkbox (no script) that shows the golden in the result's place.
-    const std::string flip =
-        r.golden_image && r.diff.same_size
-            ? "<div class=\"flip\"><input type=\"checkbox\" id=\"flip-" + f.name +
-                  "\"><label for=\"flip-" + f.name + "\">flip to golden</label><div class=\"stack\">" +
-                  result + golden + "</div></div>"
-            : result;
+    const std::string flip = r.golden_image && r.diff.same_size
+                                 ? "<div class=\"flip\"><input type=\"checkbox\" id=\"flip-" +
+                                       f.name + "\"><label for=\"flip-" + f.name +
+                                       "\">flip to golden</label><div class=\"stack\">" + result +
+                                       golden + "</div></div>"
+                                 : result;
     h += panel("Result", flip);
   } else {
     h += panel("Result", none("not rendered"));
