@@ -252,7 +252,10 @@ TEST(Timeline, StillFrame) {
 }
 
 TEST(Timeline, FrameCountMustBeAWholeNumberInRange) {
-  for (const char* frames : {"0", "-3", "2.5", "100001", "\"1 / 0\""}) {
+  // Numbers outside the table's range are refused when the scene is read; expressions when
+  // they are evaluated.
+  EXPECT_THROW(parse_scene(R"({"name": "s", "timeline": {"frames": 0}})", "f.json"), SceneError);
+  for (const char* frames : {"\"0\"", "\"-3\"", "2.5", "\"100001\"", "\"1 / 0\""}) {
     const SceneDescription d = parse_scene(
         std::string(R"({"name": "s", "timeline": {"frames": )") + frames + "}}", "f.json");
     EXPECT_THROW(frame_count(d, ParameterSet(d.parameters)), SceneError) << frames;

@@ -385,12 +385,13 @@ TEST(Gimbal, BadValuesAreOneLineSceneErrors) {
   EXPECT_NE(parse_error(R"("sequence": "ZYZ", "angles": [0, 0, 0], "branch": "alternate")")
                 .find("\"branch\" needs \"rotation\""),
             std::string::npos);
-  EXPECT_NE(parse_error(R"("sequence": 3, "angles": [0, 0, 0])").find("expected a sequence"),
-            std::string::npos);
-  // A non-number angle: an unknown name and a vector.
   EXPECT_NE(
-      eval_error(R"("sequence": "ZYZ", "angles": ["foo", 0, 0])").find("g.json.elements[0]: "),
+      parse_error(R"("sequence": 3, "angles": [0, 0, 0])").find("sequence: expected a string"),
       std::string::npos);
+  // A non-number angle: an unknown name and a vector.
+  EXPECT_NE(eval_error(R"("sequence": "ZYZ", "angles": ["foo", 0, 0])")
+                .find("g.json.elements[0].angles[0]"),
+            std::string::npos);
   EXPECT_NE(eval_error(R"("sequence": "ZYZ", "angles": [0, "[1, 2, 3]", 0])").find("vector"),
             std::string::npos);
   // A choice parameter holding a string that is no sequence.

@@ -122,8 +122,8 @@ TEST(SceneJson, UnknownKeysAreErrors) {
 }
 
 TEST(SceneJson, MissingOrEmptyName) {
-  EXPECT_TRUE(contains(error_of(R"({"title": "no name"})"), "needs a \"name\""));
-  EXPECT_TRUE(contains(error_of(R"({"name": ""})"), "needs a \"name\""));
+  EXPECT_TRUE(contains(error_of(R"({"title": "no name"})"), "missing key 'name'"));
+  EXPECT_TRUE(contains(error_of(R"({"name": ""})"), "'' is not allowed"));
 }
 
 TEST(SceneJson, WrongTypes) {
@@ -200,8 +200,8 @@ TEST(SceneJson, ParameterErrors) {
   EXPECT_TRUE(contains(m, "parameter 'a' is declared twice")) << m;
   m = error_of(param(R"({"name": "a", "type": "float", "default": 1})"));
   EXPECT_TRUE(contains(m, "unknown value 'float'")) << m;
-  EXPECT_TRUE(contains(error_of(param(R"({"type": "number", "default": 1})")),
-                       "expected at least 1 character"));
+  EXPECT_TRUE(
+      contains(error_of(param(R"({"type": "number", "default": 1})")), "missing key 'name'"));
   EXPECT_TRUE(
       contains(error_of(param(R"({"name": "a", "type": "number"})")), "missing key 'default'"));
   EXPECT_TRUE(
@@ -209,9 +209,10 @@ TEST(SceneJson, ParameterErrors) {
                "outside its range"));
   EXPECT_TRUE(contains(error_of(param(R"({"name": "a", "type": "boolean", "default": 1})")),
                        "true or false"));
-  EXPECT_TRUE(contains(error_of(param(R"({"name": "a", "type": "vec3", "default": 1})")), "'a'"));
   EXPECT_TRUE(
-      contains(error_of(param(R"({"name": "a", "type": "number", "default": [1, 2, 3]})")), "'a'"));
+      contains(error_of(param(R"({"name": "a", "type": "vec3", "default": 1})")), ".default"));
+  EXPECT_TRUE(contains(error_of(param(R"({"name": "a", "type": "number", "default": [1, 2, 3]})")),
+                       ".default"));
   EXPECT_TRUE(contains(error_of(param(R"({"name": "a", "type": "integer", "default": 1.5})")),
                        "whole number"));
   EXPECT_TRUE(contains(error_of(param(R"({"name": "a", "type": "choice", "default": "x"})")),
@@ -260,7 +261,7 @@ TEST(SceneJson, Lights) {
   EXPECT_TRUE(
       contains(error_of(R"({"name": "s", "lights": [{"direction": [0,0,1]}, {"direction": [0,0,1]},
       {"direction": [0,0,1]}, {"direction": [0,0,1]}, {"direction": [0,0,1]}]})"),
-               "at most 4"));
+               "5 entries; the limit is 4"));
 }
 
 TEST(SceneElements, Frame) {
@@ -402,9 +403,13 @@ TEST(SceneElements, TrailFollowsTheRotatedPoint) {
                        "missing key 'point'"));
   const SceneDescription many = parse_scene(
       with_element(
-          R"({"type": "trail", "point": [1, 0, 0], "rotation": "identity", "to": 1, "samples": 1e9})"),
+          R"({"type": "trail", "point": [1, 0, 0], "rotation": "identity", "to": 1, "samples": "1e9"})"),
       "m");
   EXPECT_THROW(evaluate_frame(many), SceneError);
+  // Written as a number, the table's range refuses it when the scene is read.
+  EXPECT_TRUE(contains(error_of(with_element(R"({"type": "trail", "point": [1, 0, 0],
+      "rotation": "identity", "samples": 1e9})")),
+                       "samples: 1e+09 is outside [2, 20000]"));
 }
 
 TEST(SceneElements, Ring) {
@@ -435,7 +440,7 @@ TEST(SceneElements, UnknownType) {
   const std::string m = error_of(with_element(R"({"type": "cube"})"));
   EXPECT_TRUE(contains(m, "elements[0].type")) << m;
   EXPECT_TRUE(contains(m, "unknown element type 'cube'")) << m;
-  EXPECT_TRUE(contains(error_of(with_element(R"({"radius": 1})")), "unknown element type"));
+  EXPECT_TRUE(contains(error_of(with_element(R"({"radius": 1})")), "missing key 'type'"));
 }
 
 TEST(SceneElements, ErrorsNameTheElement) {

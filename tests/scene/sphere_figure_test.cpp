@@ -80,9 +80,13 @@ TEST(Orbit, BadValuesAreSceneErrors) {
       error_of([] { orbit(R"({"axis": [0, 0, 1], "point": [1, 0, 0], "to": 1, "samples": 1})"); }),
       "samples"));
   EXPECT_TRUE(contains(error_of([] { orbit(R"({"axis": [0, 0, 1]})"); }), "point"));
-  EXPECT_TRUE(
-      contains(error_of([] { orbit(R"({"axis": [0, 0, 1], "point": [1, 0, 0], "speed": 2})"); }),
-               "unknown key 'speed'"));
+  EXPECT_TRUE(contains(
+      error_of([] {
+        parse_scene(
+            R"({"name": "s", "elements": [{"type": "orbit", "axis": [0, 0, 1], "point": [1, 0, 0], "speed": 2}]})",
+            "s.json");
+      }),
+      "unknown key 'speed'"));
 }
 
 TEST(SphereGrid, CirclesLieOnTheSphereAtTheirLatitudes) {

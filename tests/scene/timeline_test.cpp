@@ -248,12 +248,12 @@ TEST(TimelineErrors, BadTracksNameThePlace) {
       contains(error(R"([{"parameter": "on", "interpolation": "linear", "keys": [[0, 0]]}])"),
                "can only step"));
   EXPECT_TRUE(contains(error(R"([{"parameter": "a", "interpolation": "cubic", "keys": [[0, 0]]}])"),
-                       "tracks[0].interpolation: unknown interpolation 'cubic'"));
+                       "tracks[0].interpolation: unknown value 'cubic'"));
   EXPECT_TRUE(contains(
       error(R"([{"parameter": "a", "keys": [[0, 0]]}, {"parameter": "a", "keys": [[0, 1]]}])"),
       "tracks[1]: parameter 'a' already has a track"));
   EXPECT_TRUE(contains(error(R"([{"camera": "roll", "keys": [[0, 0]]}])"),
-                       "tracks[0].camera: unknown camera track 'roll'"));
+                       "tracks[0].camera: unknown value 'roll'"));
   EXPECT_TRUE(
       contains(error(R"([{"camera": "fov", "parameter": "a", "keys": [[0, 0]]}])"), "not both"));
   EXPECT_TRUE(contains(error(R"([{"parameter": "a", "keys": [[0, 0]], "ease": true}])"),
@@ -262,16 +262,16 @@ TEST(TimelineErrors, BadTracksNameThePlace) {
   EXPECT_TRUE(contains(error(R"({"parameter": "a"})"), "timeline.tracks: expected a list"));
   EXPECT_TRUE(contains(
       error(R"([{"rotation": "r", "interpolation": "euler:ABC", "keys": [[0, "identity"]]}])"),
-      "tracks[0].interpolation: unknown Euler sequence"));
+      "tracks[0].interpolation: unknown value 'euler:ABC'"));
   EXPECT_TRUE(
       contains(error(R"([{"rotation": "r", "interpolation": "nlerp", "keys": [[0, "identity"]]}])"),
-               "allowed for rotations: slerp, angular_velocity, euler:SEQ"));
+               "tracks[0].interpolation: unknown value 'nlerp'"));
   EXPECT_TRUE(contains(error(R"([{"rotation": "r", "turns": 2, "keys": [[0, "identity"]]}])"),
                        "tracks[0].turns: only an angular_velocity track"));
   EXPECT_TRUE(
       contains(error(R"([{"rotation": "r", "interpolation": "angular_velocity", "turns": 1.5,
                                   "keys": [[0, "identity"]]}])"),
-               "whole number in [0, 1000]"));
+               "tracks[0].turns: expected a whole number"));
   EXPECT_TRUE(contains(error(R"([{"rotation": "r", "keys": [[0, {"rotvec": [1, 2]}]]}])"),
                        "tracks[0].keys[0][1].rotvec"));
   EXPECT_TRUE(contains(error(R"([{"rotation": "r", "keys": [[0, "identity"]]},
