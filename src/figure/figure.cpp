@@ -1,5 +1,6 @@
 // One frame of a figure (figure.hpp): its frame, its pixels, its PNG and vector files, and the
 // default place of every file a figure becomes.
+#include "figure/usage_error.hpp"
 #include "figure/figure.hpp"
 
 #include "figure/figure_record.hpp"
@@ -54,12 +55,12 @@ const char* vector_extension(VectorFormat format) {
 void check_vector(const Figure& figure, VectorFormat format) {
   const std::string kind = vector_extension(format);
   if (figure.transparent) {
-    throw std::invalid_argument("--transparent: a ." + kind +
+    throw UsageError("--transparent: a ." + kind +
                                 " figure has no background (the page shows through); it applies "
                                 "to PNG and video");
   }
   if (figure.supersample != 1) {
-    throw std::invalid_argument("--supersample: a ." + kind +
+    throw UsageError("--supersample: a ." + kind +
                                 " figure is resolution-free; it applies to PNG and video");
   }
 }
@@ -71,7 +72,7 @@ int figure_frame(const Figure& figure, const std::string& option) {
   const int frames = scene::frame_count(figure.scene, figure.values);
   const int f = figure.frame ? *figure.frame : scene::still_frame(figure.scene, figure.values);
   if (f < 0 || f >= frames) {
-    throw std::invalid_argument(option + " " + std::to_string(f) + ": the scene has frames 0.." +
+    throw UsageError(option + " " + std::to_string(f) + ": the scene has frames 0.." +
                                 std::to_string(frames - 1));
   }
   return f;

@@ -10,7 +10,7 @@
 //           --write_tiles_png-->    that Image as a PNG, recorded
 //           --write_sequence-->     NAME/frame_%05d.png, or a video NAME.mp4/.gif/.webm
 //
-// What they throw: std::invalid_argument for a request the figure cannot satisfy (a frame out of
+// What they throw: UsageError for a request the figure cannot satisfy (a frame out of
 // range, a size beyond the limits: one line naming the option), scene::SceneError for a scene that
 // cannot be evaluated, RenderError for the GL side, OutputError for a file that cannot be written
 // (nothing already there is damaged: every file is written atomically). A stop request (the
@@ -18,6 +18,7 @@
 // returns where it stopped; one frame's evaluation throws scene::EvaluationStopped.
 //
 // Nothing here prints or reads the command line; progress goes through `FigureProgress`.
+#include "figure/usage_error.hpp"
 #include "figure/contact_sheet.hpp"
 #include "figure/frame_range.hpp"
 #include "figure/output_format.hpp"
@@ -98,7 +99,7 @@ struct Outcome {
 
 // --- One frame -----------------------------------------------------------------------------
 
-/// The frame `figure` shows: its `frame`, or the still. Throws std::invalid_argument ("--frame N:
+/// The frame `figure` shows: its `frame`, or the still. Throws UsageError ("--frame N:
 /// the scene has frames 0..M", naming `option`) when out of range, and for a size or
 /// supersampling the renderer cannot do.
 int figure_frame(const Figure& figure, const std::string& option = "--frame");
@@ -126,7 +127,7 @@ struct VectorFile {
 };
 /// Writes the figure's frame as `format` into `out` (its visibility from the renderer's depth at
 /// the figure's size). For pdf_latex the overlay `out` + "_tex" comes first and is removed
-/// again should the PDF fail. Throws std::invalid_argument for transparent or supersampled
+/// again should the PDF fail. Throws UsageError for transparent or supersampled
 /// figures (a vector figure has neither).
 void write_vector(Renderer& renderer, const Figure& figure, const std::filesystem::path& out,
                   VectorFormat format, const scene::StopCheck& stop = {});
@@ -146,7 +147,7 @@ struct Tiles {
   int columns = 0;  // of a sheet; 0: about a square
 };
 /// The layout of `tiles` at the figure's size, checked against the size limits (throws
-/// std::invalid_argument naming `option`).
+/// UsageError naming `option`).
 SheetLayout tiles_layout(const Figure& figure, const Tiles& tiles, const std::string& option);
 /// The frames rendered into one image; nullopt when stopped.
 std::optional<Image> render_tiles(Renderer& renderer, const Figure& figure, const Tiles& tiles,
@@ -167,7 +168,7 @@ struct Sequence {
 /// Checks the sequence before any pixel, renders it with a context of its own, and writes it:
 /// PNG frames each complete and recorded, or a video renamed into place once whole. On a stop
 /// (Outcome::stopped) the PNG frames written stay complete; a video is not written. Throws
-/// std::invalid_argument for what the format does not allow (MP4's odd sizes, alpha; --resume of a
+/// UsageError for what the format does not allow (MP4's odd sizes, alpha; --resume of a
 /// video).
 Outcome write_sequence(const Figure& figure, const Sequence& sequence,
                        const scene::StopCheck& stop = {}, const FigureProgress& progress = {});

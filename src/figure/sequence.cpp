@@ -1,6 +1,7 @@
 // write_sequence (figure.hpp): an animation's frames rendered one after another while a worker
 // thread hands the previous one to the sink (a PNG sequence in a directory, or a video through
 // ffmpeg), with --resume and a clean stop at a stop request.
+#include "figure/usage_error.hpp"
 #include "figure/figure.hpp"
 #include "figure/figure_record.hpp"
 #include "figure/output_directory.hpp"
@@ -39,17 +40,17 @@ void prepare_output(const Sequence& sequence, const RenderOptions& options) {
     check_video_options(*sequence.video, options.width, options.height, options.transparent,
                         sequence.fps);
     if (sequence.resume) {
-      throw std::invalid_argument(
+      throw UsageError(
           "--resume: a video cannot be resumed (its frames are not separate files); render a PNG "
           "sequence (--frames into a directory) or shards, as docs/animations.md shows");
     }
     prepare_directory(out.has_parent_path() ? out.parent_path() : fs::path("."));
     if (fs::is_directory(out)) {
-      throw std::invalid_argument("-o " + out.string() + ": is a directory, not a video file");
+      throw UsageError("-o " + out.string() + ": is a directory, not a video file");
     }
   } else {
     if (out.extension() == ".png") {
-      throw std::invalid_argument("-o " + out.string() +
+      throw UsageError("-o " + out.string() +
                                   ": --frames writes a directory of frame_NNNNN.png files, not "
                                   "one .png");
     }

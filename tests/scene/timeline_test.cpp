@@ -237,8 +237,8 @@ TEST(TimelineErrors, BadTracksNameThePlace) {
                        "tracks[0].keys[1][0]: a key time is a constant number of seconds"));
   EXPECT_TRUE(contains(error(R"([{"parameter": "a", "keys": [[0, 0, 1]]}])"),
                        "tracks[0].keys[0]: expected [seconds, value]"));
-  EXPECT_TRUE(contains(error(R"([{"parameter": "a", "keys": []}])"),
-                       "tracks[0].keys: expected a non-empty"));
+  EXPECT_TRUE(
+      contains(error(R"([{"parameter": "a", "keys": []}])"), "tracks[0].keys: expected 1 to "));
   EXPECT_TRUE(contains(error(R"([{"parameter": "a"}])"), "tracks[0]: missing key 'keys'"));
   EXPECT_TRUE(contains(error(R"([{"parameter": "b", "keys": [[0, 0]]}])"),
                        "tracks[0].parameter: unknown parameter 'b' (did you mean a"));
@@ -248,12 +248,12 @@ TEST(TimelineErrors, BadTracksNameThePlace) {
       contains(error(R"([{"parameter": "on", "interpolation": "linear", "keys": [[0, 0]]}])"),
                "can only step"));
   EXPECT_TRUE(contains(error(R"([{"parameter": "a", "interpolation": "cubic", "keys": [[0, 0]]}])"),
-                       "tracks[0].interpolation: unknown interpolation 'cubic'"));
+                       "tracks[0].interpolation: unknown value 'cubic'"));
   EXPECT_TRUE(contains(
       error(R"([{"parameter": "a", "keys": [[0, 0]]}, {"parameter": "a", "keys": [[0, 1]]}])"),
       "tracks[1]: parameter 'a' already has a track"));
   EXPECT_TRUE(contains(error(R"([{"camera": "roll", "keys": [[0, 0]]}])"),
-                       "tracks[0].camera: unknown camera track 'roll'"));
+                       "tracks[0].camera: unknown value 'roll'"));
   EXPECT_TRUE(
       contains(error(R"([{"camera": "fov", "parameter": "a", "keys": [[0, 0]]}])"), "not both"));
   EXPECT_TRUE(contains(error(R"([{"parameter": "a", "keys": [[0, 0]], "ease": true}])"),
@@ -262,16 +262,16 @@ TEST(TimelineErrors, BadTracksNameThePlace) {
   EXPECT_TRUE(contains(error(R"({"parameter": "a"})"), "timeline.tracks: expected a list"));
   EXPECT_TRUE(contains(
       error(R"([{"rotation": "r", "interpolation": "euler:ABC", "keys": [[0, "identity"]]}])"),
-      "tracks[0].interpolation: unknown Euler sequence"));
+      "tracks[0].interpolation: unknown value 'euler:ABC'"));
   EXPECT_TRUE(
       contains(error(R"([{"rotation": "r", "interpolation": "nlerp", "keys": [[0, "identity"]]}])"),
-               "allowed for rotations: slerp, angular_velocity, euler:SEQ"));
+               "tracks[0].interpolation: unknown value 'nlerp'"));
   EXPECT_TRUE(contains(error(R"([{"rotation": "r", "turns": 2, "keys": [[0, "identity"]]}])"),
                        "tracks[0].turns: only an angular_velocity track"));
   EXPECT_TRUE(
       contains(error(R"([{"rotation": "r", "interpolation": "angular_velocity", "turns": 1.5,
                                   "keys": [[0, "identity"]]}])"),
-               "whole number in [0, 1000]"));
+               "tracks[0].turns: expected a whole number"));
   EXPECT_TRUE(contains(error(R"([{"rotation": "r", "keys": [[0, {"rotvec": [1, 2]}]]}])"),
                        "tracks[0].keys[0][1].rotvec"));
   EXPECT_TRUE(contains(error(R"([{"rotation": "r", "keys": [[0, "identity"]]},
@@ -282,7 +282,7 @@ TEST(TimelineErrors, BadTracksNameThePlace) {
           R"([{"rotation": "r", "interpolation": "step", "ease": true, "keys": [[0, "identity"]]}])"),
       "tracks[0].ease: a step track does not move"));
   EXPECT_TRUE(contains(error(R"([{"rotation": "", "keys": [[0, "identity"]]}])"),
-                       "tracks[0].rotation: expected a non-empty string"));
+                       "tracks[0].rotation: expected at least 1 character"));
 }
 
 TEST(TimelineErrors, BadKeyValuesNameTheKeyWhenEvaluated) {

@@ -1,6 +1,8 @@
 #include "app/commands/render_command.hpp"
 
 #include "app/animation/figure_progress.hpp"
+#include "app/error_report.hpp"
+#include "figure/usage_error.hpp"
 #include "app/animation/progress.hpp"
 #include "app/commands/scene_arguments.hpp"
 #include "app/process/file_watch.hpp"
@@ -124,7 +126,7 @@ std::string vector_format(const RenderArguments& args) {
   if (args.format == "svg" || args.format == "pdf") {
     const std::string extension = fs::path(args.out).extension().string();
     if (!args.out.empty() && extension != "." + args.format) {
-      throw std::invalid_argument("--format " + args.format + " contradicts -o " + args.out +
+      throw UsageError("--format " + args.format + " contradicts -o " + args.out +
                                   "; give one of them, or make them agree");
     }
     return args.format;
@@ -194,7 +196,7 @@ const Conflict kConflicts[] = {
 
 void check_conflicts(const RenderArguments& args, const RenderPlan& plan) {
   for (const Conflict& c : kConflicts) {
-    if (c.applies(args, plan)) throw std::invalid_argument(c.message(args, plan));
+    if (c.applies(args, plan)) throw UsageError(c.message(args, plan));
   }
 }
 
@@ -205,7 +207,7 @@ fs::path output_path(const RenderArguments& args, const std::string& name, Outpu
   const bool png =
       kind == OutputKind::png || kind == OutputKind::sheet || kind == OutputKind::strip;
   if (png && out.extension() != ".png") {
-    throw std::invalid_argument("-o " + out.string() + ": " +
+    throw UsageError("-o " + out.string() + ": " +
                                 (kind == OutputKind::png
                                      ? "a single frame is written to a .png, .svg or .pdf file"
                                      : "a sheet or strip is written to a .png file") +
@@ -307,7 +309,7 @@ int run_watch(const RenderArguments& args, InterruptSignals& signals) {
   const std::string& file = args.scene.scene;
   check_watchable(file);
   if (choose_video_format(args.format, args.out)) {
-    throw std::invalid_argument("--watch re-renders one still figure into a .png, not a video");
+    throw UsageError("--watch re-renders one still figure into a .png, not a video");
   }
   // A vector figure (-o FIG.svg or FIG.pdf) makes its own context at every update; a PNG keeps one.
   const RenderPlan plan = plan_of(args);
@@ -332,14 +334,8 @@ int run_watch(const RenderArguments& args, InterruptSignals& signals) {
       render_still(args, figure, gl->renderer, progress, signals);
     } catch (const scene::EvaluationStopped&) {
       // The signal stays received: watch_file ends the watch (exit 0) as after any update.
-    } catch (const scene::SceneError& e) {
-      std::fprintf(stderr, "rotviz: %s\n", scene::printable_text(located(e, args.scene)).c_str());
-    } catch (const std::invalid_argument& e) {
-      std::fprintf(stderr, "rotviz: %s\n", scene::printable_text(e.what()).c_str());
-    } catch (const RenderError& e) {
-      std::fprintf(stderr, "rotviz: render error: %s\n", scene::printable_text(e.what()).c_str());
-    } catch (const std::runtime_error& e) {  // OutputError, so3::InputError
-      std::fprintf(stderr, "rotviz: %s\n", scene::printable_text(e.what()).c_str());
+    } catch (const std::exception& e) {  // the line main would print, and watching goes on
+      report_error(e, &args.scene);
     }
   };
   const auto removed = [&] {
@@ -358,7 +354,7 @@ int render(const RenderArguments& given) {
   // --- Scene, size, and what to write -----------------------------------------------------
   const RenderArguments args = given.from_png.empty() ? given : recorded_arguments(given);
   if (args.scene.scene.empty()) {
-    throw std::invalid_argument("render: give a PRESET or FILE.json, or --from-png FIG.png");
+    throw UsageError("render: give a PRESET or FILE.json, or --from-png FIG.png");
   }
   const Figure figure = make_figure(args, load_scene(args.scene));
   const RenderPlan plan = plan_of(args);

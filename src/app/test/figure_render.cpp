@@ -1,5 +1,6 @@
 #include "app/test/figure_render.hpp"
 
+#include "figure/usage_error.hpp"
 #include "output/output_error.hpp"
 #include "scene/evaluate.hpp"
 #include "scene/scene_error.hpp"
@@ -65,7 +66,7 @@ FigureScene load_figure(const Manifest& manifest, const FigureSpec& spec) {
     return s;
   } catch (const scene::SceneError& e) {
     throw ManifestError(where + ": " + e.what());
-  } catch (const std::invalid_argument& e) {
+  } catch (const UsageError& e) {
     throw ManifestError(where + ": " + e.what());
   } catch (const OutputError& e) {
     throw ManifestError(where + ": " + e.what());
