@@ -40,3 +40,4 @@ rotviz_fuzz_target(manifest
           ${PROJECT_SOURCE_DIR}/src/app/animation/supersample.cpp
           ${PROJECT_SOURCE_DIR}/src/app/commands/frame_range.cpp
   LIBS rotviz_render rotviz_output rotviz_scene)
+rotviz_fuzz_target(log_reader LIBS rotviz_scene)

@@ -4,6 +4,7 @@ add_library(rotviz_scene STATIC
   coincidence.cpp
   color.cpp
   csv_log.cpp
+  data_track.cpp
   definitions.cpp
   euroc_log.cpp
   evaluate.cpp
@@ -35,5 +36,7 @@ add_library(rotviz_scene STATIC
 )
 file(GLOB ROTVIZ_PRESETS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/assets/scenes/*.json)
 rotviz_embed(rotviz_scene preset_sources ${ROTVIZ_PRESETS})
+# The logs a preset's data tracks read when no --data is given (the trajectory preset's).
+rotviz_embed(rotviz_scene preset_data ${PROJECT_SOURCE_DIR}/examples/tum-fr1-xyz-first200.txt)
 target_include_directories(rotviz_scene PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(rotviz_scene PUBLIC rotviz_so3 Eigen3::Eigen nlohmann_json::nlohmann_json)

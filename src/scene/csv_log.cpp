@@ -46,7 +46,7 @@ OrientationLog read_csv(const std::string& path, const LogOptions& opt) {
   std::unique_ptr<GivenTimes> given;
   if (!spec.has_time)
     given = std::make_unique<GivenTimes>(opt, path, "a CSV log without a \"time\" column");
-  LineReader lines(path);
+  LineReader lines(path, opt.open);
   Builder out(path, opt);
   std::vector<std::string_view> f;
   std::vector<std::string> header;

@@ -28,7 +28,7 @@ std::string_view column_name(std::string_view field) {
 OrientationLog read_euroc(const std::string& path, const LogOptions& opt) {
   static const char* const kNames[8] = {"timestamp", "p_RS_R_x", "p_RS_R_y", "p_RS_R_z",
                                         "q_RS_w",    "q_RS_x",   "q_RS_y",   "q_RS_z"};
-  LineReader lines(path);
+  LineReader lines(path, opt.open);
   Builder out(path, opt);
   std::vector<std::string_view> f;
   std::string_view line;

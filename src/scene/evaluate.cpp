@@ -12,6 +12,12 @@
 namespace rotviz::scene {
 namespace {
 
+/// A data trail keeps a sample's point when it lies at least this far (times the point's
+/// distance from the origin) from the point kept before: a third of a pixel at 1920×1080 for
+/// the unit sphere seen from the default camera (distance 6, 30° field of view: 337 pixels a
+/// unit), so thinning a trail of far more samples than pixels changes no pixel's worth of shape.
+constexpr double kTrailThinning = 1e-3;
+
 struct Context {
   const ParameterSet& params;
   const TrackValues& tracks;
@@ -89,6 +95,12 @@ class Builder {
   }
   void operator()(const TrailElement& t) {
     const double from = t.from.scalar(vars_), to = t.to.scalar(vars_);
+    if (t.rotation.kind == RotationSpec::Kind::track) {
+      if (const DataTrack* data = ctx_.tracks.data(t.rotation.track)) {
+        data_trail(t, *data, from, to);
+        return;
+      }
+    }
     const double n = std::round(t.samples.scalar(vars_));
     if (n < 2 || n > kMaxTrailSamples) {
       throw SceneError("trail samples must lie in [2, " + std::to_string(kMaxTrailSamples) + "]");
@@ -184,6 +196,36 @@ class Builder {
   const Variables& variables() const { return vars_; }
 
  private:
+  // The trail of a data track: R(s0) · p, then R_i · p for every logged sample strictly between
+  // s0 and s1 (track seconds of the trail's from and to), then R(s1) · p: the samples
+  // themselves, not a resampled path, thinned so that a kept point lies at least
+  // kTrailThinning · |p| from the one kept before it (the last point is always kept). One unit of
+  // work a sample visited.
+  void data_trail(const TrailElement& t, const DataTrack& data, double from, double to) {
+    double s0 = from * ctx_.span, s1 = to * ctx_.span;
+    if (s1 < s0) std::swap(s0, s1);
+    if (!(s1 - s0 > 1e-12)) return;  // nothing travelled yet
+    const auto [first, last] = data.inside(s0, s1);
+    ctx_.budget->charge(last - first + 2);
+    const Eigen::Vector3d point = t.point.vector(vars_);
+    const double min_step = kTrailThinning * point.norm();
+    Tube tube{{}, t.radius.scalar(vars_), t.color, t.hidden};
+    auto point_at = [&](const so3::Quaternion& q) { return so3::act(q, point); };
+    tube.points.push_back(point_at(data.at(s0)));
+    for (std::size_t i = first; i < last; ++i) {
+      const Eigen::Vector3d p = point_at(data.rotations[i]);
+      if ((p - tube.points.back()).norm() >= min_step) tube.points.push_back(p);
+    }
+    const Eigen::Vector3d end = point_at(data.at(s1));
+    if (tube.points.size() > 1 && (end - tube.points.back()).norm() < min_step)
+      tube.points.back() = end;
+    else
+      tube.points.push_back(end);
+    const Eigen::Vector3d& middle = tube.points[tube.points.size() / 2];
+    label(t.label, middle, middle, t.color);
+    add(std::move(tube));
+  }
+
   // A trail's rotation is evaluated once a sample: bound the frame's total before any of it.
   void count_trail_work(std::size_t samples, const RotationSpec& rotation) {
     const std::size_t work = saturating_multiply(samples, rotation.size());
@@ -333,7 +375,7 @@ Scene evaluate(const SceneDescription& d, const ParameterSet& params, int frame,
     try {
       budget.charge(d.readout->rotation.size());
       s.readout = make_readout(d.readout->rotation.evaluate(build.variables(), params),
-                               resolve_sequence(d.readout->sequence, params));
+                               resolve_sequence(d.readout->sequence, params), d.readout->distance);
     } catch (const SceneError& err) {
       throw SceneError(d.name + ".readout: " + err.what());
     }

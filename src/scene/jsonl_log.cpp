@@ -34,7 +34,7 @@ void numbers(const json& j, std::size_t n, const std::string& key, double* out,
 }  // namespace
 
 OrientationLog read_jsonl(const std::string& path, const LogOptions& opt) {
-  LineReader lines(path);
+  LineReader lines(path, opt.open);
   Builder out(path, opt);
   std::string_view line;
   double t0 = 0.0;

@@ -9,7 +9,7 @@ namespace rotviz::scene::log {
 
 OrientationLog read_kitti(const std::string& path, const LogOptions& opt) {
   const GivenTimes times(opt, path, "a KITTI file");
-  LineReader lines(path);
+  LineReader lines(path, opt.open);
   Builder out(path, opt);
   std::vector<std::string_view> f;
   std::string_view line;

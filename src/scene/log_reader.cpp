@@ -91,11 +91,15 @@ void fail(const std::string& file, const char* place, long number, const std::st
   throw SceneError(file + ", " + place + " " + std::to_string(number) + ": " + what);
 }
 
-File::File(const std::string& path) : path_(path) {
-  do {
-    fd_ = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  } while (fd_ < 0 && errno == EINTR);
-  if (fd_ < 0) throw SceneError("cannot open " + path + ": " + std::strerror(errno));
+File::File(const std::string& path, const FileOpener& open) : path_(path) {
+  if (open) {
+    fd_ = open(path);
+  } else {
+    do {
+      fd_ = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    } while (fd_ < 0 && errno == EINTR);
+    if (fd_ < 0) throw SceneError("cannot open " + path + ": " + std::strerror(errno));
+  }
   struct stat st {};
   if (::fstat(fd_, &st) != 0 || S_ISDIR(st.st_mode)) {
     ::close(fd_);
@@ -135,8 +139,8 @@ std::uint64_t File::size() const {
   return static_cast<std::uint64_t>(st.st_size);
 }
 
-LineReader::LineReader(const std::string& path)
-    : file_(path), size_(file_.size()), buf_(new char[kMaxLogLineBytes + kChunk]) {}
+LineReader::LineReader(const std::string& path, const FileOpener& open)
+    : file_(path, open), size_(file_.size()), buf_(new char[kMaxLogLineBytes + kChunk]) {}
 
 bool LineReader::next(std::string_view& line) {
   for (;;) {
@@ -429,7 +433,7 @@ GivenTimes::GivenTimes(const LogOptions& opt, const std::string& file, const cha
                        " has no times; give a times file (--times FILE) or a rate (--rate HZ)");
     return;
   }
-  LineReader lines(times_file_);
+  LineReader lines(times_file_, opt.open);
   std::string_view line;
   Time first;
   std::vector<std::string_view> fields;

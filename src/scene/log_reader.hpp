@@ -19,10 +19,10 @@ namespace rotviz::scene::log {
                        const std::string& what);
 
 /// An open file, closed on destruction. Throws SceneError naming the file when it cannot be
-/// opened or is a directory.
+/// opened or is a directory. `open` (when not empty) opens it instead of open(2).
 class File {
  public:
-  explicit File(const std::string& path);
+  explicit File(const std::string& path, const FileOpener& open = {});
   ~File();
   File(const File&) = delete;
   File& operator=(const File&) = delete;
@@ -43,7 +43,7 @@ class File {
 /// soon as the buffer holds that much without a newline). A final '\r' is dropped.
 class LineReader {
  public:
-  explicit LineReader(const std::string& path);
+  explicit LineReader(const std::string& path, const FileOpener& open = {});
   /// The next line and its 1-based number; false at the end of the file.
   bool next(std::string_view& line);
   long number() const { return number_; }

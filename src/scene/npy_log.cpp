@@ -143,7 +143,7 @@ std::string shape_text(const std::vector<std::uint64_t>& shape) {
 }  // namespace
 
 OrientationLog read_npy(const std::string& path, const LogOptions& opt) {
-  File file(path);
+  File file(path, opt.open);
   char pre[12];
   const std::size_t got = file.read_at(pre, sizeof pre, 0);
   if (got < 10 || std::memcmp(pre, "\x93NUMPY", 6) != 0)

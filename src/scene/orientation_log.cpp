@@ -22,8 +22,8 @@ std::string extension(const std::string& path) {
 
 // The first line that is neither blank nor a '#' comment (EuRoC's header starts with '#': the
 // first line is returned as well when it is "#timestamp..."), or "" for none in the first lines.
-std::string first_line(const std::string& path) {
-  log::LineReader lines(path);
+std::string first_line(const std::string& path, const FileOpener& open) {
+  log::LineReader lines(path, open);
   std::string_view line;
   while (lines.next(line)) {
     const std::string_view t = log::trim(line);
@@ -72,7 +72,7 @@ LogFormat guess_log_format(const std::string& path, const LogOptions& opt) {
   const std::string ext = extension(path);
   if (ext == "npy") return LogFormat::Npy;  // N x 4 without columns is refused by the reader
   if (ext == "jsonl" || ext == "ndjson") return LogFormat::Jsonl;
-  const std::string first = first_line(path);
+  const std::string first = first_line(path, opt.open);
   if (first.empty()) throw SceneError(path + " holds no sample: an empty file?");
   if (first.rfind("#timestamp", 0) == 0 && first.find("q_RS_w") != std::string::npos)
     return LogFormat::Euroc;

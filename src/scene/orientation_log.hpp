@@ -6,6 +6,7 @@
 #include "so3/quaternion.hpp"
 
 #include <cstddef>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -28,6 +29,11 @@ constexpr double kLogQuatNormTolerance = 1e-2;
 /// by the nearest rotation (KITTI files hold 6 to 9 significant digits).
 constexpr double kLogMatrixTolerance = 1e-4;
 
+/// Opens the file `path` names for reading: an open descriptor, the caller's to close. Throws
+/// SceneError when it may not or cannot be opened (a scene's data track opens its files through
+/// one that keeps them inside the scene's folder: data_track.hpp).
+using FileOpener = std::function<int(const std::string& path)>;
+
 /// How to read a file.
 struct LogOptions {
   LogFormat format = LogFormat::Tum;
@@ -44,6 +50,8 @@ struct LogOptions {
   /// Keep the positions where the format has them; false keeps the rotations only (24 bytes a
   /// sample less: rotviz convert prints no position).
   bool positions = true;
+  /// How the log and the times file are opened; empty: open(2) of the path as given.
+  FileOpener open;
 };
 
 /// A log's samples. Invariants: times.size() == rotations.size() == lines.size() >= 1;

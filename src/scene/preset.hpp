@@ -13,8 +13,9 @@ std::vector<std::string> preset_names();
 
 /// Loads a preset by name, or a scene file when `name_or_path` ends in ".json" or names an
 /// existing file. Throws SceneError: an unknown preset lists the closest names; an unreadable
-/// or oversized file says so.
-SceneDescription load_scene(const std::string& name_or_path);
+/// or oversized file says so. A scene file's data tracks open their logs through `files`; a
+/// preset's read the logs built into the binary (or `files.given`).
+SceneDescription load_scene(const std::string& name_or_path, const DataFiles& files = {});
 
 /// The JSON source of the preset `name`; throws SceneError for an unknown name (listing the
 /// closest names).

@@ -49,7 +49,10 @@ const FieldTable& readout_fields() {
       "rotation vector, quaternion)",
       {Field("rotation", FieldKind::rotation, "the rotation shown").needed(),
        Field("sequence", FieldKind::sequence, "the Euler sequence shown").defaults("ZYZ"),
-       Field("show", FieldKind::flag, "the default of the parameter `readout`").defaults("true")}};
+       Field("show", FieldKind::flag, "the default of the parameter `readout`").defaults("true"),
+       Field("distance", FieldKind::flag,
+             "a line with the middle angle's distance to its singular value")
+           .defaults("false")}};
   return t;
 }
 
@@ -73,10 +76,14 @@ ReadoutSpec parse_readout(const nlohmann::json& j, const std::string& where,
     if (!j["show"].is_boolean()) throw SceneError(where + ".show: expected true or false");
     r.show = j["show"].get<bool>();
   }
+  if (j.contains("distance")) {
+    if (!j["distance"].is_boolean()) throw SceneError(where + ".distance: expected true or false");
+    r.distance = j["distance"].get<bool>();
+  }
   return r;
 }
 
-Readout make_readout(const Eigen::Matrix3d& R, const so3::Sequence& seq) {
+Readout make_readout(const Eigen::Matrix3d& R, const so3::Sequence& seq, bool distance) {
   Readout out;
   out.lines.push_back("Rotation matrix R");
   for (int i = 0; i < 3; ++i) {
@@ -91,6 +98,7 @@ Readout make_readout(const Eigen::Matrix3d& R, const so3::Sequence& seq) {
     const char* op = e.family->combination == so3::Combination::FirstPlusThird ? "+" : "−";
     out.lines.push_back(std::string("  any φ, ψ with φ ") + op + " ψ = " + degrees(e.family->value));
   }
+  if (distance) out.lines.push_back("  θ from singular  " + degrees(e.distance_to_singularity));
   const so3::Quaternion q = so3::canonical(so3::from_matrix(R));
   const so3::AxisAngle aa = so3::to_axis_angle(q);
   if (aa.axis) {

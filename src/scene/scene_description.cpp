@@ -579,13 +579,14 @@ std::vector<const FieldTable*> element_tables() {
 }
 
 std::vector<const FieldTable*> object_tables() {
-  return {&camera_fields(),          &timeline_fields(),     &parameter_track_fields(),
-          &rotation_track_fields(),  &readout_fields(),      &table_fields(),
-          &light_fields(),           &axis_angle_fields(),   &euler_fields(),
-          &slerp_fields()};
+  return {&camera_fields(),         &timeline_fields(),   &parameter_track_fields(),
+          &rotation_track_fields(), &readout_fields(),    &table_fields(),
+          &light_fields(),          &axis_angle_fields(), &euler_fields(),
+          &slerp_fields(),          &data_track_fields()};
 }
 
-SceneDescription parse_scene(const std::string& json_text, const std::string& origin) {
+SceneDescription parse_scene(const std::string& json_text, const std::string& origin,
+                             const DataFiles& files) {
   if (json_text.size() > kMaxSceneFileBytes) {  // before any parsing or allocation
     throw SceneError(origin + ": " + std::to_string(json_text.size()) +
                      " bytes of scene JSON; the limit is " + std::to_string(kMaxSceneFileBytes));
@@ -633,7 +634,7 @@ SceneDescription parse_scene(const std::string& json_text, const std::string& or
   }
 
   if (j.contains("timeline")) {
-    d.timeline = parse_timeline(j["timeline"], origin + ".timeline", d.parameters);
+    d.timeline = parse_timeline(j["timeline"], origin + ".timeline", d.parameters, files);
   }
   if (j.contains("lights")) {
     if (!j["lights"].is_array() || j["lights"].size() > fields.field("lights").limit) {

@@ -161,7 +161,8 @@ std::vector<const FieldTable*> object_tables();
 /// malformed JSON with line and column, and for input beyond the limits of scene_limits.hpp. The
 /// camera parameters camera.azimuth, camera.elevation, camera.distance and camera.projection, and
 /// the text switches `labels` and `title`, are added to every scene; `readout` to a scene with a
-/// "readout" block.
-SceneDescription parse_scene(const std::string& json_text, const std::string& origin);
+/// "readout" block. `files` opens the logs its data tracks name (data_track.hpp).
+SceneDescription parse_scene(const std::string& json_text, const std::string& origin,
+                             const DataFiles& files = {});
 
 }  // namespace rotviz::scene

@@ -146,12 +146,27 @@ ParameterTrack parse_parameter_track(const json& t, const std::string& where,
   return track;
 }
 
-RotationTrack parse_rotation_track(const json& t, const std::string& where) {
+RotationTrack parse_rotation_track(const json& t, const std::string& where,
+                                   const DataFiles& files) {
   const FieldTable& fields = rotation_track_fields();
   fields.check_keys(t, where);
   RotationTrack track;
   track.where = where;
   track.name = string_member(t, "rotation", where);
+  if (t.contains("data")) {
+    for (const char* key : {"keys", "interpolation", "ease", "turns"}) {
+      if (t.contains(key)) {
+        throw SceneError(where + "." + key + ": a data track's keys are its log's samples, " +
+                         "joined by slerp; it takes no \"" + key + "\"");
+      }
+    }
+    track.interpolation = "slerp";
+    track.data = read_data_track(t["data"], where + ".data", files);
+    return track;
+  }
+  if (!t.contains("keys")) {
+    throw SceneError(where + ": a rotation track needs \"keys\" (or \"data\", a recorded log)");
+  }
   const std::string interpolation =
       t.contains("interpolation") ? string_member(t, "interpolation", where)
                                   : *fields.field("interpolation").fallback;
@@ -199,6 +214,24 @@ RotationTrack parse_rotation_track(const json& t, const std::string& where) {
     track.values.push_back(RotationSpec::parse(*values[i], index(where, "keys", i) + "[1]"));
   }
   return track;
+}
+
+// "duration": "data": the latest last sample of the data tracks.
+void tracks_done(Timeline& tl, bool data_duration, const std::string& where) {
+  if (!data_duration) return;
+  double end = 0.0;
+  bool any = false;
+  for (const RotationTrack& r : tl.rotation_tracks) {
+    if (!r.data) continue;
+    end = any ? std::max(end, r.data->times.back()) : r.data->times.back();
+    any = true;
+  }
+  if (!any) {
+    throw SceneError(where +
+                     ".duration: \"data\" takes the length of the data tracks, and "
+                     "this timeline has none (a rotation track with \"data\")");
+  }
+  tl.duration = Expression::constant(end);
 }
 
 ParameterValue as_parameter_value(ParameterType type, const Value& v) {
@@ -300,15 +333,18 @@ const FieldTable& rotation_track_fields() {
              .defaults("0"),
          Field("keys", FieldKind::keys, "[seconds, rotation] pairs, times strictly increasing")
              .sized(1, kMaxTrackKeys)
-             .of(FieldKind::rotation)
-             .needed()}};
+             .of(FieldKind::rotation),
+         Field("data", FieldKind::object, "a recorded log whose samples are the keys")
+             .refers("data_track")}};
+    r.exclusive = {"keys", "data"};
+    r.exclusive_required = true;
     return r;
   }();
   return t;
 }
 
 Timeline parse_timeline(const json& t, const std::string& where,
-                        const std::vector<ParameterSpec>& parameters) {
+                        const std::vector<ParameterSpec>& parameters, const DataFiles& files) {
   const FieldTable& fields = timeline_fields();
   fields.check_keys(t, where);
   Timeline tl;
@@ -316,7 +352,9 @@ Timeline parse_timeline(const json& t, const std::string& where,
     throw SceneError(where + ": give \"frames\" or \"duration\", not both");
   }
   tl.frames = fields.expression(t, "frames", where);
-  if (t.contains("duration")) tl.duration = parse_expression(t["duration"], where + ".duration");
+  const bool data_duration = t.contains("duration") && t["duration"] == "data";
+  if (t.contains("duration") && !data_duration)
+    tl.duration = parse_expression(t["duration"], where + ".duration");
   tl.fps = constant_scalar(t, "fps", fields.field("fps").fallback->c_str(), where);
   if (!(tl.fps > 0 && tl.fps <= 240))
     throw SceneError(where + ".fps: expected a number in (0, 240]");
@@ -325,7 +363,11 @@ Timeline parse_timeline(const json& t, const std::string& where,
   }
   tl.loop = t.value("loop", false);
   tl.still = fields.expression(t, "still", where);
-  if (!t.contains("tracks")) return tl;
+  if (data_duration) tl.duration = Expression::constant(0.0);  // set below, after the tracks
+  if (!t.contains("tracks")) {
+    tracks_done(tl, data_duration, where);
+    return tl;
+  }
   const json& tracks = t["tracks"];
   if (!tracks.is_array()) throw SceneError(where + ".tracks: expected a list of tracks");
   std::set<std::string> animated, rotations;
@@ -334,7 +376,7 @@ Timeline parse_timeline(const json& t, const std::string& where,
     const json& track = tracks[i];
     if (!track.is_object()) throw SceneError(here + ": expected an object");
     if (track.contains("rotation")) {
-      tl.rotation_tracks.push_back(parse_rotation_track(track, here));
+      tl.rotation_tracks.push_back(parse_rotation_track(track, here, files));
       if (!rotations.insert(tl.rotation_tracks.back().name).second) {
         throw SceneError(here + ": rotation track '" + tl.rotation_tracks.back().name +
                          "' is defined twice");
@@ -351,6 +393,7 @@ Timeline parse_timeline(const json& t, const std::string& where,
                        "or \"rotation\" (it defines a named rotation)");
     }
   }
+  tracks_done(tl, data_duration, where);
   return tl;
 }
 
@@ -375,6 +418,10 @@ TrackValues::TrackValues(const Timeline& timeline, const ParameterSet& params) {
   }
   for (const RotationTrack& track : timeline.rotation_tracks) {
     RotationKeys keys{&track, {}, {}, {}};
+    if (track.data) {  // its samples are read where they are (data()), not copied per frame
+      rotations_.emplace(track.name, std::move(keys));
+      continue;
+    }
     for (std::size_t i = 0; i < track.values.size(); ++i) {
       const RotationSpec& spec = track.values[i];
       try {
@@ -428,6 +475,7 @@ std::optional<Eigen::Matrix3d> TrackValues::rotation(const std::string& name,
   if (it == rotations_.end()) return std::nullopt;
   const RotationKeys& k = it->second;
   const RotationTrack& track = *k.track;
+  if (track.data) return so3::to_matrix(track.data->at(seconds));
   const Easing easing = track.path == RotationPath::step ? Easing::step
                         : track.ease                     ? Easing::ease
                                                          : Easing::linear;
@@ -456,6 +504,11 @@ std::optional<Value> TrackValues::variable(const std::string& name, double secon
   const std::optional<Eigen::Matrix3d> r = rotation(name.substr(n), seconds);
   if (!r) return std::nullopt;
   return Value::of(so3::log(*r));
+}
+
+const DataTrack* TrackValues::data(const std::string& name) const {
+  const auto it = rotations_.find(name);
+  return it == rotations_.end() ? nullptr : it->second.track->data.get();
 }
 
 std::string rotation_track_variable(const std::string& name) {

@@ -8,8 +8,11 @@
 //             "interpolation": "linear"|"ease"|"step", "keys": [[SECONDS, VALUE], ...]}
 //          | {"rotation": NAME, "interpolation": "slerp"|"angular_velocity"|"euler:SEQ"|"step",
 //             "ease": false, "turns": 0, "keys": [[SECONDS, ROTATION], ...]}
+//          | {"rotation": NAME, "data": {"file": F, ...}}   (a recorded log: data_track.hpp)
+// "duration": "data" makes the timeline as long as the data tracks (the latest last sample).
 // Key times are seconds (the variable `time`), constant and strictly increasing; before the
 // first key a track holds the first value, after the last the last.
+#include "scene/data_track.hpp"
 #include "scene/expression.hpp"
 #include "scene/field_table.hpp"
 #include "scene/parameter.hpp"
@@ -19,6 +22,7 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -51,6 +55,8 @@ struct RotationTrack {
   std::string sequence;  // euler: "ZYZ", …
   std::vector<double> times;
   std::vector<RotationSpec> values;
+  /// A recorded log's samples instead of keys (times and values empty; path slerp).
+  std::shared_ptr<const DataTrack> data;
 };
 
 struct Timeline {
@@ -70,8 +76,9 @@ struct Timeline {
 /// Reads the "timeline" block; `parameters` are the scene's (camera ones included), which the
 /// parameter tracks must name. Throws SceneError naming the place: unknown keys, unsorted or
 /// non-constant key times, wrong types, unknown or choice parameters, duplicate tracks.
+/// `files` opens the logs of data tracks.
 Timeline parse_timeline(const nlohmann::json& j, const std::string& where,
-                        const std::vector<ParameterSpec>& parameters);
+                        const std::vector<ParameterSpec>& parameters, const DataFiles& files);
 
 /// The largest number of keys in one track, and of extra turns in one segment.
 constexpr std::size_t kMaxTrackKeys = 10000;
@@ -115,6 +122,9 @@ class TrackValues {
   /// An expression variable at `seconds`: an animated parameter's value, or for
   /// rotation_track_variable(NAME) the rotation vector log R of that track; nothing otherwise.
   std::optional<Value> variable(const std::string& name, double seconds) const;
+
+  /// The samples of rotation track `name` when it is a data track, else nullptr.
+  const DataTrack* data(const std::string& name) const;
 
  private:
   struct ParameterKeys {

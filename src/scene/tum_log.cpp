@@ -20,7 +20,7 @@ std::string_view next_field(const char*& p, const char* end) {
 
 OrientationLog read_tum(const std::string& path, const LogOptions& opt) {
   static const char* const kNames[8] = {"timestamp", "tx", "ty", "tz", "qx", "qy", "qz", "qw"};
-  LineReader lines(path);
+  LineReader lines(path, opt.open);
   Builder out(path, opt);
   std::vector<std::string_view> all;
   std::string_view line;

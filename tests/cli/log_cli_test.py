@@ -374,6 +374,63 @@ def real_tum_log():
     check(len(out.splitlines()) == int(got[-1]["t"] * 30) + 1, "--rate 30 over the whole log")
 
 
+def write_scene(d, data, name="scene.json", elements=None):
+    """A scene whose rotation track `imu` is the data block `data`, as long as its log."""
+    scene = {"name": "log", "timeline": {"duration": "data", "fps": 10, "tracks": [
+        {"rotation": "imu", "data": data}]},
+        "elements": elements or [{"type": "frame", "rotation": {"track": "imu"}}]}
+    write(d, name, json.dumps(scene))
+    return os.path.join(d, name)
+
+
+@case
+def data_tracks_read_only_inside_the_scene_folder():
+    """A scene from a stranger reads no file outside its own folder: not an absolute path, not
+    one through "..", not one through a symbolic link leading out (output/confinement.hpp);
+    `--data` is the user's own and read as given."""
+    log = "0 0 0 0 0 0 0 1\n1 0 0 0 0.70710678118654757 0 0 0.70710678118654757\n"
+    with tempfile.TemporaryDirectory() as top:
+        d = os.path.join(top, "scene")
+        os.mkdir(d)
+        write(top, "outside.txt", log)
+        write(d, "log.txt", log)
+        os.symlink(os.path.join(top, "outside.txt"), os.path.join(d, "link.txt"))
+        png = os.path.join(top, "out.png")
+        expect_ok("render", write_scene(d, {"file": "log.txt"}), "--size", "160x90", "-q",
+                  "-o", png)
+        check(os.path.exists(png), "the confined log renders")
+        os.remove(png)
+        for name in ("/etc/passwd", "../outside.txt", "link.txt"):
+            expect_one_line_error("render", write_scene(d, {"file": name, "format": "tum"}),
+                                  "--size", "160x90", "-o", png,
+                                  contains=["scene.json.timeline.tracks[0].data: ",
+                                            "leads outside the scene file's folder"])
+            check(not os.path.exists(png), f"{name}: nothing written")
+        expect_ok("render", write_scene(d, {"file": "/etc/passwd"}), "--data",
+                  os.path.join(top, "outside.txt"), "--size", "160x90", "-q", "-o", png)
+
+
+@case
+def trajectory_renders_the_tum_log_without_a_scene_file():
+    """`rotviz render trajectory --data LOG` as a still (the log's end), one time (--frame), a
+    contact sheet, an animation, SVG and PDF; describe names the log and its length."""
+    path = os.path.join(cli_test.SOURCE, "..", "shared", "data", "tum-fr1-xyz-groundtruth.txt")
+    if not os.path.exists(path):
+        raise Skip(path + " is absent")
+    out, _ = expect_ok("describe", "trajectory", "--data", path)
+    check("rotation track body: the log " in out and "3000 samples from 0 s to 30.0" in out and
+          "timeline: 904 frames at 30 fps" in out, out)
+    with tempfile.TemporaryDirectory() as d:
+        for name, extra in [("still.png", []), ("at10s.png", ["--frame", "300"]),
+                            ("still.svg", []), ("still.pdf", []),
+                            ("sheet.png", ["--sheet", "0:904:150", "--size", "320x180"]),
+                            ("flight.mp4", ["--size", "320x180"])]:
+            target = os.path.join(d, name)
+            expect_ok("render", "trajectory", "--data", path, *extra, "-q", "-o", target,
+                      timeout=300)
+            check(os.path.getsize(target) > 1000, f"{name}: {os.path.getsize(target)} bytes")
+
+
 if __name__ == "__main__":
     try:
         sys.exit(cli_test.main(CASES, __doc__))

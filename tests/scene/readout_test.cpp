@@ -214,6 +214,20 @@ TEST(Readout, IdentityAndAngleZero) {
   check_panel(elementary(2, -1e-9), so3::parse_sequence("ZYX"));
 }
 
+// "distance": true adds the middle angle's distance to its singular value (a trajectory's
+// readout): 90° − 30° for ZYX with pitch 30°, 40° for ZYZ with θ = 40°; off by default.
+TEST(Readout, DistanceToTheSingularityOnRequest) {
+  const so3::Sequence zyx = so3::parse_sequence("ZYX"), zyz = so3::parse_sequence("ZYZ");
+  const Eigen::Vector3d a(0.4, 30 * M_PI / 180, -1.1);
+  EXPECT_EQ(line_of(make_readout(euler_matrix(a, zyx), zyx, true), "  θ from singular"),
+            "  θ from singular  60.0°");
+  const Eigen::Vector3d b(0.4, 40 * M_PI / 180, -1.1);
+  EXPECT_EQ(line_of(make_readout(euler_matrix(b, zyz), zyz, true), "  θ from singular"),
+            "  θ from singular  40.0°");
+  for (const std::string& line : make_readout(euler_matrix(a, zyx), zyx).lines)
+    EXPECT_EQ(line.find("from singular"), std::string::npos) << line;
+}
+
 TEST(Readout, AnglePi) {
   std::mt19937_64 rng(7);
   std::normal_distribution<double> normal;

@@ -65,6 +65,12 @@ Command add_describe_command(CLI::App& root) {
                   t.times.front(), t.times.back());
     }
     for (const scene::RotationTrack& t : d.timeline.rotation_tracks) {
+      if (t.data) {
+        std::printf("  rotation track %s: the log %s, %zu samples from %g s to %g s, by slerp\n",
+                    shown(t.name).c_str(), shown(t.data->file).c_str(), t.data->times.size(),
+                    t.data->times.front(), t.data->times.back());
+        continue;
+      }
       std::printf("  rotation track %s: %s%s, %zu key%s from %g s to %g s\n", shown(t.name).c_str(),
                   shown(t.interpolation).c_str(), t.ease ? " eased" : "", t.times.size(),
                   t.times.size() == 1 ? "" : "s", t.times.front(), t.times.back());

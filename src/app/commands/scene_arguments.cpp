@@ -1,10 +1,13 @@
 #include "app/commands/scene_arguments.hpp"
 
 #include "app/commands/json_location.hpp"
+#include "output/confinement.hpp"
+#include "output/output_error.hpp"
 #include "scene/preset.hpp"
 #include "scene/scene_error.hpp"
 #include "scene/scene_limits.hpp"
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -19,6 +22,11 @@ void SceneArguments::add_to(CLI::App& app, bool with_assignments) {
       ->type_name("NAME=VALUE")
       ->allow_extra_args(false);
   app.add_flag("--degrees", degrees, "read angle parameters given with --set in degrees");
+  app.add_option("--data", data,
+                 "a recorded log that the scene's data tracks read instead of their own, its "
+                 "format told by extension and first line (docs/recorded-orientations.md): "
+                 "`render trajectory --data flight.txt`")
+      ->type_name("FILE");
 }
 
 namespace {
@@ -37,13 +45,42 @@ std::string scene_text(const SceneArguments& args) {
   return text.str();
 }
 
+// A scene file's data tracks open their logs inside the file's folder only (a scene from a
+// stranger reads nothing else: output/confinement.hpp); --data is the user's own and opened as
+// given.
+scene::DataFiles data_files(const SceneArguments& args) {
+  scene::DataFiles files;
+  files.given = args.data;
+  std::error_code ec;
+  if (!args.text.empty() || std::filesystem::is_regular_file(args.scene, ec)) {
+    const std::string folder = std::filesystem::path(args.scene).parent_path().string();
+    files.open = [folder = folder.empty() ? std::string(".") : folder](const std::string& path) {
+      try {
+        const Confinement confined(folder, "the scene file's folder", {});
+        const int fd = confined.open_file(path);
+        if (fd < 0) throw scene::SceneError("cannot open " + path + ": no such file");
+        return fd;
+      } catch (const OutputError& e) {
+        throw scene::SceneError(e.what());
+      }
+    };
+  }
+  return files;
+}
+
 }  // namespace
 
 LoadedScene load_scene(const SceneArguments& args) {
   try {
-    LoadedScene loaded{args.text.empty() ? scene::load_scene(args.scene)
-                                         : scene::parse_scene(args.text, args.scene),
+    const scene::DataFiles files = data_files(args);
+    LoadedScene loaded{args.text.empty() ? scene::load_scene(args.scene, files)
+                                         : scene::parse_scene(args.text, args.scene, files),
                        scene::ParameterSet({})};
+    for (const scene::RotationTrack& t : loaded.description.timeline.rotation_tracks) {
+      if (!t.data) continue;
+      for (const std::string& w : t.data->warnings)
+        std::fprintf(stderr, "rotviz: %s\n", scene::printable_text(w).c_str());
+    }
     loaded.params = scene::ParameterSet(loaded.description.parameters);
     for (const std::string& a : args.assignments) loaded.params.set(a, args.degrees);
     return loaded;

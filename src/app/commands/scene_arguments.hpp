@@ -1,5 +1,6 @@
 #pragma once
-// The arguments every scene-reading subcommand shares: PRESET|FILE.json, --set, --degrees.
+// The arguments every scene-reading subcommand shares: PRESET|FILE.json, --set, --degrees,
+// --data.
 #include "scene/parameter.hpp"
 #include "scene/scene_description.hpp"
 #include "scene/scene_error.hpp"
@@ -16,6 +17,7 @@ struct SceneArguments {
   std::vector<std::string> assignments;
   bool degrees = false;
   std::string text;  // when set, the scene's JSON itself, and `scene` says where it came from
+  std::string data{};  // --data FILE: the log every data track of the scene reads instead
 
   void add_to(CLI::App& app, bool with_assignments);
 };
