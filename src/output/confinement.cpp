@@ -53,8 +53,8 @@ std::string read_link(int fd, const std::string& label) {
 }  // namespace
 
 Confinement::Confinement(const std::string& home, std::string home_role,
-                         const std::vector<std::string>& allowed)
-    : home_role_(std::move(home_role)) {
+                         const std::vector<std::string>& allowed, std::string remedy)
+    : home_role_(std::move(home_role)), remedy_(std::move(remedy)) {
   std::vector<std::string> folders = {home};
   folders.insert(folders.end(), allowed.begin(), allowed.end());
   for (const std::string& f : folders) {
@@ -99,7 +99,7 @@ Confinement::Found Confinement::walk(const std::string& path, Want want, bool cr
     for (std::size_t i = 1; i < roots_.size(); ++i) more += " or " + quoted(roots_[i].label);
     throw OutputError(quoted(path) + " leads outside " + home_role_ + " " +
                       quoted(roots_.front().label) + more + " (to " + quoted(absolute.string()) +
-                      "); only the command line can allow a folder: --allow-outside DIR");
+                      ")" + (remedy_.empty() ? "" : "; " + remedy_));
   };
   if (fs::path(path).is_absolute()) {
     enter(fs::path(path).lexically_normal());

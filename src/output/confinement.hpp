@@ -24,9 +24,11 @@ class Confinement {
   /// `home`: the folder relative paths start from, and the first a path may lie in (`home_role`
   /// names it in messages, e.g. "the manifest's folder"); `allowed`: more folders a path may lie
   /// in. Each is opened now, its own symbolic links followed: the user named them. Throws
-  /// OutputError.
+  /// OutputError. `remedy` ends the message of a path that leaves them (how the user may allow
+  /// it; empty: nothing said).
   Confinement(const std::string& home, std::string home_role,
-              const std::vector<std::string>& allowed);
+              const std::vector<std::string>& allowed,
+              std::string remedy = "only the command line can allow a folder: --allow-outside DIR");
 
   /// Refuses (OutputError) a path that is empty or holds a NUL or another control character
   /// (U+0000..001F, U+007F..009F): no file name of a manifest needs one, and a NUL would cut the
@@ -64,6 +66,7 @@ class Confinement {
   Found walk(const std::string& path, Want want, bool create) const;
 
   std::string home_role_;
+  std::string remedy_;
   std::vector<Root> roots_;  // home first
 };
 

@@ -403,8 +403,9 @@ def data_tracks_read_only_inside_the_scene_folder():
         for name in ("/etc/passwd", "../outside.txt", "link.txt"):
             expect_one_line_error("render", write_scene(d, {"file": name, "format": "tum"}),
                                   "--size", "160x90", "-o", png,
-                                  contains=["scene.json.timeline.tracks[0].data: ",
-                                            "leads outside the scene file's folder"])
+                                  contains=["scene.json.timeline.tracks[0].data",
+                                            "leads outside the scene file's folder",
+                                            "a scene reads only the files beside or below it"])
             check(not os.path.exists(png), f"{name}: nothing written")
         expect_ok("render", write_scene(d, {"file": "/etc/passwd"}), "--data",
                   os.path.join(top, "outside.txt"), "--size", "160x90", "-q", "-o", png)

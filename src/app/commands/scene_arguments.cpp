@@ -17,16 +17,16 @@ namespace rotviz {
 void SceneArguments::add_to(CLI::App& app, bool with_assignments) {
   app.add_option("scene", scene, "preset name (see `rotviz list`) or scene file ending in .json")
       ->required();
-  if (!with_assignments) return;
-  app.add_option("--set", assignments, "override a parameter: name=value (repeatable)")
-      ->type_name("NAME=VALUE")
-      ->allow_extra_args(false);
-  app.add_flag("--degrees", degrees, "read angle parameters given with --set in degrees");
   app.add_option("--data", data,
                  "a recorded log that the scene's data tracks read instead of their own, its "
                  "format told by extension and first line (docs/recorded-orientations.md): "
                  "`render trajectory --data flight.txt`")
       ->type_name("FILE");
+  if (!with_assignments) return;
+  app.add_option("--set", assignments, "override a parameter: name=value (repeatable)")
+      ->type_name("NAME=VALUE")
+      ->allow_extra_args(false);
+  app.add_flag("--degrees", degrees, "read angle parameters given with --set in degrees");
 }
 
 namespace {
@@ -56,7 +56,8 @@ scene::DataFiles data_files(const SceneArguments& args) {
     const std::string folder = std::filesystem::path(args.scene).parent_path().string();
     files.open = [folder = folder.empty() ? std::string(".") : folder](const std::string& path) {
       try {
-        const Confinement confined(folder, "the scene file's folder", {});
+        const Confinement confined(folder, "the scene file's folder", {},
+                                   "a scene reads only the files beside or below it");
         const int fd = confined.open_file(path);
         if (fd < 0) throw scene::SceneError("cannot open " + path + ": no such file");
         return fd;
