@@ -2,7 +2,7 @@
 # Builds the libFuzzer targets (build-fuzz/, clang-14, ASan + UBSan, docs/hardening.md) and
 # fuzzes one of them:
 #   tools/fuzz.sh TARGET SECONDS    TARGET: scene_json, set_assignment, convert_line, png_reader,
-#                                   view_script, png_record, manifest
+#                                   view_script, png_record, manifest, log_reader
 # It starts from the committed corpus fuzz/corpus/TARGET/, keeps new inputs in
 # build-fuzz/corpus/TARGET/, writes crashers as build-fuzz/crash-*, and at the end merges
 # (-merge=1) into fuzz/corpus/TARGET/ only the new inputs that add coverage.
@@ -25,7 +25,7 @@ mkdir -p "$work"
 # Scene files, PNGs, figure records and manifests need room to grow; a --set or convert line
 # is short.
 case $target in
-  scene_json | png_reader | png_record | manifest) max_len=16384 ;;
+  scene_json | png_reader | png_record | manifest | log_reader) max_len=16384 ;;
   *) max_len=1024 ;;
 esac
 export ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1
