@@ -36,7 +36,9 @@ add_library(rotviz_scene STATIC
 )
 file(GLOB ROTVIZ_PRESETS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/assets/scenes/*.json)
 rotviz_embed(rotviz_scene preset_sources ${ROTVIZ_PRESETS})
-# The logs a preset's data tracks read when no --data is given (the trajectory preset's).
-rotviz_embed(rotviz_scene preset_data ${PROJECT_SOURCE_DIR}/examples/tum-fr1-xyz-first200.txt)
+# The logs a preset's data tracks read when no --data is given (the trajectory preset's), beside
+# the presets so that assets/scenes/trajectory.json read as a scene file finds the same bytes (a
+# copy of examples/tum-fr1-xyz-first200.txt: a link leading out of the folder would be refused).
+rotviz_embed(rotviz_scene preset_data ${PROJECT_SOURCE_DIR}/assets/scenes/tum-fr1-xyz-first200.txt)
 target_include_directories(rotviz_scene PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(rotviz_scene PUBLIC rotviz_so3 Eigen3::Eigen nlohmann_json::nlohmann_json)
