@@ -37,3 +37,4 @@ rotviz_fuzz_target(png_record LIBS rotviz_figure)
 rotviz_fuzz_target(manifest
   SOURCES ${PROJECT_SOURCE_DIR}/src/app/test/manifest.cpp
   LIBS rotviz_figure)
+rotviz_fuzz_target(log_reader LIBS rotviz_scene)
