@@ -1,5 +1,5 @@
-#include "figure/usage_error.hpp"
 #include "figure/contact_sheet.hpp"
+#include "figure/usage_error.hpp"
 
 #include "figure/frame_range.hpp"
 #include "render/renderer.hpp"
@@ -130,7 +130,8 @@ namespace {
 
 void copy_into(Image& sheet, int x, int y, const Image& part) {
   for (int row = 0; row < part.height; ++row) {
-    std::memcpy(sheet.pixel(x, y + row), part.pixel(0, row), static_cast<std::size_t>(part.width) * 4);
+    std::memcpy(sheet.pixel(x, y + row), part.pixel(0, row),
+                static_cast<std::size_t>(part.width) * 4);
   }
 }
 

@@ -1,7 +1,7 @@
 // One frame of a figure (figure.hpp): its frame, its pixels, its PNG and vector files, and the
 // default place of every file a figure becomes.
-#include "figure/usage_error.hpp"
 #include "figure/figure.hpp"
+#include "figure/usage_error.hpp"
 
 #include "figure/figure_record.hpp"
 #include "figure/output_directory.hpp"
@@ -56,12 +56,12 @@ void check_vector(const Figure& figure, VectorFormat format) {
   const std::string kind = vector_extension(format);
   if (figure.transparent) {
     throw UsageError("--transparent: a ." + kind +
-                                " figure has no background (the page shows through); it applies "
-                                "to PNG and video");
+                     " figure has no background (the page shows through); it applies "
+                     "to PNG and video");
   }
   if (figure.supersample != 1) {
     throw UsageError("--supersample: a ." + kind +
-                                " figure is resolution-free; it applies to PNG and video");
+                     " figure is resolution-free; it applies to PNG and video");
   }
 }
 
@@ -73,7 +73,7 @@ int figure_frame(const Figure& figure, const std::string& option) {
   const int f = figure.frame ? *figure.frame : scene::still_frame(figure.scene, figure.values);
   if (f < 0 || f >= frames) {
     throw UsageError(option + " " + std::to_string(f) + ": the scene has frames 0.." +
-                                std::to_string(frames - 1));
+                     std::to_string(frames - 1));
   }
   return f;
 }
@@ -124,8 +124,8 @@ void write_vector(Renderer& renderer, const Figure& figure, const scene::Scene& 
   std::optional<DisplayList> laid_out;
   if (document_width) {
     RenderOptions latex_options = options;
-    latex_options.type_scale = latex_type_scale(options.width, options.height,
-                                                document_width->points, "--latex-width");
+    latex_options.type_scale =
+        latex_type_scale(options.width, options.height, document_width->points, "--latex-width");
     latex_options.type_scale = fitted_type_scale(renderer, scene, latex_options);
     laid_out = build_display_list(renderer, scene, latex_options);
   }

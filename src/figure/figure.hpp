@@ -18,10 +18,10 @@
 // returns where it stopped; one frame's evaluation throws scene::EvaluationStopped.
 //
 // Nothing here prints or reads the command line; progress goes through `FigureProgress`.
-#include "figure/usage_error.hpp"
 #include "figure/contact_sheet.hpp"
 #include "figure/frame_range.hpp"
 #include "figure/output_format.hpp"
+#include "figure/usage_error.hpp"
 #include "image/image.hpp"
 #include "render/context.hpp"
 #include "render/renderer.hpp"

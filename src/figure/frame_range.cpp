@@ -27,8 +27,7 @@ Size parse_size(const std::string& text) {
   if (w < 0 || h < 0) {
     throw UsageError("--size '" + text + "': expected WIDTHxHEIGHT, e.g. 1280x720");
   }
-  if (w == 0 || h == 0 || w > kMaxRenderSide || h > kMaxRenderSide ||
-      w * h > kMaxRenderPixels) {
+  if (w == 0 || h == 0 || w > kMaxRenderSide || h > kMaxRenderSide || w * h > kMaxRenderPixels) {
     throw UsageError("--size " + text + ": each side must lie in 1.." +
                      std::to_string(kMaxRenderSide) + " and the area may not exceed " +
                      std::to_string(kMaxRenderPixels) +

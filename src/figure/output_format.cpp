@@ -1,5 +1,5 @@
-#include "figure/usage_error.hpp"
 #include "figure/output_format.hpp"
+#include "figure/usage_error.hpp"
 
 #include <cstdio>
 #include <filesystem>

@@ -1,11 +1,11 @@
 // write_sequence (figure.hpp): an animation's frames rendered one after another while a worker
 // thread hands the previous one to the sink (a PNG sequence in a directory, or a video through
 // ffmpeg), with --resume and a clean stop at a stop request.
-#include "figure/usage_error.hpp"
 #include "figure/figure.hpp"
 #include "figure/figure_record.hpp"
 #include "figure/output_directory.hpp"
 #include "figure/supersample.hpp"
+#include "figure/usage_error.hpp"
 #include "output/atomic_file.hpp"
 #include "output/frame_writer.hpp"
 #include "output/png_sequence.hpp"
@@ -51,8 +51,8 @@ void prepare_output(const Sequence& sequence, const RenderOptions& options) {
   } else {
     if (out.extension() == ".png") {
       throw UsageError("-o " + out.string() +
-                                  ": --frames writes a directory of frame_NNNNN.png files, not "
-                                  "one .png");
+                       ": --frames writes a directory of frame_NNNNN.png files, not "
+                       "one .png");
     }
     prepare_directory(out);
   }

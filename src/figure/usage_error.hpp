@@ -1,6 +1,6 @@
 #pragma once
-// A request that cannot be carried out (the command line's, or a Python call's): an option's value out
-// of range, options that do not go together, an output path of the wrong kind.
+// A request that cannot be carried out (the command line's, or a Python call's): an option's value
+// out of range, options that do not go together, an output path of the wrong kind.
 #include "so3/error.hpp"
 
 #include <string>

@@ -2,11 +2,13 @@
 // conversions on NumPy arrays, the presets, the image comparison. A thin binding: every function
 // here calls the C++ layers (so3, scene, output) that the command line calls; the package's
 // Python files (rotviz/__init__.py) only adapt arguments (shapes, scipy Rotation objects).
+#include "figure/usage_error.hpp"
 #include "image/image.hpp"
 #include "output/image_diff.hpp"
 #include "output/output_error.hpp"
 #include "output/png.hpp"
 #include "python/convert_arrays.hpp"
+#include "python/figure_object.hpp"
 #include "render/render_error.hpp"
 #include "scene/parameter.hpp"
 #include "scene/preset.hpp"
@@ -137,6 +139,21 @@ PYBIND11_MODULE(_rotviz, m) {
   py::register_exception<scene::SceneError>(m, "SceneError", error.ptr());
   py::register_exception<RenderError>(m, "RenderError", error.ptr());
   py::register_exception<OutputError>(m, "OutputError", error.ptr());
+  // A request that cannot be carried out (a frame out of range, options that do not go
+  // together) is also a ValueError, as Python's own bad arguments are.
+  {
+    py::tuple bases = py::make_tuple(error, py::handle(PyExc_ValueError));
+    static py::object usage = py::reinterpret_steal<py::object>(
+        PyErr_NewException("rotviz._rotviz.UsageError", bases.ptr(), nullptr));
+    m.attr("UsageError") = usage;
+    py::register_exception_translator([](std::exception_ptr p) {
+      try {
+        if (p) std::rethrow_exception(p);
+      } catch (const UsageError& e) {
+        PyErr_SetString(usage.ptr(), e.what());
+      }
+    });
+  }
 
   m.def("_convert", &python::convert, py::arg("values"), py::arg("from_"), py::arg("to"),
         py::arg("read_scalar_first"), py::arg("write_scalar_first"), py::arg("project"));
@@ -173,6 +190,7 @@ PYBIND11_MODULE(_rotviz, m) {
         "Compares two H×W×4 uint8 images by the rule of `rotviz diff` and `rotviz test`: equal "
         "pixels pass; else, both composited over grey, at most max_fraction of the pixels may "
         "differ by more than max_channel levels. Returns the numbers `rotviz diff` prints.");
+  python::bind_figure(m);
   m.def("load_png", &python::load, py::arg("path"),
         "A PNG file's pixels as an H×W×4 uint8 array (straight alpha, row 0 at the top).");
 }

@@ -97,6 +97,10 @@ Context::~Context() {
   if (impl_->ctx) osmesa().destroy_context(impl_->ctx);
 }
 
+void Context::make_current() {
+  bind_default_framebuffer(impl_->dummy, 1, 1);
+}
+
 void Context::bind_default_framebuffer(std::uint8_t* rgba, int width, int height) {
   ++binds_;
   if (!osmesa().make_current(impl_->ctx, rgba, GL_UNSIGNED_BYTE, width, height)) {

@@ -16,6 +16,10 @@ class Context {
   Context(const Context&) = delete;
   Context& operator=(const Context&) = delete;
 
+  /// Makes this context current in the calling thread again (with its internal 1×1 buffer): a
+  /// context kept for a whole process (the Python module's) and used from several threads, or
+  /// after another context was current, as OSMesa's current context is per thread.
+  void make_current();
   /// Makes `rgba` (width × height × 4 bytes, row 0 at the top) the default framebuffer.
   /// The buffer must outlive its use; glFinish() writes the rendered pixels into it.
   void bind_default_framebuffer(std::uint8_t* rgba, int width, int height);

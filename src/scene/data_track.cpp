@@ -96,7 +96,7 @@ const FieldTable& data_track_fields() {
 std::shared_ptr<const DataTrack> read_data_track(const json& j, const std::string& where,
                                                  const DataFiles& files) {
   const FieldTable& fields = data_track_fields();
-  fields.check_keys(j, where);
+  fields.check(j, where);
   const std::string named = text_field(j, "file", where);
   if (named.empty()) throw SceneError(where + ".file: a data track names its log file");
   LogOptions opt;

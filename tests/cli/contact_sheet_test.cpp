@@ -1,6 +1,7 @@
 // The render command's --sheet and --strip: parsing of the frame lists, the layouts and the
 // tiling of the frames.
 #include "figure/contact_sheet.hpp"
+#include "figure/usage_error.hpp"
 
 #include <gtest/gtest.h>
 

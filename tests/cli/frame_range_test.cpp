@@ -1,5 +1,6 @@
 // The render command's --size WxH and --frames A:B parsing.
 #include "figure/frame_range.hpp"
+#include "figure/usage_error.hpp"
 #include "render/renderer.hpp"
 
 #include <gtest/gtest.h>

@@ -1,16 +1,16 @@
 #include "app/commands/render_command.hpp"
 
 #include "app/animation/figure_progress.hpp"
-#include "app/error_report.hpp"
-#include "figure/usage_error.hpp"
 #include "app/animation/progress.hpp"
 #include "app/commands/scene_arguments.hpp"
+#include "app/error_report.hpp"
 #include "app/process/file_watch.hpp"
 #include "app/process/interrupt_signals.hpp"
 #include "figure/figure.hpp"
 #include "figure/figure_record.hpp"
 #include "figure/output_directory.hpp"
 #include "figure/supersample.hpp"
+#include "figure/usage_error.hpp"
 #include "output/downsample.hpp"
 #include "output/png.hpp"
 #include "render/render_error.hpp"
@@ -127,7 +127,7 @@ std::string vector_format(const RenderArguments& args) {
     const std::string extension = fs::path(args.out).extension().string();
     if (!args.out.empty() && extension != "." + args.format) {
       throw UsageError("--format " + args.format + " contradicts -o " + args.out +
-                                  "; give one of them, or make them agree");
+                       "; give one of them, or make them agree");
     }
     return args.format;
   }
@@ -208,10 +208,10 @@ fs::path output_path(const RenderArguments& args, const std::string& name, Outpu
       kind == OutputKind::png || kind == OutputKind::sheet || kind == OutputKind::strip;
   if (png && out.extension() != ".png") {
     throw UsageError("-o " + out.string() + ": " +
-                                (kind == OutputKind::png
-                                     ? "a single frame is written to a .png, .svg or .pdf file"
-                                     : "a sheet or strip is written to a .png file") +
-                                " (lower case)");
+                     (kind == OutputKind::png
+                          ? "a single frame is written to a .png, .svg or .pdf file"
+                          : "a sheet or strip is written to a .png file") +
+                     " (lower case)");
   }
   return out;
 }

@@ -10,11 +10,15 @@ angles are radians.
 """
 import numpy as _np
 
-from ._rotviz import _convert, _row_width
-from ._rotviz import (Error, InputError, OutputError, RenderError, SceneError, describe, diff,
+import atexit as _atexit
+
+from ._rotviz import _close_renderer, _convert, _Figure, _row_width
+from ._rotviz import (Error, InputError, OutputError, RenderError, SceneError, UsageError,
+                      describe, diff,
                       exp, hat, load_png, log, presets, vee)
 
-__all__ = ["Error", "InputError", "OutputError", "RenderError", "SceneError", "convert",
+__all__ = ["Error", "Figure", "InputError", "OutputError", "RenderError", "SceneError", "UsageError",
+           "convert",
            "describe", "diff", "exp", "hat", "load_png", "log", "presets", "vee"]
 
 # The trailing shape of one rotation in each kind.
@@ -88,3 +92,89 @@ def _shape_out(out, kind, single):
         return (axes[0], float(angles[0])) if single else (axes, angles)
     shaped = out.reshape((-1,) + _kind_shape(kind))
     return shaped[0] if single else shaped
+
+
+# The one GL context of the process goes before the interpreter does.
+_atexit.register(_close_renderer)
+
+
+class Figure:
+    """A figure: a scene, its parameter values, a frame and a size; what `rotviz render` makes.
+
+    scene: a preset's name (``rotviz.presets()``), a scene file's path, or a dict in the scene
+      format (docs/scene-format.md).
+    frame: the frame to show (default: the scene's still figure).
+    size: (width, height) in pixels (default (1280, 720)).
+    transparent: a transparent background (PNG and video).
+    supersample: render K times larger with MSAA and filter down (1..4).
+    latex_width: for ``save(..., latex=True)``, the figure's width in the document ("12cm",
+      "0.5\\linewidth"; default \\linewidth).
+    **parameters: the scene's parameters (``rotviz.describe(scene)``), checked as ``--set``
+      checks them: numbers (angles in radians), True/False, 3-sequences, choices as strings; a
+      string is read as ``--set`` reads it ("90*deg").
+
+    Every figure of the process is drawn with one GL context, made on first use; figures from
+    several threads take turns; a forked child makes its own.
+    """
+
+    def __init__(self, scene, *, frame=None, size=(1280, 720), transparent=False, supersample=1,
+                 latex_width="", **parameters):
+        width, height = size
+        self._figure = _Figure(scene, frame, (int(width), int(height)), bool(transparent),
+                               int(supersample), latex_width, parameters)
+
+    @property
+    def name(self):
+        """The scene's name."""
+        return self._figure.name
+
+    @property
+    def frames(self):
+        """How many frames the scene's timeline has at these parameter values."""
+        return self._figure.frames
+
+    @property
+    def frame(self):
+        """The frame this figure shows."""
+        return self._figure.frame
+
+    @property
+    def size(self):
+        """(width, height) in pixels."""
+        return self._figure.size
+
+    def parameters(self):
+        """The parameter values, as ``rotviz describe`` prints them."""
+        return self._figure.parameters()
+
+    def render(self):
+        """The figure as an H×W×4 uint8 array (straight alpha, row 0 at the top)."""
+        return self._figure.render()
+
+    def save(self, path, *, latex=False):
+        """Writes the figure to ``path``: .png (recorded, so ``rotviz render --from-png`` makes it
+        again), .svg or .pdf; with ``latex=True`` a .pdf without text and its LaTeX overlay
+        ``path + "_tex"``. Files are written atomically."""
+        self._figure.save(path, latex)
+
+    def animate(self, path, *, frames=None, fps=None, progress=None):
+        """Renders the frames (default: all; or ``frames=(begin, end)``, end excluded) into a video
+        (``path`` ending in .mp4, .gif or .webm; ffmpeg) or into a folder of PNGs ``path`` (each
+        frame recorded). ``fps``: the video's frame rate (default: the scene's). ``progress``: a
+        callable called after each frame. Ctrl-C stops it (KeyboardInterrupt): the PNG frames
+        written stay complete, a video is not written. Returns the number of frames rendered."""
+        return self._figure.animate(path, frames, fps, progress)
+
+    def _repr_png_(self):
+        import io
+        import os
+        import tempfile
+        with tempfile.TemporaryDirectory() as d:
+            path = os.path.join(d, "figure.png")
+            self.save(path)
+            with open(path, "rb") as f:
+                return f.read()
+
+    def __repr__(self):
+        w, h = self.size
+        return f"<rotviz.Figure {self.name!r} frame {self.frame} of {self.frames}, {w}x{h}>"
