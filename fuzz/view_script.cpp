@@ -1,13 +1,13 @@
 // Fuzz target: a `rotviz view --script` file, parsed as the viewer parses it. parse_script
-// either returns steps within the documented limits or throws std::invalid_argument with one
+// either returns steps within the documented limits or throws UsageError with one
 // printable line (valid UTF-8, no control character: issue 18, abort otherwise); any other
 // exception, a crash, a hang or a sanitizer finding is a bug.
 #include "app/viewer/ui_script.hpp"
+#include "figure/usage_error.hpp"
 #include "strict_json.hpp"
 
 #include <cstdint>
 #include <cstdlib>
-#include <stdexcept>
 #include <string>
 #include <variant>
 
@@ -21,7 +21,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         if (f->frames < 0 || f->frames > rotviz::kMaxScriptFrames) std::abort();
       }
     }
-  } catch (const std::invalid_argument& e) {
+  } catch (const rotviz::UsageError& e) {
     if (!rotviz::fuzz::printable_message(e.what())) std::abort();
   }
   return 0;

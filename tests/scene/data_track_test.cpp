@@ -272,16 +272,19 @@ TEST(DataTrack, Refusals) {
       refused(
           R"({"name": "x", "timeline": {"tracks": [{"rotation": "imu", "keys": [[0, {"quat": [1, 0, 0, 0]}]], "data": {"file": "log.tum"}}]}, "elements": []})",
           dir.files()),
-      "tracks[0].keys: a data track's keys are its log's samples"));
+      "log.json.timeline.tracks[0]: give \"keys\" or \"data\", not both"));
   EXPECT_TRUE(contains(
       refused(R"({"name": "x", "timeline": {"duration": "data"}, "elements": []})", dir.files()),
       "log.json.timeline.duration: \"data\" takes the length of the data tracks"));
   EXPECT_TRUE(contains(refused(scene_with(R"({"file": "log.tum", "window": [5, 9]})"), dir.files()),
                        "data.window: [5, 9] s holds nothing of the log, which spans 0 to 0.5 s"));
-  EXPECT_TRUE(contains(refused(scene_with(R"({"file": "log.tum", "scale": 0})"), dir.files()),
-                       "data.scale: expected a positive number"));
-  EXPECT_TRUE(contains(refused(scene_with(R"({"file": "log.tum", "format": "tsv"})"), dir.files()),
-                       "data.format: unknown format 'tsv'"));
+  const std::string scale = refused(scene_with(R"({"file": "log.tum", "scale": 0})"), dir.files());
+  EXPECT_TRUE(contains(scale, "log.json.timeline.tracks[0].data.scale: 0 is outside (0, 1e+09]"))
+      << scale;
+  const std::string format =
+      refused(scene_with(R"({"file": "log.tum", "format": "tsv"})"), dir.files());
+  EXPECT_TRUE(contains(format, "log.json.timeline.tracks[0].data.format: unknown value 'tsv'"))
+      << format;
   EXPECT_TRUE(contains(refused(scene_with(R"({"file": "log.csv"})"), dir.files()),
                        "a CSV file's quaternion order is not guessed"));
   dir.write("bad.txt", "0 0 0 0 0 0 0 1\n1 0 0 0 0 0 0 0.5\n");
