@@ -210,6 +210,10 @@ foreach(_case every_format_prints_the_known_rotations resampled_times_equal_sler
   set_tests_properties(cli.log_${_case} PROPERTIES ENVIRONMENT "${ROTVIZ_TEST_ENV}" TIMEOUT 120
                        SKIP_RETURN_CODE 77)
 endforeach()
+# The trajectory case renders the whole TUM log as a PNG, an SVG, a PDF, a sheet and an MP4: 30 s
+# in the plain build, beyond 120 s under the sanitizers (a fresh-clone .ci/run, 2026-12-22).
+set_tests_properties(cli.log_trajectory_renders_the_tum_log_without_a_scene_file PROPERTIES
+                     TIMEOUT 900)
 
 # Issue 31's crash and hang findings: a PNG record nested 100000 deep, labels at their limits,
 # scenes of endless work (the work budget), stop signals in a long evaluation: untrusted_test.py.
