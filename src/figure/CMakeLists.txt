@@ -8,6 +8,7 @@ add_library(rotviz_figure STATIC
   frame_range.cpp
   output_directory.cpp
   output_format.cpp
+  scene_files.cpp
   sequence.cpp
   supersample.cpp
   tiles.cpp

@@ -38,6 +38,24 @@ int whole(const json& j, const char* key, const std::string& where, int lo, int 
   return static_cast<int>(n);
 }
 
+// The scene as a record holds it: its source, with each data track's log written in as its
+// samples (scene::samples_block), so that the record replays without the log it was read from (a
+// file beside the scene, --data, an array from Python) and draws the same pixels.
+std::string recorded_scene(const scene::SceneDescription& d) {
+  const auto& rotations = d.timeline.rotation_tracks;
+  if (std::none_of(rotations.begin(), rotations.end(),
+                   [](const scene::RotationTrack& r) { return r.data; }))
+    return d.source;
+  json j = json::parse(d.source);  // parsed before within the scene's limits
+  for (json& t : j["timeline"]["tracks"]) {
+    if (!t.contains("rotation") || !t.contains("data")) continue;
+    for (const scene::RotationTrack& r : rotations) {
+      if (r.data && r.name == t["rotation"]) t["data"] = scene::samples_block(*r.data);
+    }
+  }
+  return j.dump();
+}
+
 // The record as PNG text, or empty when it is too large for a PNG reader's text limit.
 std::string record_text(const FigureRecord& record) {
   std::string text = to_json(record);
@@ -48,7 +66,7 @@ std::string record_text(const FigureRecord& record) {
 
 FigureRecord figure_record(const Figure& figure, std::optional<int> frame,
                            const std::string& strip) {
-  return {figure.scene.source,
+  return {recorded_scene(figure.scene),
           figure.source.origin,
           figure.source.assignments,
           figure.source.degrees,

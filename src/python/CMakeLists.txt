@@ -18,17 +18,24 @@ if(NOT Python3_FOUND OR NOT pybind11_FOUND)
 endif()
 
 set(ROTVIZ_PYTHON_PACKAGE ${PROJECT_BINARY_DIR}/python/rotviz)
-pybind11_add_module(rotviz_python MODULE module.cpp figure_object.cpp)
+pybind11_add_module(rotviz_python MODULE module.cpp figure_object.cpp track_object.cpp)
 set_target_properties(rotviz_python PROPERTIES OUTPUT_NAME _rotviz
                       LIBRARY_OUTPUT_DIRECTORY ${ROTVIZ_PYTHON_PACKAGE})
 target_link_libraries(rotviz_python PRIVATE rotviz_python_core rotviz_figure)
 
-# The package's Python files beside the compiled part.
+# The package's Python files beside the compiled part, copied again whenever one changes.
 file(GLOB ROTVIZ_PYTHON_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/rotviz/*.py
      ${CMAKE_CURRENT_SOURCE_DIR}/rotviz/*.pyi)
-add_custom_command(TARGET rotviz_python POST_BUILD
-  COMMAND ${CMAKE_COMMAND} -E copy_if_different ${ROTVIZ_PYTHON_FILES} ${ROTVIZ_PYTHON_PACKAGE}
-  VERBATIM)
+set(_copies)
+foreach(_file ${ROTVIZ_PYTHON_FILES})
+  get_filename_component(_name ${_file} NAME)
+  add_custom_command(OUTPUT ${ROTVIZ_PYTHON_PACKAGE}/${_name}
+    COMMAND ${CMAKE_COMMAND} -E copy_if_different ${_file} ${ROTVIZ_PYTHON_PACKAGE}/${_name}
+    DEPENDS ${_file} VERBATIM)
+  list(APPEND _copies ${ROTVIZ_PYTHON_PACKAGE}/${_name})
+endforeach()
+add_custom_target(rotviz_python_files ALL DEPENDS ${_copies})
+add_dependencies(rotviz_python rotviz_python_files)
 
 # Installed where Debian's python3 finds packages (the .deb ships it: docs/python.md).
 install(TARGETS rotviz_python LIBRARY DESTINATION lib/python3/dist-packages/rotviz)

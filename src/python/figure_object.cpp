@@ -2,6 +2,8 @@
 
 #include "figure/figure.hpp"
 #include "figure/output_format.hpp"
+#include "figure/scene_files.hpp"
+#include "python/track_object.hpp"
 #include "render/render_error.hpp"
 #include "scene/did_you_mean.hpp"
 #include "scene/evaluate.hpp"
@@ -14,6 +16,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <csignal>
@@ -122,20 +125,65 @@ std::string set_text(const scene::ParameterValue& v) {
   return std::get<std::string>(v);
 }
 
-Figure make_figure(const py::object& scene_arg, std::optional<int> frame, std::pair<int, int> size,
+// The data files a figure's scene reads: a scene file's own (confined to its folder), the arrays
+// of tracks= by name, and data= (a Track, or a log file's path, as --data) replacing every data
+// track's log.
+scene::DataFiles data_files(const py::object& scene_arg, const py::object& data,
+                            const py::dict& tracks) {
+  scene::DataFiles files;
+  if (!py::isinstance<py::dict>(scene_arg)) {
+    const std::string name = py::str(py::module_::import("os").attr("fspath")(scene_arg));
+    std::error_code ec;
+    if (std::filesystem::is_regular_file(name, ec)) files = confined_data_files(name);
+  } else {
+    files.refusal =
+        "a scene given as a dict has no folder to read a data file from: give the "
+        "rotations as an array (tracks=) or the scene as a file";
+  }
+  for (const auto& [key, value] : tracks) {
+    if (!py::isinstance<Track>(value))
+      throw py::type_error("tracks['" + py::str(key).cast<std::string>() +
+                           "']: give a rotviz.Track (rotviz.track(times, rotations))");
+    files.arrays[py::str(key)] = value.cast<const Track&>().log;
+  }
+  if (py::isinstance<Track>(data)) {
+    files.given_log = data.cast<const Track&>().log;
+  } else if (!data.is_none()) {
+    files.given = py::str(py::module_::import("os").attr("fspath")(data));
+  }
+  return files;
+}
+
+Figure make_figure(const py::object& scene_arg, std::optional<int> frame,
+                   std::optional<double> time, std::optional<double> t, std::pair<int, int> size,
                    bool transparent, int supersample, const std::string& latex_width,
-                   const py::dict& parameters) {
+                   const py::object& data, const py::dict& tracks, const py::dict& parameters) {
+  if ((frame.has_value() + time.has_value() + t.has_value()) > 1)
+    throw UsageError("Figure: give one of frame=, time= (seconds) and t= (0..1), not several");
+  const scene::DataFiles files = data_files(scene_arg, data, tracks);
   scene::SceneDescription description;
   FigureSource source;
   if (py::isinstance<py::dict>(scene_arg)) {
     const std::string text =
         py::module_::import("json").attr("dumps")(scene_arg).cast<std::string>();
-    description = scene::parse_scene(text, "<dict>");
+    description = scene::parse_scene(text, "<dict>", files);
     source.origin = description.name;
   } else {
     const std::string name = py::str(py::module_::import("os").attr("fspath")(scene_arg));
-    description = scene::load_scene(name);
+    description = scene::load_scene(name, files);
     source.origin = name;
+  }
+  const auto& rotation_tracks = description.timeline.rotation_tracks;
+  if (!data.is_none() && std::none_of(rotation_tracks.begin(), rotation_tracks.end(),
+                                      [](const scene::RotationTrack& r) { return r.data; }))
+    throw UsageError("Figure: data= replaces the logs of the scene's data tracks, and " +
+                     description.name +
+                     " has none (the trajectory preset has one; docs/recorded-orientations.md)");
+  for (const scene::RotationTrack& track : rotation_tracks) {
+    if (!track.data) continue;
+    for (const std::string& w : track.data->warnings) {
+      if (PyErr_WarnEx(PyExc_UserWarning, w.c_str(), 1) != 0) throw py::error_already_set();
+    }
   }
   Figure figure(std::move(description));
   for (const auto& [key, value] : parameters) {
@@ -154,6 +202,12 @@ Figure make_figure(const py::object& scene_arg, std::optional<int> frame, std::p
     }
     figure.values.set(name, parameter_value(*spec, value));
     source.assignments.push_back(name + "=" + set_text(figure.values.get(name)));
+  }
+  try {  // a time outside the timeline is a request the figure cannot satisfy, as a frame is
+    if (time) frame = scene::frame_at_time(figure.scene, figure.values, *time);
+    if (t) frame = scene::frame_at_t(figure.scene, figure.values, *t);
+  } catch (const scene::SceneError& e) {
+    throw UsageError(std::string("Figure: ") + e.what());
   }
   figure.frame = frame;
   figure.size = {size.first, size.second};
@@ -251,9 +305,9 @@ int animate(const Figure& figure, const std::filesystem::path& path,
 
 void bind_figure(py::module_& m) {
   py::class_<Figure>(m, "_Figure")
-      .def(py::init(&make_figure), py::arg("scene"), py::arg("frame"), py::arg("size"),
-           py::arg("transparent"), py::arg("supersample"), py::arg("latex_width"),
-           py::arg("parameters"))
+      .def(py::init(&make_figure), py::arg("scene"), py::arg("frame"), py::arg("time"),
+           py::arg("t"), py::arg("size"), py::arg("transparent"), py::arg("supersample"),
+           py::arg("latex_width"), py::arg("data"), py::arg("tracks"), py::arg("parameters"))
       .def("render", &render)
       .def("save", &save, py::arg("path"), py::arg("latex"))
       .def("animate", &animate, py::arg("path"), py::arg("frames"), py::arg("fps"),

@@ -4,6 +4,7 @@ add_library(rotviz_scene STATIC
   camera_view.cpp
   coincidence.cpp
   color.cpp
+  array_log.cpp
   csv_log.cpp
   data_track.cpp
   definitions.cpp

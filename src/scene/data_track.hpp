@@ -2,7 +2,9 @@
 // A recorded log as a rotation track (issue 25; docs/recorded-orientations.md): the timeline track
 //   {"rotation": NAME, "data": {"file": F, "format": "auto", "columns": {...}, "times": F,
 //    "rate": HZ, "strict": false, "window": [FROM, TO], "zero": true, "scale": 1, "offset": 0}}
-// has the log's samples as its keys, read once when the scene is read. A log time τ (seconds
+// (or "array": NAME instead of "file" and its reading options: a log held in memory, the Python
+// module's rotviz.track; or "samples": [[s, w, x, y, z], ...], the track's own samples written
+// in, as a rendered figure's record holds them) has the log's samples as its keys, read once when the scene is read. A log time τ (seconds
 // from the log's first sample) within the window becomes the track time
 //   s = scale · (τ − FROM) + offset    ("zero": true, the default: the window starts at 0)
 //   s = scale · (t0 + τ) + offset      ("zero": false: the file's own times, t0 its first)
@@ -16,6 +18,7 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include <cstddef>
+#include <map>
 #include <memory>
 #include <string>
 #include <utility>
@@ -33,12 +36,17 @@ struct DataFiles {
   /// auto and without the track's columns and times (`rotviz render PRESET --data FILE`); opened
   /// with open(2): the user named it on the command line.
   std::string given;
+  /// Logs held in memory (the Python module's tracks=), by the name a data block's "array" gives.
+  std::map<std::string, std::shared_ptr<const OrientationLog>> arrays;
+  /// When set, every data track reads this log instead of the one it names (the Python module's
+  /// data=, as `given` is --data); takes precedence over `given`.
+  std::shared_ptr<const OrientationLog> given_log;
 };
 
 /// A log's samples on the track's time axis. Invariants: times.size() == rotations.size() >= 1,
 /// times strictly increasing, rotations unit and sign-continuous (dot of neighbours >= 0).
 struct DataTrack {
-  std::string file;  ///< as the scene names it (or --data)
+  std::string file;  ///< as the scene names it (or --data, or the array's name)
   std::vector<double> times;
   std::vector<so3::Quaternion> rotations;
   std::vector<std::string> warnings;  ///< the log's (repeated times), one line each
@@ -53,6 +61,11 @@ struct DataTrack {
 
 /// The fields of the "data" block (table "data_track").
 const FieldTable& data_track_fields();
+
+/// The data block {"samples": [[s, w, x, y, z], ...]} that holds `track`'s samples as they are
+/// (numbers in their shortest round-trip form): read back, it is the same track, bit for bit.
+/// A figure's record writes it so that a figure drawn from a log replays without the log.
+nlohmann::json samples_block(const DataTrack& track);
 
 /// Reads the "data" block `j` at `where` and its log. Throws SceneError naming the place (a
 /// field) or, for the log itself, the file and its line (orientation_log.hpp).

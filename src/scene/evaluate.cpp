@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace rotviz::scene {
 namespace {
@@ -348,12 +349,44 @@ double time_of(const SceneDescription& d, int frame, int frames) {
   return frames > 1 ? static_cast<double>(frame) / (frames - 1) : 0.0;
 }
 
+namespace {
+
+// round(t · last) with last = frames (a loop) or frames − 1, at most frames − 1. Precondition:
+// t in [0, 1].
+int nearest_frame(const SceneDescription& d, int frames, double t) {
+  const int last = d.timeline.loop ? frames : frames - 1;
+  return std::min(frames - 1, static_cast<int>(std::lround(t * last)));
+}
+
+std::string number_text(double v) {
+  char s[32];
+  std::snprintf(s, sizeof s, "%g", v);
+  return s;
+}
+
+}  // namespace
+
 int still_frame(const SceneDescription& d, const ParameterSet& params) {
-  const int frames = frame_count(d, params);
   const Variables vars = [&](const std::string& n) { return params.variable(n); };
   const double s = std::clamp(d.timeline.still.scalar(vars), 0.0, 1.0);
-  const int last = d.timeline.loop ? frames : frames - 1;
-  return std::min(frames - 1, static_cast<int>(std::lround(s * last)));
+  return nearest_frame(d, frame_count(d, params), s);
+}
+
+int frame_at_t(const SceneDescription& d, const ParameterSet& params, double t) {
+  if (!(t >= 0.0 && t <= 1.0))
+    throw SceneError(origin_of(d) + ": t = " + number_text(t) +
+                     " is outside 0..1 (the normalized time of the timeline)");
+  return nearest_frame(d, frame_count(d, params), t);
+}
+
+int frame_at_time(const SceneDescription& d, const ParameterSet& params, double seconds) {
+  const int frames = frame_count(d, params);
+  const double frame = std::round(seconds * d.timeline.fps);
+  if (!(frame >= 0.0 && frame <= frames - 1))
+    throw SceneError(origin_of(d) + ": time = " + number_text(seconds) + " s is outside 0.." +
+                     number_text((frames - 1) / d.timeline.fps) + " s (frames 0.." +
+                     std::to_string(frames - 1) + " at " + number_text(d.timeline.fps) + " fps)");
+  return static_cast<int>(frame);
 }
 
 Scene evaluate(const SceneDescription& d, const ParameterSet& params, int frame,

@@ -12,6 +12,12 @@ namespace rotviz::scene {
 int frame_count(const SceneDescription& d, const ParameterSet& params);
 /// The frame of the still figure: round(still · (frames − 1)), or · frames for a loop.
 int still_frame(const SceneDescription& d, const ParameterSet& params);
+/// The frame nearest to normalized time `t` in [0, 1], by still_frame's rule; the frame nearest to
+/// `seconds` (the variable `time`, frame / fps), round(seconds · fps). Throw SceneError ("t = 1.5
+/// is outside 0..1", "time = 9 s is outside 0..6 s, frames 0..180") for a time outside the
+/// timeline, NaN included.
+int frame_at_t(const SceneDescription& d, const ParameterSet& params, double t);
+int frame_at_time(const SceneDescription& d, const ParameterSet& params, double seconds);
 /// Normalized time t of `frame` (see Timeline::loop).
 double time_of(const SceneDescription& d, int frame, int frames);
 

@@ -73,6 +73,19 @@ struct OrientationLog {
 /// file cannot be read. Memory is proportional to the samples kept, not to the file's size.
 OrientationLog read_orientation_log(const std::string& path, const LogOptions& opt);
 
+/// The rotations of an array log's rows: quaternions [w, x, y, z] (4 values a row), row-major
+/// matrices (9) or rotation vectors in radians (3).
+enum class ArrayRows { quat, matrix, rotvec };
+
+/// A log held in arrays (the Python module's rotviz.track): `count` samples, times[i] in seconds
+/// (any origin: t0 = times[0]) and row i at rows + i * width, read as the .npy reader reads a row
+/// with a time column: every value finite, quaternions within kLogQuatNormTolerance, matrices
+/// within kLogMatrixTolerance of a rotation, times increasing (a repeat dropped with a warning, an
+/// error when `strict`), at most kMaxLogSamples. `name` names the log in its messages ("track",
+/// "tracks['imu']"), each sample by its 0-based index. Throws SceneError.
+OrientationLog array_log(const std::string& name, const double* times, const double* rows,
+                         std::size_t count, ArrayRows kind, bool strict = false);
+
 /// "tum", "euroc", ... to a format; nullopt for anything else ("auto" included).
 std::optional<LogFormat> parse_log_format(const std::string& name);
 

@@ -203,7 +203,8 @@ foreach(_case every_format_prints_the_known_rotations resampled_times_equal_sler
               repeated_time_warns_and_strict_refuses corrupt_files_get_one_line_each
               auto_refuses_to_guess_a_quaternion_order usage_errors_exit_2 real_tum_log
               data_tracks_read_only_inside_the_scene_folder
-              trajectory_renders_the_tum_log_without_a_scene_file)
+              trajectory_renders_the_tum_log_without_a_scene_file
+              a_figure_of_a_log_replays_from_its_png_alone)
   add_test(NAME cli.log_${_case}
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/log_cli_test.py $<TARGET_FILE:rotviz>
             ${PROJECT_SOURCE_DIR} ${_case})

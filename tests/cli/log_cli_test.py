@@ -432,6 +432,27 @@ def trajectory_renders_the_tum_log_without_a_scene_file():
             check(os.path.getsize(target) > 1000, f"{name}: {os.path.getsize(target)} bytes")
 
 
+@case
+def a_figure_of_a_log_replays_from_its_png_alone():
+    """The PNG of a figure drawn from a log records the track's samples (a "samples" data block),
+    so `render --from-png` makes the same file again without the log: for the trajectory
+    preset's own log, for --data, and for a scene file whose log is then deleted."""
+    log = os.path.join(cli_test.SOURCE, "examples", "tum-fr1-xyz-first200.txt")
+    with tempfile.TemporaryDirectory() as d:
+        with open(log) as f:
+            write(d, "log.txt", f.read())
+        scene = write_scene(d, {"file": "log.txt", "format": "tum", "window": [1, 5]})
+        for name, args in [("preset", ["trajectory"]), ("data", ["trajectory", "--data", log]),
+                           ("scene", [scene])]:
+            first, again = os.path.join(d, name + ".png"), os.path.join(d, name + "-again.png")
+            expect_ok("render", *args, "--size", "320x180", "-q", "-o", first)
+            if name == "scene":
+                os.remove(os.path.join(d, "log.txt"))
+            expect_ok("render", "--from-png", first, "-q", "-o", again)
+            with open(first, "rb") as a, open(again, "rb") as b:
+                check(a.read() == b.read(), f"{name}: the replayed PNG differs")
+
+
 if __name__ == "__main__":
     try:
         sys.exit(cli_test.main(CASES, __doc__))

@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 #include <Eigen/Geometry>
+#include <nlohmann/json.hpp>
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -290,6 +291,73 @@ TEST(DataTrack, Refusals) {
   dir.write("bad.txt", "0 0 0 0 0 0 0 1\n1 0 0 0 0 0 0 0.5\n");
   EXPECT_TRUE(contains(refused(scene_with(R"({"file": "bad.txt"})"), dir.files()),
                        "data: bad.txt, line 2: the quaternion"));
+}
+
+// A track written into the scene as its samples (a figure record's form) reads back bit for bit,
+// and so does a log held in arrays.
+TEST(DataTrack, SamplesBlocksAndArraysAreTheSameTrack) {
+  Folder dir;
+  const auto known = known_rotations(9);
+  write_every_format(dir, known);
+  const SceneDescription from_file = parse_scene(
+      scene_with(R"({"file": "log.tum", "format": "tum", "window": [0.3, 1.6], "scale": 1.7})"),
+      "log.json", dir.files());
+  const DataTrack& track = *from_file.timeline.rotation_tracks[0].data;
+  const SceneDescription inline_samples =
+      parse_scene(scene_with(samples_block(track).dump()), "log.json", DataFiles{});
+  const DataTrack& again = *inline_samples.timeline.rotation_tracks[0].data;
+  ASSERT_EQ(again.times.size(), track.times.size());
+  for (std::size_t i = 0; i < track.times.size(); ++i) {
+    EXPECT_EQ(again.times[i], track.times[i]) << i;
+    EXPECT_EQ(again.rotations[i].w, track.rotations[i].w) << i;
+    EXPECT_EQ(again.rotations[i].x, track.rotations[i].x) << i;
+    EXPECT_EQ(again.rotations[i].y, track.rotations[i].y) << i;
+    EXPECT_EQ(again.rotations[i].z, track.rotations[i].z) << i;
+  }
+  EXPECT_EQ(frame_count(inline_samples, ParameterSet(inline_samples.parameters)),
+            frame_count(from_file, ParameterSet(from_file.parameters)));
+
+  // The same samples as arrays: times 100 + 0.25 i, quaternions [w, x, y, z].
+  std::vector<double> times, rows;
+  for (std::size_t i = 0; i < known.size(); ++i) {
+    times.push_back(100 + 0.25 * static_cast<double>(i));
+    for (const double v : {known[i].w(), known[i].x(), known[i].y(), known[i].z()})
+      rows.push_back(v);
+  }
+  DataFiles arrays;
+  arrays.arrays["imu"] = std::make_shared<const OrientationLog>(
+      array_log("imu", times.data(), rows.data(), known.size(), ArrayRows::quat));
+  const SceneDescription d = parse_scene(scene_with(R"({"array": "imu"})"), "log.json", arrays);
+  expect_frames_follow(d, known, 1.0 / 30);
+}
+
+TEST(DataTrack, SamplesAndArrayRefusals) {
+  auto refused = [&](const std::string& data, const DataFiles& files = {}) {
+    return error_of([&] { parse_scene(scene_with(data), "log.json", files); });
+  };
+  const std::string at = "log.json.timeline.tracks[0].data";
+  EXPECT_EQ(refused(R"({"samples": [[0, 1, 0, 0, 0], [0, 1, 0, 0, 0]]})"),
+            at + ".samples[1]: the time 0 s does not follow 0 s (times must increase)");
+  EXPECT_EQ(refused(R"({"samples": [[0, 1, 0, 0]]})"),
+            at + ".samples[0]: expected [s, w, x, y, z], five finite numbers");
+  EXPECT_EQ(refused(R"({"samples": [[0, 2, 0, 0, 0]]})"),
+            at + ".samples[0]: the quaternion has norm 2; a rotation needs | |q| - 1 | <= 0.01");
+  EXPECT_EQ(refused(R"({"samples": [[0, 1, 0, 0, 0]], "scale": 2})"),
+            at + ".scale: a data block with \"samples\" holds the track as it is, and takes "
+                 "nothing else");
+  EXPECT_EQ(refused(R"({"window": [0, 1]})"),
+            at + ": needs one of \"file\", \"array\", \"samples\"");
+  EXPECT_EQ(refused(R"({"file": "log.tum", "array": "imu"})"),
+            at + ": give \"file\" or \"array\", not both");
+  DataFiles arrays;
+  const double t = 0, q[4] = {1, 0, 0, 0};
+  arrays.arrays["imu"] =
+      std::make_shared<const OrientationLog>(array_log("imu", &t, q, 1, ArrayRows::quat));
+  EXPECT_EQ(refused(R"({"array": "ium"})", arrays),
+            at + ".array: no array 'ium' (did you mean imu?); the arrays given: imu");
+  EXPECT_EQ(refused(R"({"array": "imu", "format": "tum"})", arrays),
+            at + ".format: a data block names a file or an array, and an array is read as it is "
+                 "(no format)");
 }
 
 }  // namespace

@@ -1,9 +1,8 @@
 #include "app/commands/scene_arguments.hpp"
 
 #include "app/commands/json_location.hpp"
+#include "figure/scene_files.hpp"
 #include "scene/evaluate.hpp"
-#include "output/confinement.hpp"
-#include "output/output_error.hpp"
 #include "scene/preset.hpp"
 #include "scene/scene_error.hpp"
 #include "scene/scene_limits.hpp"
@@ -46,27 +45,14 @@ std::string scene_text(const SceneArguments& args) {
   return text.str();
 }
 
-// A scene file's data tracks open their logs inside the file's folder only (a scene from a
-// stranger reads nothing else: output/confinement.hpp); --data is the user's own and opened as
-// given.
+// A scene file's data tracks open their logs inside the file's folder only; --data is the user's
+// own and opened as given.
 scene::DataFiles data_files(const SceneArguments& args) {
-  scene::DataFiles files;
-  files.given = args.data;
   std::error_code ec;
-  if (!args.text.empty() || std::filesystem::is_regular_file(args.scene, ec)) {
-    const std::string folder = std::filesystem::path(args.scene).parent_path().string();
-    files.open = [folder = folder.empty() ? std::string(".") : folder](const std::string& path) {
-      try {
-        const Confinement confined(folder, "the scene file's folder", {},
-                                   "a scene reads only the files beside or below it");
-        const int fd = confined.open_file(path);
-        if (fd < 0) throw scene::SceneError("cannot open " + path + ": no such file");
-        return fd;
-      } catch (const OutputError& e) {
-        throw scene::SceneError(e.what());
-      }
-    };
-  }
+  scene::DataFiles files = !args.text.empty() || std::filesystem::is_regular_file(args.scene, ec)
+                               ? confined_data_files(args.scene)
+                               : scene::DataFiles{};
+  files.given = args.data;
   return files;
 }
 

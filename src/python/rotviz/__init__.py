@@ -12,14 +12,14 @@ import numpy as _np
 
 import atexit as _atexit
 
-from ._rotviz import _close_renderer, _convert, _Figure, _row_width
-from ._rotviz import (Error, InputError, OutputError, RenderError, SceneError, UsageError,
+from ._rotviz import _close_renderer, _convert, _Figure, _row_width, _track
+from ._rotviz import (Error, InputError, OutputError, RenderError, SceneError, Track, UsageError,
                       describe, diff,
                       exp, hat, load_png, log, presets, vee)
 
-__all__ = ["Error", "Figure", "InputError", "OutputError", "RenderError", "SceneError", "UsageError",
-           "convert",
-           "describe", "diff", "exp", "hat", "load_png", "log", "presets", "vee"]
+__all__ = ["Error", "Figure", "InputError", "OutputError", "RenderError", "SceneError", "Track",
+           "UsageError", "convert",
+           "describe", "diff", "exp", "hat", "load_png", "log", "presets", "track", "vee"]
 
 # The trailing shape of one rotation in each kind.
 _SHAPES = {"matrix": (3, 3), "quat": (4,), "rotvec": (3,), "euler": (3,)}
@@ -94,6 +94,65 @@ def _shape_out(out, kind, single):
     return shaped[0] if single else shaped
 
 
+def track(times, rotations, kind=None, *, scalar_first=True, strict=False, name="track"):
+    """Timed rotations from NumPy arrays, for a scene's data track (``Figure(..., data=...)`` or
+    ``tracks=``): read as a recorded log is read (docs/recorded-orientations.md).
+
+    times: N times in seconds, increasing (any origin: the first sample is the track's time 0; a
+      repeated time is dropped with a warning, an error when ``strict``).
+    rotations: ``(N, 3, 3)`` rotation matrices (body to world), ``(N, 3)`` rotation vectors
+      (radians), ``(N, 4)`` quaternions with ``kind="quat"`` (the order is named: [w, x, y, z], or
+      [x, y, z, w] with ``scalar_first=False``), ``(N, 3)`` Euler angles with
+      ``kind="euler:ZYX"`` (any of the 24 sequences, radians), or a scipy ``Rotation`` of N.
+    kind: "quat", "matrix", "rotvec" or "euler:SEQ"; for matrices and rotation vectors it may be
+      left out (told by the shape), for quaternions and Euler angles it must be given.
+    name: the name its messages give it ("imu, index 7: time goes backwards ...").
+
+    Each row is checked as a log's row is: values finite, quaternions of norm within 1e-2 of 1
+    (then normalized), matrices within 1e-4 of a rotation with det > 0 (then the nearest one);
+    signs are made continuous so that q and -q in neighbouring rows are no jump. Raises
+    SceneError naming the first bad sample. Returns a ``Track``.
+    """
+    t = _np.asarray(times, dtype=float)
+    if hasattr(rotations, "as_quat") and hasattr(rotations, "as_matrix"):
+        if kind is not None:
+            raise InputError("track: a scipy Rotation tells its own kind; leave kind= out")
+        xyzw = _np.asarray(rotations.as_quat(), dtype=float).reshape(-1, 4)
+        rows, kind = xyzw[:, [3, 0, 1, 2]], "quat"
+    else:
+        r = _np.asarray(rotations, dtype=float)
+        if kind is None:
+            if r.ndim == 3 and r.shape[1:] == (3, 3):
+                kind = "matrix"
+            elif r.ndim == 2 and r.shape[1] == 3:
+                kind = "rotvec"
+            elif r.ndim == 2 and r.shape[1] == 4:
+                raise InputError("track: an (N, 4) array is quaternions in an order to name: "
+                                 'kind="quat" reads [w, x, y, z]; add scalar_first=False for '
+                                 "[x, y, z, w] (scipy's)")
+            else:
+                raise InputError(f"track: rotations of shape {r.shape} are none of (N, 3, 3) "
+                                 "matrices, (N, 3) rotation vectors, (N, 4) quaternions "
+                                 '(kind="quat"), (N, 3) Euler angles (kind="euler:SEQ")')
+        want = {"matrix": (3, 3), "quat": (4,), "rotvec": (3,)}.get(
+            "euler" if kind.startswith("euler:") else kind, None)
+        if want is None and not kind.startswith("euler:"):
+            raise InputError(f'track: kind "{kind}" is none of quat, matrix, rotvec, euler:SEQ')
+        want = want or (3,)
+        if r.ndim != 1 + len(want) or r.shape[1:] != want:
+            raise InputError(f'track: kind="{kind}" needs an array of shape (N, '
+                             + ", ".join(map(str, want)) + f"), got {r.shape}")
+        if kind == "quat" and not scalar_first:
+            r = r[:, [3, 0, 1, 2]]
+        if kind.startswith("euler:"):
+            r, kind = convert(r, from_=kind, to="quat"), "quat"
+        rows = r.reshape(len(r), {"quat": 4, "matrix": 9, "rotvec": 3}[kind])
+    if t.ndim != 1 or len(t) != len(rows):
+        raise InputError(f"track: {len(rows)} rotations need {len(rows)} times, an array of shape "
+                         f"({len(rows)},); got times of shape {t.shape}")
+    return _track(str(name), t, rows, kind, bool(strict))
+
+
 # The one GL context of the process goes before the interpreter does.
 _atexit.register(_close_renderer)
 
@@ -103,12 +162,19 @@ class Figure:
 
     scene: a preset's name (``rotviz.presets()``), a scene file's path, or a dict in the scene
       format (docs/scene-format.md).
-    frame: the frame to show (default: the scene's still figure).
+    frame: the frame to show (default: the scene's still figure); or ``time=`` (seconds, the
+      nearest frame: round(time * fps)) or ``t=`` (0..1 over the timeline, the nearest frame), one
+      of the three.
     size: (width, height) in pixels (default (1280, 720)).
     transparent: a transparent background (PNG and video).
     supersample: render K times larger with MSAA and filter down (1..4).
     latex_width: for ``save(..., latex=True)``, the figure's width in the document ("12cm",
       "0.5\\linewidth"; default \\linewidth).
+    data: a ``Track`` (``rotviz.track(times, rotations)``) or a log file's path that every data
+      track of the scene reads instead of its own, as ``rotviz render SCENE --data FILE`` does:
+      ``Figure("trajectory", data=rotviz.track(t, R))`` draws your rotations.
+    tracks: {name: Track} for a scene whose data tracks name arrays, ``"data": {"array": name}``
+      (docs/python.md).
     **parameters: the scene's parameters (``rotviz.describe(scene)``), checked as ``--set``
       checks them: numbers (angles in radians), True/False, 3-sequences, choices as strings; a
       string is read as ``--set`` reads it ("90*deg").
@@ -117,11 +183,13 @@ class Figure:
     several threads take turns; a forked child makes its own.
     """
 
-    def __init__(self, scene, *, frame=None, size=(1280, 720), transparent=False, supersample=1,
-                 latex_width="", **parameters):
+    def __init__(self, scene, *, frame=None, time=None, t=None, size=(1280, 720),
+                 transparent=False, supersample=1, latex_width="", data=None, tracks=None,
+                 **parameters):
         width, height = size
-        self._figure = _Figure(scene, frame, (int(width), int(height)), bool(transparent),
-                               int(supersample), latex_width, parameters)
+        self._figure = _Figure(scene, frame, time, t, (int(width), int(height)),
+                               bool(transparent), int(supersample), latex_width, data,
+                               dict(tracks or {}), parameters)
 
     @property
     def name(self):
