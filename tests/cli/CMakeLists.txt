@@ -121,6 +121,7 @@ set(ROTVIZ_TEST_COMMAND_CASES
   init_starts_a_working_suite reports_stay_valid_whatever_the_text
   a_dead_worker_is_one_error_and_is_replaced report_opens_in_chromium
   report_fits_1400_and_390_pixels corrupt_golden_is_reported_as_corrupt
+  junit_validates_against_jenkins_and_ant
   schema_accepts_the_manifests_and_rejects_bad_ones project_goldens)
 foreach(_case ${ROTVIZ_TEST_COMMAND_CASES})
   add_test(NAME test_command.${_case}

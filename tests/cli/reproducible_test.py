@@ -93,6 +93,7 @@ def every_format_is_the_same_bytes_twice():
 
 def without_timings(text):
     text = re.sub(r'time="[0-9.]+"', 'time="T"', text)
+    text = re.sub(r'timestamp="[0-9T:-]+"', 'timestamp="T"', text)
     return re.sub(r'"seconds": [0-9.e+-]+', '"seconds": T', text)
 
 

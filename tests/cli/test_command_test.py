@@ -161,10 +161,101 @@ def mutation_fails_exactly_one_figure_and_update_fixes_it():
         check(all(s == "PASS" for s, _ in figure_lines(out).values()), "after update:\n" + out)
 
 
+# --- JUnit XML against the Jenkins xUnit plugin's and Ant's schemas ---------------------------
+
+def xmllint(xml_path, schema):
+    """(valid, xmllint's messages) of `xml_path` against tests/cli/junit/SCHEMA.xsd."""
+    p = subprocess.run(["xmllint", "--noout", "--schema",
+                        os.path.join(SOURCE(), "tests", "cli", "junit", schema + ".xsd"), xml_path],
+                       capture_output=True, text=True, timeout=60)
+    return p.returncode == 0, p.stderr
+
+
+SCHEMAS = ("jenkins-xunit-junit-10", "ant-junit")
+
+
+@case
+def junit_validates_against_jenkins_and_ant():
+    """junit.xml validates against the current Jenkins xUnit junit-10.xsd and Ant's schema
+    (tests/cli/junit/, written out from their public text) for every status a figure can
+    have; each schema rejects what it must (so the check can fail); every path of a failure
+    body leads, from the manifest's folder, to its file."""
+    with tempfile.TemporaryDirectory() as d:
+        manifest = {"defaults": {"size": "64x36"}, "figures": [
+            {"name": "passes", "scene": "rotating-frame", "frame": 3},
+            {"name": "differs", "scene": "rotating-frame", "frame": 30},
+            {"name": "resized", "scene": "rotating-frame", "frame": 40},
+            {"name": "missing", "scene": "rotating-frame", "frame": 50},
+            {"name": "corrupt", "scene": "rotating-frame", "frame": 60},
+            {"name": "broken", "scene": "broken.json"}]}
+        with open(os.path.join(d, "broken.json"), "w") as f:
+            json.dump({"name": "broken", "elements": [{"type": "arrow", "to": "[1, 0, 0] / (t - t)"}]}, f)
+        path = write_manifest(d, manifest)
+        test(path, "--update")  # the goldens, then each one spoilt its own way
+        goldens = os.path.join(d, "goldens")
+        shutil.copy(os.path.join(goldens, "passes.png"), os.path.join(goldens, "differs.png"))
+        cli_test.expect_ok("render", "rotating-frame", "--size", "32x18", "-q", "-o",
+                           os.path.join(goldens, "resized.png"))
+        os.remove(os.path.join(goldens, "missing.png"))
+        with open(os.path.join(goldens, "corrupt.png"), "r+b") as f:
+            f.truncate(100)
+        reports = []
+        for extra in ((), ("--report", os.path.join(d, "elsewhere", "report"))):
+            code, out, err = test(path, *extra)
+            reports.append(os.path.join(d, *(("elsewhere", "report") if extra else ("rotviz-report",))))
+        code, out, err = test(path, "--only", "differs", "--update", "--report", os.path.join(d, "updated"))
+        check(code == 0 and "UPDATED differs" in out, describe(("test", "--update"), code, out, err))
+        reports.append(os.path.join(d, "updated"))
+        for report in reports:
+            xml = os.path.join(report, "junit.xml")
+            for schema in SCHEMAS:
+                valid, why = xmllint(xml, schema)
+                check(valid, f"{xml} is not valid against {schema}.xsd:\n{why}")
+        suite, cases = junit(reports[0])
+        statuses = {n: [c.tag for c in tc] for n, tc in cases.items()}
+        check(statuses == {"passes": [], "differs": ["failure"], "resized": ["failure"], "missing": ["failure"],
+                           "corrupt": ["failure"], "broken": ["error"]}, f"testcases: {statuses}")
+        check(re.fullmatch(r"\d{4}-\d\d-\d\dT\d\d:\d\d:\d\d", suite.get("timestamp") or "")
+              and suite.get("hostname"), f"testsuite {suite.attrib}")
+        props = {p.get("name"): p.get("value") for p in suite.find("properties")}
+        check(props.get("paths") == f"relative to the folder of the manifest {path}", f"properties {props}")
+        # The one base: every path a failure names is a file, reached from the manifest's folder.
+        for report in reports[:2]:
+            suite, cases = junit(report)
+            named = 0
+            for name, tc in cases.items():
+                for child in tc:
+                    for line in child.text.splitlines():
+                        m = re.match(r"^(golden|golden copy|result|difference x10): (.*)$", line)
+                        if m and not (name in ("missing", "broken") and m.group(1) == "golden"):
+                            named += 1
+                            check(os.path.isfile(os.path.join(d, m.group(2))), f"{report}: {name}: {line}")
+            check(named >= 10, f"{report}: only {named} paths in the failures")
+        suite, cases = junit(reports[2])
+        out_text = suite.find("system-out").text
+        check("differs: golden goldens/differs.png written" in out_text, f"system-out: {out_text!r}")
+        html = open(os.path.join(reports[1], "index.html"), encoding="utf-8").read()
+        check(f"Paths are relative to the folder of the manifest {path} (this report: "
+              f"elsewhere/report/index.html)" in html, "the HTML's base")
+
+        # Each schema can fail: junit-10 has no testcase@file, Ant wants timestamp and hostname.
+        text = open(os.path.join(reports[0], "junit.xml"), encoding="utf-8").read()
+        spoilt = {"jenkins-xunit-junit-10": text.replace('<testcase name="passes"', '<testcase file="m.json" name="passes"'),
+                  "ant-junit": re.sub(r' timestamp="[^"]*"', "", text)}
+        for schema, bad in spoilt.items():
+            check(bad != text, f"nothing spoilt for {schema}")
+            bad_path = os.path.join(d, schema + ".xml")
+            with open(bad_path, "w", encoding="utf-8") as f:
+                f.write(bad)
+            valid, _ = xmllint(bad_path, schema)
+            check(not valid, f"{schema}.xsd accepts what it must reject")
+
+
 # --- Parallel runs --------------------------------------------------------------------------
 
 def without_timings(text):
     text = re.sub(r'time="[0-9.]+"', 'time="T"', text)
+    text = re.sub(r'timestamp="[0-9T:-]+"', 'timestamp="T"', text)
     text = re.sub(r'"seconds": [0-9.e+-]+', '"seconds": T', text)
     return re.sub(r"\([0-9.]+ s\)", "(T s)", text)
 
@@ -186,9 +277,10 @@ def jobs_1_and_4_give_identical_reports():
         a, b = hashes(reports[0]), hashes(reports[1])
         check(sorted(a) == sorted(b), f"files differ: {sorted(a)} vs {sorted(b)}")
         for name in a:
-            if name in ("junit.xml", "summary.json"):
-                ta = without_timings(open(os.path.join(reports[0], name)).read())
-                tb = without_timings(open(os.path.join(reports[1], name)).read())
+            if name in ("junit.xml", "summary.json", "index.html"):
+                # The reports name their own directory (paths are relative to the manifest's folder).
+                ta, tb = (without_timings(open(os.path.join(r, name)).read()).replace(os.path.basename(r), "REPORT")
+                          for r in reports)
                 check(ta == tb, f"{name} differs beyond timings")
             else:
                 check(a[name] == b[name], f"{name} differs between -j 1 and -j 4")

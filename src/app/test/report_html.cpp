@@ -141,7 +141,11 @@ std::string report_html(const SuiteRun& run) {
   if (run.count("updated") > 0)
     h += ", " + std::to_string(run.count("updated")) + " goldens updated";
   h += ". Renderer: " + markup_escape(run.renderer) + ", " + markup_escape(run.version) +
-       ".</p>\n<div id=\"failures\">\n<p class=\"filter\"><a href=\"#failures\">Failures only</a>"
+       ".</p>\n<p class=\"small\" id=\"paths\">Paths are relative to the folder of the manifest " +
+       markup_escape(run.manifest->path.string()) +
+       " (this report: " + markup_escape(run.from_base("index.html")) +
+       "); the images link to their files beside this page.</p>\n<div id=\"failures\">\n<p "
+       "class=\"filter\"><a href=\"#failures\">Failures only</a>"
        "<a href=\"#\">All figures</a></p>\n";
   // Failures, errors and updated goldens first, then the passes; each in manifest order.
   for (int pass_rows = 0; pass_rows < 2; ++pass_rows) {

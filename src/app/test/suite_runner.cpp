@@ -18,6 +18,7 @@
 #include <cctype>
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 
 namespace rotviz {
@@ -49,6 +50,16 @@ void write_text(const Directory& dir, const std::string& name, const std::string
   write_atomically(dir, name, [&](std::FILE* f) { std::fwrite(text.data(), 1, text.size(), f); });
 }
 
+// `path` from `base`, both as the command line gives them (relative to the working directory);
+// lexically, as `..` steps where needed; absolute when no relative path leads there.
+std::string relative_to(const std::string& path, const fs::path& base) {
+  const fs::path to = fs::absolute(path).lexically_normal();
+  const fs::path rel = to.lexically_relative(fs::absolute(base).lexically_normal());
+  std::string s = (rel.empty() ? to : rel).string();
+  while (s.size() > 1 && s.back() == '/') s.pop_back();
+  return s.empty() ? "." : s;
+}
+
 std::string upper(std::string s) {
   for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
   return s;
@@ -59,6 +70,7 @@ std::string upper(std::string s) {
 int run_suite(const SuiteOptions& options) {
   InterruptSignals signals;  // before any thread starts
   const auto start = std::chrono::steady_clock::now();
+  const std::time_t started = std::time(nullptr);
 
   // --- The manifest and every figure's scene, checked before anything is written ------------
   const Manifest m = read_manifest(options.manifest, options.allow_outside);
@@ -77,6 +89,8 @@ int run_suite(const SuiteOptions& options) {
   if (options.update) argv.push_back("--update");
   SuiteRun run;
   run.manifest = &m;
+  run.started = started;
+  run.report = relative_to(report.label().empty() ? "." : report.label(), m.dir);
   for (std::size_t i : indices) run.figures.push_back(&m.figures[i]);
   const PoolRun pool = run_worker_pool(
       argv, indices, options.jobs,
