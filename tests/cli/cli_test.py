@@ -489,6 +489,19 @@ def diff_exit_codes():
         # Left third is actual over grey: the white background stays white.
         check(pixel(rows, 0, 0) == (255, 255, 255, 255), f"strip corner {pixel(rows, 0, 0)}")
         check(pixel(rows_a, 0, 0)[:3] == (255, 255, 255), "actual corner not white")
+        # --diff-out is written whatever the verdict (issue 29): identical and within tolerance
+        # too; images of two sizes have none, and the line says so.
+        for name, args, code_wanted in (("same.png", (a, a), 0), ("loose.png", (a, b, "--max-channel", "255"), 0)):
+            out_png = os.path.join(d, name)
+            code, out, err = run("diff", *args, "--diff-out", out_png)
+            check(code == code_wanted and os.path.exists(out_png) and f"diff image: {out_png} (" in out,
+                  f"diff-out {name}: exit {code}\n{out}{err}")
+            check(png_header(out_png)[:2] == (3 * 64, 48), f"diff strip {name} header {png_header(out_png)}")
+        nosize = os.path.join(d, "nosize.png")
+        code, out, err = run("diff", a, small, "--diff-out", nosize)
+        check(code == 1 and not os.path.exists(nosize)
+              and f"diff image: {nosize} not written (images of different sizes have no difference)" in out,
+              f"diff-out of two sizes: exit {code}\n{out}{err}")
 
 
 def expect_printable_error(args, contains=()):
