@@ -62,3 +62,5 @@ else()
 endif()
 # The binary is build/rotviz, as the README's commands expect.
 set_target_properties(rotviz PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+# `rotviz schema --manifest` prints the test manifest's JSON Schema, the committed file itself.
+rotviz_embed(rotviz manifest_schema ${PROJECT_SOURCE_DIR}/docs/test-manifest.schema.json)

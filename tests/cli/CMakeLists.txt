@@ -144,7 +144,8 @@ endforeach()
 # corpus refused by parser and schema, named definitions, `rotviz new` (tests/cli/authoring_test.py).
 foreach(_case schema_is_valid_and_committed presets_examples_and_new_files_validate
               broken_scenes_are_refused_by_parser_and_schema definitions_errors_name_their_place
-              definitions_render_as_written_out new_writes_starter_and_copies new_refuses_bad_input)
+              definitions_render_as_written_out new_writes_starter_and_copies new_refuses_bad_input
+              schema_of_manifests_and_where_new_points)
   add_test(NAME authoring.${_case}
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/authoring_test.py $<TARGET_FILE:rotviz>
             ${PROJECT_SOURCE_DIR} ${_case})

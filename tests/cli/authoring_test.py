@@ -274,6 +274,39 @@ def new_writes_starter_and_copies():
 
 
 @case
+def schema_of_manifests_and_where_new_points():
+    """`rotviz schema --manifest` prints the test manifest's schema, the committed
+    docs/test-manifest.schema.json itself (issue 29); `rotviz new` says how to write the schema
+    its "$schema" names when it is not beside the file yet."""
+    code, out, err = run("schema", "--manifest")
+    committed = os.path.join(cli_test.SOURCE, "docs", "test-manifest.schema.json")
+    with open(committed, encoding="utf-8") as f:
+        check(code == 0 and out == f.read(), f"`rotviz schema --manifest` is not {committed}: exit {code} {err}")
+    manifest_schema = json.loads(out)
+    jsonschema.Draft7Validator.check_schema(manifest_schema)
+    with open(os.path.join(cli_test.SOURCE, "tests", "figures.json"), encoding="utf-8") as f:
+        check(not list(jsonschema.Draft7Validator(manifest_schema).iter_errors(json.load(f))),
+              "tests/figures.json does not validate against it")
+    code, scene_out, _ = run("schema")
+    check(code == 0 and json.loads(scene_out) != manifest_schema, "schema without --manifest is the scene's")
+    with tempfile.TemporaryDirectory() as d:
+        code, out, err = run("new", os.path.join(d, "a.json"))
+        schema_path = os.path.join(d, "rotviz-scene.schema.json")
+        check(code == 0 and err == f"wrote {d}/a.json; for an editor's completion write the schema its "
+              f"\"$schema\" names: rotviz schema > {schema_path}\n", f"new said {err!r}")
+        # Doing what it says puts the schema where the file's "$schema" points.
+        with open(schema_path, "w", encoding="utf-8") as f:
+            f.write(scene_out)
+        with open(os.path.join(d, "a.json"), encoding="utf-8") as f:
+            scene = json.load(f)
+        check(os.path.join(d, scene["$schema"]) == schema_path, scene["$schema"])
+        jsonschema.Draft202012Validator(json.loads(scene_out)).validate(scene)
+        code, out, err = run("new", os.path.join(d, "b.json"))
+        check(code == 0 and err == f"wrote {d}/b.json (its \"$schema\", {schema_path}, is beside it)\n",
+              f"new said {err!r}")
+
+
+@case
 def new_refuses_bad_input():
     with tempfile.TemporaryDirectory() as d:
         existing = os.path.join(d, "taken.json")

@@ -6,6 +6,7 @@
 #include "scene/scene_description.hpp"
 #include "scene/scene_error.hpp"
 #include "scene/scene_limits.hpp"
+#include "scene/user_text.hpp"
 
 #include <unistd.h>
 
@@ -127,7 +128,19 @@ Command add_new_command(CLI::App& root) {
     const std::string text = from->empty() ? starter_scene(name) : copy_of_preset(*from, name);
     scene::parse_scene(text, p);  // what it writes is a valid scene
     write_new_file(p, text);
-    std::fprintf(stderr, "wrote %s\n", p.c_str());
+    // The "$schema" it names: how to write it beside the file when it is not there yet.
+    const std::filesystem::path schema = std::filesystem::path(p).parent_path() / kSchemaAddress;
+    if (std::filesystem::exists(schema, ec)) {
+      std::fprintf(stderr, "wrote %s (its \"$schema\", %s, is beside it)\n",
+                   scene::printable_text(p).c_str(),
+                   scene::printable_text(schema.string()).c_str());
+    } else {
+      std::fprintf(stderr,
+                   "wrote %s; for an editor's completion write the schema its \"$schema\" names: "
+                   "rotviz schema > %s\n",
+                   scene::printable_text(p).c_str(),
+                   scene::printable_text(schema.string()).c_str());
+    }
     return 0;
   };
   return cmd;
