@@ -301,13 +301,43 @@ def M(**fields):
     return json.dumps({"figures": [{"name": "a", "scene": "rotating-frame", "size": "32x18", **fields}]}, indent=1) + "\n"
 
 
+TOLERANCE_KEYS = "max_channel, max_fraction"
+COMMON_KEYS = "set, degrees, size, transparent, supersample, tolerance"
+WHOLE_FRAME = "expected a whole number in [0, 99999]"  # scene_limits.hpp's kMaxFrames - 1
+
 MANIFESTS = {
+    # --- keys, with suggestions, at every level ---------------------------------------------------
     "manifest_key_typo": (M(frmae=3), "test",
-                          "m.json: figures[0]: unknown key 'frmae'{dym:frmae|" + MANIFEST_KEYS.replace(", ", ",") + "} (allowed: " + MANIFEST_KEYS + ")"),
+                          "m.json: figures[0] ({after:\"frmae\":}): unknown key 'frmae'{dym:frmae|" + MANIFEST_KEYS.replace(", ", ",") + "} (allowed: " + MANIFEST_KEYS + ")"),
     "manifest_top_key_typo": ('{"figure": []}\n', "test",
-                              "m.json: unknown key 'figure'{dym:figure|$schema,defaults,figures} (allowed: $schema, defaults, figures)"),
+                              "m.json ({after:\"figure\":}): unknown key 'figure'{dym:figure|$schema,defaults,figures} (allowed: $schema, defaults, figures)"),
+    "manifest_defaults_key_typo": ('{"defaults": {"sise": "64x36"},\n "figures": [{"name": "a", "scene": "rotating-frame"}]}\n', "test",
+                                   "m.json: defaults ({after:\"sise\":}): unknown key 'sise'{dym:sise|" + COMMON_KEYS.replace(", ", ",") + "} (allowed: " + COMMON_KEYS + ")"),
+    "manifest_tolerance_key_typo": (M(tolerance={"max_chanel": 4}), "test",
+                                    "m.json: figures[0].tolerance ({after:\"max_chanel\":}): unknown key 'max_chanel'{dym:max_chanel|" + TOLERANCE_KEYS.replace(", ", ",") + "} (allowed: " + TOLERANCE_KEYS + ")"),
+    # --- types and ranges, at the value ---------------------------------------------------------
     "manifest_size_a_number": (M(size=640), "test",
-                               "m.json: figures[0].size: expected a string \"WIDTHxHEIGHT\", e.g. \"640x360\", got 640"),
+                               "m.json: figures[0].size ({after:\"size\":}): expected a string \"WIDTHxHEIGHT\", e.g. \"640x360\", got 640"),
+    "manifest_defaults_size_a_number": ('{"defaults": {"size": 640},\n "figures": [{"name": "a", "scene": "rotating-frame"}]}\n', "test",
+                                        "m.json: defaults.size ({after:\"size\":}): expected a string \"WIDTHxHEIGHT\", e.g. \"640x360\", got 640"),
+    "manifest_description_a_number": (M(description=5), "test",
+                                      "m.json: figures[0].description ({after:\"description\":}): expected a string, got number"),
+    "manifest_transparent_a_string": (M(transparent="yes"), "test",
+                                      "m.json: figures[0].transparent ({after:\"transparent\":}): expected true or false"),
+    "manifest_frame_a_string": (M(frame="3"), "test",
+                                "m.json: figures[0].frame ({after:\"frame\":}): " + WHOLE_FRAME),
+    "manifest_frames_item_a_string": (M(frames=[0, "x"]), "test",
+                                      "m.json: figures[0].frames[1] ({at:\"x\"}): " + WHOLE_FRAME),
+    "manifest_supersample_too_large": (M(supersample=9), "test",
+                                       "m.json: figures[0].supersample ({after:\"supersample\":}): expected a whole number in [1, 4]"),
+    "manifest_max_fraction_too_large": (M(tolerance={"max_fraction": 2}), "test",
+                                        "m.json: figures[0].tolerance.max_fraction ({after:\"max_fraction\":}): expected a number in [0, 1]"),
+    "manifest_set_value_an_object": (M(set={"angle": {"deg": 3}}), "test",
+                                     "m.json: figures[0].set.angle ({after:\"angle\":}): expected a number, true or false, a string or [x, y, z]"),
+    "manifest_golden_not_png": (M(golden="goldens/a.jpg"), "test",
+                                "m.json: figures[0].golden ({after:\"golden\":}): 'goldens/a.jpg' is not a .png file"),
+    "manifest_duplicate_name": ('{"figures": [{"name": "a", "scene": "rotating-frame"},\n {"name":  "a", "scene": "euler-gimbal"}]}\n', "test",
+                                "m.json: figures[1].name ({after:\"name\":  }): 'a' is also the name of figures[0]; names must be unique"),
 }
 
 

@@ -309,7 +309,7 @@ def bad_manifests_are_one_line_and_write_nothing():
 
         bad(None, "malformed JSON at line 3, column 4", text='{\n "figures":\n  [x]\n}')
         bad({"figures": [], "extra": 1}, "unknown key 'extra'")
-        bad(figure(colour="red"), "figures[0]: unknown key 'colour'")
+        bad(figure(colour="red"), "figures[0] (line ", "): unknown key 'colour'")
         bad(figure(scene="no-such.json"), "no-such.json", "does not exist")
         bad(figure(scene="rotating-fram"), "unknown preset 'rotating-fram'", "did you mean rotating-frame")
         bad(figure(golden="../outside.png"), "leads outside the manifest's folder", "--allow-outside DIR")

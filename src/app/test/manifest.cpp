@@ -1,7 +1,8 @@
 #include "app/test/manifest.hpp"
 
-#include "figure/usage_error.hpp"
+#include "app/commands/json_location.hpp"
 #include "figure/supersample.hpp"
+#include "figure/usage_error.hpp"
 #include "output/downsample.hpp"
 #include "output/output_error.hpp"
 #include "scene/json_field.hpp"
@@ -231,31 +232,31 @@ FigureSpec read_figure(const json& j, const std::string& where, const Common& de
   return f;
 }
 
-}  // namespace
+// `message` ("M: figures[2].size: …", "M: unknown key 'x' …", M the manifest as `where` names
+// it) with the line and column of its place in the manifest's `text` after the path, as a scene
+// file's errors have them ("M: figures[2].size (line 7, column 13): …"); unchanged when the
+// place is not written in the file (a default, the file as a whole).
+std::string located(const std::string& message, const std::string& where, const std::string& text) {
+  const std::string prefix = where + ": ";
+  if (message.compare(0, prefix.size(), prefix) != 0) return message;
+  const std::string rest = message.substr(prefix.size());
+  const bool top = rest.compare(0, 13, "unknown key '") == 0;
+  // Read as a scene error, "M.figures[2].size: …" (or "M: unknown key …"), then put back.
+  const std::string as_scene = top ? message : where + "." + rest;
+  const std::string placed = with_location(as_scene, where, text);
+  if (placed == as_scene) return message;
+  return top ? placed : prefix + placed.substr(where.size() + 1);
+}
 
-Manifest read_manifest(const std::string& path, const std::vector<std::string>& allow_outside) {
-  Manifest m;
-  m.path = path;
-  m.dir = m.path.has_parent_path() ? m.path.parent_path() : fs::path(".");
-  const std::string where = path;
-  for (const std::string& dir : allow_outside) {
-    std::error_code ec;
-    if (!fs::is_directory(dir, ec)) {
-      throw ManifestError("--allow-outside " + dir + ": not a directory");
-    }
-  }
-  json j;
-  try {
-    j = scene::parse_json_text(read_text(m.path), where);
-  } catch (const scene::SceneError& e) {
-    throw ManifestError(e.what());
-  }
+// Everything read_manifest checks after the JSON syntax, into `m`.
+void read_figures(const json& j, const std::string& where, Manifest& m,
+                  const std::vector<std::string>& allow_outside) {
   if (j.is_object() && j.contains("allow_golden_outside")) {
     throw ManifestError(where +
                         ": \"allow_golden_outside\" is no longer a manifest key: the "
                         "manifest's author cannot widen what it may reach; give the folder on the "
                         "command line instead: rotviz test " +
-                        path + " --allow-outside DIR");
+                        where + " --allow-outside DIR");
   }
   check_keys(j, where, {"$schema", "defaults", "figures"});
   Common defaults;
@@ -291,6 +292,33 @@ Manifest read_manifest(const std::string& path, const std::vector<std::string>& 
                           "]; each figure needs its own");
     }
     m.figures.push_back(std::move(f));
+  }
+}
+
+}  // namespace
+
+Manifest read_manifest(const std::string& path, const std::vector<std::string>& allow_outside) {
+  Manifest m;
+  m.path = path;
+  m.dir = m.path.has_parent_path() ? m.path.parent_path() : fs::path(".");
+  const std::string where = path;
+  for (const std::string& dir : allow_outside) {
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec)) {
+      throw ManifestError("--allow-outside " + dir + ": not a directory");
+    }
+  }
+  json j;
+  const std::string source = read_text(m.path);
+  try {
+    j = scene::parse_json_text(source, where);
+  } catch (const scene::SceneError& e) {
+    throw ManifestError(e.what());
+  }
+  try {
+    read_figures(j, where, m, allow_outside);
+  } catch (const ManifestError& e) {
+    throw ManifestError(located(e.what(), where, source));
   }
   return m;
 }
