@@ -37,3 +37,9 @@ set_tests_properties(docs.first_command_leaves_a_clean_clone PROPERTIES
 add_test(NAME docs.architecture
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/architecture_test.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(docs.architecture PROPERTIES TIMEOUT 60)
+
+# docs/tutorial.md shows every value each step file of examples/tutorial/ changes, and no value
+# the file does not hold (tutorial_test.py).
+add_test(NAME docs.tutorial
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tutorial_test.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs.tutorial PROPERTIES TIMEOUT 60)
