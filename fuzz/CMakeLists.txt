@@ -36,5 +36,6 @@ rotviz_fuzz_target(view_script SOURCES ${PROJECT_SOURCE_DIR}/src/app/viewer/ui_s
 rotviz_fuzz_target(png_record LIBS rotviz_figure)
 rotviz_fuzz_target(manifest
   SOURCES ${PROJECT_SOURCE_DIR}/src/app/test/manifest.cpp
+          ${PROJECT_SOURCE_DIR}/src/app/commands/json_location.cpp
   LIBS rotviz_figure)
 rotviz_fuzz_target(log_reader LIBS rotviz_scene)
