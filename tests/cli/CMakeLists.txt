@@ -58,7 +58,7 @@ endforeach()
 # The viewer (rotviz view): scripts through the real widgets, and the window under Xvfb.
 foreach(_case export_equals_render typing_the_singular_value_changes_the_figure
               dragging_the_view_turns_the_camera play_and_scrub script_errors
-              screenshot_without_script windowed_under_xvfb)
+              screenshot_without_script windowed_under_xvfb idle_window_sleeps)
   add_test(NAME view.${_case}
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/view_test.py $<TARGET_FILE:rotviz>
             ${PROJECT_SOURCE_DIR} ${_case})

@@ -16,4 +16,6 @@ void SDL_SetHint() {}
 void SDL_StartTextInput() {}
 void SDL_UpdateWindowSurface() {}
 void SDL_UpperBlit() {}
+void SDL_WaitEvent() {}
+void SDL_WaitEventTimeout() {}
 }

@@ -149,5 +149,83 @@ def windowed_under_xvfb():
         check(png_header(shot)[:2][1] == 270, "no window screenshot")
 
 
+@case
+def idle_window_sleeps():
+    """The SDL2 window draws no frame while nothing changes (issue 29): with ROTVIZ_VIEW_TRACE
+    it says how many frames it has drawn each time it starts to sleep on its events; over 2 s of
+    idling under Xvfb it draws none (a count, not a CPU time: load slows it, never adds frames),
+    and a save of the watched file wakes it for a few frames, after which it sleeps again.
+    Skipped where Xvfb is missing."""
+    if shutil.which("Xvfb") is None:
+        print("SKIP: Xvfb is not installed (Debian package xvfb)")
+        return
+    import queue
+    import re
+    import signal
+    import threading
+    import time
+    wait = 90  # seconds: the longest one step may take on a loaded machine
+    with tempfile.TemporaryDirectory() as d:
+        scene_path = os.path.join(d, "idle.json")
+        with open(scene_path, "w") as f:
+            json.dump({"name": "idle", "title": "Idle", "elements": [{"type": "frame"}]}, f)
+        read_fd, write_fd = os.pipe()
+        xvfb = subprocess.Popen(["Xvfb", "-displayfd", str(write_fd), "-nolisten", "tcp",
+                                 "-screen", "0", "1024x768x24"], pass_fds=(write_fd,),
+                                stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        os.close(write_fd)
+        try:
+            with os.fdopen(read_fd) as f:
+                display = f.readline().strip()
+            check(display.isdigit(), f"Xvfb gave no display: {display!r}")
+            env = dict(os.environ, DISPLAY=":" + display, ROTVIZ_VIEW_TRACE="1")
+            viewer = subprocess.Popen(
+                [cli_test.ROTVIZ, "view", scene_path, "--watch", "--size", "160x90",
+                 "-o", os.path.join(d, "e.png"), "--save-scene", os.path.join(d, "s.json")],
+                env=env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+            lines = queue.Queue()
+            threading.Thread(target=lambda: [lines.put(l) for l in viewer.stderr], daemon=True).start()
+            seen = []
+
+            def next_line(timeout):
+                try:
+                    line = lines.get(timeout=timeout)
+                except queue.Empty:
+                    return None
+                seen.append(line)
+                return line
+
+            def asleep_after(timeout):
+                """The count of the next 'waiting for events' line (None if none came)."""
+                deadline = time.monotonic() + timeout
+                while time.monotonic() < deadline:
+                    line = next_line(deadline - time.monotonic())
+                    m = line and re.match(r"rotviz: view: (\d+) frames drawn; waiting for events$", line)
+                    if m:
+                        return int(m.group(1))
+                return None
+            try:
+                first = asleep_after(wait)
+                check(first is not None and first >= 1, f"the window never went to sleep: {seen}")
+                # Idle: no line at all (each drawn frame would end in another 'waiting' line).
+                line = next_line(2.0)
+                check(line is None, f"the idle window woke up: {line!r}")
+                # A save wakes it: it reloads, draws a few frames, and sleeps again.
+                with open(scene_path, "w") as f:
+                    json.dump({"name": "idle", "title": "Saved", "elements": [{"type": "frame"}]}, f)
+                again = asleep_after(wait)
+                check(again is not None and any("reloaded" in l for l in seen),
+                      f"no reload and sleep after the save: {seen}")
+                check(1 <= again - first <= 10, f"{again - first} frames for one save: {seen}")
+                check(next_line(1.0) is None, f"awake after the reload: {seen}")
+            finally:
+                viewer.send_signal(signal.SIGTERM)
+                code = viewer.wait(timeout=wait)
+            check(code == 0, f"the viewer ended with {code} on SIGTERM: {seen}")
+        finally:
+            xvfb.terminate()
+            xvfb.wait(timeout=wait)
+
+
 if __name__ == "__main__":
     sys.exit(cli_test.main())

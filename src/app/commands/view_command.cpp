@@ -3,13 +3,13 @@
 #include "app/commands/scene_arguments.hpp"
 #include "app/error_report.hpp"
 #include "app/process/file_watch.hpp"
-#include "figure/usage_error.hpp"
 #include "app/viewer/script_runner.hpp"
 #include "app/viewer/ui_script.hpp"
 #include "app/viewer/viewer.hpp"
 #include "figure/figure.hpp"
 #include "figure/frame_range.hpp"
 #include "figure/output_directory.hpp"
+#include "figure/usage_error.hpp"
 #include "output/png.hpp"
 #ifdef ROTVIZ_HAVE_SDL2
 #include "app/viewer/sdl_window.hpp"
@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
@@ -86,14 +87,56 @@ void reload(Viewer& viewer, const SceneArguments& args) {
 }
 
 // What the viewer does with a change of the watched file.
-void follow(FileChange change, Viewer& viewer, const SceneArguments& args) {
+// Whether the change showed anything new (a reload, or its error, or the file's removal).
+bool follow(FileChange change, Viewer& viewer, const SceneArguments& args) {
   if (change == FileChange::written) reload(viewer, args);
   if (change == FileChange::removed) {
     viewer.show_reload_error(args.scene + " was removed");
     std::fprintf(stderr, "rotviz: %s was removed; waiting for it to come back\n",
                  args.scene.c_str());
   }
+  return change == FileChange::written || change == FileChange::removed;
 }
+
+#ifdef ROTVIZ_HAVE_SDL2
+// Frames drawn after the last event or reload: Dear ImGui shows some effects of an input a frame
+// or two late (a hover, a button's release, a value typed).
+constexpr int kSettleFrames = 3;
+// With --watch, how long the idle window sleeps on its events before it looks at the file.
+constexpr int kWatchPollMs = 100;
+
+// The window's loop. It draws while the timeline plays, and for every event (input, exposure),
+// reload and kSettleFrames frames after it; otherwise it sleeps on the window's events (with
+// --watch, kWatchPollMs at a time), so an idle viewer takes no CPU (docs/cli.md: 51% of a core
+// before, 0.0% after, 10 s under Xvfb). With ROTVIZ_VIEW_TRACE set it says on stderr how many
+// frames it has drawn each time it starts to sleep: the test of this loop counts frames, not
+// CPU time.
+void window_loop(SdlWindow& window, Viewer& viewer, FileWatch* watch, const SceneArguments& args) {
+  const bool trace = std::getenv("ROTVIZ_VIEW_TRACE") != nullptr;
+  UiInput input;
+  long long drawn = 0;
+  int settle = kSettleFrames;
+  bool asleep = false;
+  for (;;) {
+    const bool busy = viewer.playing() || settle > 0;
+    if (!busy && !asleep && trace) {
+      std::fprintf(stderr, "rotviz: view: %lld frames drawn; waiting for events\n", drawn);
+    }
+    asleep = !busy;
+    const SdlWindow::Events got = window.wait(input, busy ? 0 : watch ? kWatchPollMs : -1);
+    if (got == SdlWindow::Events::closed) return;
+    bool changed = got == SdlWindow::Events::some;
+    if (watch && follow(watch->wait(0), viewer, args)) changed = true;
+    if (changed) settle = kSettleFrames;
+    if (!busy && !changed) continue;
+    asleep = false;
+    viewer.frame(input);
+    window.present(viewer.pixels());
+    ++drawn;
+    if (settle > 0) --settle;
+  }
+}
+#endif
 
 int run(const ViewArguments& args) {
   // --- Scene, script and output paths, all checked before a frame is drawn -----------------
@@ -158,12 +201,7 @@ int run(const ViewArguments& args) {
         steps, viewer, [&](const Viewer& v) { window.present(v.pixels()); }, waits);
     return 0;
   }
-  UiInput input;
-  while (window.poll(input)) {
-    if (watch) follow(watch->wait(0), viewer, args.scene);
-    viewer.frame(input);
-    window.present(viewer.pixels());
-  }
+  window_loop(window, viewer, watch.get(), args.scene);
   return 0;
 #else
   throw UsageError(

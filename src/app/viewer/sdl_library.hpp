@@ -25,7 +25,9 @@ namespace rotviz {
   X(SetHint)                        \
   X(StartTextInput)                 \
   X(UpdateWindowSurface)            \
-  X(UpperBlit)
+  X(UpperBlit)                      \
+  X(WaitEvent)                      \
+  X(WaitEventTimeout)
 
 /// The SDL entry points, typed by <SDL.h>'s own declarations: `sdl.Init` is SDL_Init.
 struct SdlLibrary {

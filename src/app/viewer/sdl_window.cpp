@@ -76,14 +76,19 @@ SdlWindow::~SdlWindow() {
   sdl_.Quit();
 }
 
-bool SdlWindow::poll(UiInput& input) {
+SdlWindow::Events SdlWindow::wait(UiInput& input, int timeout_ms) {
   input.wheel = 0;
   input.text.clear();
   SDL_Event e;
-  while (sdl_.PollEvent(&e)) {
+  // The first event slept for (SDL_WaitEvent blocks on the display's connection), the rest read.
+  const bool first = timeout_ms < 0   ? sdl_.WaitEvent(&e) != 0
+                     : timeout_ms > 0 ? sdl_.WaitEventTimeout(&e, timeout_ms) != 0
+                                      : sdl_.PollEvent(&e) != 0;
+  if (!first) return Events::none;
+  do {
     switch (e.type) {
       case SDL_QUIT:
-        return false;
+        return Events::closed;
       case SDL_MOUSEMOTION:
         input.mouse = Eigen::Vector2d(e.motion.x, e.motion.y);
         break;
@@ -115,9 +120,9 @@ bool SdlWindow::poll(UiInput& input) {
       default:
         break;
     }
-  }
+  } while (sdl_.PollEvent(&e));
   input.keys.assign(held_.begin(), held_.end());
-  return true;
+  return Events::some;
 }
 
 void SdlWindow::present(const Image& image) {

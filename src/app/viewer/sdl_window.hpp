@@ -23,8 +23,12 @@ class SdlWindow {
   SdlWindow(const SdlWindow&) = delete;
   SdlWindow& operator=(const SdlWindow&) = delete;
 
-  /// Reads the pending events into `input`; false once the window was closed.
-  bool poll(UiInput& input);
+  /// What wait() saw.
+  enum class Events { none, some, closed };
+  /// Sleeps until an event comes or `timeout_ms` pass (< 0: without end; 0: only what is
+  /// pending), then reads every pending event into `input`: `none` when the time ran out with
+  /// none, `closed` once the window was closed.
+  Events wait(UiInput& input, int timeout_ms);
   /// Copies `image` (RGBA8, its size) to the window.
   void present(const Image& image);
 

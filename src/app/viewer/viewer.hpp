@@ -73,6 +73,9 @@ class Viewer {
   /// the warning colour, under the last good figure; empty clears it. reload() clears it too.
   void show_reload_error(std::string message) { reload_error_ = std::move(message); }
 
+  /// Whether the timeline plays: every frame() shows the next frame, so a window draws on.
+  bool playing() const { return playing_; }
+
   /// What the last action said ("exported …", an invalid value), for the status line.
   const std::string& status() const { return status_; }
 
