@@ -217,6 +217,12 @@ def junit_validates_against_jenkins_and_ant():
                            "corrupt": ["failure"], "broken": ["error"]}, f"testcases: {statuses}")
         check(re.fullmatch(r"\d{4}-\d\d-\d\dT\d\d:\d\d:\d\d", suite.get("timestamp") or "")
               and suite.get("hostname"), f"testsuite {suite.attrib}")
+        # An expression that fails at render time names its place in the scene file, as `rotviz
+        # render` says it.
+        with open(os.path.join(d, "broken.json")) as f:
+            column = f.read().index('"[1, 0, 0]') + 1
+        check(f"broken.json.elements[0].to (line 1, column {column}): expression" in
+              cases["broken"].find("error").get("message"), f"error {cases['broken'].find('error').attrib}")
         props = {p.get("name"): p.get("value") for p in suite.find("properties")}
         check(props.get("paths") == f"relative to the folder of the manifest {path}", f"properties {props}")
         # The one base: every path a failure names is a file, reached from the manifest's folder.

@@ -48,7 +48,7 @@ FigureScene load_figure(const Manifest& manifest, const FigureSpec& spec) {
     SceneArguments args{spec.scene_label, spec.assignments, spec.degrees, {}};
     if (spec.scene_file) args.text = scene_file_text(manifest, spec);
     LoadedScene loaded = load_scene(args);
-    FigureScene s{Figure(std::move(loaded.description), std::move(loaded.params)), {}};
+    FigureScene s{Figure(std::move(loaded.description), std::move(loaded.params)), {}, args};
     s.figure.frame = spec.frame;
     s.figure.size = spec.size;
     s.figure.transparent = spec.transparent;
@@ -74,10 +74,14 @@ FigureScene load_figure(const Manifest& manifest, const FigureSpec& spec) {
 }
 
 Image render_figure(const FigureScene& s, Renderer& renderer, const scene::StopCheck& stop) {
-  if (!s.strip) return render_image(renderer, s.figure, stop);
-  std::optional<Image> strip = render_tiles(renderer, s.figure, *s.strip, stop);
-  if (!strip) throw scene::EvaluationStopped(stop());  // between two tiles, as inside one
-  return std::move(*strip);
+  try {
+    if (!s.strip) return render_image(renderer, s.figure, stop);
+    std::optional<Image> strip = render_tiles(renderer, s.figure, *s.strip, stop);
+    if (!strip) throw scene::EvaluationStopped(stop());  // between two tiles, as inside one
+    return std::move(*strip);
+  } catch (const scene::SceneError& e) {
+    throw scene::SceneError(located(e, s.source));
+  }
 }
 
 }  // namespace rotviz

@@ -15,6 +15,7 @@ namespace rotviz {
 struct FigureScene {
   Figure figure;
   std::optional<Tiles> strip;  // a strip of frames (the manifest's "frames")
+  SceneArguments source;       // the scene as read: its errors at render time are located in it
 };
 
 /// Loads the scene and applies the values; throws ManifestError naming the manifest and the
@@ -24,8 +25,9 @@ FigureScene load_figure(const Manifest& manifest, const FigureSpec& spec);
 
 /// Renders the figure through the figure layer (render_image, render_tiles), so it is what
 /// `rotviz render` makes by construction. Precondition: `renderer`'s context is current. Throws
-/// RenderError or SceneError (a frame that cannot be evaluated), scene::EvaluationStopped when
-/// `stop` asks.
+/// RenderError or SceneError (a frame that cannot be evaluated, with the line and column of its
+/// place in the scene file, as `rotviz render` says it), scene::EvaluationStopped when `stop`
+/// asks.
 Image render_figure(const FigureScene& scene, Renderer& renderer,
                     const scene::StopCheck& stop = {});
 
