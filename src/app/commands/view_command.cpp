@@ -86,8 +86,8 @@ void reload(Viewer& viewer, const SceneArguments& args) {
   }
 }
 
-// What the viewer does with a change of the watched file.
-// Whether the change showed anything new (a reload, or its error, or the file's removal).
+// What the viewer does with a change of the watched file; whether it showed anything new (a
+// reload or its error, the file's removal).
 bool follow(FileChange change, Viewer& viewer, const SceneArguments& args) {
   if (change == FileChange::written) reload(viewer, args);
   if (change == FileChange::removed) {
@@ -119,10 +119,11 @@ void window_loop(SdlWindow& window, Viewer& viewer, FileWatch* watch, const Scen
   bool asleep = false;
   for (;;) {
     const bool busy = viewer.playing() || settle > 0;
-    if (!busy && !asleep && trace) {
-      std::fprintf(stderr, "rotviz: view: %lld frames drawn; waiting for events\n", drawn);
+    if (!busy && !asleep) {
+      if (trace)
+        std::fprintf(stderr, "rotviz: view: %lld frames drawn; waiting for events\n", drawn);
+      asleep = true;
     }
-    asleep = !busy;
     const SdlWindow::Events got = window.wait(input, busy ? 0 : watch ? kWatchPollMs : -1);
     if (got == SdlWindow::Events::closed) return;
     bool changed = got == SdlWindow::Events::some;
