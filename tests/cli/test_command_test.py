@@ -240,6 +240,11 @@ def junit_validates_against_jenkins_and_ant():
         suite, cases = junit(reports[2])
         out_text = suite.find("system-out").text
         check("differs: golden goldens/differs.png written" in out_text, f"system-out: {out_text!r}")
+        with open(os.path.join(reports[1], "summary.json")) as f:
+            summary = json.load(f)
+        check(summary["report"] == "elsewhere/report" and all(
+            os.path.isfile(os.path.join(d, summary["report"], image))
+            for figure in summary["figures"] for image in figure["images"].values()), f"summary {summary}")
         html = open(os.path.join(reports[1], "index.html"), encoding="utf-8").read()
         check(f"Paths are relative to the folder of the manifest {path} (this report: "
               f"elsewhere/report/index.html)" in html, "the HTML's base")

@@ -35,6 +35,7 @@ std::string report_summary(const SuiteRun& run) {
     figures.push_back(std::move(j));
   }
   const json summary = {{"manifest", run.manifest->path.string()},
+                        {"report", run.report},
                         {"renderer", run.renderer},
                         {"gl_version", run.version},
                         {"figures_total", run.results.size()},
