@@ -58,7 +58,7 @@ endforeach()
 # The viewer (rotviz view): scripts through the real widgets, and the window under Xvfb.
 foreach(_case export_equals_render typing_the_singular_value_changes_the_figure
               dragging_the_view_turns_the_camera play_and_scrub script_errors
-              screenshot_without_script windowed_under_xvfb)
+              screenshot_without_script windowed_under_xvfb idle_window_sleeps)
   add_test(NAME view.${_case}
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/view_test.py $<TARGET_FILE:rotviz>
             ${PROJECT_SOURCE_DIR} ${_case})
@@ -121,6 +121,7 @@ set(ROTVIZ_TEST_COMMAND_CASES
   init_starts_a_working_suite reports_stay_valid_whatever_the_text
   a_dead_worker_is_one_error_and_is_replaced report_opens_in_chromium
   report_fits_1400_and_390_pixels corrupt_golden_is_reported_as_corrupt
+  junit_validates_against_jenkins_and_ant
   schema_accepts_the_manifests_and_rejects_bad_ones project_goldens)
 foreach(_case ${ROTVIZ_TEST_COMMAND_CASES})
   add_test(NAME test_command.${_case}
@@ -143,7 +144,8 @@ endforeach()
 # corpus refused by parser and schema, named definitions, `rotviz new` (tests/cli/authoring_test.py).
 foreach(_case schema_is_valid_and_committed presets_examples_and_new_files_validate
               broken_scenes_are_refused_by_parser_and_schema definitions_errors_name_their_place
-              definitions_render_as_written_out new_writes_starter_and_copies new_refuses_bad_input)
+              definitions_render_as_written_out new_writes_starter_and_copies new_refuses_bad_input
+              schema_of_manifests_and_where_new_points)
   add_test(NAME authoring.${_case}
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/authoring_test.py $<TARGET_FILE:rotviz>
             ${PROJECT_SOURCE_DIR} ${_case})
