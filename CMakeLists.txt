@@ -55,6 +55,7 @@ add_subdirectory(src/render)
 add_subdirectory(src/vector)
 add_subdirectory(src/output)
 add_subdirectory(src/figure)
+add_subdirectory(src/suite)
 add_subdirectory(src/app)
 add_subdirectory(src/python)
 

@@ -34,7 +34,5 @@ rotviz_fuzz_target(png_reader LIBS rotviz_output)
 rotviz_fuzz_target(view_script SOURCES ${PROJECT_SOURCE_DIR}/src/app/viewer/ui_script.cpp
   LIBS rotviz_scene)
 rotviz_fuzz_target(png_record LIBS rotviz_figure)
-rotviz_fuzz_target(manifest
-  SOURCES ${PROJECT_SOURCE_DIR}/src/app/test/manifest.cpp
-  LIBS rotviz_figure)
+rotviz_fuzz_target(manifest LIBS rotviz_suite)
 rotviz_fuzz_target(log_reader LIBS rotviz_scene)

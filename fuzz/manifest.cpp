@@ -5,7 +5,7 @@
 // names is opened as `rotviz test` opens them. Aborts when a file opened is not inside home/
 // (its /proc/self/fd path) or is a secret, or when an error message is not one printable line
 // or quotes the secret's bytes; any other exception, a crash or a sanitizer finding is a bug.
-#include "app/test/manifest.hpp"
+#include "suite/manifest.hpp"
 #include "output/output_error.hpp"
 #include "strict_json.hpp"
 

@@ -27,17 +27,14 @@ add_executable(rotviz
   # animation
   animation/figure_progress.cpp
   animation/progress.cpp
-  # test (rotviz test: manifest, workers, report)
+  # test (rotviz test: workers, the report directory, JUnit and summary.json; the manifest,
+  # results and HTML report are in ../suite)
   test/figure_check.cpp
   test/figure_render.cpp
-  test/figure_result.cpp
-  test/manifest.cpp
   test/report_directory.cpp
-  test/report_html.cpp
   test/report_junit.cpp
   test/report_summary.cpp
   test/suite_init.cpp
-  test/suite_run.cpp
   test/suite_runner.cpp
   test/test_worker.cpp
   test/worker_pool.cpp
@@ -47,7 +44,7 @@ add_executable(rotviz
   process/interrupt_signals.cpp
 )
 target_include_directories(rotviz PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(rotviz PRIVATE rotviz_figure rotviz_so3 rotviz_scene rotviz_render rotviz_vector
+target_link_libraries(rotviz PRIVATE rotviz_suite rotviz_figure rotviz_so3 rotviz_scene rotviz_render rotviz_vector
   rotviz_output CLI11::CLI11 nlohmann_json::nlohmann_json)
 # The viewer's window needs SDL2's headers (found in ../../CMakeLists.txt); without them
 # `rotviz view` runs headless only. libSDL2 itself is opened by the first window

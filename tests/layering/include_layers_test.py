@@ -24,9 +24,11 @@ import re
 import sys
 
 # The layers, lowest first. A project include is "layer/...", resolved against src/.
-# figure/ (one Figure and what it becomes) sits between output and app; app/ (the command line)
-# and python/ (the module) stand side by side on it.
-LAYERS = ["so3", "scene", "image", "render", "vector", "output", "figure", "app", "python"]
+# figure/ (one Figure and what it becomes) sits between output and app; suite/ (a suite of
+# figures against goldens and its HTML report, shared by `rotviz test` and the pytest plugin) on
+# it; app/ (the command line) and python/ (the module) stand side by side on top.
+LAYERS = ["so3", "scene", "image", "render", "vector", "output", "figure", "suite", "app",
+          "python"]
 # Layers side by side at the top: neither includes the other.
 SIBLINGS = {("python", "app"), ("app", "python")}
 

@@ -2,10 +2,10 @@
 // One figure checked, in a worker: rendered, compared with its golden by the two-tier rule of
 // `rotviz diff` (output/image_diff), its images written into the report, and with --update its
 // golden written when it failed.
-#include "app/test/figure_result.hpp"
-#include "app/test/manifest.hpp"
 #include "render/renderer.hpp"
 #include "scene/work_budget.hpp"
+#include "suite/figure_result.hpp"
+#include "suite/manifest.hpp"
 
 #include <filesystem>
 
@@ -19,7 +19,6 @@ namespace rotviz {
 /// throw OutputError. A stop (`stop`, asked while the frame is evaluated) throws
 /// scene::EvaluationStopped before anything is written.
 FigureResult check_figure(const Manifest& manifest, const FigureSpec& figure, Renderer& renderer,
-                          const Directory& figures, bool update,
-                          const scene::StopCheck& stop = {});
+                          const Directory& figures, bool update, const scene::StopCheck& stop = {});
 
 }  // namespace rotviz

@@ -3,9 +3,9 @@
 // frame (`--frame N`, or the scene's still), or a strip of frames (`--strip LIST`), at `size`,
 // with `--supersample K` and `--transparent`.
 #include "app/commands/scene_arguments.hpp"
-#include "app/test/manifest.hpp"
 #include "figure/figure.hpp"
 #include "scene/work_budget.hpp"
+#include "suite/manifest.hpp"
 
 #include <optional>
 

@@ -2,8 +2,8 @@
 // Where `rotviz test` writes its report (issue 31): the directory --report names, or
 // rotviz-report/ in the manifest's folder, reached through the manifest's confinement, so that a
 // repository that commits `rotviz-report -> ../elsewhere` cannot make CI write there.
-#include "app/test/manifest.hpp"
 #include "output/directory.hpp"
+#include "suite/manifest.hpp"
 
 #include <string>
 

@@ -1,7 +1,7 @@
 #pragma once
 // The report's summary.json, for programs: the counts, the renderer, and for each figure its
 // status, verdict, statistics, tolerance and images (paths relative to the report).
-#include "app/test/suite_run.hpp"
+#include "suite/suite_run.hpp"
 
 #include <string>
 

@@ -1,12 +1,12 @@
 #include "app/test/suite_init.hpp"
 
-#include "app/test/manifest.hpp"
 #include "app/test/suite_runner.hpp"
 #include "figure/output_directory.hpp"
 #include "output/atomic_file.hpp"
 #include "scene/preset.hpp"
 #include "scene/scene_error.hpp"
 #include "scene/user_text.hpp"
+#include "suite/manifest.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -2,17 +2,17 @@
 
 #include "app/process/interrupt_signals.hpp"
 #include "app/test/figure_render.hpp"
-#include "app/test/manifest.hpp"
 #include "app/test/report_directory.hpp"
-#include "app/test/report_html.hpp"
 #include "app/test/report_junit.hpp"
 #include "app/test/report_summary.hpp"
-#include "app/test/suite_run.hpp"
 #include "app/test/worker_pool.hpp"
 #include "output/atomic_file.hpp"
 #include "scene/did_you_mean.hpp"
 #include "scene/parameter.hpp"
 #include "scene/user_text.hpp"
+#include "suite/manifest.hpp"
+#include "suite/report_html.hpp"
+#include "suite/suite_run.hpp"
 
 #include <algorithm>
 #include <cctype>

@@ -3,7 +3,7 @@
 // the next figure as soon as it has answered the last, the results delivered in manifest
 // order whatever order they finish in.
 #include "app/process/interrupt_signals.hpp"
-#include "app/test/figure_result.hpp"
+#include "suite/figure_result.hpp"
 
 #include <functional>
 #include <string>

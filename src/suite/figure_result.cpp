@@ -1,4 +1,4 @@
-#include "app/test/figure_result.hpp"
+#include "suite/figure_result.hpp"
 
 #include "scene/json_field.hpp"
 
@@ -60,6 +60,9 @@ std::string explain(const FigureResult& r, const FigureSpec& f, const Manifest& 
                             std::to_string(f.tolerance.max_channel) + " levels (at most " +
                             format("%.3f", 100.0 * f.tolerance.max_fraction) + "% allowed), RMS " +
                             format("%.2f", r.diff.rms);
+  const std::string rewrite = m.update_command.empty()
+                                  ? "rotviz test " + m.path.string() + " --update --only " + f.name
+                                  : m.update_command;
   switch (r.verdict) {
     case Verdict::identical:
       return "identical pixels";
@@ -71,12 +74,12 @@ std::string explain(const FigureResult& r, const FigureSpec& f, const Manifest& 
       return "the figure is " + size + ", its golden " + f.golden_label + " is " +
              std::to_string(r.golden_width) + "x" + std::to_string(r.golden_height);
     case Verdict::missing_golden:
-      return "no golden " + f.golden_label + "; create it with `rotviz test " + m.path.string() +
-             " --update --only " + f.name + "` and look at it before committing it";
+      return "no golden " + f.golden_label + "; create it with `" + rewrite +
+             "` and look at it before committing it";
     case Verdict::unreadable_golden:
       return "the golden " + f.golden_label + " is corrupt (" + r.message +
-             "); if the result is right, rewrite it with `rotviz test " + m.path.string() +
-             " --update --only " + f.name + "` and look at it before committing it";
+             "); if the result is right, rewrite it with `" + rewrite +
+             "` and look at it before committing it";
     case Verdict::error:
       return r.message;
   }

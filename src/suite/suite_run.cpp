@@ -1,4 +1,4 @@
-#include "app/test/suite_run.hpp"
+#include "suite/suite_run.hpp"
 
 #include <algorithm>
 #include <cstring>

@@ -2,7 +2,7 @@
 // The report's index.html: one row per figure (failures first), its status, golden | result |
 // difference × 10, and the statistics; a "failures only" view with no JavaScript (CSS :target:
 // index.html#failures), and nothing fetched from the network.
-#include "app/test/suite_run.hpp"
+#include "suite/suite_run.hpp"
 
 #include <string>
 

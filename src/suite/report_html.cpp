@@ -1,4 +1,4 @@
-#include "app/test/report_html.hpp"
+#include "suite/report_html.hpp"
 
 #include "output/markup_text.hpp"
 
@@ -97,11 +97,14 @@ std::string row(const SuiteRun& run, std::size_t i) {
 }  // namespace
 
 std::string report_html(const SuiteRun& run) {
+  const std::string title =
+      run.title.empty() ? "rotviz test: " + run.manifest->path.string() : run.title;
   std::string h =
       "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
       "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
-      "<title>rotviz test: " +
-      markup_escape(run.manifest->path.filename().string()) +
+      "<title>" +
+      markup_escape(run.title.empty() ? "rotviz test: " + run.manifest->path.filename().string()
+                                      : run.title) +
       "</title>\n<style>\n"
       "* { box-sizing: border-box; }\n"
       "body { font-family: sans-serif; margin: 1.5em; color: #222; }\n"
@@ -131,8 +134,8 @@ std::string report_html(const SuiteRun& run) {
       "@media (max-width: 800px) { body { margin: .6em; } "
       ".row { grid-template-columns: minmax(0, 1fr); } "
       ".images { flex-direction: column; } .images > figure { flex: none; width: 100%; } }\n"
-      "</style>\n</head>\n<body>\n<h1>rotviz test: " +
-      markup_escape(run.manifest->path.string()) + "</h1>\n";
+      "</style>\n</head>\n<body>\n<h1>" +
+      markup_escape(title) + "</h1>\n";
   const int total = static_cast<int>(run.results.size());
   h += "<p class=\"summary\">" + std::to_string(total) +
        " figures: " + std::to_string(run.count("pass")) + " passed, " +

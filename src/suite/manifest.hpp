@@ -52,7 +52,14 @@ struct Manifest {
   // Every file the manifest names (scenes, goldens, the default report directory) is reached
   // through this: inside the manifest's folder or one of --allow-outside (docs/hardening.md).
   std::optional<Confinement> files;
+  // The command a hint names for rewriting one figure's golden; empty: `rotviz test PATH
+  // --update --only NAME` (the pytest plugin's report names `pytest --rotviz-update`).
+  std::string update_command;
 };
+
+/// `name` if it may name a figure (1 to scene::kMaxNameLength of A-Z a-z 0-9 - _ ., not starting
+/// with '.': it names the report's files); else throws ManifestError saying so, after `where`.
+std::string check_figure_name(const std::string& name, const std::string& where);
 
 /// Reads and checks a manifest: JSON syntax (line and column), known keys and types, names
 /// unique, paths without control characters, goldens unique .png files, scenes and goldens

@@ -1,8 +1,8 @@
 #pragma once
 // A finished run of `rotviz test`: the figures checked (in manifest order) with their
 // results, what the report writers and the summary line read.
-#include "app/test/figure_result.hpp"
-#include "app/test/manifest.hpp"
+#include "suite/figure_result.hpp"
+#include "suite/manifest.hpp"
 
 #include <string>
 #include <vector>
@@ -14,6 +14,7 @@ struct SuiteRun {
   std::vector<const FigureSpec*> figures;
   std::vector<FigureResult> results;  // results[i] is figures[i]'s
   std::string renderer, version;
+  std::string title;  // the report's heading; empty: "rotviz test: MANIFEST"
   double seconds = 0;
 
   /// Figures with this status_word ("pass", "fail", "error", "updated").

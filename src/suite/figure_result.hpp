@@ -2,8 +2,8 @@
 // The outcome of one figure of `rotviz test`: its verdict by the two-tier rule of `rotviz diff`,
 // the statistics, and the report's images. A worker process sends it to the runner as one line
 // of JSON.
-#include "app/test/manifest.hpp"
 #include "output/image_diff.hpp"
+#include "suite/manifest.hpp"
 
 #include <string>
 

@@ -1,7 +1,7 @@
-#include "app/test/manifest.hpp"
+#include "suite/manifest.hpp"
 
-#include "figure/usage_error.hpp"
 #include "figure/supersample.hpp"
+#include "figure/usage_error.hpp"
 #include "output/downsample.hpp"
 #include "output/output_error.hpp"
 #include "scene/json_field.hpp"
@@ -69,8 +69,9 @@ void check_keys(const json& j, const std::string& where,
   }
 }
 
-std::string figure_name(const json& v, const std::string& where) {
-  const std::string name = text(v, where);
+}  // namespace
+
+std::string check_figure_name(const std::string& name, const std::string& where) {
   const bool plain = std::all_of(name.begin(), name.end(), [](char c) {
     return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.';
   });
@@ -81,6 +82,12 @@ std::string figure_name(const json& v, const std::string& where) {
                         "the report's files)");
   }
   return name;
+}
+
+namespace {
+
+std::string figure_name(const json& v, const std::string& where) {
+  return check_figure_name(text(v, where), where);
 }
 
 // "set": {"name": value}: a number, true/false, a string (an expression or a choice) or
