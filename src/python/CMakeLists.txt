@@ -18,10 +18,10 @@ if(NOT Python3_FOUND OR NOT pybind11_FOUND)
 endif()
 
 set(ROTVIZ_PYTHON_PACKAGE ${PROJECT_BINARY_DIR}/python/rotviz)
-pybind11_add_module(rotviz_python MODULE module.cpp figure_object.cpp)
+pybind11_add_module(rotviz_python MODULE module.cpp figure_object.cpp golden_check.cpp)
 set_target_properties(rotviz_python PROPERTIES OUTPUT_NAME _rotviz
                       LIBRARY_OUTPUT_DIRECTORY ${ROTVIZ_PYTHON_PACKAGE})
-target_link_libraries(rotviz_python PRIVATE rotviz_python_core rotviz_figure)
+target_link_libraries(rotviz_python PRIVATE rotviz_python_core rotviz_suite)
 
 # The package's Python files beside the compiled part.
 file(GLOB ROTVIZ_PYTHON_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/rotviz/*.py

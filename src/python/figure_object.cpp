@@ -54,6 +54,11 @@ class Renderers {
     context_->context.make_current();
     return context_->renderer;
   }
+  // Precondition: lock() held. GL_RENDERER and GL_VERSION of the context (made if needed).
+  std::pair<std::string, std::string> identity() {
+    renderer();
+    return {context_->context.renderer(), context_->context.version()};
+  }
   // Before the interpreter ends (atexit): GL objects go while libOSMesa is still loaded.
   void close() {
     std::lock_guard<std::mutex> held(mutex_);
@@ -270,6 +275,12 @@ void bind_figure(py::module_& m) {
         return d;
       });
   m.def("_close_renderer", [] { renderers().close(); });
+  // What the pytest plugin records with its results, as `rotviz test` records its workers'.
+  m.def("_renderer_identity", [] {
+    py::gil_scoped_release unlocked;
+    auto held = renderers().lock();
+    return renderers().identity();
+  });
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);

@@ -9,6 +9,7 @@
 #include "output/png.hpp"
 #include "python/convert_arrays.hpp"
 #include "python/figure_object.hpp"
+#include "python/golden_check.hpp"
 #include "render/render_error.hpp"
 #include "scene/parameter.hpp"
 #include "scene/preset.hpp"
@@ -191,6 +192,7 @@ PYBIND11_MODULE(_rotviz, m) {
         "pixels pass; else, both composited over grey, at most max_fraction of the pixels may "
         "differ by more than max_channel levels. Returns the numbers `rotviz diff` prints.");
   python::bind_figure(m);
+  python::bind_golden_check(m);
   m.def("load_png", &python::load, py::arg("path"),
         "A PNG file's pixels as an H×W×4 uint8 array (straight alpha, row 0 at the top).");
 }

@@ -20,3 +20,10 @@ add_test(NAME python.docs
           ${PROJECT_SOURCE_DIR}/docs/python.md)
 set_tests_properties(python.docs PROPERTIES
   ENVIRONMENT "${ROTVIZ_TEST_ENV};PYTHONPATH=${PROJECT_BINARY_DIR}/python" TIMEOUT 300)
+# The pytest plugin rotviz.pytest (issue 27, item 3), run through pytest's own pytester: each
+# inner run is a pytest session of a project with rotviz_golden checks.
+add_test(NAME python.pytest_plugin
+  COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider -p pytester
+          ${CMAKE_CURRENT_SOURCE_DIR}/test_pytest_plugin.py)
+set_tests_properties(python.pytest_plugin PROPERTIES
+  ENVIRONMENT "${ROTVIZ_TEST_ENV};PYTHONPATH=${PROJECT_BINARY_DIR}/python" TIMEOUT 300)
