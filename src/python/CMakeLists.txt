@@ -33,3 +33,13 @@ add_custom_command(TARGET rotviz_python POST_BUILD
 # Installed where Debian's python3 finds packages (the .deb ships it: docs/python.md).
 install(TARGETS rotviz_python LIBRARY DESTINATION lib/python3/dist-packages/rotviz)
 install(FILES ${ROTVIZ_PYTHON_FILES} DESTINATION lib/python3/dist-packages/rotviz)
+# The pytest plugin's entry point (rotviz.pytest, docs/pytest.md): pytest loads the `pytest11`
+# entry points of the .dist-info folders beside the installed packages. Its name is the module's,
+# so `-p rotviz.pytest` or `pytest_plugins = ["rotviz.pytest"]` given as well loads it once. Not
+# in the build tree: there the plugin is enabled by name, as the tests do.
+set(ROTVIZ_DIST_INFO ${CMAKE_CURRENT_BINARY_DIR}/rotviz-${PROJECT_VERSION}.dist-info)
+file(WRITE ${ROTVIZ_DIST_INFO}/METADATA
+     "Metadata-Version: 2.1\nName: rotviz\nVersion: ${PROJECT_VERSION}\n"
+     "Summary: figures and animations of 3D rotations, rendered off-screen\n")
+file(WRITE ${ROTVIZ_DIST_INFO}/entry_points.txt "[pytest11]\nrotviz.pytest = rotviz.pytest\n")
+install(DIRECTORY ${ROTVIZ_DIST_INFO} DESTINATION lib/python3/dist-packages)

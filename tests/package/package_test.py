@@ -5,11 +5,12 @@ Usage: package_test.py BUILD_DIR CASE   (one ctest test per CASE; `--list` print
 
 install_tree: `cmake --install BUILD_DIR --prefix P` gives P/bin/rotviz, the man page and the
   bash completion; the completion, sourced into bash, completes every subcommand that
-  `rotviz --help` lists and a subcommand's options.
+  `rotviz --help` lists and a subcommand's options; the pytest plugin loads by its entry point.
 deb_package: `cpack -G DEB` builds the .deb; its Depends names the shared libraries'
   packages, those it links (dpkg-shlibdeps) and those it opens at run time; `dpkg -x` unpacks it into a scratch root, whose rotviz prints its
   version, lists the presets and renders rotating-frame from a directory outside the source
-  tree, and whose man page renders with `man -l`.
+  tree, whose man page renders with `man -l`, whose Python module imports and whose pytest plugin
+  loads by its entry point (a figure test's --rotviz-update, then its pass).
 """
 import os
 import re
@@ -93,11 +94,41 @@ def png_size(path):
     return struct.unpack(">II", data[16:24])
 
 
+# A project's figure test, run by the installed pytest plugin (docs/pytest.md).
+FIGURE_TEST = """
+import rotviz
+
+def test_frame(rotviz_golden):
+    rotviz_golden.check(rotviz.Figure("rotating-frame", size=(160, 90)), "frame")
+"""
+
+
+def check_pytest_plugin(site, scratch):
+    """The plugin loads by its entry point from `site` (no -p): --rotviz-update writes the missing
+    golden, the next run passes; naming it with -p as well loads it once."""
+    project = os.path.join(scratch, "project")
+    os.makedirs(project)
+    with open(os.path.join(project, "test_figures.py"), "w") as f:
+        f.write(FIGURE_TEST)
+    env = {**os.environ, "PYTHONPATH": site}
+    pytest = ["/usr/bin/python3", "-m", "pytest", "-p", "no:cacheprovider", "test_figures.py"]
+    out = run(pytest + ["--rotviz-update"], cwd=project, env=env)
+    check("UPDATED frame: wrote goldens/frame.png (it was missing)" in out and
+          os.path.isfile(os.path.join(project, "goldens/frame.png")),
+          f"the installed plugin's --rotviz-update printed:\n{out}")
+    for extra in ([], ["-p", "rotviz.pytest"]):
+        out = run(pytest + extra, cwd=project, env=env)
+        check("rotviz: 1 figure, 1 passed, 0 failed" in out and "1 passed" in out,
+              f"pytest {' '.join(extra)} with the installed plugin printed:\n{out}")
+
+
 @case
 def install_tree():
     with tempfile.TemporaryDirectory() as prefix:
         run(["cmake", "--install", BUILD, "--prefix", prefix])
         check_installed_tree(prefix, os.path.join(prefix, "bin/rotviz"))
+        if os.path.isdir(os.path.join(BUILD, "python/rotviz")):
+            check_pytest_plugin(os.path.join(prefix, "lib/python3/dist-packages"), prefix)
 
 
 @case
@@ -145,6 +176,7 @@ def deb_package():
             check("rotating-frame" in listed.split() and
                   os.path.isdir(os.path.join(site, "rotviz")),
                   f"import rotviz from {site} listed: {listed}")
+            check_pytest_plugin(site, scratch)
         print(f"{debs[0]}: Depends: {depends.strip()}\n{version}")
 
 
