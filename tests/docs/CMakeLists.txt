@@ -23,6 +23,13 @@ foreach(_page ${ROTVIZ_DOC_PAGES})
   set_tests_properties(docs.examples.${_name} PROPERTIES ENVIRONMENT "${ROTVIZ_TEST_ENV}"
                        TIMEOUT 600)
 endforeach()
+# docs/pytest.md runs the pytest plugin of the module as built.
+if(TARGET rotviz_python)
+  set_property(TEST docs.examples.pytest APPEND PROPERTY ENVIRONMENT
+               PYTHONPATH=${PROJECT_BINARY_DIR}/python)
+else()
+  set_tests_properties(docs.examples.pytest PROPERTIES DISABLED TRUE)
+endif()
 
 # The README's first command in a fresh clone of the committed sources (it builds the binary
 # again there, with the compiler cache) leaves `git status` clean: renders/ is what the binary

@@ -67,6 +67,7 @@ class _Session:
         self.checks = []  # (_GoldenCheck, node id)
         self.names = {}  # name -> node id of the check that used it
         self.renderer = None  # (GL_RENDERER, GL_VERSION), at the first check
+        self.report = None  # RESULTS/index.html, once written
         self.started = time.monotonic()
 
     def results_dir(self, tmp_path_factory):
@@ -90,6 +91,9 @@ class Golden:
         self._results = results
         self._goldens = session.goldens or os.path.join(os.path.dirname(str(node.path)),
                                                         "goldens")
+
+    def __repr__(self):
+        return f"<rotviz_golden: goldens in {self._session.label(self._goldens)}>"
 
     @property
     def goldens(self):
@@ -189,6 +193,6 @@ def pytest_terminal_summary(terminalreporter, config):
         n = counts["updated"]
         line += f", {n} golden{'s' if n != 1 else ''} written"
     renderer, version = s.renderer
-    write(f"{line}; renderer {renderer}, {version}; report: {getattr(s, 'report', s.results)}")
+    write(f"{line}; renderer {renderer}, {version}; report: {s.report}")
     if counts.get("updated"):
         write("look at every golden written (the report shows them) before committing it")
