@@ -159,10 +159,6 @@ void bind_golden_check(py::module_& m) {
       .def_property_readonly("golden", [](const GoldenCheck& c) { return c.spec.golden_label; })
       .def_property_readonly("statistics",
                              [](const GoldenCheck& c) { return statistics(c.result.diff); })
-      .def_property_readonly("golden_size",
-                             [](const GoldenCheck& c) {
-                               return std::make_pair(c.result.golden_width, c.result.golden_height);
-                             })
       // Why it passed or failed, in the words of `rotviz test`'s line and report.
       .def_property_readonly(
           "explanation",

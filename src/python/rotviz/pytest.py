@@ -95,11 +95,6 @@ class Golden:
     def __repr__(self):
         return f"<rotviz_golden: goldens in {self._session.label(self._goldens)}>"
 
-    @property
-    def goldens(self):
-        """The folder this test's goldens are in."""
-        return self._goldens
-
     def check(self, figure, name, *, max_channel=3, max_fraction=1e-4):
         """Compares ``figure`` (a ``rotviz.Figure``, rendered now, or an H×W×4 uint8 RGBA array)
         with ``GOLDENS/name.png`` by the rule of ``rotviz test``; raises AssertionError with the
