@@ -23,12 +23,20 @@ set_target_properties(rotviz_python PROPERTIES OUTPUT_NAME _rotviz
                       LIBRARY_OUTPUT_DIRECTORY ${ROTVIZ_PYTHON_PACKAGE})
 target_link_libraries(rotviz_python PRIVATE rotviz_python_core rotviz_suite)
 
-# The package's Python files beside the compiled part.
+# The package's Python files beside the compiled part, copied again whenever one changes (a
+# copy made only when the module links would leave the tests running an edited file's old copy).
 file(GLOB ROTVIZ_PYTHON_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/rotviz/*.py
      ${CMAKE_CURRENT_SOURCE_DIR}/rotviz/*.pyi)
-add_custom_command(TARGET rotviz_python POST_BUILD
-  COMMAND ${CMAKE_COMMAND} -E copy_if_different ${ROTVIZ_PYTHON_FILES} ${ROTVIZ_PYTHON_PACKAGE}
-  VERBATIM)
+set(ROTVIZ_PYTHON_COPIES)
+foreach(_file ${ROTVIZ_PYTHON_FILES})
+  get_filename_component(_name ${_file} NAME)
+  add_custom_command(OUTPUT ${ROTVIZ_PYTHON_PACKAGE}/${_name}
+    COMMAND ${CMAKE_COMMAND} -E copy_if_different ${_file} ${ROTVIZ_PYTHON_PACKAGE}/${_name}
+    DEPENDS ${_file} VERBATIM)
+  list(APPEND ROTVIZ_PYTHON_COPIES ${ROTVIZ_PYTHON_PACKAGE}/${_name})
+endforeach()
+add_custom_target(rotviz_python_files ALL DEPENDS ${ROTVIZ_PYTHON_COPIES})
+add_dependencies(rotviz_python rotviz_python_files)
 
 # Installed where Debian's python3 finds packages (the .deb ships it: docs/python.md).
 install(TARGETS rotviz_python LIBRARY DESTINATION lib/python3/dist-packages/rotviz)
