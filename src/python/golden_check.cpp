@@ -5,6 +5,7 @@
 #include "output/atomic_file.hpp"
 #include "output/output_error.hpp"
 #include "output/png.hpp"
+#include "scene/user_text.hpp"
 #include "suite/golden_comparison.hpp"
 #include "suite/report_html.hpp"
 
@@ -162,7 +163,9 @@ void bind_golden_check(py::module_& m) {
       // Why it passed or failed, in the words of `rotviz test`'s line and report.
       .def_property_readonly(
           "explanation",
-          [](const GoldenCheck& c) { return explain(c.result, c.spec, session_manifest(c.root)); })
+          [](const GoldenCheck& c) {
+            return scene::printable_text(explain(c.result, c.spec, session_manifest(c.root)));
+          })
       // The report's images that exist, by kind, relative to the results folder.
       .def_property_readonly("images", [](const GoldenCheck& c) {
         py::dict d;
@@ -174,6 +177,8 @@ void bind_golden_check(py::module_& m) {
   m.def("_check_golden", &check_golden, py::arg("image"), py::arg("name"), py::arg("golden"),
         py::arg("golden_label"), py::arg("figures_dir"), py::arg("update"), py::arg("max_channel"),
         py::arg("max_fraction"), py::arg("figure"), py::arg("description"), py::arg("root"));
+  // User text (paths, names) as the command line prints it: control characters escaped.
+  m.def("_printable", [](const std::string& text) { return scene::printable_text(text); });
   m.def("_golden_report", &golden_report, py::arg("results"), py::arg("title"), py::arg("checks"),
         py::arg("renderer"), py::arg("version"), py::arg("seconds"));
 }

@@ -214,3 +214,20 @@ def test_twice(rotviz_golden):
     assert not (pytester.path / "goldens").exists() and not (pytester.path / "escape.png").exists()
     pytester.runpytest(*PLUGIN, "-k", "test_twice").assert_outcomes(passed=1, deselected=1)
     assert not (pytester.path / "goldens").exists()
+
+
+def test_paths_with_control_characters_are_printed_escaped(pytester):
+    """A goldens folder named with an escape sequence: every message shows it as \\x1b, and the
+    terminal never receives the byte (scene::printable_text, as the command line prints)."""
+    pytester.makepyfile(test_figures=SUITE)
+    run = pytester.runpytest(*PLUGIN, "-k", "still", "--rotviz-goldens", "gold\x1b[31mens")
+    run.assert_outcomes(failed=1, deselected=2)
+    assert "\x1b" not in run.stdout.str()
+    run.stdout.fnmatch_lines(["*AssertionError: rotviz_golden 'still': no golden "
+                              "gold\\x1b[[]31mens/still.png; create it with*"])
+    run = pytester.runpytest(*PLUGIN, "-k", "still", "--rotviz-goldens", "gold\x1b[31mens",
+                             "--rotviz-update")
+    run.assert_outcomes(passed=1, deselected=2)
+    assert "\x1b" not in run.stdout.str()
+    run.stdout.fnmatch_lines(["UPDATED still: wrote gold\\x1b[[]31mens/still.png (it was missing)"])
+    assert (pytester.path / "gold\x1b[31mens" / "still.png").is_file()

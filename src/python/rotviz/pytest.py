@@ -93,7 +93,9 @@ class Golden:
                                                         "goldens")
 
     def __repr__(self):
-        return f"<rotviz_golden: goldens in {self._session.label(self._goldens)}>"
+        from rotviz import _rotviz
+        label = _rotviz._printable(self._session.label(self._goldens))
+        return f"<rotviz_golden: goldens in {label}>"
 
     def check(self, figure, name, *, max_channel=3, max_fraction=1e-4):
         """Compares ``figure`` (a ``rotviz.Figure``, rendered now, or an H×W×4 uint8 RGBA array)
@@ -141,11 +143,12 @@ class Golden:
             for kind, title in (("result", "result"), ("golden", "golden"),
                                 ("diff", "difference x10")):
                 if kind in images:
-                    lines.append(f"  {title}: {os.path.join(self._results, images[kind])}")
+                    path = os.path.join(self._results, images[kind])
+                    lines.append(f"  {title}: {_rotviz._printable(path)}")
             renderer, version = s.renderer
             lines.append(f"  renderer: {renderer}, {version}")
-            lines.append(f"  report (at the end of the run): "
-                         f"{os.path.join(self._results, 'index.html')}")
+            report = os.path.join(self._results, "index.html")
+            lines.append(f"  report (at the end of the run): {_rotviz._printable(report)}")
             raise AssertionError("\n".join(lines))
         return check
 
@@ -164,15 +167,16 @@ def pytest_sessionfinish(session):
         return
     from rotviz import _rotviz
     renderer, version = s.renderer
-    s.report = _rotviz._golden_report(
+    s.report = _rotviz._printable(_rotviz._golden_report(
         s.results, f"pytest: {session.config.rootpath}", [c for c, _ in s.checks], renderer,
-        version, time.monotonic() - s.started)
+        version, time.monotonic() - s.started))
 
 
 def pytest_terminal_summary(terminalreporter, config):
     s = config.stash.get(_SESSION, None)
     if s is None or not s.checks:
         return
+    from rotviz import _rotviz
     write = terminalreporter.write_line
     counts = {}
     for check, _ in s.checks:
@@ -180,7 +184,7 @@ def pytest_terminal_summary(terminalreporter, config):
         if check.updated:
             why = ("it was missing" if check.verdict == "missing golden"
                    else f"{check.verdict}: {check.explanation}")
-            write(f"UPDATED {check.name}: wrote {check.golden} ({why})")
+            write(f"UPDATED {check.name}: wrote {_rotviz._printable(check.golden)} ({why})")
     n = len(s.checks)
     line = (f"rotviz: {n} figure{'s' if n != 1 else ''}, {counts.get('pass', 0)} passed, "
             f"{counts.get('fail', 0)} failed")
