@@ -29,7 +29,6 @@ import pytest
 # llvmpipe's code path and thread count, fixed before the process's GL context exists: the same
 # figure then has the same pixels on every machine of the same Mesa (design.md, image policy).
 RENDERER_PIN = {"LP_NUM_THREADS": "2", "LP_NATIVE_VECTOR_WIDTH": "128"}
-UPDATE_COMMAND = "pytest --rotviz-update"
 
 _SESSION = pytest.StashKey()
 
@@ -64,7 +63,7 @@ class _Session:
         self.goldens = os.path.join(invoked, given) if given else None
         given = config.getoption("rotviz_results")
         self.results = os.path.join(invoked, given) if given else None
-        self.checks = []  # (_GoldenCheck, node id)
+        self.checks = []  # the _GoldenCheck of each check, in order
         self.names = {}  # name -> node id of the check that used it
         self.renderer = None  # (GL_RENDERER, GL_VERSION), at the first check
         self.report = None  # RESULTS/index.html, once written
@@ -136,7 +135,7 @@ class Golden:
             s.update, max_channel, max_fraction, described, self._node.nodeid,
             str(s.config.rootpath))
         s.names[name] = self._node.nodeid
-        s.checks.append((check, self._node.nodeid))
+        s.checks.append(check)
         if not check.passed and not check.updated:
             images = check.images
             lines = [f"rotviz_golden {name!r}: {check.explanation}"]
@@ -168,7 +167,7 @@ def pytest_sessionfinish(session):
     from rotviz import _rotviz
     renderer, version = s.renderer
     s.report = _rotviz._printable(_rotviz._golden_report(
-        s.results, f"pytest: {session.config.rootpath}", [c for c, _ in s.checks], renderer,
+        s.results, f"pytest: {session.config.rootpath}", s.checks, renderer,
         version, time.monotonic() - s.started))
 
 
@@ -179,7 +178,7 @@ def pytest_terminal_summary(terminalreporter, config):
     from rotviz import _rotviz
     write = terminalreporter.write_line
     counts = {}
-    for check, _ in s.checks:
+    for check in s.checks:
         counts[check.status] = counts.get(check.status, 0) + 1
         if check.updated:
             why = ("it was missing" if check.verdict == "missing golden"
