@@ -46,7 +46,7 @@ std::string recorded_scene(const scene::SceneDescription& d) {
   if (std::none_of(rotations.begin(), rotations.end(),
                    [](const scene::RotationTrack& r) { return r.data; }))
     return d.source;
-  json j = json::parse(d.source);  // parsed before within the scene's limits
+  json j = scene::parse_json_text(d.source, d.origin);
   for (json& t : j["timeline"]["tracks"]) {
     if (!t.contains("rotation") || !t.contains("data")) continue;
     for (const scene::RotationTrack& r : rotations) {

@@ -15,6 +15,7 @@ add_library(rotviz_scene STATIC
   field_table.cpp
   gimbal.cpp
   json_field.cpp
+  json_location.cpp
   jsonl_log.cpp
   kitti_log.cpp
   log_columns.cpp

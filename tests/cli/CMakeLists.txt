@@ -76,12 +76,11 @@ foreach(_case render_follows_saves_in_place_and_by_rename render_error_keeps_the
   set_tests_properties(watch.${_case} PROPERTIES ENVIRONMENT "${ROTVIZ_TEST_ENV}" TIMEOUT 240)
 endforeach()
 
-# frame_range.cpp and contact_sheet.cpp are rotviz_figure's; progress.cpp and json_location.cpp
-# belong to the rotviz executable, so they are compiled into the test.
+# frame_range.cpp and contact_sheet.cpp are rotviz_figure's; progress.cpp belongs to the rotviz
+# executable, so it is compiled into the test.
 rotviz_add_gtest(cli_parse_tests
   SOURCES frame_range_test.cpp contact_sheet_test.cpp
           progress_test.cpp ${PROJECT_SOURCE_DIR}/src/app/animation/progress.cpp
-          json_location_test.cpp ${PROJECT_SOURCE_DIR}/src/app/commands/json_location.cpp
   LIBS rotviz_figure)
 target_include_directories(cli_parse_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 

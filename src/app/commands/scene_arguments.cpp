@@ -1,8 +1,8 @@
 #include "app/commands/scene_arguments.hpp"
 
-#include "app/commands/json_location.hpp"
 #include "figure/scene_files.hpp"
 #include "scene/evaluate.hpp"
+#include "scene/json_location.hpp"
 #include "scene/preset.hpp"
 #include "scene/scene_error.hpp"
 #include "scene/scene_limits.hpp"
@@ -84,7 +84,7 @@ LoadedScene load_scene(const SceneArguments& args) {
 
 std::string located(const scene::SceneError& e, const SceneArguments& args) {
   // "FILE.elements[0].style: ..." gains "(line L, column C)" after its path.
-  return with_location(e.what(), args.scene, scene_text(args));
+  return scene::with_location(e.what(), args.scene, scene_text(args));
 }
 
 }  // namespace rotviz

@@ -3,7 +3,7 @@
 // ("FILE.elements[2].color: ..."); a reader with the file in an editor wants the line and column.
 #include <string>
 
-namespace rotviz {
+namespace rotviz::scene {
 
 /// "line L, column C" (from 1) where the value at `path` begins in the JSON `text`; `path` is a
 /// chain of ".key" and "[index]" steps (".elements[2].color"). Empty when the text holds no
@@ -18,4 +18,4 @@ std::string json_location(const std::string& text, const std::string& path);
 std::string with_location(const std::string& message, const std::string& origin,
                           const std::string& text);
 
-}  // namespace rotviz
+}  // namespace rotviz::scene

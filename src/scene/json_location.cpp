@@ -1,4 +1,4 @@
-#include "app/commands/json_location.hpp"
+#include "scene/json_location.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -6,7 +6,7 @@
 #include <cstdlib>
 #include <string_view>
 
-namespace rotviz {
+namespace rotviz::scene {
 namespace {
 
 class Scanner {
@@ -183,4 +183,4 @@ std::string with_location(const std::string& message, const std::string& origin,
   return message.substr(0, colon) + " (" + where + ")" + message.substr(colon);
 }
 
-}  // namespace rotviz
+}  // namespace rotviz::scene

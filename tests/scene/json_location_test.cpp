@@ -1,11 +1,11 @@
-// Where a scene error's JSON path points in the file (src/app/commands/json_location).
-#include "app/commands/json_location.hpp"
+// Where a scene error's JSON path points in the file (src/scene/json_location).
+#include "scene/json_location.hpp"
 
 #include <gtest/gtest.h>
 
 #include <string>
 
-namespace rotviz {
+namespace rotviz::scene {
 namespace {
 
 // Strings holding brackets, commas, colons and escaped quotes must not end a value early.
@@ -54,4 +54,4 @@ TEST(JsonLocation, AddsTheLocationAfterThePath) {
 }
 
 }  // namespace
-}  // namespace rotviz
+}  // namespace rotviz::scene

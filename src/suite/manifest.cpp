@@ -1,11 +1,11 @@
-#include "app/test/manifest.hpp"
+#include "suite/manifest.hpp"
 
-#include "app/commands/json_location.hpp"
 #include "figure/supersample.hpp"
 #include "figure/usage_error.hpp"
 #include "output/downsample.hpp"
 #include "output/output_error.hpp"
 #include "scene/json_field.hpp"
+#include "scene/json_location.hpp"
 #include "scene/scene_error.hpp"
 #include "scene/scene_limits.hpp"
 
@@ -70,8 +70,9 @@ void check_keys(const json& j, const std::string& where,
   }
 }
 
-std::string figure_name(const json& v, const std::string& where) {
-  const std::string name = text(v, where);
+}  // namespace
+
+std::string check_figure_name(const std::string& name, const std::string& where) {
   const bool plain = std::all_of(name.begin(), name.end(), [](char c) {
     return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.';
   });
@@ -82,6 +83,12 @@ std::string figure_name(const json& v, const std::string& where) {
                         "the report's files)");
   }
   return name;
+}
+
+namespace {
+
+std::string figure_name(const json& v, const std::string& where) {
+  return check_figure_name(text(v, where), where);
 }
 
 // "set": {"name": value}: a number, true/false, a string (an expression or a choice) or
@@ -243,7 +250,7 @@ std::string located(const std::string& message, const std::string& where, const 
   const bool top = rest.compare(0, 13, "unknown key '") == 0;
   // Read as a scene error, "M.figures[2].size: …" (or "M: unknown key …"), then put back.
   const std::string as_scene = top ? message : where + "." + rest;
-  const std::string placed = with_location(as_scene, where, text);
+  const std::string placed = scene::with_location(as_scene, where, text);
   if (placed == as_scene) return message;
   return top ? placed : prefix + placed.substr(where.size() + 1);
 }
