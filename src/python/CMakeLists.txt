@@ -18,7 +18,7 @@ if(NOT Python3_FOUND OR NOT pybind11_FOUND)
 endif()
 
 set(ROTVIZ_PYTHON_PACKAGE ${PROJECT_BINARY_DIR}/python/rotviz)
-pybind11_add_module(rotviz_python MODULE module.cpp figure_object.cpp)
+pybind11_add_module(rotviz_python MODULE module.cpp figure_object.cpp parameter_table.cpp)
 set_target_properties(rotviz_python PROPERTIES OUTPUT_NAME _rotviz
                       LIBRARY_OUTPUT_DIRECTORY ${ROTVIZ_PYTHON_PACKAGE})
 target_link_libraries(rotviz_python PRIVATE rotviz_python_core rotviz_figure)

@@ -2,6 +2,7 @@
 
 #include "figure/figure.hpp"
 #include "figure/output_format.hpp"
+#include "python/parameter_table.hpp"
 #include "render/render_error.hpp"
 #include "scene/did_you_mean.hpp"
 #include "scene/evaluate.hpp"
@@ -14,6 +15,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <csignal>
@@ -122,6 +124,33 @@ std::string set_text(const scene::ParameterValue& v) {
   return std::get<std::string>(v);
 }
 
+// Sets the keyword arguments `parameters` on `figure`, each checked as `--set` checks it, and
+// records each as the --set that replays it (replacing an earlier one of the same name).
+void set_parameters(Figure& figure, const py::dict& parameters) {
+  for (const auto& [key, value] : parameters) {
+    const std::string name = py::str(key);
+    const scene::ParameterSpec* spec = nullptr;
+    std::vector<std::string> names;
+    for (const scene::ParameterSpec& p : figure.scene.parameters) {
+      names.push_back(p.name);
+      if (p.name == name) spec = &p;
+    }
+    if (!spec) {
+      std::string message = "unknown parameter '" + name + "' of " + figure.scene.name +
+                            scene::did_you_mean(name, names) + "; its parameters:";
+      for (const std::string& n : names) message += " " + n;
+      throw py::type_error(message);
+    }
+    figure.values.set(name, parameter_value(*spec, value));
+    std::vector<std::string>& assignments = figure.source.assignments;
+    const std::string prefix = name + "=";
+    assignments.erase(std::remove_if(assignments.begin(), assignments.end(),
+                                     [&](const std::string& a) { return a.rfind(prefix, 0) == 0; }),
+                      assignments.end());
+    assignments.push_back(prefix + set_text(figure.values.get(name)));
+  }
+}
+
 Figure make_figure(const py::object& scene_arg, std::optional<int> frame, std::pair<int, int> size,
                    bool transparent, int supersample, const std::string& latex_width,
                    const py::dict& parameters) {
@@ -138,29 +167,13 @@ Figure make_figure(const py::object& scene_arg, std::optional<int> frame, std::p
     source.origin = name;
   }
   Figure figure(std::move(description));
-  for (const auto& [key, value] : parameters) {
-    const std::string name = py::str(key);
-    const scene::ParameterSpec* spec = nullptr;
-    std::vector<std::string> names;
-    for (const scene::ParameterSpec& p : figure.scene.parameters) {
-      names.push_back(p.name);
-      if (p.name == name) spec = &p;
-    }
-    if (!spec) {
-      std::string message = "unknown parameter '" + name + "' of " + figure.scene.name +
-                            scene::did_you_mean(name, names) + "; its parameters:";
-      for (const std::string& n : names) message += " " + n;
-      throw py::type_error(message);
-    }
-    figure.values.set(name, parameter_value(*spec, value));
-    source.assignments.push_back(name + "=" + set_text(figure.values.get(name)));
-  }
+  figure.source = std::move(source);
+  set_parameters(figure, parameters);
   figure.frame = frame;
   figure.size = {size.first, size.second};
   figure.latex_width = latex_width;
   figure.transparent = transparent;
   figure.supersample = supersample;
-  figure.source = std::move(source);
   figure_frame(figure, "frame");  // a frame out of range or a size beyond the limits: now
   return figure;
 }
@@ -207,6 +220,17 @@ void save(const Figure& figure, const std::filesystem::path& path, bool latex) {
                                : VectorFormat::pdf,
                  python_stop);
   }
+}
+
+// A copy of `figure` with some parameters set anew and, unless `keep_frame`, another frame
+// (nullopt: the still).
+Figure changed(const Figure& figure, std::optional<int> frame, bool keep_frame,
+               const py::dict& parameters) {
+  Figure copy = figure;
+  set_parameters(copy, parameters);
+  if (!keep_frame) copy.frame = frame;
+  figure_frame(copy, "frame");
+  return copy;
 }
 
 int frames_of(const Figure& figure) {
@@ -258,6 +282,16 @@ void bind_figure(py::module_& m) {
       .def("save", &save, py::arg("path"), py::arg("latex"))
       .def("animate", &animate, py::arg("path"), py::arg("frames"), py::arg("fps"),
            py::arg("progress"))
+      .def("changed", &changed, py::arg("frame"), py::arg("keep_frame"), py::arg("parameters"))
+      .def("describe",
+           [](const Figure& f) {
+             py::dict d;
+             d["name"] = f.scene.name;
+             d["title"] = f.scene.title;
+             d["description"] = f.scene.description;
+             d["parameters"] = parameter_table(f.scene.parameters, &f.values);
+             return d;
+           })
       .def_property_readonly("frames", &frames_of)
       .def_property_readonly("frame", [](const Figure& f) { return figure_frame(f, "frame"); })
       .def_property_readonly(

@@ -9,6 +9,7 @@
 #include "output/png.hpp"
 #include "python/convert_arrays.hpp"
 #include "python/figure_object.hpp"
+#include "python/parameter_table.hpp"
 #include "render/render_error.hpp"
 #include "scene/parameter.hpp"
 #include "scene/preset.hpp"
@@ -95,33 +96,13 @@ py::array load(const std::string& path) {
   return a;
 }
 
-py::object value_of(const scene::ParameterValue& v) {
-  if (const double* d = std::get_if<double>(&v)) return py::float_(*d);
-  if (const bool* b = std::get_if<bool>(&v)) return py::bool_(*b);
-  if (const auto* x = std::get_if<Eigen::Vector3d>(&v))
-    return py::make_tuple((*x)[0], (*x)[1], (*x)[2]);
-  return py::str(std::get<std::string>(v));
-}
-
 py::dict describe(const std::string& name) {
   const scene::SceneDescription s = scene::load_scene(name);
-  py::list parameters;
-  for (const scene::ParameterSpec& p : s.parameters) {
-    py::dict d;
-    d["name"] = p.name;
-    d["type"] = scene::to_string(p.type);
-    d["default"] = value_of(p.default_value);
-    d["description"] = p.description;
-    d["min"] = p.min ? py::object(py::float_(*p.min)) : py::none();
-    d["max"] = p.max ? py::object(py::float_(*p.max)) : py::none();
-    d["choices"] = p.choices;
-    parameters.append(d);
-  }
   py::dict d;
   d["name"] = s.name;
   d["title"] = s.title;
   d["description"] = s.description;
-  d["parameters"] = parameters;
+  d["parameters"] = parameter_table(s.parameters);
   return d;
 }
 

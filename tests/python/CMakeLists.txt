@@ -20,3 +20,11 @@ add_test(NAME python.docs
           ${PROJECT_SOURCE_DIR}/docs/python.md)
 set_tests_properties(python.docs PROPERTIES
   ENVIRONMENT "${ROTVIZ_TEST_ENV};PYTHONPATH=${PROJECT_BINARY_DIR}/python" TIMEOUT 300)
+
+# rotviz in Jupyter (issue 27, items 1-2): inline figures, videos and the sliders driven from
+# Python (test_notebook.py, no browser).
+add_test(NAME python.notebook
+  COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_notebook.py)
+set_tests_properties(python.notebook PROPERTIES
+  ENVIRONMENT "${ROTVIZ_TEST_ENV};PYTHONPATH=${PROJECT_BINARY_DIR}/python;ROTVIZ=$<TARGET_FILE:rotviz>"
+  TIMEOUT 300)

@@ -19,7 +19,7 @@ from ._rotviz import (Error, InputError, OutputError, RenderError, SceneError, U
 
 __all__ = ["Error", "Figure", "InputError", "OutputError", "RenderError", "SceneError", "UsageError",
            "convert",
-           "describe", "diff", "exp", "hat", "load_png", "log", "presets", "vee"]
+           "describe", "diff", "exp", "hat", "interact", "load_png", "log", "presets", "show", "vee"]
 
 # The trailing shape of one rotation in each kind.
 _SHAPES = {"matrix": (3, 3), "quat": (4,), "rotvec": (3,), "euler": (3,)}
@@ -94,6 +94,9 @@ def _shape_out(out, kind, single):
     return shaped[0] if single else shaped
 
 
+# Figure.changed without frame=: the copy keeps the figure's frame.
+_KEEP = object()
+
 # The one GL context of the process goes before the interpreter does.
 _atexit.register(_close_renderer)
 
@@ -165,16 +168,59 @@ class Figure:
         written stay complete, a video is not written. Returns the number of frames rendered."""
         return self._figure.animate(path, frames, fps, progress)
 
+    def changed(self, *, frame=_KEEP, **parameters):
+        """A copy of this figure with some parameters set anew (checked as the constructor
+        checks them) and, when given, another frame (None: the still)."""
+        copy = Figure.__new__(Figure)
+        keep = frame is _KEEP
+        copy._figure = self._figure.changed(None if keep else frame, keep, parameters)
+        return copy
+
+    def describe(self):
+        """The scene's name, title, description and parameters as ``rotviz.describe`` gives them,
+        each parameter also with the ``"value"`` this figure gives it."""
+        return self._figure.describe()
+
+    def svg(self):
+        """The figure as SVG, an object that Jupyter shows as vector graphics (``_repr_svg_``);
+        its ``data`` are the bytes ``save("x.svg")`` writes. A figure itself shows as PNG."""
+        from . import notebook
+        return notebook.svg(self)
+
+    def video(self, *, frames=None, fps=None, format="mp4"):
+        """The animation (all frames, or ``frames=(begin, end)``, end excluded) as an object that
+        Jupyter shows inline as an HTML5 ``<video>``: the MP4 (H.264; ``format="webm"``: VP9)
+        embedded as base64, with this figure's still as its poster and fallback image. Its
+        ``data`` are the video's bytes, ``save(path)`` writes them. Refused beyond 20 MiB."""
+        from . import notebook
+        return notebook.video(self, frames, fps, format)
+
     def _repr_png_(self):
-        import io
-        import os
-        import tempfile
-        with tempfile.TemporaryDirectory() as d:
-            path = os.path.join(d, "figure.png")
-            self.save(path)
-            with open(path, "rb") as f:
-                return f.read()
+        from . import notebook
+        return notebook.png_bytes(self)
 
     def __repr__(self):
         w, h = self.size
         return f"<rotviz.Figure {self.name!r} frame {self.frame} of {self.frames}, {w}x{h}>"
+
+
+def show(scene, *, video=False, vector=False, frames=None, size=(640, 360), **arguments):
+    """A quick look in Jupyter: ``rotviz.show("euler-gimbal", distance=0)`` shows the figure
+    ``Figure(scene, size=size, **arguments)`` (or a Figure given as ``scene``) as PNG; with
+    ``vector=True`` as SVG; with ``video=True`` its animation (``frames``) as an inline video.
+    Outside IPython it writes the file to a temporary folder and prints its path."""
+    from . import notebook
+    notebook.show(scene, video=video, vector=vector, frames=frames, size=size, **arguments)
+
+
+def interact(scene, *, controls=None, size=(480, 270), continuous=True, **arguments):
+    """Sliders in Jupyter: a panel of widgets (ipywidgets) for the scene's parameters (or those
+    named in ``controls``; ``rotviz.describe`` gives their ranges) and its frame, over the
+    figure's image. Each change renders the figure off-screen in this process and replaces the
+    image. ``scene``: a preset's name, a path, a dict (then ``size`` and ``arguments`` as
+    Figure's) or a Figure. ``continuous``: render while a slider is dragged (else on release).
+    Returns a ``rotviz.notebook.Interactive`` (``controls``, ``image``, ``figure``); without
+    ipywidgets, prints one line saying so and returns the still Figure."""
+    from . import notebook
+    return notebook.interact(scene, controls=controls, size=size, continuous=continuous,
+                             **arguments)
