@@ -32,7 +32,8 @@ packages=(
 # (dpkg-shlibdeps) and man-db for the package and its test, python3-pil, python3-jsonschema and
 # chromium for rotviz test's report tests, librsvg2-bin, poppler-utils and TeX Live for the
 # vector figures' tests, libxml2-utils (xmllint) for the hardening tests' XML checks; pybind11,
-# Python's headers and pytest for the Python module (src/python) and its suites.
+# Python's headers and pytest for the Python module (src/python) and its suites; nbclient,
+# ipykernel, nbconvert, nbformat and ipywidgets for the notebook tests (examples/lecture.ipynb).
 if ((tests)); then
   packages+=(
     xvfb xauth
@@ -43,6 +44,7 @@ if ((tests)); then
     python3-pil python3-jsonschema chromium
     librsvg2-bin poppler-utils texlive-latex-base texlive-pictures libxml2-utils
     pybind11-dev python3-dev python3-pytest
+    python3-nbclient python3-ipykernel python3-nbconvert python3-nbformat python3-ipywidgets
   )
 fi
 

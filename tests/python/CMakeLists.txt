@@ -22,9 +22,14 @@ set_tests_properties(python.docs PROPERTIES
   ENVIRONMENT "${ROTVIZ_TEST_ENV};PYTHONPATH=${PROJECT_BINARY_DIR}/python" TIMEOUT 300)
 
 # rotviz in Jupyter (issue 27, items 1-2): inline figures, videos and the sliders driven from
-# Python (test_notebook.py, no browser).
-add_test(NAME python.notebook
-  COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_notebook.py)
-set_tests_properties(python.notebook PROPERTIES
-  ENVIRONMENT "${ROTVIZ_TEST_ENV};PYTHONPATH=${PROJECT_BINARY_DIR}/python;ROTVIZ=$<TARGET_FILE:rotviz>"
-  TIMEOUT 300)
+# Python (test_notebook.py, no browser); examples/lecture.ipynb executed in a python3 kernel by
+# nbclient and exported to HTML (test_lecture_notebook.py; about 15 s, skipped without Debian's
+# python3-nbclient). PYDEVD_DISABLE_FILE_VALIDATION: ipykernel's debugger warns on stderr otherwise.
+foreach(_suite notebook lecture_notebook)
+  add_test(NAME python.${_suite}
+    COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider
+            ${CMAKE_CURRENT_SOURCE_DIR}/test_${_suite}.py)
+  set_tests_properties(python.${_suite} PROPERTIES
+    ENVIRONMENT "${ROTVIZ_TEST_ENV};PYTHONPATH=${PROJECT_BINARY_DIR}/python;ROTVIZ=$<TARGET_FILE:rotviz>;ROTVIZ_SOURCE=${PROJECT_SOURCE_DIR};PYDEVD_DISABLE_FILE_VALIDATION=1"
+    TIMEOUT 300)
+endforeach()

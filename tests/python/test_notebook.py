@@ -42,8 +42,13 @@ def test_svg_only_when_asked_for(tmp_path):
     vector = fig.svg()
     fig.save(str(tmp_path / "saved.svg"))
     assert vector.data == (tmp_path / "saved.svg").read_bytes()
-    assert vector._repr_svg_() == vector.data.decode("utf-8")
-    assert "<svg" in vector._repr_svg_()
+    # Shown from the <svg> element on (no XML declaration, which HTML exports refuse).
+    text = vector.data.decode("utf-8")
+    assert text.startswith("<?xml") and vector._repr_svg_() == text[text.index("<svg"):]
+    # And as an <img> with the SVG as a data URL, which HTML exports keep.
+    image = re.fullmatch(f'<img width="{SIZE[0]}" height="{SIZE[1]}" alt="[^"]*" '
+                         r'src="data:image/svg\+xml;base64,([^"]+)">', vector._repr_html_())
+    assert image and base64.b64decode(image.group(1)) == vector.data
     vector.save(str(tmp_path / "again.svg"))
     assert (tmp_path / "again.svg").read_bytes() == vector.data
 

@@ -40,16 +40,31 @@ def _data_url(mime, data):
 
 
 class SVG:
-    """A figure as SVG (``Figure.svg()``): shown as vector graphics in Jupyter (``_repr_svg_``).
+    """A figure as SVG (``Figure.svg()``): shown as vector graphics in Jupyter.
+
+    Its outputs are the SVG itself (``_repr_svg_``, image/svg+xml) and an ``<img>`` holding it as
+    a data URL (``_repr_html_``, text/html), which frontends show first. The ``<img>`` is what
+    survives nbconvert 6.5's HTML export (Debian 12's), which passes every image/svg+xml output
+    through an HTML cleaner that strips the SVG's elements and leaves a blank area
+    (jupyter/nbconvert#1849).
 
     ``data`` holds the bytes ``Figure.save("x.svg")`` writes; ``save(path)`` writes them.
     """
 
-    def __init__(self, data):
-        self.data = data
+    def __init__(self, data, size):
+        self.data, self.size = data, size
 
     def _repr_svg_(self):
-        return self.data.decode("utf-8")
+        # From the <svg> element on, as IPython.display.SVG gives it: an XML declaration inside
+        # HTML is refused by nbconvert's HTML export (lxml: "Unicode strings with encoding
+        # declaration are not supported").
+        text = self.data.decode("utf-8")
+        return text[text.index("<svg"):]
+
+    def _repr_html_(self):
+        width, height = self.size
+        return (f'<img width="{width}" height="{height}" alt="a rotviz figure (SVG)" '
+                f'src="{_data_url("image/svg+xml", self.data)}">')
 
     def save(self, path):
         """Writes the SVG to path (atomically: a temporary file renamed into place)."""
@@ -106,7 +121,7 @@ def _write_atomically(path, data):
 
 def svg(figure):
     """Figure.svg(): the figure as an SVG object."""
-    return SVG(_file_bytes(figure.save, ".svg"))
+    return SVG(_file_bytes(figure.save, ".svg"), figure.size)
 
 
 def video(figure, frames=None, fps=None, format="mp4"):
