@@ -89,3 +89,20 @@ def test_the_executed_notebook_exports_to_html(executed):
     assert page.count('src="data:image/png;base64,') >= 3
     assert 'src="data:image/svg+xml;base64,' in page  # not the blank that nbconvert 6.5 makes
     # of image/svg+xml outputs
+
+
+def test_nbconvert_executes_it_without_widgets(tmp_path):
+    """The command docs/notebooks.md gives for a static copy: nbconvert --execute (nbclient 0.7,
+    which stops at an ipywidgets 6 widget) with ROTVIZ_WIDGETS=0, the sliders' stand-ins."""
+    import subprocess
+    import sys
+    pytest.importorskip("nbconvert")
+    for name in ("lecture.ipynb", "tum-fr1-xyz-first200.txt"):
+        shutil.copy(os.path.join(EXAMPLES, name), tmp_path)
+    subprocess.run([sys.executable, "-m", "nbconvert", "--to", "html", "--execute",
+                    f"--ExecutePreprocessor.timeout={CELL_TIMEOUT}", "lecture.ipynb"],
+                   cwd=tmp_path, env=dict(os.environ, ROTVIZ_WIDGETS="0"), check=True,
+                   capture_output=True, timeout=4 * CELL_TIMEOUT)
+    page = (tmp_path / "lecture.html").read_text()
+    assert "rotviz.interact: ROTVIZ_WIDGETS=0, so this is the still figure" in page
+    assert page.count("<video ") >= 3 and page.count('src="data:image/png;base64,') >= 4

@@ -140,8 +140,18 @@ def test_changed_and_describe(tmp_path):
         fig.changed(frame=10 ** 6)
 
 
-def test_sliders_render_the_figure_at_their_values(tmp_path):
-    pytest.importorskip("ipywidgets")
+@pytest.fixture(params=["ipywidgets", "stand-ins"])
+def widgets(request, monkeypatch):
+    """Each slider test twice: with ipywidgets, and with the stand-ins that rotviz.interact uses
+    where there are no widgets (ROTVIZ_WIDGETS=0), which take values from code all the same."""
+    if request.param == "ipywidgets":
+        pytest.importorskip("ipywidgets")
+    else:
+        monkeypatch.setenv("ROTVIZ_WIDGETS", "0")
+    return request.param
+
+
+def test_sliders_render_the_figure_at_their_values(tmp_path, widgets):
     panel = rotviz.interact("euler-gimbal", size=SIZE)
     names = [p["name"] for p in rotviz.describe("euler-gimbal")["parameters"]
              if "." not in p["name"] and p["name"] not in ("labels", "title", "readout")]
@@ -175,8 +185,7 @@ def test_sliders_render_the_figure_at_their_values(tmp_path):
     np.testing.assert_array_equal(decode_png(tmp_path, panel.image.value), direct.render())
 
 
-def test_a_refused_value_keeps_the_image_and_says_why(tmp_path):
-    pytest.importorskip("ipywidgets")
+def test_a_refused_value_keeps_the_image_and_says_why(tmp_path, widgets):
     panel = rotviz.interact("rotating-frame", size=SIZE, controls=["axis"])
     assert list(panel.controls) == ["axis", "frame"]
     x, y, z = panel.controls["axis"].children
@@ -193,8 +202,7 @@ def test_a_refused_value_keeps_the_image_and_says_why(tmp_path):
         rotviz.interact("rotating-frame", controls=["axes"])
 
 
-def test_interact_on_a_figure_keeps_its_values(tmp_path):
-    pytest.importorskip("ipywidgets")
+def test_interact_on_a_figure_keeps_its_values(tmp_path, widgets):
     fig = rotviz.Figure("euler-gimbal", size=SIZE, frame=3, sequence="ZYX")
     panel = rotviz.interact(fig, controls=["distance", "camera.azimuth"])
     assert panel.controls["frame"].value == 3
@@ -204,13 +212,28 @@ def test_interact_on_a_figure_keeps_its_values(tmp_path):
     np.testing.assert_array_equal(decode_png(tmp_path, panel.image.value), direct.render())
 
 
+def test_a_panel_shows_its_widgets_or_else_its_figure(widgets, monkeypatch):
+    display = pytest.importorskip("IPython.display")
+    shown = []
+    monkeypatch.setattr(display, "display", shown.append)
+    panel = rotviz.interact("euler-gimbal", size=SIZE, controls=["distance"])
+    panel._ipython_display_()
+    if widgets == "ipywidgets":
+        assert panel.without is None and shown == [panel.widget]
+        assert panel.image in panel.widget.children
+    else:
+        assert panel.without == "ROTVIZ_WIDGETS=0" and shown == [panel.figure]
+
+
 def test_without_ipywidgets_a_still_and_one_line():
     script = ("import sys; sys.modules['ipywidgets'] = None\n"
               "import rotviz\n"
-              "shown = rotviz.interact('euler-gimbal', size=(320, 180))\n"
-              "print(repr(shown))\n")
+              "panel = rotviz.interact('euler-gimbal', size=(320, 180))\n"
+              "panel.controls['distance'].value = 10.0\n"
+              "print(panel.figure.parameters()['distance'])\n")
     out = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True,
                          check=True).stdout.splitlines()
     assert out == ["rotviz.interact: ipywidgets is not installed (Debian: python3-ipywidgets), "
-                   "so this is the still figure without sliders",
-                   repr(rotviz.Figure("euler-gimbal", size=(320, 180)))]
+                   "so this is the still figure without sliders (its controls take values from "
+                   "code)",
+                   rotviz.Figure("euler-gimbal", distance="10*deg").parameters()["distance"]]

@@ -231,6 +231,68 @@ def _observe(control, callback):
         c.observe(callback, names="value")
 
 
+class _Plain:
+    """A stand-in for an ipywidgets control where there are none: a value that calls its
+    observers when it changes, and the other traits as plain attributes."""
+
+    def __init__(self, value=None, **traits):
+        self.__dict__.update(traits)
+        self._value, self._observers = value, []
+
+    @property
+    def value(self):
+        return self._value
+
+    @value.setter
+    def value(self, new):
+        old, self._value = self._value, self._checked(new)
+        if self._value != old:
+            for callback in list(self._observers):
+                callback({"name": "value", "old": old, "new": self._value, "owner": self})
+
+    def _checked(self, new):
+        options = self.__dict__.get("options")
+        if options is not None and new not in options:
+            raise ValueError(f"{new!r} is not one of {', '.join(map(str, options))}")
+        return new
+
+    def observe(self, callback, names="value"):
+        self._observers.append(callback)
+
+
+class _PlainSlider(_Plain):
+    """A stand-in slider: its value kept within [min, max], as ipywidgets keeps it."""
+
+    def __init__(self, value=None, max=None, **traits):
+        self._max = max
+        super().__init__(value, **traits)
+
+    def _checked(self, new):
+        return min(max(new, self.min), self._max)
+
+    @property
+    def max(self):
+        return self._max
+
+    @max.setter
+    def max(self, new):
+        self._max = new
+        self.value = self._value  # clamped, observers called, as ipywidgets does
+
+
+class _PlainBox:
+    def __init__(self, children):
+        self.children = tuple(children)
+
+
+class _PlainWidgets:
+    """The ipywidgets names Interactive uses, as stand-ins without a frontend."""
+    Checkbox = Dropdown = FloatText = BoundedIntText = HTML = Image = _Plain
+    FloatSlider = IntSlider = _PlainSlider
+    HBox = VBox = _PlainBox
+    Play = None
+
+
 class Interactive:
     """Sliders for a figure's parameters and frame over its image (``rotviz.interact``).
 
@@ -242,10 +304,13 @@ class Interactive:
     controls: the widgets by parameter name, and ``"frame"`` for the frame slider (when the scene
       has more than one frame); set a widget's ``value`` from Python to drive it.
     image: the ipywidgets.Image shown; widget: the whole panel (an ipywidgets.VBox).
+    without: why there are no widgets (ipywidgets missing, ROTVIZ_WIDGETS=0), or None. Then the
+      controls are plain stand-ins that take values from code all the same, and the panel shows
+      as the figure's still image.
     """
 
-    def __init__(self, widgets, figure, names, continuous):
-        self.figure = figure
+    def __init__(self, widgets, figure, names, continuous, without=None):
+        self.figure, self.without = figure, without
         self._updating = False
         self._table = {p["name"]: p for p in figure.describe()["parameters"]}
         unknown = [n for n in names if n not in self._table]
@@ -304,7 +369,7 @@ class Interactive:
 
     def _ipython_display_(self, **kwargs):
         from IPython.display import display
-        display(self.widget)
+        display(self.figure if self.without else self.widget)
 
     def __repr__(self):
         return (f"<rotviz.Interactive {self.figure.name!r}: "
@@ -317,12 +382,17 @@ def interact(scene, *, controls=None, size=(480, 270), continuous=True, **argume
     figure = scene if isinstance(scene, Figure) else Figure(scene, size=size, **arguments)
     if isinstance(scene, Figure) and arguments:
         figure = figure.changed(**arguments)
-    try:
-        import ipywidgets
-    except ImportError:
-        print("rotviz.interact: ipywidgets is not installed (Debian: python3-ipywidgets), so "
-              "this is the still figure without sliders")
-        return figure
+    widgets, without = _PlainWidgets, None
+    if os.environ.get("ROTVIZ_WIDGETS") == "0":
+        without = "ROTVIZ_WIDGETS=0"
+    else:
+        try:
+            import ipywidgets as widgets
+        except ImportError:
+            without = "ipywidgets is not installed (Debian: python3-ipywidgets)"
+    if without:
+        print(f"rotviz.interact: {without}, so this is the still figure without sliders (its "
+              "controls take values from code)")
     table = figure.describe()["parameters"]
     names = list(controls) if controls is not None else _default_controls(table)
-    return Interactive(ipywidgets, figure, names, continuous)
+    return Interactive(widgets, figure, names, continuous, without)
