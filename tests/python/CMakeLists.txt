@@ -33,3 +33,9 @@ foreach(_suite notebook lecture_notebook)
     ENVIRONMENT "${ROTVIZ_TEST_ENV};PYTHONPATH=${PROJECT_BINARY_DIR}/python;ROTVIZ=$<TARGET_FILE:rotviz>;ROTVIZ_SOURCE=${PROJECT_SOURCE_DIR};PYDEVD_DISABLE_FILE_VALIDATION=1"
     TIMEOUT 300)
 endforeach()
+# docs/notebooks.md's examples, as python.docs runs docs/python.md's.
+add_test(NAME python.docs_notebooks
+  COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider --doctest-glob=notebooks.md
+          ${PROJECT_SOURCE_DIR}/docs/notebooks.md)
+set_tests_properties(python.docs_notebooks PROPERTIES
+  ENVIRONMENT "${ROTVIZ_TEST_ENV};PYTHONPATH=${PROJECT_BINARY_DIR}/python" TIMEOUT 300)
