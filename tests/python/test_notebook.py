@@ -104,7 +104,11 @@ def test_show_displays_in_ipython(monkeypatch):
     assert rotviz.show("euler-gimbal", first=0.2) is None
     assert rotviz.show("rotating-frame", vector=True) is None
     assert rotviz.show("rotating-frame", video=True, frames=(0, 2), size=SIZE) is None
-    figure, vector, clip = shown
+    given = rotviz.Figure("euler-gimbal", size=SIZE)
+    assert rotviz.show(given) is None and rotviz.show(given, first=0.2) is None
+    figure, vector, clip, same, changed = shown
+    assert same is given and changed.size == SIZE
+    assert changed.parameters()["first"] == figure.parameters()["first"]
     assert isinstance(figure, rotviz.Figure) and figure.size == (640, 360)
     assert figure.parameters()["first"] == rotviz.Figure("euler-gimbal", first=0.2).parameters()[
         "first"]
@@ -114,7 +118,8 @@ def test_show_displays_in_ipython(monkeypatch):
 def test_show_outside_ipython_writes_the_file(tmp_path):
     out = subprocess.run([sys.executable, "-c", "import rotviz; rotviz.show('rotating-frame', "
                           "size=(320, 180))"], capture_output=True, text=True, check=True).stdout
-    match = re.fullmatch(r"rotviz.show: not in IPython, so the figure was written to (\S+)\n", out)
+    match = re.fullmatch(
+        r"rotviz.show: not in IPython, so the figure was written to (\S+/figure\.png)\n", out)
     assert match, out
     np.testing.assert_array_equal(rotviz.load_png(match.group(1)),
                                   rotviz.Figure("rotating-frame", size=SIZE).render())

@@ -19,7 +19,8 @@ from ._rotviz import (Error, InputError, OutputError, RenderError, SceneError, U
 
 __all__ = ["Error", "Figure", "InputError", "OutputError", "RenderError", "SceneError", "UsageError",
            "convert",
-           "describe", "diff", "exp", "hat", "interact", "load_png", "log", "presets", "show", "vee"]
+           "describe", "diff", "exp", "hat", "interact", "load_png", "log", "presets", "show",
+           "vee"]
 
 # The trailing shape of one rotation in each kind.
 _SHAPES = {"matrix": (3, 3), "quat": (4,), "rotvec": (3,), "euler": (3,)}

@@ -154,12 +154,15 @@ def show(scene, *, video=False, vector=False, frames=None, size=(640, 360), **ar
 
     video: show the animation (``frames``, default all) as an inline video instead of the still.
     vector: show the still as SVG instead of PNG.
-    Outside IPython (a plain script) the PNG is written to a temporary folder and its path
+    scene may be a Figure (its size; arguments then change its parameters, as Figure.changed).
+    Outside IPython (a plain script) the file is written to a new temporary folder and its path
     printed. Returns nothing (so a notebook cell shows the figure once).
     """
     from . import Figure
-    figure = scene if isinstance(scene, Figure) and not arguments else Figure(
-        scene, size=size, **arguments)
+    if isinstance(scene, Figure):
+        figure = scene.changed(**arguments) if arguments else scene
+    else:
+        figure = Figure(scene, size=size, **arguments)
     if video:
         shown = figure.video(frames=frames)
     elif vector:
@@ -171,7 +174,7 @@ def show(scene, *, video=False, vector=False, frames=None, size=(640, 360), **ar
         display(shown)
         return
     folder = tempfile.mkdtemp(prefix="rotviz-show-")
-    path = os.path.join(folder, figure.name + (".mp4" if video else ".svg" if vector else ".png"))
+    path = os.path.join(folder, "figure" + (".mp4" if video else ".svg" if vector else ".png"))
     if video or vector:
         shown.save(path)
     else:
