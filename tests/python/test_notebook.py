@@ -242,3 +242,16 @@ def test_without_ipywidgets_a_still_and_one_line():
                    "so this is the still figure without sliders (its controls take values from "
                    "code)",
                    rotviz.Figure("euler-gimbal", distance="10*deg").parameters()["distance"]]
+
+
+def test_sliders_over_a_figure_of_numpy_rotations(tmp_path, widgets):
+    # A figure made from arrays (data=): its copies at new values keep the track.
+    times = np.linspace(0.0, 1.0, 11)
+    rotations = np.array([rotviz.exp([0.0, 0.0, 2.0 * t]) for t in times])
+    fig = rotviz.Figure("trajectory", size=SIZE, data=rotviz.track(times, rotations))
+    panel = rotviz.interact(fig, controls=["sequence"])
+    panel.controls["frame"].value = 12
+    panel.controls["sequence"].value = "ZYZ"
+    direct = rotviz.Figure("trajectory", size=SIZE, data=rotviz.track(times, rotations), frame=12,
+                           sequence="ZYZ")
+    np.testing.assert_array_equal(decode_png(tmp_path, panel.image.value), direct.render())
