@@ -4,12 +4,14 @@
 #include "figure/output_format.hpp"
 #include "figure/scene_files.hpp"
 #include "python/parameter_table.hpp"
+#include "python/scene_error_place.hpp"
 #include "python/track_object.hpp"
 #include "render/render_error.hpp"
 #include "scene/did_you_mean.hpp"
 #include "scene/evaluate.hpp"
 #include "scene/preset.hpp"
 #include "scene/scene_error.hpp"
+#include "scene/scene_limits.hpp"
 
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
@@ -21,6 +23,8 @@
 #include <cctype>
 #include <charconv>
 #include <csignal>
+#include <fstream>
+#include <sstream>
 
 #include <memory>
 #include <mutex>
@@ -158,6 +162,37 @@ void set_parameters(Figure& figure, const py::dict& parameters) {
   }
 }
 
+bool is_scene_file(const std::string& name) {
+  std::error_code ec;
+  return std::filesystem::is_regular_file(name, ec);
+}
+
+// A scene file's JSON read again for an error's place (only then); empty when it is no file or
+// beyond the scene size limit (then the error was about that).
+std::string scene_file_text(const std::string& name) {
+  std::error_code ec;
+  if (!is_scene_file(name) || std::filesystem::file_size(name, ec) > scene::kMaxSceneFileBytes ||
+      ec)
+    return "";
+  std::ifstream in(name, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// A scene error found while a figure is drawn (an expression evaluated at a frame), placed in
+// its scene's text; other errors pass unchanged.
+template <class Work>
+auto placed_in_scene(const Figure& figure, Work&& work) {
+  try {
+    return work();
+  } catch (const PlacedSceneError&) {
+    throw;
+  } catch (const scene::SceneError& e) {
+    throw placed(e, figure.scene.origin, figure.scene.source, is_scene_file(figure.scene.origin));
+  }
+}
+
 // The data files a figure's scene reads: a scene file's own (confined to its folder), the arrays
 // of tracks= by name, and data= (a Track, or a log file's path, as --data) replacing every data
 // track's log.
@@ -166,8 +201,7 @@ scene::DataFiles data_files(const py::object& scene_arg, const py::object& data,
   scene::DataFiles files;
   if (!py::isinstance<py::dict>(scene_arg)) {
     const std::string name = py::str(py::module_::import("os").attr("fspath")(scene_arg));
-    std::error_code ec;
-    if (std::filesystem::is_regular_file(name, ec)) files = confined_data_files(name);
+    if (is_scene_file(name)) files = confined_data_files(name);
   } else {
     files.refusal =
         "a scene given as a dict has no folder to read a data file from: give the "
@@ -199,11 +233,19 @@ Figure make_figure(const py::object& scene_arg, std::optional<int> frame,
   if (py::isinstance<py::dict>(scene_arg)) {
     const std::string text =
         py::module_::import("json").attr("dumps")(scene_arg).cast<std::string>();
-    description = scene::parse_scene(text, "<dict>", files);
+    try {
+      description = scene::parse_scene(text, "<dict>", files);
+    } catch (const scene::SceneError& e) {
+      throw placed(e, "<dict>", text, false);
+    }
     source.origin = description.name;
   } else {
     const std::string name = py::str(py::module_::import("os").attr("fspath")(scene_arg));
-    description = scene::load_scene(name, files);
+    try {
+      description = scene::load_scene(name, files);
+    } catch (const scene::SceneError& e) {
+      throw placed(e, name, scene_file_text(name), is_scene_file(name));
+    }
     source.origin = name;
   }
   const auto& rotation_tracks = description.timeline.rotation_tracks;
@@ -248,7 +290,8 @@ py::array render(const Figure& figure) {
   {
     py::gil_scoped_release unlocked;
     auto held = renderers().lock();
-    image = render_image(renderers().renderer(), figure, python_stop);
+    image = placed_in_scene(
+        figure, [&] { return render_image(renderers().renderer(), figure, python_stop); });
   }
   return to_array(std::move(image));
 }

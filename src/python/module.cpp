@@ -11,6 +11,7 @@
 #include "python/figure_object.hpp"
 #include "python/golden_check.hpp"
 #include "python/parameter_table.hpp"
+#include "python/scene_error_place.hpp"
 #include "python/track_object.hpp"
 #include "render/render_error.hpp"
 #include "scene/parameter.hpp"
@@ -119,7 +120,7 @@ PYBIND11_MODULE(_rotviz, m) {
   // newest first, so the base (any other C++ runtime_error) is registered first.
   static py::exception<std::runtime_error> error(m, "Error", PyExc_RuntimeError);
   py::register_exception<so3::InputError>(m, "InputError", error.ptr());
-  py::register_exception<scene::SceneError>(m, "SceneError", error.ptr());
+  python::register_scene_error(m, error);
   py::register_exception<RenderError>(m, "RenderError", error.ptr());
   py::register_exception<OutputError>(m, "OutputError", error.ptr());
   // A request that cannot be carried out (a frame out of range, options that do not go

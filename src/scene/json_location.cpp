@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <cstdlib>
 #include <string_view>
+#include <utility>
 
 namespace rotviz::scene {
 namespace {
@@ -119,8 +120,8 @@ std::size_t value_offset(const std::string& text, const std::string& path) {
   return s.at();
 }
 
-std::string line_column(const std::string& text, std::size_t offset) {
-  std::size_t line = 1, column = 1;
+std::pair<int, int> line_and_column(const std::string& text, std::size_t offset) {
+  int line = 1, column = 1;
   for (std::size_t k = 0; k < offset && k < text.size(); ++k) {
     if (text[k] == '\n') {
       ++line;
@@ -129,6 +130,11 @@ std::string line_column(const std::string& text, std::size_t offset) {
       ++column;  // bytes, as the parser's own "malformed JSON at line L, column C" counts them
     }
   }
+  return {line, column};
+}
+
+std::string line_column(const std::string& text, std::size_t offset) {
+  const auto [line, column] = line_and_column(text, offset);
   return "line " + std::to_string(line) + ", column " + std::to_string(column);
 }
 
@@ -161,13 +167,13 @@ std::string json_location(const std::string& text, const std::string& path) {
   return offset == std::string::npos ? "" : line_column(text, offset);
 }
 
-std::string with_location(const std::string& message, const std::string& origin,
-                          const std::string& text) {
-  if (message.compare(0, origin.size(), origin) != 0) return message;
+std::optional<JsonPlace> place_of(const std::string& message, const std::string& origin,
+                                  const std::string& text) {
+  if (message.compare(0, origin.size(), origin) != 0) return std::nullopt;
   const std::size_t colon = message.find(": ", origin.size());
-  if (colon == std::string::npos) return message;
+  if (colon == std::string::npos) return std::nullopt;
   std::string path = message.substr(origin.size(), colon - origin.size());
-  if (!path.empty() && path[0] != '.' && path[0] != '[') return message;
+  if (!path.empty() && path[0] != '.' && path[0] != '[') return std::nullopt;
   // "PATH: unknown key 'K' ...": the place is K's value.
   const std::string unknown = ": unknown key '";
   if (message.compare(colon, unknown.size(), unknown) == 0) {
@@ -176,11 +182,19 @@ std::string with_location(const std::string& message, const std::string& origin,
       path += "." + message.substr(colon + unknown.size(), end - colon - unknown.size());
     }
   }
-  if (path.empty()) return message;
+  if (path.empty()) return std::nullopt;
   const std::size_t offset = value_offset(text, path);
-  if (offset == std::string::npos) return message;
-  const std::string where = line_column(text, token_offset(text, offset, message));
-  return message.substr(0, colon) + " (" + where + ")" + message.substr(colon);
+  if (offset == std::string::npos) return std::nullopt;
+  const auto [line, column] = line_and_column(text, token_offset(text, offset, message));
+  return JsonPlace{path, line, column, colon};
+}
+
+std::string with_location(const std::string& message, const std::string& origin,
+                          const std::string& text) {
+  const std::optional<JsonPlace> place = place_of(message, origin, text);
+  if (!place) return message;
+  return message.substr(0, place->path_end) + " (line " + std::to_string(place->line) +
+         ", column " + std::to_string(place->column) + ")" + message.substr(place->path_end);
 }
 
 }  // namespace rotviz::scene

@@ -17,7 +17,8 @@ endforeach()
 # docs/python.md's examples (">>>" lines) run as doctests and must print what the page shows.
 add_test(NAME python.docs
   COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider --doctest-glob=python.md
-          ${PROJECT_SOURCE_DIR}/docs/python.md)
+          ${PROJECT_SOURCE_DIR}/docs/python.md
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(python.docs PROPERTIES
   ENVIRONMENT "${ROTVIZ_TEST_ENV};PYTHONPATH=${PROJECT_BINARY_DIR}/python" TIMEOUT 300)
 # The pytest plugin rotviz.pytest (issue 27, item 3), run through pytest's own pytester: each

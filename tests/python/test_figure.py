@@ -148,3 +148,35 @@ def test_spawned_workers_render_the_same_figure():
     want = digest("rotating-frame", 2)
     with ctx.Pool(1) as pool:
         assert pool.apply(digest, ("rotating-frame", 2)) == want
+
+
+def test_scene_errors_carry_their_place(tmp_path):
+    """rotviz.SceneError names the file, line, column and JSON path of the value at fault, as
+    `rotviz render` places it, for errors found reading the scene and drawing it."""
+    lines = ['{', '  "name": "bad",', '  "elements": [',
+             '    {"type": "frame", "rotation": {"axis_angle": {"axis": [0, 0, 1], '
+             '"angle": "alpah * 2"}}}', '  ]', '}']
+    path = tmp_path / "bad.json"
+    path.write_text("\n".join(lines) + "\n")
+    column = lines[3].index("alpah") + 1
+    with pytest.raises(rotviz.SceneError) as caught:
+        rotviz.Figure(str(path), size=SIZE).render()
+    e = caught.value
+    assert (e.file, e.path, e.line, e.column) == (
+        str(path), ".elements[0].rotation.axis_angle.angle", 4, column)
+    assert str(e).startswith(f"{path}.elements[0].rotation.axis_angle.angle (line 4, column "
+                             f"{column}): expression 'alpah * 2'")
+    cli = subprocess.run([ROTVIZ, "render", str(path), "-o", str(tmp_path / "x.png")],
+                         capture_output=True, text=True)
+    assert cli.returncode != 0 and f"(line 4, column {column})" in cli.stderr
+    lines[3] = '    {"type": "frame", "colr": "red"}'
+    path.write_text("\n".join(lines) + "\n")
+    with pytest.raises(rotviz.SceneError, match=r"\(line 4, column 31\): unknown key 'colr'") as c:
+        rotviz.Figure(str(path))
+    assert (c.value.path, c.value.line) == (".elements[0].colr", 4)
+    with pytest.raises(rotviz.SceneError) as c:
+        rotviz.Figure({"name": "d", "elements": [{"type": "frame", "colr": 1}]})
+    assert (c.value.file, c.value.path, c.value.line) == (None, ".elements[0].colr", None)
+    with pytest.raises(rotviz.SceneError) as c:
+        rotviz.Figure("no-such-preset")
+    assert (c.value.file, c.value.path, c.value.line, c.value.column) == (None,) * 4
