@@ -27,7 +27,7 @@ target_link_libraries(rotviz_python PRIVATE rotviz_python_core rotviz_suite)
 # The package's Python files beside the compiled part, copied again whenever one changes (a
 # copy made only when the module links would leave the tests running an edited file's old copy).
 file(GLOB ROTVIZ_PYTHON_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/rotviz/*.py
-     ${CMAKE_CURRENT_SOURCE_DIR}/rotviz/*.pyi)
+     ${CMAKE_CURRENT_SOURCE_DIR}/rotviz/*.pyi ${CMAKE_CURRENT_SOURCE_DIR}/rotviz/py.typed)
 set(ROTVIZ_PYTHON_COPIES)
 foreach(_file ${ROTVIZ_PYTHON_FILES})
   get_filename_component(_name ${_file} NAME)

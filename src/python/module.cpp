@@ -119,16 +119,23 @@ PYBIND11_MODULE(_rotviz, m) {
   // One hierarchy: rotviz.Error, and under it one class per layer's error. Translators run
   // newest first, so the base (any other C++ runtime_error) is registered first.
   static py::exception<std::runtime_error> error(m, "Error", PyExc_RuntimeError);
-  py::register_exception<so3::InputError>(m, "InputError", error.ptr());
+  error.doc() = "Every error rotviz raises (a RuntimeError); its kinds are its subclasses.";
+  py::register_exception<so3::InputError>(m, "InputError", error.ptr()).doc() =
+      "A value that is no rotation, or an unknown kind or shape of rotations.";
   python::register_scene_error(m, error);
-  py::register_exception<RenderError>(m, "RenderError", error.ptr());
-  py::register_exception<OutputError>(m, "OutputError", error.ptr());
+  py::register_exception<RenderError>(m, "RenderError", error.ptr()).doc() =
+      "The GL side: no context could be made, or this process was forked after it rendered.";
+  py::register_exception<OutputError>(m, "OutputError", error.ptr()).doc() =
+      "A file that cannot be read or written (nothing already there is damaged).";
   // A request that cannot be carried out (a frame out of range, options that do not go
   // together) is also a ValueError, as Python's own bad arguments are.
   {
     py::tuple bases = py::make_tuple(error, py::handle(PyExc_ValueError));
     static py::object usage = py::reinterpret_steal<py::object>(
-        PyErr_NewException("rotviz._rotviz.UsageError", bases.ptr(), nullptr));
+        PyErr_NewExceptionWithDoc("rotviz._rotviz.UsageError",
+                                  "A request that cannot be carried out (a frame out of range, "
+                                  "options that do not go together); also a ValueError.",
+                                  bases.ptr(), nullptr));
     m.attr("UsageError") = usage;
     py::register_exception_translator([](std::exception_ptr p) {
       try {

@@ -5,7 +5,7 @@ rotviz_add_gtest(python_arrays_test SOURCES convert_arrays_test.cpp LIBS rotviz_
 if(NOT TARGET rotviz_python)
   return()
 endif()
-set(ROTVIZ_PYTHON_SUITES convert math_and_scenes figure tracks)
+set(ROTVIZ_PYTHON_SUITES convert math_and_scenes figure tracks stubs)
 foreach(_suite ${ROTVIZ_PYTHON_SUITES})
   add_test(NAME python.${_suite}
     COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider
