@@ -14,10 +14,12 @@ foreach(_suite ${ROTVIZ_PYTHON_SUITES})
     ENVIRONMENT "${ROTVIZ_TEST_ENV};PYTHONPATH=${PROJECT_BINARY_DIR}/python;ROTVIZ=$<TARGET_FILE:rotviz>;ROTVIZ_SOURCE=${PROJECT_SOURCE_DIR}"
     TIMEOUT 300)
 endforeach()
-# docs/python.md's examples (">>>" lines) run as doctests and must print what the page shows.
+# docs/python.md's and README.md's examples (">>>" lines) run as doctests and must print what
+# the page shows.
 add_test(NAME python.docs
   COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider --doctest-glob=python.md
-          ${PROJECT_SOURCE_DIR}/docs/python.md
+          --doctest-glob=README.md ${PROJECT_SOURCE_DIR}/docs/python.md
+          ${PROJECT_SOURCE_DIR}/README.md
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(python.docs PROPERTIES
   ENVIRONMENT "${ROTVIZ_TEST_ENV};PYTHONPATH=${PROJECT_BINARY_DIR}/python" TIMEOUT 300)
