@@ -18,8 +18,8 @@ if(NOT Python3_FOUND OR NOT pybind11_FOUND)
 endif()
 
 set(ROTVIZ_PYTHON_PACKAGE ${PROJECT_BINARY_DIR}/python/rotviz)
-pybind11_add_module(rotviz_python MODULE module.cpp figure_object.cpp golden_check.cpp
-                    parameter_table.cpp scene_error_place.cpp track_object.cpp)
+pybind11_add_module(rotviz_python MODULE module.cpp diff_statistics.cpp figure_object.cpp
+                    golden_check.cpp parameter_table.cpp scene_error_place.cpp track_object.cpp)
 set_target_properties(rotviz_python PROPERTIES OUTPUT_NAME _rotviz
                       LIBRARY_OUTPUT_DIRECTORY ${ROTVIZ_PYTHON_PACKAGE})
 target_link_libraries(rotviz_python PRIVATE rotviz_python_core rotviz_suite)

@@ -5,6 +5,7 @@
 #include "output/atomic_file.hpp"
 #include "output/output_error.hpp"
 #include "output/png.hpp"
+#include "python/diff_statistics.hpp"
 #include "scene/user_text.hpp"
 #include "suite/golden_comparison.hpp"
 #include "suite/report_html.hpp"
@@ -134,18 +135,6 @@ std::string golden_report(const std::string& results, const std::string& title,
   return path;
 }
 
-py::dict statistics(const DiffResult& d) {
-  py::dict s;
-  s["same_size"] = d.same_size;
-  s["identical"] = d.identical;
-  s["largest"] = d.largest;
-  s["beyond"] = d.beyond;
-  s["fraction"] = d.fraction;
-  s["rms"] = d.rms;
-  s["passed"] = d.pass;
-  return s;
-}
-
 }  // namespace
 
 void bind_golden_check(py::module_& m) {
@@ -159,7 +148,7 @@ void bind_golden_check(py::module_& m) {
       .def_property_readonly("updated", [](const GoldenCheck& c) { return c.result.updated; })
       .def_property_readonly("golden", [](const GoldenCheck& c) { return c.spec.golden_label; })
       .def_property_readonly("statistics",
-                             [](const GoldenCheck& c) { return statistics(c.result.diff); })
+                             [](const GoldenCheck& c) { return diff_statistics(c.result.diff); })
       // Why it passed or failed, in the words of `rotviz test`'s line and report.
       .def_property_readonly(
           "explanation",

@@ -8,6 +8,7 @@
 #include "output/output_error.hpp"
 #include "output/png.hpp"
 #include "python/convert_arrays.hpp"
+#include "python/diff_statistics.hpp"
 #include "python/figure_object.hpp"
 #include "python/golden_check.hpp"
 #include "python/parameter_table.hpp"
@@ -79,17 +80,8 @@ Image image_of(const ByteArray& a, const char* name) {
 
 py::dict diff(const ByteArray& actual, const ByteArray& expected, int max_channel,
               double max_fraction) {
-  const DiffResult r = compare(image_of(actual, "actual"), image_of(expected, "expected"),
-                               {max_channel, max_fraction});
-  py::dict d;
-  d["same_size"] = r.same_size;
-  d["identical"] = r.identical;
-  d["largest"] = r.largest;
-  d["beyond"] = r.beyond;
-  d["fraction"] = r.fraction;
-  d["rms"] = r.rms;
-  d["passed"] = r.pass;
-  return d;
+  return diff_statistics(compare(image_of(actual, "actual"), image_of(expected, "expected"),
+                                 {max_channel, max_fraction}));
 }
 
 py::array load(const std::string& path) {
