@@ -29,6 +29,7 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <thread>
 
 namespace py = pybind11;
 
@@ -42,6 +43,8 @@ namespace {
 class Renderers {
  public:
   std::unique_lock<std::mutex> lock() { return std::unique_lock<std::mutex>(mutex_); }
+  // Precondition: lock() held. After a job that made a context of its own current.
+  void forget_current() { current_ = std::thread::id(); }
   // Precondition: lock() held.
   Renderer& renderer() {
     if (context_ && owner_ != getpid()) {
@@ -58,8 +61,14 @@ class Renderers {
       owner_ = getpid();
     }
     // Current in this thread: another thread may have drawn last, or a sequence with a context
-    // of its own (write_sequence) left none current.
-    context_->context.make_current();
+    // of its own (write_sequence) left none current. Only then: each make_current binds a 1×1
+    // framebuffer, and Mesa 22.3's OSMesa keeps an image-sized allocation each time the next
+    // render binds its own size again (3.7 MB a 1280×720 render, measured: RSS grew without
+    // bound while a figure was rendered again and again).
+    if (current_ != std::this_thread::get_id()) {
+      context_->context.make_current();
+      current_ = std::this_thread::get_id();
+    }
     return context_->renderer;
   }
   // Precondition: lock() held. GL_RENDERER and GL_VERSION of the context (made if needed).
@@ -78,6 +87,7 @@ class Renderers {
   std::mutex mutex_;
   std::unique_ptr<FigureContext> context_;
   pid_t owner_ = 0;
+  std::thread::id current_;  // the thread the context was last made current in; none: no thread
 };
 
 Renderers& renderers() {
@@ -364,6 +374,8 @@ int animate(const Figure& figure, const std::filesystem::path& path,
   {
     py::gil_scoped_release unlocked;
     outcome = write_sequence(figure, sequence, python_stop, report);
+    auto held = renderers().lock();
+    renderers().forget_current();
   }
   if (outcome.stopped) {
     PyErr_SetNone(PyExc_KeyboardInterrupt);

@@ -180,3 +180,37 @@ def test_scene_errors_carry_their_place(tmp_path):
     with pytest.raises(rotviz.SceneError) as c:
         rotviz.Figure("no-such-preset")
     assert (c.value.file, c.value.path, c.value.line, c.value.column) == (None,) * 4
+
+
+def resident_mb():
+    with open("/proc/self/statm") as f:
+        return int(f.read().split()[1]) * os.sysconf("SC_PAGE_SIZE") / 1e6
+
+
+def test_rendering_again_and_again_holds_its_memory():
+    """A figure rendered 40 times keeps the process's memory flat: each render used to leave a
+    1280x720 allocation behind in OSMesa (3.7 MB a render, 150 MB over these 40), from making the
+    context current on a 1x1 framebuffer before every render."""
+    fig = rotviz.Figure("rotating-frame", size=(1280, 720))
+    for _ in range(5):
+        fig.render()
+    before = resident_mb()
+    for _ in range(40):
+        fig.render()
+    assert resident_mb() - before < 20
+
+
+def test_figures_one_after_another_are_the_pixels_of_fresh_processes(tmp_path):
+    """One process renders figures in turn (other frames, other scenes, other sizes, the same
+    figure again), each drawn over what the last one left in the renderer: every image is the
+    one `rotviz render` makes in a process of its own."""
+    sequence = [("rotating-frame", 36, SIZE), ("rotating-frame", 37, SIZE),
+                ("rotating-frame", 36, SIZE), ("euler-gimbal", 20, SIZE),
+                ("rotating-frame", 80, (400, 240)), ("rotating-frame", 80, (400, 240)),
+                ("rotating-frame", 81, SIZE)]
+    for k, (name, frame, size) in enumerate(sequence):
+        image = rotviz.Figure(name, size=size, frame=frame).render()
+        out = str(tmp_path / f"{k}.png")
+        subprocess.run([ROTVIZ, "render", name, "--frame", str(frame), "--size",
+                        f"{size[0]}x{size[1]}", "-o", out, "-q"], check=True)
+        np.testing.assert_array_equal(image, rotviz.load_png(out), err_msg=f"{k}: {name} {frame}")
