@@ -7,8 +7,9 @@
 
 Every comparison is a ratio of two sides measured in this run, interleaved (each repeat runs
 every side once, so a busy machine slows them alike); the first --warmup repeats are dropped and
-the median of the remaining --repeats is printed, wall time (perf_counter) and CPU time (the
-process's, llvmpipe's threads included, plus waited-for children's: the `rotviz render` process).
+the median of the remaining --repeats is printed: wall time (perf_counter), CPU time and minor
+page faults (the process's, llvmpipe's threads included, plus waited-for children's: the `rotviz
+render` process). The load average is printed before, between and after the parts.
 
   1. one figure in process, 1280x720, from nothing: rotviz.Figure("rotating-frame", labels=False,
      title=False) and .render() (or .save() to PNG) against matplotlib mplot3d drawing the same
@@ -49,21 +50,21 @@ SWEEP_W, SWEEP_H = 640, 360
 
 
 def clocks():
-    """Wall seconds; CPU seconds (user + system) of this process and its waited-for children."""
-    cpu = sum(r.ru_utime + r.ru_stime for r in (resource.getrusage(resource.RUSAGE_SELF),
-                                                  resource.getrusage(resource.RUSAGE_CHILDREN)))
-    return time.perf_counter(), cpu
+    """Wall seconds; CPU seconds (user + system) and minor page faults of this process and its
+    waited-for children."""
+    usage = (resource.getrusage(resource.RUSAGE_SELF), resource.getrusage(resource.RUSAGE_CHILDREN))
+    return (time.perf_counter(), sum(r.ru_utime + r.ru_stime for r in usage),
+            sum(r.ru_minflt for r in usage))
 
 
 def timed(fn):
-    w0, c0 = clocks()
+    before = clocks()
     fn()
-    w1, c1 = clocks()
-    return w1 - w0, c1 - c0
+    return tuple(b - a for a, b in zip(before, clocks()))
 
 
 def median(samples):
-    return statistics.median(s[0] for s in samples), statistics.median(s[1] for s in samples)
+    return tuple(statistics.median(s[i] for s in samples) for i in range(3))
 
 
 # --- matplotlib: the rotating-frame figure ------------------------------------------------------
@@ -186,10 +187,10 @@ def run_interleaved(sides, warmup, repeats):
 
 def report(title, results, pairs):
     print(title)
-    for name, (wall, cpu) in results.items():
-        print(f"  {name:44s} wall {wall * 1e3:8.1f} ms  CPU {cpu * 1e3:8.1f} ms")
+    for name, (wall, cpu, faults) in results.items():
+        print(f"  {name:44s} wall {wall * 1e3:6.1f} ms  CPU {cpu * 1e3:6.1f} ms  {faults:5.0f} page faults")
     for slow, fast, target in pairs:
-        (sw, sc), (fw, fc) = results[slow], results[fast]
+        (sw, sc, _), (fw, fc, _) = results[slow], results[fast]
         goal = f" (target: {target}x)" if target else ""
         print(f"  {slow} / {fast}: wall {sw / fw:.1f}x, CPU {sc / fc:.1f}x{goal}")
 
@@ -275,10 +276,11 @@ def main():
           f"{args.repeats} sweeps (a time a render):")
     med = {}
     for name, times in per_render.items():
-        walls, cpus = [w for w, _ in times], [c for _, c in times]
+        walls, cpus = [t[0] for t in times], [t[1] for t in times]
         med[name] = statistics.median(walls)
-        print(f"  {name:44s} wall median {med[name] * 1e3:6.1f} ms, max {max(walls) * 1e3:6.1f} ms;"
-              f" CPU median {statistics.median(cpus) * 1e3:6.1f} ms")
+        print(f"  {name:44s} wall median {med[name] * 1e3:5.1f} ms, max {max(walls) * 1e3:5.1f} ms;"
+              f" CPU median {statistics.median(cpus) * 1e3:5.1f} ms;"
+              f" {statistics.median(t[2] for t in times):4.0f} page faults")
     for rv in list(sides)[:2]:
         print(f"  matplotlib / {rv}: wall {med['matplotlib set artists, draw + buffer_rgba'] / med[rv]:.1f}x")
     print(f"after: {load()}")
