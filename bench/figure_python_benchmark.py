@@ -16,11 +16,14 @@ render` process). The load average is printed before, between and after the part
      elements (muted world frame, the axis u, the small sphere at the origin, the trails of the
      body axes' tips over [0, t], the body frame, at the preset's still t = 0.3; no text) in a
      fresh 12.8x7.2 in figure at 100 dpi on Agg: fig.canvas.draw() + np.asarray(buffer_rgba())
-     (or savefig to PNG). Target: rotviz at least 4x faster.
+     (or savefig to PNG). rotviz alternates between frames 36 (the still) and 37, as its renderer
+     would otherwise redraw only what changed since the figure before. Target: rotviz at least
+     4x faster.
   2. the same figure saved to PNG in process against a `rotviz render ... -o PNG` process for it.
      Target: at least 10x.
-  3. the per-frame cost once set up: render() of a made Figure against canvas.draw() +
-     buffer_rgba() of a drawn matplotlib figure.
+  3. the per-frame cost once set up: render() of made Figures (two frames in turn, and one
+     figure again, which the renderer's static layer and dirty region make cheap) against
+     canvas.draw() + buffer_rgba() of a drawn matplotlib figure.
   4. a slider sweep at 640x360: euler-gimbal (labels, title and aircraft off) at --sweep values
      of `first`, one rotviz.Figure per value (and fig.changed(first=v)) rendered, against
      matplotlib updating the artists of three rings with their axles and the body triad and
@@ -29,6 +32,7 @@ matplotlib draws lines and flat arrows with the painter's algorithm; rotviz shad
 cones with 4x MSAA and a depth buffer. --keep DIR writes one image of each side there.
 """
 import argparse
+import itertools
 import math
 import os
 import platform
@@ -214,8 +218,13 @@ def main():
     mpl_png = os.path.join(work, "mpl.png")
     options = dict(size=(W, H), labels=False, title=False)
 
+    # The renderer keeps what it drew last (the static layer, the dirty region): a figure equal to
+    # the one before costs almost nothing. Each rotviz side alternates between the still (frame
+    # 36) and the next frame, so that every render draws the moving parts anew.
+    frames = {"render": itertools.cycle([36, 37]), "save": itertools.cycle([36, 37])}
+
     def rotviz_fresh():
-        image = rotviz.Figure("rotating-frame", **options).render()
+        image = rotviz.Figure("rotating-frame", frame=next(frames["render"]), **options).render()
         assert image.shape == (H, W, 4)
 
     def mpl_fresh():
@@ -232,7 +241,8 @@ def main():
                "labels=false", "--set", "title=false", "-q", "-o", cli_png]
     results = run_interleaved({
         "rotviz Figure(...).render()": rotviz_fresh,
-        "rotviz Figure(...).save(PNG)": lambda: rotviz.Figure("rotating-frame", **options).save(png),
+        "rotviz Figure(...).save(PNG)":
+            lambda: rotviz.Figure("rotating-frame", frame=next(frames["save"]), **options).save(png),
         "matplotlib new figure, draw + buffer_rgba": mpl_fresh,
         "matplotlib new figure, savefig(PNG)": mpl_fresh_png,
         "rotviz render -o PNG (a process)": lambda: subprocess.run(command, check=True),
@@ -241,19 +251,23 @@ def main():
         ("matplotlib new figure, draw + buffer_rgba", "rotviz Figure(...).render()", 4),
         ("matplotlib new figure, savefig(PNG)", "rotviz Figure(...).save(PNG)", 4),
         ("rotviz render -o PNG (a process)", "rotviz Figure(...).save(PNG)", 10)])
+    rotviz.Figure("rotating-frame", **options).save(png)
     same = np.array_equal(rotviz.load_png(png), rotviz.load_png(cli_png))
     print(f"  in-process PNG pixels equal to the process's: {same}")
     print(f"  {load()}")
 
-    made = rotviz.Figure("rotating-frame", **options)
+    made = itertools.cycle([rotviz.Figure("rotating-frame", frame=f, **options) for f in (36, 37)])
+    same_again = rotviz.Figure("rotating-frame", **options)
     drawn = mpl_rotating_frame()
     mpl_pixels(drawn)
     results = run_interleaved({
-        "rotviz fig.render()": made.render,
+        "rotviz fig.render() (two figures in turn)": lambda: next(made).render(),
+        "rotviz fig.render() (the same figure again)": same_again.render,
         "matplotlib canvas.draw() + buffer_rgba()": lambda: mpl_pixels(drawn),
     }, args.warmup, args.repeats)
     report(f"3. a frame once set up, {W}x{H}, median of {args.repeats}:", results, [
-        ("matplotlib canvas.draw() + buffer_rgba()", "rotviz fig.render()", None)])
+        ("matplotlib canvas.draw() + buffer_rgba()", "rotviz fig.render() (two figures in turn)", None),
+        ("matplotlib canvas.draw() + buffer_rgba()", "rotviz fig.render() (the same figure again)", None)])
     print(f"  {load()}")
 
     values = np.radians(np.linspace(-90, 90, args.sweep))
