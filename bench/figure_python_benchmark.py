@@ -22,7 +22,7 @@ render` process). The load average is printed before, between and after the part
   2. the same figure saved to PNG in process against a `rotviz render ... -o PNG` process for it.
      Target: at least 10x.
   3. the per-frame cost once set up: render() of made Figures (two frames in turn, and one
-     figure again, which the renderer's static layer and dirty region make cheap) against
+     figure again, which the renderer's static layer makes cheaper) against
      canvas.draw() + buffer_rgba() of a drawn matplotlib figure.
   4. a slider sweep at 640x360: euler-gimbal (labels, title and aircraft off) at --sweep values
      of `first`, one rotviz.Figure per value (and fig.changed(first=v)) rendered, against
