@@ -83,7 +83,12 @@ scene::Scene evaluate_figure(const Figure& figure, const scene::StopCheck& stop)
 }
 
 Image render_image(Renderer& renderer, const Figure& figure, const scene::Scene& scene) {
-  SupersampledRenderer supersampled(renderer, render_options(figure), figure.supersample);
+  // A new image each call holds no previous frame, so the dirty region (which keeps the previous
+  // frame's pixels outside it) is off: with it, a figure drawn again with nothing moving and no
+  // text came out blank, OSMesa copying nothing into the new buffer.
+  RenderOptions options = render_options(figure);
+  options.dirty_region = false;
+  SupersampledRenderer supersampled(renderer, options, figure.supersample);
   Image image;
   supersampled.render(scene, image);
   return image;

@@ -203,14 +203,23 @@ def test_rendering_again_and_again_holds_its_memory():
 def test_figures_one_after_another_are_the_pixels_of_fresh_processes(tmp_path):
     """One process renders figures in turn (other frames, other scenes, other sizes, the same
     figure again), each drawn over what the last one left in the renderer: every image is the
-    one `rotviz render` makes in a process of its own."""
-    sequence = [("rotating-frame", 36, SIZE), ("rotating-frame", 37, SIZE),
-                ("rotating-frame", 36, SIZE), ("euler-gimbal", 20, SIZE),
-                ("rotating-frame", 80, (400, 240)), ("rotating-frame", 80, (400, 240)),
-                ("rotating-frame", 81, SIZE)]
-    for k, (name, frame, size) in enumerate(sequence):
-        image = rotviz.Figure(name, size=size, frame=frame).render()
+    one `rotviz render` makes in a process of its own. (The same figure again without text came
+    out blank once the context was no longer rebound before each render.)"""
+    bare = {"labels": False, "title": False}  # nothing but geometry: no text drawn each time
+    sequence = [("rotating-frame", 36, SIZE, {}), ("rotating-frame", 37, SIZE, {}),
+                ("rotating-frame", 36, SIZE, {}), ("euler-gimbal", 20, SIZE, {}),
+                ("rotating-frame", 80, (400, 240), {}), ("rotating-frame", 80, (400, 240), {}),
+                ("rotating-frame", 36, SIZE, bare), ("rotating-frame", 36, SIZE, bare),
+                ("rotating-frame", 36, SIZE, bare), ("rotating-frame", 81, SIZE, bare)]
+    for k, (name, frame, size, params) in enumerate(sequence):
+        fig = rotviz.Figure(name, size=size, frame=frame, **params)
+        if k % 2:  # through save(), whose image is freed before the next render
+            fig.save(str(tmp_path / f"{k}-saved.png"))
+            image = rotviz.load_png(str(tmp_path / f"{k}-saved.png"))
+        else:
+            image = fig.render()
         out = str(tmp_path / f"{k}.png")
+        sets = [a for n, v in params.items() for a in ("--set", f"{n}={str(v).lower()}")]
         subprocess.run([ROTVIZ, "render", name, "--frame", str(frame), "--size",
-                        f"{size[0]}x{size[1]}", "-o", out, "-q"], check=True)
+                        f"{size[0]}x{size[1]}", *sets, "-o", out, "-q"], check=True)
         np.testing.assert_array_equal(image, rotviz.load_png(out), err_msg=f"{k}: {name} {frame}")
