@@ -82,20 +82,21 @@ scene::Scene evaluate_figure(const Figure& figure, const scene::StopCheck& stop)
   return scene::evaluate(figure.scene, figure.values, figure_frame(figure), stop);
 }
 
-Image render_image(Renderer& renderer, const Figure& figure, const scene::Scene& scene) {
-  // A new image each call holds no previous frame, so the dirty region (which keeps the previous
-  // frame's pixels outside it) is off: with it, a figure drawn again with nothing moving and no
-  // text came out blank, OSMesa copying nothing into the new buffer.
+Image render_image(Renderer& renderer, const Figure& figure, const scene::Scene& scene,
+                   Image reuse) {
+  // The image holds no previous frame (a new one, or another figure's), so the dirty region
+  // (which keeps the previous frame's pixels outside it) is off: with it, a figure drawn again
+  // with nothing moving and no text came out blank, OSMesa copying nothing into the new buffer.
   RenderOptions options = render_options(figure);
   options.dirty_region = false;
   SupersampledRenderer supersampled(renderer, options, figure.supersample);
-  Image image;
-  supersampled.render(scene, image);
-  return image;
+  supersampled.render(scene, reuse);
+  return reuse;
 }
 
-Image render_image(Renderer& renderer, const Figure& figure, const scene::StopCheck& stop) {
-  return render_image(renderer, figure, evaluate_figure(figure, stop));
+Image render_image(Renderer& renderer, const Figure& figure, const scene::StopCheck& stop,
+                   Image reuse) {
+  return render_image(renderer, figure, evaluate_figure(figure, stop), std::move(reuse));
 }
 
 bool write_figure_png(const fs::path& out, const Image& image, const Figure& figure, int frame) {

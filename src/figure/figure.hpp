@@ -106,10 +106,14 @@ int figure_frame(const Figure& figure, const std::string& option = "--frame");
 /// The figure's frame evaluated (throws as figure_frame, and SceneError).
 scene::Scene evaluate_figure(const Figure& figure, const scene::StopCheck& stop = {});
 /// The figure in pixels (figure.size; supersampled and transparent as it says). `renderer` is a
-/// FigureContext's (or another of a current context), here and below.
-Image render_image(Renderer& renderer, const Figure& figure, const scene::StopCheck& stop = {});
+/// FigureContext's (or another of a current context), here and below. `reuse`: an image drawn
+/// into when it has the figure's size, so that its pages are not faulted in and zeroed again (a
+/// caller that writes many figures of one size hands back the last one's image).
+Image render_image(Renderer& renderer, const Figure& figure, const scene::StopCheck& stop = {},
+                   Image reuse = {});
 /// `scene` (an evaluation of `figure`) in pixels.
-Image render_image(Renderer& renderer, const Figure& figure, const scene::Scene& scene);
+Image render_image(Renderer& renderer, const Figure& figure, const scene::Scene& scene,
+                   Image reuse = {});
 
 /// The PNG of one rendered frame of `figure` (`image`), recorded so that `render --from-png`
 /// makes it again; `frame` is the frame it shows. Returns false when the scene was too large

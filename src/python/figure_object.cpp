@@ -30,6 +30,7 @@
 #include <mutex>
 #include <string>
 #include <thread>
+#include <utility>
 
 namespace py = pybind11;
 
@@ -45,6 +46,10 @@ class Renderers {
   std::unique_lock<std::mutex> lock() { return std::unique_lock<std::mutex>(mutex_); }
   // Precondition: lock() held. After a job that made a context of its own current.
   void forget_current() { current_ = std::thread::id(); }
+  // Precondition: lock() held. The image save() draws into and keeps for the next save: a new
+  // 1280x720 image each time was 3.6 MB of pages faulted in and zeroed (docs/benchmarks.md).
+  Image take_scratch() { return std::exchange(scratch_, Image{}); }
+  void keep_scratch(Image image) { scratch_ = std::move(image); }
   // Precondition: lock() held.
   Renderer& renderer() {
     if (context_ && owner_ != getpid()) {
@@ -88,6 +93,7 @@ class Renderers {
   std::unique_ptr<FigureContext> context_;
   pid_t owner_ = 0;
   std::thread::id current_;  // the thread the context was last made current in; none: no thread
+  Image scratch_;
 };
 
 Renderers& renderers() {
@@ -322,8 +328,9 @@ void save(const Figure& figure, const std::filesystem::path& path, bool latex) {
   auto held = renderers().lock();
   Renderer& renderer = renderers().renderer();
   if (ext == ".png") {
-    const Image image = render_image(renderer, figure, python_stop);
+    Image image = render_image(renderer, figure, python_stop, renderers().take_scratch());
     write_figure_png(path, image, figure, figure_frame(figure, "frame"));
+    renderers().keep_scratch(std::move(image));
   } else {
     write_vector(renderer, figure, path,
                  ext == ".svg" ? VectorFormat::svg

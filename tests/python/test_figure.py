@@ -223,3 +223,15 @@ def test_figures_one_after_another_are_the_pixels_of_fresh_processes(tmp_path):
         subprocess.run([ROTVIZ, "render", name, "--frame", str(frame), "--size",
                         f"{size[0]}x{size[1]}", *sets, "-o", out, "-q"], check=True)
         np.testing.assert_array_equal(image, rotviz.load_png(out), err_msg=f"{k}: {name} {frame}")
+
+
+def test_a_save_that_fails_leaves_the_next_one_whole(tmp_path):
+    """save() draws into an image it keeps for the next save; a figure that fails to evaluate
+    (an axis of length zero) must not leave that image half given away."""
+    fig = rotviz.Figure("rotating-frame", size=SIZE)
+    fig.save(str(tmp_path / "a.png"))
+    with pytest.raises(rotviz.SceneError, match="axis direction is zero"):
+        rotviz.Figure("rotating-frame", size=SIZE, axis=(0, 0, 0)).save(str(tmp_path / "b.png"))
+    assert not (tmp_path / "b.png").exists()
+    fig.save(str(tmp_path / "c.png"))
+    assert (tmp_path / "a.png").read_bytes() == (tmp_path / "c.png").read_bytes()
