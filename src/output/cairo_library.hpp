@@ -14,6 +14,7 @@ namespace rotviz {
 // is not here is a link error (cairo is not linked), so the table cannot miss one.
 #define ROTVIZ_CAIRO_FUNCTIONS(X)    \
   X(arc)                             \
+  X(clip)                            \
   X(close_path)                      \
   X(create)                          \
   X(destroy)                         \
@@ -29,6 +30,8 @@ namespace rotviz {
   X(pattern_destroy)                 \
   X(pdf_surface_create_for_stream)   \
   X(pdf_surface_set_metadata)        \
+  X(restore)                         \
+  X(save)                            \
   X(scale)                           \
   X(set_dash)                        \
   X(set_fill_rule)                   \

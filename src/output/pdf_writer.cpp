@@ -58,6 +58,8 @@ void add_path(const CairoLibrary& cairo, cairo_t* cr, const Polyline2& p, bool c
   if (closed && !p.empty()) cairo.close_path(cr);
 }
 
+void draw_fill(const CairoLibrary& cairo, cairo_t* cr, const Fill& f);
+
 void draw_shape(const CairoLibrary& cairo, cairo_t* cr, const Shape& shape) {
   cairo.set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
   if (const auto* s = std::get_if<Stroke>(&shape)) {
@@ -74,8 +76,18 @@ void draw_shape(const CairoLibrary& cairo, cairo_t* cr, const Shape& shape) {
     return;
   }
   const Fill& f = std::get<Fill>(shape);
-  for (const Polyline2& c : f.contours) add_path(cairo, cr, c, true);
   cairo.set_fill_rule(cr, CAIRO_FILL_RULE_WINDING);
+  if (!f.clip.empty()) {  // painted inside the clip's union only, restored after the outline
+    cairo.save(cr);
+    for (const Polyline2& c : f.clip) add_path(cairo, cr, c, true);
+    cairo.clip(cr);
+  }
+  draw_fill(cairo, cr, f);
+  if (!f.clip.empty()) cairo.restore(cr);
+}
+
+void draw_fill(const CairoLibrary& cairo, cairo_t* cr, const Fill& f) {
+  for (const Polyline2& c : f.contours) add_path(cairo, cr, c, true);
   if (f.gradient) {
     const Gradient& g = *f.gradient;
     cairo_pattern_t* pattern = cairo.pattern_create_radial(g.focus.x(), g.focus.y(), 0,

@@ -70,7 +70,7 @@ std::string gradient_paint(std::string& out, const Gradient& g, int id) {
   return "url(#" + name + ")";
 }
 
-void fill(std::string& out, const Fill& f, const std::string& from, int id) {
+void fill_paths(std::string& out, const Fill& f, const std::string& from, int id) {
   std::string d;
   for (const Polyline2& c : f.contours) path_data(d, c, true);
   const std::string paint = f.gradient
@@ -83,6 +83,19 @@ void fill(std::string& out, const Fill& f, const std::string& from, int id) {
   out += "<path" + from + " d=\"" + o + "\" fill=\"none\" stroke=\"" + hex(f.outline_color) + "\"" +
          opacity("stroke-opacity", f.outline_color.a) + " stroke-width=\"" + num(f.outline_width) +
          "\" stroke-linejoin=\"round\" stroke-linecap=\"round\"/>\n";
+}
+
+void fill(std::string& out, const Fill& f, const std::string& from, int id) {
+  // A clipped fill: its paths in a group clipped to the union of the clip's contours.
+  if (!f.clip.empty()) {
+    std::string c;
+    for (const Polyline2& p : f.clip) path_data(c, p, true);
+    const std::string name = "c" + std::to_string(id);
+    out += "<clipPath id=\"" + name + "\"><path d=\"" + c +
+           "\"/></clipPath>\n<g clip-path=\"url(#" + name + ")\">\n";
+  }
+  fill_paths(out, f, from, id);
+  if (!f.clip.empty()) out += "</g>\n";
 }
 
 }  // namespace

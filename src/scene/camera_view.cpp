@@ -1,6 +1,7 @@
 #include "scene/camera_view.hpp"
 
 #include <Eigen/Geometry>
+#include <Eigen/LU>
 
 #include <algorithm>
 #include <cassert>
@@ -27,6 +28,13 @@ CameraView::CameraView(const Camera& camera, int width, int height,
     projection_(1, 3) += lens_shift.y();
   }
   view_projection_ = projection_ * view_;
+  inverse_view_projection_ = view_projection_.inverse();
+}
+
+void CameraView::ray(const Eigen::Vector2d& at, Eigen::Vector3d& near, Eigen::Vector3d& far) const {
+  const double x = 2 * at.x() / width_ - 1, y = 1 - 2 * at.y() / height_;
+  near = (inverse_view_projection_ * Eigen::Vector4d(x, y, -1, 1)).hnormalized();
+  far = (inverse_view_projection_ * Eigen::Vector4d(x, y, 1, 1)).hnormalized();
 }
 
 bool CameraView::ndc(const Eigen::Vector3d& p, Eigen::Vector3d& out) const {

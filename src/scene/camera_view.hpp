@@ -26,6 +26,11 @@ class CameraView {
   /// height), ndc = (VP p)_xyz / (VP p)_w. False, and `at` untouched, when VP p is not finite
   /// (a NaN or an infinite coordinate) or w ≤ 1e-9 (at or behind the eye: no image).
   bool project(const Eigen::Vector3d& p, Eigen::Vector2d& at) const;
+  /// The ray of the pixel position `at` (project()'s inverse): the world points `near` and `far`
+  /// where it meets the near and the far plane, (VP)⁻¹ (x_ndc, y_ndc, ∓1, 1) divided by its w,
+  /// with x_ndc = 2 x / width − 1, y_ndc = 1 − 2 y / height. Every point near + t (far − near)
+  /// projects to `at`, nearer the viewer for smaller t.
+  void ray(const Eigen::Vector2d& at, Eigen::Vector3d& near, Eigen::Vector3d& far) const;
   /// Normalised device coordinates of `p` (x, y in [−1, 1] on the image, y up; z in [−1, 1]
   /// between the near and far planes), with the same false cases as project().
   bool ndc(const Eigen::Vector3d& p, Eigen::Vector3d& out) const;
@@ -89,7 +94,7 @@ class CameraView {
   int height() const { return height_; }
 
  private:
-  Eigen::Matrix4d view_, projection_, view_projection_;
+  Eigen::Matrix4d view_, projection_, view_projection_, inverse_view_projection_;
   bool perspective_;
   Eigen::Vector3d eye_, back_;
   int width_, height_;

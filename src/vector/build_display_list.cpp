@@ -22,7 +22,29 @@ constexpr std::size_t kEnclosureTestsPerSample = 64;
 constexpr std::size_t kFarIndex = std::numeric_limits<std::size_t>::max();
 // How far along a curve (in radii, and in segments) its own surface is looked for (own_surface).
 constexpr double kOwnReach = 16;
+// How far (in its radii) a fill's surface may lie behind the depth and still show: depth noise
+// and the facets of a surface just in front of it, which lie inside their true surface.
+constexpr double kFillBias = 0.02;
 constexpr std::size_t kOwnSegments = 64;
+
+// Paint-order keys (larger: painted first) of what lies behind a sphere's front surface at key
+// `sphere` (painted before it) and of what lies in front of every sphere of key `front_of` or
+// more that it is drawn over (painted after them): `key` itself when it already is so, else
+// moved just past that key, within δ = 1e-6 (1 + |key of the sphere|), by an increasing map
+// (sphere + δ e^{(key − sphere)/s}, front_of − δ e^{(front_of − key)/s}, s = 1 + |sphere|), so
+// that the keys moved keep their order among themselves: an arrow's shaft in front of its head,
+// both in a translucent sphere, stays in front of it (equal keys left them in the order made).
+double behind(double key, double sphere) {
+  if (key > sphere) return key;
+  const double scale = 1 + std::abs(sphere);
+  return sphere + 1e-6 * scale * std::exp((key - sphere) / scale);
+}
+double in_front(double key, double front_of) {
+  if (key < front_of) return key;
+  if (!std::isfinite(front_of)) return key;
+  const double scale = 1 + std::abs(front_of);
+  return front_of - 1e-6 * scale * std::exp((front_of - key) / scale);
+}
 
 // The distance of a depth image's surface at the pixel under `at`; kFar off the page.
 double surface_distance(const scene::CameraView& view, const DepthImage& depth,
@@ -83,8 +105,10 @@ class Builder {
     std::vector<bool> beaten;
     const std::vector<double> biases = scene::coincidence_biases(scene_.primitives, &beaten);
     enclosing_ = scene::enclosing_curves(scene_.primitives);
+    int spheres = 0;
     for (std::size_t i = 0; i < scene_.primitives.size(); ++i) {
       index_ = static_cast<int>(i);
+      sphere_index_ = std::holds_alternative<scene::Sphere>(scene_.primitives[i]) ? spheres++ : -1;
       bias_ = biases[i];
       beaten_ = beaten[i];
       std::visit([this](const auto& x) { add(x); }, scene_.primitives[i]);
@@ -427,8 +451,8 @@ class Builder {
   // One sample's paint-order key with emit_run's clamps: behind the sphere that covers it, in
   // front of those it is drawn over.
   double sample_key(const Sample& s) const {
-    if (s.cover >= 0) return std::max(s.key, spheres_[s.cover].key * (1 + 1e-9) + 1e-9);
-    return std::min(s.key, s.front_of * (1 - 1e-9) - 1e-9);
+    if (s.cover >= 0) return behind(s.key, spheres_[s.cover].key);
+    return in_front(s.key, s.front_of);
   }
 
   // The round join of two butt ends (pieces or runs of a whole stroke) at `at`: a disc of the
@@ -488,8 +512,8 @@ class Builder {
         front_of = std::min(front_of, s[k].front_of);
       }
       double key = wins ? nearest : loses ? farthest : sum / static_cast<double>(b - a);
-      if (cover >= 0) return std::max(key, spheres_[cover].key * (1 + 1e-9) + 1e-9);
-      return std::min(key, front_of * (1 - 1e-9) - 1e-9);
+      if (cover >= 0) return behind(key, spheres_[cover].key);
+      return in_front(key, front_of);
     };
     double radius = 0;
     for (std::size_t k = first; k < end; ++k) radius += s[k].radius_px;
@@ -553,7 +577,11 @@ class Builder {
     const double head = std::min(a.head_length, length / 1.5);
     const double head_radius = a.head_radius * head / a.head_length;
     const Eigen::Vector3d base = a.origin + (length - head) * dir;
-    add_curve({a.origin, base}, a.radius, a.color, false);
+    // The shaft one radius into the head: a butt-ended stroke to the base stops at the middle of
+    // the shaft's end disc, which reaches up to a radius further on screen; where the shaft is in
+    // front of the head (an arrow pointing away), the head's pixels it hides are then its own
+    // (the depth hides the rest inside the head).
+    add_curve({a.origin, base + std::min(a.radius, head) * dir}, a.radius, a.color, false);
     // The cone's silhouette: the convex hull of its base circle and apex on screen.
     const Eigen::Vector3d apex = a.origin + a.vector;
     const Eigen::Vector3d u = dir.unitOrthogonal(), v = dir.cross(u);
@@ -595,7 +623,10 @@ class Builder {
     // Mostly buried: painted behind what covers it, as far back as the head reaches.
     const double key =
         view_.distance(0.5 * (base + apex)) - bias_ + (2 * buried > facing ? head : 0);
-    emit(f, key);
+    emit_fill(std::move(f), key, kFillBias * head_radius, head, -1,
+              [&](const Eigen::Vector3d& near, const Eigen::Vector3d& far) {
+                return cone_hit(near, far, apex, base, head_radius);
+              });
   }
 
   void add(const scene::Sphere& s) {
@@ -641,7 +672,10 @@ class Builder {
     f.outline.push_back(ring);
     f.outline_color = darker(s.color, 0.6);
     f.outline_width = line_;
-    emit(f, view_.distance(s.center));
+    emit_fill(std::move(f), view_.distance(s.center), kFillBias * s.radius, 0, sphere_index_,
+              [&](const Eigen::Vector3d& near, const Eigen::Vector3d& far) {
+                return sphere_hit(near, far, s.center, s.radius);
+              });
   }
 
   void add(const scene::Patch& p) {
@@ -707,7 +741,244 @@ class Builder {
     f.gradient = sphere_gradient(p.center, p.radius, p.color);
     f.outline_color = darker(p.color, 0.6);
     f.outline_width = line_;
-    emit(f, view_.distance(p.center));
+    // The band's front: the sphere's nearer point on the ray, where it lies in [θ₀, θ₁] (its
+    // back faces are culled).
+    const double cos0 = std::cos(p.theta0), cos1 = std::cos(p.theta1);
+    emit_fill(std::move(f), view_.distance(p.center), kFillBias * p.radius, 0, -1,
+              [&](const Eigen::Vector3d& near, const Eigen::Vector3d& far) {
+                std::optional<Eigen::Vector3d> q = sphere_hit(near, far, p.center, p.radius);
+                if (q) {
+                  const double c = (*q - p.center).dot(pole) / p.radius;
+                  if (c > cos0 || c < cos1) q.reset();
+                }
+                return q;
+              });
+  }
+
+  // --- Fills against the depth -------------------------------------------------------------------
+  // The classes of a fill's pixels (emit_fill): missed by its surface, hidden by an opaque one in
+  // front, or seen (kFree, or the index of the sphere whose front surface lies in front of it).
+  static constexpr int kMissed = -3, kHidden = -2, kFree = -1;
+
+  // Emits the fill `f` at paint-order key `key` as the PNG shows it. Each pixel whose centre's
+  // ray meets the fill's surface (`hit(near, far)`: its front point on the ray near + t (far −
+  // near), or nullopt) is tested against the opaque depth as a curve sample is: hidden where
+  // that point lies more than `bias` behind the depth (an opaque surface in front of it: a larger
+  // head at the same tip); else it belongs to the nearest sphere but `self` whose front surface
+  // hides the point (a translucent sphere it lies in: painted before it), or else to the nearest
+  // sphere met by its ray that it lies in front of (painted after it), or to none. The fill is
+  // left out when no pixel is seen, emitted whole when all its pixels are seen and of one class,
+  // and otherwise once for each class, clipped to the class's pixels and the hidden ones next to
+  // them or on its rim (so the edge of the clip lies under what hides the rest; copies of a fill
+  // meet edge to edge, never overlapping). A fill more hidden than
+  // seen is painted `reach` further back: behind what hides the rest of it, which then covers
+  // the pixels it shows within the bias (a smaller head at a larger one's tip). The pixels tested
+  // are bounded by a budget (2^26 a figure, each pixel counting once plus once per sphere); past it
+  // the fill is emitted whole, at `key`, as before the test.
+  template <class Hit>
+  void emit_fill(Fill f, double key, double bias, double reach, int self, const Hit& hit) {
+    double x0 = kFar, y0 = kFar, x1 = -kFar, y1 = -kFar;
+    for (const Polyline2& c : f.contours) {
+      for (const Eigen::Vector2d& p : c) {
+        x0 = std::min(x0, p.x());
+        y0 = std::min(y0, p.y());
+        x1 = std::max(x1, p.x());
+        y1 = std::max(y1, p.y());
+      }
+    }
+    const int px0 = std::max(0, static_cast<int>(std::floor(x0)) - 1);
+    const int py0 = std::max(0, static_cast<int>(std::floor(y0)) - 1);
+    const int px1 = std::min(opaque_.width, static_cast<int>(std::ceil(x1)) + 1);
+    const int py1 = std::min(opaque_.height, static_cast<int>(std::ceil(y1)) + 1);
+    if (px0 >= px1 || py0 >= py1) return;  // off the page
+    const int w = px1 - px0, h = py1 - py0;
+    const std::size_t cost = static_cast<std::size_t>(w) * h * (1 + spheres_.size());
+    if (cost > fill_budget_) {
+      emit(std::move(f), key);
+      return;
+    }
+    fill_budget_ -= cost;
+    std::vector<int> cls(static_cast<std::size_t>(w) * h, kMissed);
+    // kHidden, kFree, behind sphere k (k + 1), in front of sphere k (k + 1 + spheres).
+    const int n = static_cast<int>(spheres_.size());
+    std::vector<std::size_t> count(2 * spheres_.size() + 2, 0);
+    for (int y = py0; y < py1; ++y) {
+      for (int x = px0; x < px1; ++x) {
+        Eigen::Vector3d near, far;
+        view_.ray({x + 0.5, y + 0.5}, near, far);
+        const std::optional<Eigen::Vector3d> p = hit(near, far);
+        if (!p) continue;
+        int c = kFree, ahead = -1;
+        const double dist = view_.distance(*p);
+        if (dist - bias_ > view_.depth_distance(opaque_.at(x, y)) + bias + 1e-5 * dist) {
+          c = kHidden;
+        } else {
+          double nearest = kFar, ahead_key = kFar;
+          for (std::size_t k = 0; k < spheres_.size(); ++k) {
+            if (static_cast<int>(k) == self) continue;
+            const SphereInfo& sp = spheres_[k];
+            if (view_.sphere_hides(sp.center, sp.radius, *p)) {
+              if (sp.key < nearest) {
+                nearest = sp.key;
+                c = static_cast<int>(k);
+              }
+            } else if (sp.key < ahead_key && ray_meets(near, far, sp)) {
+              ahead_key = sp.key;
+              ahead = static_cast<int>(k);
+            }
+          }
+          if (c == kFree && ahead >= 0) c = n + ahead;
+        }
+        cls[static_cast<std::size_t>(y - py0) * w + (x - px0)] = c;
+        ++count[static_cast<std::size_t>(c - kHidden)];
+      }
+    }
+    std::size_t seen = 0, classes = 0;
+    for (std::size_t k = 1; k < count.size(); ++k) {
+      seen += count[k];
+      if (count[k] > 0) ++classes;
+    }
+    if (seen == 0) return;
+    if (count[0] > seen) key += reach;
+    for (std::size_t k = 1; k < count.size(); ++k) {
+      if (count[k] == 0) continue;
+      const int c = static_cast<int>(k) + kHidden;
+      const double at = c < 0   ? key
+                        : c < n ? behind(key, spheres_[c].key)
+                                : in_front(key, spheres_[c - n].key);
+      Fill part = f;
+      if (count[0] > 0 || classes > 1) part.clip = clip_of(cls, w, h, px0, py0, c);
+      emit(std::move(part), at);
+    }
+  }
+
+  // Whether the ray near + t (far − near) meets the sphere `s`.
+  static bool ray_meets(const Eigen::Vector3d& near, const Eigen::Vector3d& far,
+                        const SphereInfo& s) {
+    const Eigen::Vector3d d = (far - near).normalized();
+    const Eigen::Vector3d m = near - s.center;
+    const double b = m.dot(d);
+    return b * b - (m.squaredNorm() - s.radius * s.radius) > 0;
+  }
+
+  // The pixels of class `c` in `cls` (w × h, its corner at pixel (x0, y0)) and the hidden or
+  // missed ones among their 8 neighbours (the fill's own antialiased rim), as contours of one
+  // winding: each row's runs, a run repeated in the rows below it
+  // merged into one rectangle. When the pixels of the bounding box not in it make fewer runs,
+  // the box is given with those runs wound the other way instead (non-zero: they cut holes).
+  static std::vector<Polyline2> clip_of(const std::vector<int>& cls, int w, int h, int x0, int y0,
+                                        int c) {
+    std::vector<char> in(static_cast<std::size_t>(w) * h, 0);
+    for (int y = 0; y < h; ++y) {
+      for (int x = 0; x < w; ++x) {
+        if (cls[static_cast<std::size_t>(y) * w + x] != c) continue;
+        for (int v = std::max(0, y - 1); v <= std::min(h - 1, y + 1); ++v) {
+          for (int u = std::max(0, x - 1); u <= std::min(w - 1, x + 1); ++u) {
+            const int other = cls[static_cast<std::size_t>(v) * w + u];
+            if (other == c || other < kFree) in[static_cast<std::size_t>(v) * w + u] = 1;
+          }
+        }
+      }
+    }
+    auto runs = [&](char value) {
+      struct Run {
+        int x0, x1, y0, y1;
+      };
+      std::vector<Run> done, open;
+      for (int y = 0; y <= h; ++y) {
+        std::vector<Run> row;
+        for (int x = 0; y < h && x < w;) {
+          if (in[static_cast<std::size_t>(y) * w + x] != value) {
+            ++x;
+            continue;
+          }
+          const int start = x;
+          while (x < w && in[static_cast<std::size_t>(y) * w + x] == value) ++x;
+          row.push_back({start, x, y, y + 1});
+        }
+        std::vector<Run> next;
+        for (Run& r : row) {
+          auto same = std::find_if(open.begin(), open.end(),
+                                   [&](const Run& o) { return o.x0 == r.x0 && o.x1 == r.x1; });
+          if (same != open.end()) {
+            r.y0 = same->y0;
+            open.erase(same);
+          }
+          next.push_back(r);
+        }
+        done.insert(done.end(), open.begin(), open.end());
+        open = std::move(next);
+      }
+      return done;
+    };
+    const auto inside = runs(1), outside = runs(0);
+    auto rect = [&](int a, int b, int top, int bottom, bool reversed) {
+      Polyline2 r{
+          {x0 + a, y0 + top}, {x0 + b, y0 + top}, {x0 + b, y0 + bottom}, {x0 + a, y0 + bottom}};
+      if (reversed) std::reverse(r.begin(), r.end());
+      return r;
+    };
+    std::vector<Polyline2> clip;
+    if (inside.size() <= outside.size() + 1) {
+      for (const auto& r : inside) clip.push_back(rect(r.x0, r.x1, r.y0, r.y1, false));
+    } else {
+      clip.push_back(rect(0, w, 0, h, false));
+      for (const auto& r : outside) clip.push_back(rect(r.x0, r.x1, r.y0, r.y1, true));
+    }
+    return clip;
+  }
+
+  // The nearest point where the ray near + t (far − near), t ≥ 0, meets the sphere (`c`, `r`).
+  static std::optional<Eigen::Vector3d> sphere_hit(const Eigen::Vector3d& near,
+                                                   const Eigen::Vector3d& far,
+                                                   const Eigen::Vector3d& c, double r) {
+    const Eigen::Vector3d d = (far - near).normalized();
+    const Eigen::Vector3d m = near - c;
+    const double b = m.dot(d), disc = b * b - (m.squaredNorm() - r * r);
+    if (!(disc > 0)) return std::nullopt;
+    const double t = -b - std::sqrt(disc);
+    if (t < 0) return std::nullopt;
+    return Eigen::Vector3d(near + t * d);
+  }
+
+  // The nearest point where the ray near + t (far − near), t ≥ 0, meets the solid cone from
+  // `apex` to the disc of `radius` about `base`: its side, the points v = P − apex with
+  // s = v·w ∈ [0, h] (w the unit axis towards the base, h its length) and |v|² = (1 + k²) s²
+  // (k = radius / h), a quadratic a t² + b t + c = 0 in t, or its base disc.
+  static std::optional<Eigen::Vector3d> cone_hit(const Eigen::Vector3d& near,
+                                                 const Eigen::Vector3d& far,
+                                                 const Eigen::Vector3d& apex,
+                                                 const Eigen::Vector3d& base, double radius) {
+    const Eigen::Vector3d d = (far - near).normalized();
+    const double h = (base - apex).norm();
+    if (!(h > 0)) return std::nullopt;
+    const Eigen::Vector3d w = (base - apex) / h;
+    const double k2 = 1 + (radius / h) * (radius / h);
+    const Eigen::Vector3d m = near - apex;
+    const double dw = d.dot(w), mw = m.dot(w);
+    const double a = 1 - k2 * dw * dw, b = 2 * (m.dot(d) - k2 * mw * dw),
+                 c = m.squaredNorm() - k2 * mw * mw;
+    double best = kFar;
+    auto side = [&](double t) {
+      const double s = mw + t * dw;
+      if (t >= 0 && s >= 0 && s <= h) best = std::min(best, t);
+    };
+    if (std::abs(a) > 1e-12) {
+      const double disc = b * b - 4 * a * c;
+      if (disc >= 0) {
+        side((-b - std::sqrt(disc)) / (2 * a));
+        side((-b + std::sqrt(disc)) / (2 * a));
+      }
+    } else if (std::abs(b) > 1e-12) {
+      side(-c / b);
+    }
+    if (std::abs(dw) > 1e-12) {
+      const double t = (h - mw) / dw;
+      if (t >= 0 && (near + t * d - base).squaredNorm() <= radius * radius)
+        best = std::min(best, t);
+    }
+    if (best == kFar) return std::nullopt;
+    return Eigen::Vector3d(near + best * d);
   }
 
   // The shading of the sphere (`center`, `radius`) in colour `color` as a radial gradient over
@@ -780,6 +1051,10 @@ class Builder {
   std::vector<Keyed> keyed_;
   /// For each primitive, the opaque curves that may enclose it (scene/coincidence.hpp).
   std::vector<std::vector<scene::Enclosure>> enclosing_;
+  /// Pixel tests left for `emit_fill` (a pixel and a sphere each count one).
+  std::size_t fill_budget_ = std::size_t{1} << 26;
+  /// The current primitive's index among the spheres (spheres_), or −1.
+  int sphere_index_ = -1;
   /// Segment tests left for `enclosed`.
   std::size_t enclosure_budget_ = std::size_t{1} << 20;
 };

@@ -37,7 +37,9 @@ struct Gradient {
 
 /// A region: the union of `contours` (filled non-zero; all wound the same way), in a flat
 /// colour or a gradient, outlined by `outline` (closed contours, or open edges when
-/// `outline_closed` is false) in a darker shade.
+/// `outline_closed` is false) in a darker shade. When `clip` has contours, the fill and its
+/// outline are painted only inside their union (non-zero): the part of the region that the
+/// depth shows (build_display_list.hpp).
 struct Fill {
   std::vector<Polyline2> contours;
   scene::Color color;
@@ -46,6 +48,7 @@ struct Fill {
   bool outline_closed = true;
   scene::Color outline_color;
   double outline_width = 1;
+  std::vector<Polyline2> clip;
 };
 
 using Shape = std::variant<Stroke, Fill>;

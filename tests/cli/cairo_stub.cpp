@@ -4,6 +4,7 @@
 // calls anything here (so no function takes arguments or does any work).
 extern "C" {
 void cairo_arc() {}
+void cairo_clip() {}
 void cairo_close_path() {}
 void cairo_create() {}
 void cairo_destroy() {}
@@ -18,6 +19,8 @@ void cairo_pattern_add_color_stop_rgba() {}
 void cairo_pattern_create_radial() {}
 void cairo_pattern_destroy() {}
 void cairo_pdf_surface_create_for_stream() {}
+void cairo_restore() {}
+void cairo_save() {}
 void cairo_scale() {}
 void cairo_set_dash() {}
 void cairo_set_fill_rule() {}

@@ -393,6 +393,96 @@ def enclosed_world_axis_stays_inside():
         print("; ".join(report))
 
 
+def render_three(d, elements, camera, name="fills"):
+    """A scene of `elements` seen by `camera` as PNG, SVG rasterized (rsvg-convert) and PDF
+    rasterized (pdftoppm), all at W x H: three RGB arrays."""
+    scene = {"name": name, "title": "", "description": "fills against the depth",
+             "camera": camera, "elements": elements}
+    path = os.path.join(d, name + ".json")
+    with open(path, "w") as f:
+        json.dump(scene, f)
+    png, svg, pdf = (os.path.join(d, "f." + e) for e in ("png", "svg", "pdf"))
+    for out in (png, svg, pdf):
+        expect_ok("render", path, "-o", out, "--size", f"{W}x{H}", "-q")
+    subprocess.run(["rsvg-convert", "-w", str(W), "-h", str(H), "-b", "white", svg, "-o",
+                    svg + ".png"], check=True)
+    subprocess.run(["pdftoppm", "-png", "-singlefile", "-scale-to-x", str(W), "-scale-to-y",
+                    str(H), pdf, pdf], check=True)
+    return [rgb_over_white(p) for p in (png, svg + ".png", pdf + ".png")]
+
+
+def eroded(mask):
+    return mask & numpy.roll(mask, 1, 0) & numpy.roll(mask, -1, 0) & numpy.roll(mask, 1, 1) & \
+        numpy.roll(mask, -1, 1)
+
+
+FILL_CAMERA = {"projection": "orthographic", "azimuth": "35 * deg", "elevation": "25 * deg",
+               "distance": 5, "fov": "40 * deg", "target": [0, 0, 0.6]}  # a scene's own view
+
+
+@case
+def smaller_head_at_a_larger_tip_stays_hidden():
+    """Fills are tested against the depth as curves are (vector/build_display_list.hpp):
+    composition's rotation axis (grey #6b6b6b, thin, a smaller head) runs along z_D and ends at
+    its tip, its head inside the blue one; the PNG shows blue all round the tip. Inside the PNG's
+    blue regions (eroded by a pixel), grey pixels (saturation under SATURATION, darker than 200)
+    in the SVG and the PDF at most 0.5% of the region. Before (heads painted whole, by the
+    distance of their middle), the grey head lay over the blue one: 43 grey pixels of 1,797 in
+    the SVG (2.4%); now none."""
+    with tempfile.TemporaryDirectory() as d:
+        args = ["--set", "labels=false", "--set", "title=false", "--size", f"{W}x{H}", "-q"]
+        png, svg, pdf = (os.path.join(d, "f." + e) for e in ("png", "svg", "pdf"))
+        for out in (png, svg, pdf):
+            expect_ok("render", "composition", "-o", out, *args)
+        subprocess.run(["rsvg-convert", "-w", str(W), "-h", str(H), "-b", "white", svg, "-o",
+                        svg + ".png"], check=True)
+        subprocess.run(["pdftoppm", "-png", "-singlefile", "-scale-to-x", str(W), "-scale-to-y",
+                        str(H), pdf, pdf], check=True)
+        hue, sat, ink = hue_saturation(rgb_over_white(png))
+        blue = eroded(ink & (numpy.abs((hue - 220 + 180) % 360 - 180) <= 25) & (sat >= 0.5))
+        region = int(blue.sum())
+        check(region > 500, f"the PNG's blue arrows are missing ({region} pixels)")
+        report = []
+        for label, path in (("svg", svg + ".png"), ("pdf", pdf + ".png")):
+            image = rgb_over_white(path)
+            _, s, _ = hue_saturation(image)
+            grey = blue & (s < SATURATION) & (image.max(axis=2) < 200)
+            report.append(f"{label}: {int(grey.sum())} grey of {region}")
+            check(grey.sum() <= 0.005 * region,
+                  f"{label}: the grey head shows over the blue one ({int(grey.sum())} grey "
+                  f"pixels of {region})")
+        print("; ".join(report))
+
+
+@case
+def heads_in_a_translucent_sphere_are_behind_it():
+    """An arrow inside a translucent sphere (interpolation-sphere's body frame): the PNG fades its
+    head by the sphere's front surface. The head's region (the PNG's red hue, eroded by a pixel;
+    the shaft is thinner and mostly left out by the erosion, but the measure is the same for it)
+    has in the SVG and the PDF a mean saturation within 0.1 of the PNG's. Before (the head painted
+    by its middle's distance, nearer than the sphere's centre: after the sphere), the head was
+    the unfaded red: saturation 0.572 in the SVG against the PNG's 0.360; now 0.377."""
+    with tempfile.TemporaryDirectory() as d:
+        png, svg, pdf = render_three(d, [
+            {"type": "sphere", "center": [0, 0, 0.6], "radius": 1.0, "color": "#c8d4e880"},
+            {"type": "arrow", "from": [0, 0, 0.6], "to": [0.45, -0.45, 0.9], "radius": 0.03,
+             "color": "#d62728"}], FILL_CAMERA)
+        hue, sat, ink = hue_saturation(png)
+        red = ink & (numpy.abs((hue + 180) % 360 - 180) <= 20) & (sat >= SATURATION)
+        red = eroded(eroded(red))
+        region = int(red.sum())
+        check(region > 200, f"the PNG's red arrow is missing ({region} pixels)")
+        reference = float(sat[red].mean())
+        report = [f"png saturation {reference:.3f}"]
+        for label, image in (("svg", svg), ("pdf", pdf)):
+            _, s, _ = hue_saturation(image)
+            mean = float(s[red].mean())
+            report.append(f"{label} {mean:.3f}")
+            check(abs(mean - reference) <= 0.1,
+                  f"{label}: the head's saturation {mean:.3f} against the PNG's {reference:.3f}")
+        print(f"{region} pixels; " + "; ".join(report))
+
+
 def raster_box(svg, pdf, d, box, scale):
     """The SVG's and PDF's box (x0, y0, w, h) of the page rasterized at `scale` (the SVG with that
     viewBox, the PDF cropped by pdftoppm), as two RGB arrays."""

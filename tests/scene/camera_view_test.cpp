@@ -103,6 +103,27 @@ TEST(CameraView, DepthDistanceInvertsTheProjection) {
   }
 }
 
+// ray() inverts project(): the ray of a point's pixel passes through the point (in perspective
+// also through the eye (4, 0, 0)), and both its ends project back onto the pixel, nearer first.
+TEST(CameraView, RayInvertsTheProjection) {
+  for (Projection p : {Projection::perspective, Projection::orthographic}) {
+    const CameraView v(pinhole(p), 400, 200);
+    for (const Eigen::Vector3d q : {Eigen::Vector3d(0, 0.3, -0.2), Eigen::Vector3d(2, -1, 0.5)}) {
+      const Eigen::Vector2d at = pixel(v, q);
+      Eigen::Vector3d near, far;
+      v.ray(at, near, far);
+      EXPECT_LT(v.distance(near), v.distance(far));
+      EXPECT_TRUE(pixel(v, near).isApprox(at, 1e-6)) << pixel(v, near).transpose();
+      EXPECT_TRUE(pixel(v, far).isApprox(at, 1e-6)) << pixel(v, far).transpose();
+      // q lies on the line through near and far.
+      const Eigen::Vector3d d = (far - near).normalized();
+      EXPECT_NEAR(((q - near) - (q - near).dot(d) * d).norm(), 0, 1e-9);
+      if (p == Projection::perspective)
+        EXPECT_NEAR((near - Eigen::Vector3d(4, 0, 0)).cross(d).norm(), 0, 1e-9);
+    }
+  }
+}
+
 // No image: at or behind the eye's plane (w ≤ 1e-9), or a clip point that is not finite. `at`
 // is left as it was.
 TEST(CameraView, NoPixelBehindTheEyeOrForNonFinitePoints) {
