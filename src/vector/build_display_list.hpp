@@ -21,7 +21,10 @@ inline constexpr double kCurveSamplePixels = 0.5;
 /// it, as in the PNG). Hidden samples are left out, except that a show_hidden curve
 /// behind `occluders`' depth is drawn dashed and faint, as in the PNG. Spheres, arrow heads and
 /// patches are filled silhouettes, painted back to front with the curves' pieces (a piece
-/// behind a sphere before it, one in front of it after it). `text` is laid over the figure.
+/// behind a sphere before it, one in front of it after it); each pixel of a fill is tested
+/// against `opaque`'s depth likewise (its true surface on the pixel's ray), and a fill partly
+/// hidden, or partly behind a translucent sphere, is painted in copies clipped to those pixels
+/// (Fill::clip). `text` is laid over the figure.
 DisplayList build_display_list(const scene::Scene& scene, const DepthImage& opaque,
                                const DepthImage& occluders, FigureText text);
 
