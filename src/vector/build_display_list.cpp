@@ -115,6 +115,7 @@ class Builder {
     }
     std::stable_sort(keyed_.begin(), keyed_.end(),
                      [](const Keyed& a, const Keyed& b) { return a.key > b.key; });
+    merge_pieces();
     std::vector<DisplayItem> items;
     items.reserve(keyed_.size());
     for (Keyed& k : keyed_) items.push_back(std::move(k.item));
@@ -125,10 +126,108 @@ class Builder {
   struct Keyed {
     double key;  // distance from the eye: larger is painted first
     DisplayItem item;
+    // A piece of a solid run (emit_run): the run (index into runs_) and the samples of its line
+    // it spans, [first, stop); or the join disc before the piece starting at `first` (join).
+    std::size_t run = kFarIndex, first = 0, stop = 0;
+    bool join = false;
   };
 
   void emit(Shape shape, double key, bool hidden = false) {
     keyed_.push_back({key, {std::move(shape), index_, hidden}});
+  }
+
+  // Consecutive pieces of one run become one stroke where the paint order lets them: when
+  // nothing painted between them meets the later piece on the page (its box and theirs, widened
+  // by their strokes' half widths and a pixel, are apart; the disc that joins the two is left
+  // out), at most kMergeReach items apart. Where two pieces overlap (3 pixels) the antialiased
+  // edges of both covered the rim pixels twice, and the joining disc, a polygon inscribed in the
+  // width, added its own edge: a notch a little darker than the rest at every joint of a straight
+  // shaft at 4x. The stroke's round joins turn the corners the disc was for.
+  void merge_pieces() {
+    constexpr std::size_t kMergeReach = 64;
+    struct Box {
+      Eigen::Vector2d min, max;
+      bool meets(const Box& o) const {
+        return (min.array() <= o.max.array()).all() && (o.min.array() <= max.array()).all();
+      }
+    };
+    auto box_of = [](const Shape& shape) {
+      Box b{Eigen::Vector2d::Constant(kFar), Eigen::Vector2d::Constant(-kFar)};
+      auto add = [&](const Polyline2& line) {
+        for (const Eigen::Vector2d& p : line) {
+          b.min = b.min.cwiseMin(p);
+          b.max = b.max.cwiseMax(p);
+        }
+      };
+      double grow = 1;
+      if (const auto* st = std::get_if<Stroke>(&shape)) {
+        add(st->points);
+        grow += 0.5 * st->width;
+      } else {
+        const Fill& f = std::get<Fill>(shape);
+        for (const Polyline2& c : f.contours) add(c);
+        grow += f.outline_width;
+      }
+      b.min.array() -= grow;
+      b.max.array() += grow;
+      return b;
+    };
+    std::vector<Box> boxes;
+    boxes.reserve(keyed_.size());
+    for (const Keyed& k : keyed_) boxes.push_back(box_of(k.item.shape));
+    std::vector<bool> gone(keyed_.size(), false);
+    std::vector<std::size_t> last(runs_.size(), kFarIndex);  // each run's latest piece
+    for (std::size_t i = 0; i < keyed_.size(); ++i) {
+      Keyed& k = keyed_[i];
+      if (k.run == kFarIndex || k.join) continue;
+      const std::size_t at = last[k.run];
+      last[k.run] = i;
+      if (at == kFarIndex || i - at > kMergeReach) continue;
+      Keyed& prev = keyed_[at];
+      if (gone[at] || !(prev.stop > k.first && prev.first < k.first)) continue;
+      std::size_t disc = kFarIndex;
+      bool apart = true;
+      for (std::size_t m = at + 1; m < i && apart; ++m) {
+        if (gone[m]) continue;
+        if (keyed_[m].join && keyed_[m].run == k.run && keyed_[m].first == k.first) {
+          disc = m;
+        } else {
+          apart = !boxes[m].meets(boxes[i]);
+        }
+      }
+      if (!apart) continue;
+      const Polyline2& line = runs_[k.run];
+      std::get<Stroke>(prev.item.shape).points =
+          simplify(Polyline2(line.begin() + static_cast<std::ptrdiff_t>(prev.first),
+                             line.begin() + static_cast<std::ptrdiff_t>(k.stop)),
+                   0.1);
+      prev.stop = k.stop;
+      boxes[at] = box_of(prev.item.shape);
+      gone[i] = true;
+      last[k.run] = at;
+      if (disc != kFarIndex) gone[disc] = true;
+      // A disc painted before both (its key the farther's) lies under the stroke, one painted
+      // just after it over it: left out too, the latter when nothing between them meets it.
+      for (std::size_t m = at; m-- > 0 && at - m <= kMergeReach;) {
+        if (keyed_[m].join && keyed_[m].run == k.run && keyed_[m].first == k.first) {
+          gone[m] = true;
+          break;
+        }
+      }
+      for (std::size_t m = i + 1; m < keyed_.size() && m - i <= kMergeReach; ++m) {
+        if (keyed_[m].join && keyed_[m].run == k.run && keyed_[m].first == k.first) {
+          gone[m] = true;
+          break;
+        }
+        if (!gone[m] && boxes[m].meets(boxes[i])) break;
+      }
+    }
+    std::vector<Keyed> kept;
+    kept.reserve(keyed_.size());
+    for (std::size_t i = 0; i < keyed_.size(); ++i) {
+      if (!gone[i]) kept.push_back(std::move(keyed_[i]));
+    }
+    keyed_ = std::move(kept);
   }
 
   // How far `front` lies behind the surface the PNG shows at its pixel (negative: in front of
@@ -536,6 +635,8 @@ class Builder {
     const std::size_t piece =
         opaque ? static_cast<std::size_t>(40.0 / kCurveSamplePixels) : line.size();
     double last_key = kFar;
+    const std::size_t run = runs_.size();
+    runs_.push_back(line);
     for (std::size_t j = 0; j + 1 < line.size(); j += piece) {
       const std::size_t stop = std::min(line.size(), j + piece + (opaque ? kOverlap : 1));
       Polyline2 part(line.begin() + static_cast<std::ptrdiff_t>(j),
@@ -544,7 +645,18 @@ class Builder {
       const std::size_t b = std::clamp(first + stop - offset, a + 1, end);
       const double key = key_of(a, b);
       emit(Stroke{simplify(part, 0.1), 2 * radius, color}, key);
-      if (j > 0 && whole(s[first], color)) join(line[j], radius, std::max(key, last_key), color);
+      keyed_.back().run = run;
+      keyed_.back().first = j;
+      keyed_.back().stop = stop;
+      if (j > 0 && whole(s[first], color)) {
+        const std::size_t before = keyed_.size();
+        join(line[j], radius, std::max(key, last_key), color);
+        if (keyed_.size() > before) {
+          keyed_.back().run = run;
+          keyed_.back().first = j;
+          keyed_.back().join = true;
+        }
+      }
       last_key = key;
     }
   }
@@ -1051,6 +1163,8 @@ class Builder {
   std::vector<Keyed> keyed_;
   /// For each primitive, the opaque curves that may enclose it (scene/coincidence.hpp).
   std::vector<std::vector<scene::Enclosure>> enclosing_;
+  /// The lines of the solid runs cut into pieces (emit_run), for merge_pieces.
+  std::vector<Polyline2> runs_;
   /// Pixel tests left for `emit_fill` (a pixel and a sphere each count one).
   std::size_t fill_budget_ = std::size_t{1} << 26;
   /// The current primitive's index among the spheres (spheres_), or −1.

@@ -421,6 +421,43 @@ FILL_CAMERA = {"projection": "orthographic", "azimuth": "35 * deg", "elevation":
 
 
 @case
+def straight_shaft_has_no_notches():
+    """The `rotviz new` starter's z' arrow (vertical on the page; its shaft is cut into ~40-pixel
+    pieces for the paint order) rasterized at 4x: along the middle 60% of the shaft below its
+    head, each row's blue ink (the sum over the shaft's columns of 1 - red / 255, in pixels)
+    differs from the median row's by at most 0.1 pixel. Pieces that the paint order leaves next
+    to each other are one stroke (vector/build_display_list.cpp, merge_pieces). Before, every
+    joint (3 pixels where two antialiased butt ends overlap, and the disc joining them) was a
+    notch: the largest deviation 0.557 pixel in the SVG; now 0."""
+    with tempfile.TemporaryDirectory() as d:
+        scene = os.path.join(d, "starter.json")
+        expect_ok("new", scene)
+        png, svg, pdf = (os.path.join(d, "f." + e) for e in ("png", "svg", "pdf"))
+        for out in (png, svg, pdf):
+            expect_ok("render", scene, "-o", out, "--size", f"{W}x{H}", "-q")
+        hue, sat, ink = hue_saturation(rgb_over_white(png))
+        strong = ink & (numpy.abs((hue - 220 + 180) % 360 - 180) <= 25) & (sat >= 0.5)
+        ys, xs = numpy.nonzero(strong)
+        # The z' arrow: the strong blue's columns about its median, its rows above the origin.
+        x0, x1 = int(numpy.median(xs)) - 12, int(numpy.median(xs)) + 13
+        top, bottom = int(ys.min()), int(ys.max())
+        a, b = 4 * int(top + 0.45 * (bottom - top)), 4 * int(top + 0.85 * (bottom - top))
+        subprocess.run(["rsvg-convert", "-w", str(4 * W), "-h", str(4 * H), "-b", "white", svg,
+                        "-o", svg + ".png"], check=True)
+        subprocess.run(["pdftoppm", "-png", "-singlefile", "-scale-to-x", str(4 * W),
+                        "-scale-to-y", str(4 * H), pdf, pdf], check=True)
+        report = []
+        for label, raster in (("svg", svg + ".png"), ("pdf", pdf + ".png")):
+            image = rgb_over_white(raster)
+            rows = (1 - image[a:b, 4 * x0:4 * x1, 0] / 255).sum(axis=1)
+            check(rows.min() > 10, f"{label}: the shaft is missing ({rows.min():.1f} px)")
+            worst = float(numpy.abs(rows - numpy.median(rows)).max())
+            report.append(f"{label} {worst:.3f}")
+            check(worst <= 0.1, f"{label}: a notch of {worst:.3f} pixel along the shaft")
+        print("largest deviation of a row's ink from the median (pixels): " + "; ".join(report))
+
+
+@case
 def smaller_head_at_a_larger_tip_stays_hidden():
     """Fills are tested against the depth as curves are (vector/build_display_list.hpp):
     composition's rotation axis (grey #6b6b6b, thin, a smaller head) runs along z_D and ends at
