@@ -58,6 +58,13 @@ struct SphereInfo {
   Eigen::Vector3d center;
   double radius;
   double key;  // distance of the centre
+  // Where it can lie on the page: about its projected centre, 1.5 times its pixel radius and 2
+  // pixels (perspective moves the silhouette's centre off the projected one, by less than that).
+  Eigen::Vector2d at = Eigen::Vector2d::Zero();
+  double reach = std::numeric_limits<double>::infinity();
+  bool near(double x, double y) const {
+    return std::abs(x - at.x()) <= reach && std::abs(y - at.y()) <= reach;
+  }
 };
 
 scene::Color darker(scene::Color c, double alpha_floor) {
@@ -95,7 +102,11 @@ class Builder {
     line_ = std::max(0.75, opaque.height / 720.0);
     for (const scene::Primitive& p : scene.primitives) {
       if (const auto* s = std::get_if<scene::Sphere>(&p)) {
-        spheres_.push_back({s->center, s->radius, view_.distance(s->center)});
+        SphereInfo info{s->center, s->radius, view_.distance(s->center)};
+        if (view_.project(s->center, info.at)) {
+          info.reach = 1.5 * view_.pixel_radius(s->center, s->radius) + 2;
+        }
+        spheres_.push_back(info);
         if (s->occluder) has_occluder_ = true;
       }
     }
@@ -885,7 +896,8 @@ class Builder {
   // meet edge to edge, never overlapping). A fill more hidden than
   // seen is painted `reach` further back: behind what hides the rest of it, which then covers
   // the pixels it shows within the bias (a smaller head at a larger one's tip). The pixels tested
-  // are bounded by a budget (2^26 a figure, each pixel counting once plus once per sphere); past it
+  // are bounded by a budget (2^26 a figure, each pixel counting once plus once per sphere whose
+  // reach on the page meets the fill's box); past it
   // the fill is emitted whole, at `key`, as before the test.
   template <class Hit>
   void emit_fill(Fill f, double key, double bias, double reach, int self, const Hit& hit) {
@@ -904,7 +916,17 @@ class Builder {
     const int py1 = std::min(opaque_.height, static_cast<int>(std::ceil(y1)) + 1);
     if (px0 >= px1 || py0 >= py1) return;  // off the page
     const int w = px1 - px0, h = py1 - py0;
-    const std::size_t cost = static_cast<std::size_t>(w) * h * (1 + spheres_.size());
+    // The spheres that can meet a ray of the box (SphereInfo::near).
+    std::vector<std::size_t> nearby;
+    for (std::size_t k = 0; k < spheres_.size(); ++k) {
+      const SphereInfo& sp = spheres_[k];
+      if (static_cast<int>(k) != self && sp.at.x() + sp.reach >= px0 &&
+          sp.at.x() - sp.reach <= px1 && sp.at.y() + sp.reach >= py0 &&
+          sp.at.y() - sp.reach <= py1) {
+        nearby.push_back(k);
+      }
+    }
+    const std::size_t cost = static_cast<std::size_t>(w) * h * (1 + nearby.size());
     if (cost > fill_budget_) {
       emit(std::move(f), key);
       return;
@@ -926,9 +948,9 @@ class Builder {
           c = kHidden;
         } else {
           double nearest = kFar, ahead_key = kFar;
-          for (std::size_t k = 0; k < spheres_.size(); ++k) {
-            if (static_cast<int>(k) == self) continue;
+          for (const std::size_t k : nearby) {
             const SphereInfo& sp = spheres_[k];
+            if (!sp.near(x + 0.5, y + 0.5)) continue;
             if (view_.sphere_hides(sp.center, sp.radius, *p)) {
               if (sp.key < nearest) {
                 nearest = sp.key;
