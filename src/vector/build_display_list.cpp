@@ -677,6 +677,43 @@ class Builder {
   void add(const scene::Segment& s) {
     if ((s.b - s.a).norm() < 1e-9) return;
     add_curve({s.a, s.b}, s.radius, s.color, false);
+    // A segment is a capped cylinder: an end disc that faces the viewer shows past the stroke's
+    // butt end (an ellipse on the page, the whole end of a segment seen end-on: the aircraft's
+    // fuselage at gimbal lock). Each is a fill in the segment's colour, tested against the
+    // depth, without an outline (it continues the stroke).
+    const Eigen::Vector3d axis = (s.b - s.a).normalized();
+    add_disc(s.a, -axis, s.radius, s.color);
+    add_disc(s.b, axis, s.radius, s.color);
+  }
+
+  // The disc of `radius` about `center` facing along `normal` (unit), when it faces the viewer
+  // (the mesh's back faces are culled): its outline 48 points of the circle, its surface the
+  // ray's point in its plane within `radius` of the centre.
+  void add_disc(const Eigen::Vector3d& center, const Eigen::Vector3d& normal, double radius,
+                const scene::Color& color) {
+    if (normal.dot(view_.towards_viewer(center)) <= 0) return;
+    const Eigen::Vector3d u = normal.unitOrthogonal(), v = normal.cross(u);
+    Fill f;
+    f.contours.emplace_back();
+    for (int i = 0; i < 48; ++i) {
+      const double phi = kTwoPi * i / 48;
+      Eigen::Vector2d at;
+      if (!view_.project(center + radius * (std::cos(phi) * u + std::sin(phi) * v), at)) return;
+      f.contours.back().push_back(at);
+    }
+    f.color = color;
+    f.outline_width = 0;
+    emit_fill(std::move(f), view_.distance(center) - bias_, kFillBias * radius, 0, -1,
+              [&](const Eigen::Vector3d& near, const Eigen::Vector3d& far) {
+                std::optional<Eigen::Vector3d> q;
+                const Eigen::Vector3d d = far - near;
+                const double rate = d.dot(normal);
+                if (std::abs(rate) < 1e-12) return q;
+                const double t = (center - near).dot(normal) / rate;
+                const Eigen::Vector3d p = near + t * d;
+                if (t >= 0 && (p - center).squaredNorm() <= radius * radius) q = p;
+                return q;
+              });
   }
 
   void add(const scene::Ring& r) {

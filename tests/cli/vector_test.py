@@ -458,6 +458,39 @@ def straight_shaft_has_no_notches():
 
 
 @case
+def segment_seen_end_on_shows_its_cap():
+    """A segment is a capped cylinder: euler-gimbal at gimbal lock (sequence=ZYX, distance=0)
+    shows the aircraft's fuselage nearly end-on, its end disc facing the viewer. Inside the PNG's
+    grey hull region (saturation under 0.1, value 120 to 235; eroded by a pixel), white paper
+    (every channel above 245) in the SVG and the PDF at most 0.5% of the region. Before, the
+    fuselage was a butt-ended stroke: the disc's ellipse beyond its end was paper, 75 and 79
+    pixels of 3,761 (2.0%, 2.1%); now 8 and 8 (a pixel's notch beside the axle in front)."""
+    with tempfile.TemporaryDirectory() as d:
+        args = ["--set", "sequence=ZYX", "--set", "distance=0", "--set", "labels=false",
+                "--set", "title=false", "--size", f"{W}x{H}", "-q"]
+        png, svg, pdf = (os.path.join(d, "f." + e) for e in ("png", "svg", "pdf"))
+        for out in (png, svg, pdf):
+            expect_ok("render", "euler-gimbal", "-o", out, *args)
+        subprocess.run(["rsvg-convert", "-w", str(W), "-h", str(H), "-b", "white", svg, "-o",
+                        svg + ".png"], check=True)
+        subprocess.run(["pdftoppm", "-png", "-singlefile", "-scale-to-x", str(W), "-scale-to-y",
+                        str(H), pdf, pdf], check=True)
+        image = rgb_over_white(png)
+        _, sat, _ = hue_saturation(image)
+        top = image.max(axis=2)
+        hull = eroded((sat < 0.1) & (top >= 120) & (top <= 235))
+        region = int(hull.sum())
+        check(region > 300, f"the PNG's aircraft is missing ({region} pixels)")
+        report = []
+        for label, path in (("svg", svg + ".png"), ("pdf", pdf + ".png")):
+            paper = hull & (rgb_over_white(path).min(axis=2) > 245)
+            report.append(f"{label}: {int(paper.sum())} paper of {region}")
+            check(paper.sum() <= 0.005 * region,
+                  f"{label}: {int(paper.sum())} pixels of paper inside the hull's {region}")
+        print("; ".join(report))
+
+
+@case
 def smaller_head_at_a_larger_tip_stays_hidden():
     """Fills are tested against the depth as curves are (vector/build_display_list.hpp):
     composition's rotation axis (grey #6b6b6b, thin, a smaller head) runs along z_D and ends at
