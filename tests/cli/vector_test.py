@@ -334,6 +334,18 @@ def hue_saturation(image):
     return hue, (top - low) / numpy.maximum(top, 1), low <= 245
 
 
+def starter_figures(d):
+    """The `rotviz new` starter scene rendered into `d` as PNG, SVG and PDF at W x H, and the
+    PNG's saturated blue (the z' arrow's) as a mask."""
+    scene = os.path.join(d, "starter.json")
+    expect_ok("new", scene)
+    png, svg, pdf = (os.path.join(d, "f." + e) for e in ("png", "svg", "pdf"))
+    for out in (png, svg, pdf):
+        expect_ok("render", scene, "-o", out, "--size", f"{W}x{H}", "-q")
+    hue, sat, ink = hue_saturation(rgb_over_white(png))
+    return png, svg, pdf, ink & (numpy.abs((hue - 220 + 180) % 360 - 180) <= 25) & (sat >= 0.5)
+
+
 @case
 def enclosed_world_axis_stays_inside():
     """The `rotviz new` starter: the world z axis (radius 0.013, muted #a3b7e0) runs inside the
@@ -349,13 +361,7 @@ def enclosed_world_axis_stays_inside():
             (sat < 0.5)
 
     with tempfile.TemporaryDirectory() as d:
-        scene = os.path.join(d, "starter.json")
-        expect_ok("new", scene)
-        png, svg, pdf = (os.path.join(d, "f." + e) for e in ("png", "svg", "pdf"))
-        for out in (png, svg, pdf):
-            expect_ok("render", scene, "-o", out, "--size", f"{W}x{H}", "-q")
-        hue, sat, ink = hue_saturation(rgb_over_white(png))
-        strong = ink & (numpy.abs((hue - 220 + 180) % 360 - 180) <= 25) & (sat >= 0.5)
+        png, svg, pdf, strong = starter_figures(d)
         strong &= (numpy.roll(strong, 1, 0) & numpy.roll(strong, -1, 0) &
                    numpy.roll(strong, 1, 1) & numpy.roll(strong, -1, 1))
         region = int(strong.sum())
@@ -430,13 +436,7 @@ def straight_shaft_has_no_notches():
     joint (3 pixels where two antialiased butt ends overlap, and the disc joining them) was a
     notch: the largest deviation 0.557 pixel in the SVG; now 0."""
     with tempfile.TemporaryDirectory() as d:
-        scene = os.path.join(d, "starter.json")
-        expect_ok("new", scene)
-        png, svg, pdf = (os.path.join(d, "f." + e) for e in ("png", "svg", "pdf"))
-        for out in (png, svg, pdf):
-            expect_ok("render", scene, "-o", out, "--size", f"{W}x{H}", "-q")
-        hue, sat, ink = hue_saturation(rgb_over_white(png))
-        strong = ink & (numpy.abs((hue - 220 + 180) % 360 - 180) <= 25) & (sat >= 0.5)
+        png, svg, pdf, strong = starter_figures(d)
         ys, xs = numpy.nonzero(strong)
         # The z' arrow: the strong blue's columns about its median, its rows above the origin.
         x0, x1 = int(numpy.median(xs)) - 12, int(numpy.median(xs)) + 13
