@@ -14,7 +14,8 @@ Other lines (tools/..., ffmpeg, synopses, JSON) are not commands.
 
 How each runs: with `sh -c` in a scratch directory of its own per page, in page order (a
 later example may read what an earlier one wrote), where build/rotviz is the binary under
-test and `rotviz` is on PATH, and tests/ and examples/ are the source tree's, stdin empty.
+test and `rotviz` is on PATH, and tests/ and examples/ are the source tree's, stdin empty, CI
+and BUILD_NUMBER unset (a page shows what a user's terminal shows).
 - A command passes when it exits 0 or, for a bad input, exits 2 with one line of output (the
   project's rule: one line on stderr); any other exit fails. Its output (stdout and stderr in
   one pipe, in the order a terminal shows them) must match the transcript's:
@@ -185,6 +186,10 @@ def scratch(rotviz, source, root):
     env = dict(os.environ)
     env["PATH"] = os.path.join(root, "bin") + os.pathsep + env.get("PATH", "")
     env.pop("DISPLAY", None)  # no example may open a window and wait for a person
+    # A page shows what a user's terminal shows; on CI (CI or BUILD_NUMBER set, as .ci/run sets
+    # CI=true) pytest prints its short summary's messages whole instead of cut to the width.
+    env.pop("CI", None)
+    env.pop("BUILD_NUMBER", None)
     return env
 
 
