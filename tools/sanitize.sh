@@ -47,5 +47,6 @@ export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 # The Python suites (python.*) load the module into Debian's uninstrumented interpreter, where an
 # instrumented shared object needs libasan preloaded into python itself; they run in the plain
 # stage, and the module's own C++ (the array conversions) runs here in PythonArrays.* (gtest).
+# docs.examples.pytest runs pytest with the module's plugin, in the plain stage for the same reason.
 ctest --test-dir build-asan --output-on-failure -j2 \
-  -E '^(python\..*|animation\.(gif_memory_does_not_grow_with_frames|long_sequence_stays_flat)|package\..*|docs\.first_command_leaves_a_clean_clone|reproducible\.renders_are_what_the_binary_makes)$'
+  -E '^(python\..*|animation\.(gif_memory_does_not_grow_with_frames|long_sequence_stays_flat)|package\..*|docs\.first_command_leaves_a_clean_clone|docs\.examples\.pytest|reproducible\.renders_are_what_the_binary_makes)$'
